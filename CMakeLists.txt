@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(actpoly VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ACTPOLY_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(ACTPOLY_BUILD_TESTS "Build the test suite" ON)
+option(ACTPOLY_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(ACTPOLY_WITH_CDD "Build the cddlib backends (cdd, cdd_exact)" ON)
+
+if(ACTPOLY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
+
+# Warnings as errors on our own targets only (dependencies are included as
+# SYSTEM headers by their imported targets).
+function(actpoly_target_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+endfunction()
+
+add_subdirectory(geometry)
+add_subdirectory(backends)
+add_subdirectory(tests/support)
+add_subdirectory(examples)
+
+if(ACTPOLY_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ACTPOLY_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,174 @@
+#include <string>
+#include <vector>
+
+#include "actpoly/backends/internal/factories.h"
+#include "actpoly/backends/internal/canonical_form.h"
+#include "actpoly/geometry/tolerances.h"
+#include "double_description.h"
+#include "actpoly/backends/internal/rational.h"
+
+namespace actpoly::internal {
+namespace {
+
+// A cone problem { y ∈ R^D : M y ≥ 0 } in both arithmetics: the scaled,
+// unit-normalised floating rows and the exact rows of the unscaled data.
+struct ConeProblem {
+  int m = 0;
+  int D = 0;
+  std::vector<double> rows;        // m × D, row-major, unit rows
+  std::vector<double> exact_rows;  // m × D, unscaled; rationalised on demand
+};
+
+template <typename T>
+DdOutput<T> RunCone(const std::vector<T>& M, int m, int D, DdArithmetic<T> arithmetic) {
+  switch (D) {
+    case 4:
+      return DoubleDescription<T, 4>(arithmetic).Run(M, m, D);
+    case 7:
+      return DoubleDescription<T, 7>(arithmetic).Run(M, m, D);
+    default:
+      return DoubleDescription<T, 0>(arithmetic).Run(M, m, D);
+  }
+}
+
+// DESIGN.md §4 verification: every ray satisfies every row, and every ray is
+// extreme (the rows it makes tight have rank D − 1).
+std::string VerifyFloating(const ConeProblem& cone, const DdOutput<double>& out) {
+  const double tol = 1e3 * DdArithmetic<double>{}.zero_tol;
+  SpanCounter span(cone.D, kRelativeRankTolerance);
+  for (int r = 0; r < out.num_rays(); ++r) {
+    const double* y = &out.rays[static_cast<std::size_t>(r) * cone.D];
+    span.Reset();
+    for (int i = 0; i < cone.m; ++i) {
+      const double* row = &cone.rows[static_cast<std::size_t>(i) * cone.D];
+      double value = 0.0;
+      for (int k = 0; k < cone.D; ++k) value += row[k] * y[k];
+      if (value < -tol) return "a ray violates row " + std::to_string(i) + " by " + std::to_string(-value);
+      if (value <= tol) span.Add(row);
+    }
+    if (span.rank() != cone.D - 1) return "a ray is tight at rows of rank " + std::to_string(span.rank());
+  }
+  return {};
+}
+
+class DdBackend final : public ConversionBackend {
+ public:
+  explicit DdBackend(const DdOptions& options)
+      : ConversionBackend(options.exact_only ? "dd_exact" : "dd", {.unbounded = true, .exact = options.exact_only}),
+        options_(options) {}
+
+ protected:
+  CoreResult DoFacets(const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays) const final {
+    // The facets of conv(P) + cone(R) are the extreme rays y = (β, −a) of
+    // { y : (1, p)ᵀy ≥ 0 ∀p, (0, r)ᵀy ≥ 0 ∀r }, i.e. β − aᵀp ≥ 0, −aᵀr ≥ 0.
+    // The floating run centres and scales the points to O(1).
+    const int k = static_cast<int>(points.rows());
+    ConeProblem cone;
+    cone.D = k + 1;
+    cone.m = static_cast<int>(points.cols() + rays.cols());
+    const Eigen::VectorXd centre = points.rowwise().mean();
+    const double spread = DataScale(points.colwise() - centre);
+    for (Eigen::Index j = 0; j < points.cols() + rays.cols(); ++j) {
+      const bool is_point = j < points.cols();
+      const Eigen::VectorXd g = is_point ? Eigen::VectorXd(points.col(j)) : Eigen::VectorXd(rays.col(j - points.cols()));
+      const Eigen::VectorXd scaled = is_point ? Eigen::VectorXd((g - centre) / spread) : g;
+      Eigen::VectorXd row(cone.D);
+      row << (is_point ? 1.0 : 0.0), scaled;
+      row.normalize();
+      cone.rows.insert(cone.rows.end(), row.data(), row.data() + cone.D);
+      cone.exact_rows.push_back(is_point ? 1.0 : 0.0);
+      cone.exact_rows.insert(cone.exact_rows.end(), g.data(), g.data() + k);
+    }
+    CoreResult result;
+    Eigen::MatrixXd Y;
+    const bool exact = Solve(cone, Y, result);
+    if (result.status != ConversionStatus::kOk) return result;
+    // y = (β, −a): a z ≤ β, in the centred and scaled frame when !exact.
+    std::vector<Eigen::Index> kept;
+    for (Eigen::Index r = 0; r < Y.cols(); ++r) {
+      if (Y.col(r).tail(k).norm() > kRelativeRankTolerance * Y.col(r).cwiseAbs().maxCoeff()) kept.push_back(r);
+    }
+    result.first = -Y(Eigen::seqN(1, k), kept).transpose();
+    result.second = Y(0, kept).transpose();
+    if (!exact) result.second = spread * result.second + result.first * centre;
+    return result;
+  }
+
+  CoreResult DoGenerators(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const final {
+    // The generators of { A z ≤ b } are the extreme rays y = (t, z) of
+    // { y : t ≥ 0, b t − A z ≥ 0 }: points z/t where t > 0, rays where t = 0.
+    // The floating run scales b to O(1).
+    const int k = static_cast<int>(A.cols());
+    ConeProblem cone;
+    cone.D = k + 1;
+    cone.m = static_cast<int>(A.rows()) + 1;
+    const double scale = DataScale(b);
+    Eigen::VectorXd row = Eigen::VectorXd::Unit(cone.D, 0);
+    cone.rows.insert(cone.rows.end(), row.data(), row.data() + cone.D);
+    cone.exact_rows = cone.rows;
+    for (Eigen::Index i = 0; i < A.rows(); ++i) {
+      row << b(i), -A.row(i).transpose();
+      cone.exact_rows.insert(cone.exact_rows.end(), row.data(), row.data() + cone.D);
+      row(0) /= scale;
+      row.normalize();
+      cone.rows.insert(cone.rows.end(), row.data(), row.data() + cone.D);
+    }
+    CoreResult result;
+    Eigen::MatrixXd Y;
+    const bool exact = Solve(cone, Y, result);
+    if (result.status != ConversionStatus::kOk) return result;
+    const double t_zero = exact ? 0.0 : DdArithmetic<double>{}.zero_tol;
+    std::vector<Eigen::Index> points;
+    std::vector<Eigen::Index> rays;
+    for (Eigen::Index r = 0; r < Y.cols(); ++r) (Y(0, r) > t_zero ? points : rays).push_back(r);
+    if (points.empty()) {
+      result.status = ConversionStatus::kEmpty;
+      return result;
+    }
+    result.first.resize(k, static_cast<Eigen::Index>(points.size()));
+    for (std::size_t j = 0; j < points.size(); ++j) {
+      result.first.col(j) = Y.col(points[j]).tail(k) / Y(0, points[j]) * (exact ? 1.0 : scale);
+    }
+    result.rays = Y(Eigen::seqN(1, k), rays);
+    return result;
+  }
+
+ private:
+  // Runs the DD (floating, verified, with the exact fallback) and returns the
+  // extreme rays as columns of Y; true when they came from the exact run.
+  bool Solve(const ConeProblem& cone, Eigen::MatrixXd& Y, CoreResult& result) const {
+    if (!options_.exact_only) {
+      const DdOutput<double> out =
+          RunCone<double>(cone.rows, cone.m, cone.D, DdArithmetic<double>{.zero_tol = options_.zero_tolerance});
+      const std::string problem = out.ok ? VerifyFloating(cone, out) : out.message;
+      if (problem.empty()) {
+        Y = Eigen::Map<const Eigen::MatrixXd>(out.rays.data(), cone.D, out.num_rays());
+        return false;
+      }
+      result.exact_fallback = true;
+      result.message = "floating-point DD: " + problem + "; re-ran in exact arithmetic";
+    }
+    const DdOutput<mpq_class> out =
+        RunCone<mpq_class>(RationaliseRows(cone.exact_rows, cone.m, cone.D), cone.m, cone.D, {});
+    if (!out.ok) {
+      result.status = ConversionStatus::kNumericalFailure;
+      result.message += (result.message.empty() ? "" : "; ") + std::string("exact DD: ") + out.message;
+      return true;
+    }
+    Y.resize(cone.D, out.num_rays());
+    for (int r = 0; r < out.num_rays(); ++r) {
+      for (int k = 0; k < cone.D; ++k) Y(k, r) = out.rays[static_cast<std::size_t>(r) * cone.D + k].get_d();
+    }
+    return true;
+  }
+
+  DdOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<ConversionBackend> MakeDdBackend(const DdOptions& options) {
+  return std::make_unique<DdBackend>(options);
+}
+
+}  // namespace actpoly::internal

@@ -1,0 +1,298 @@
+#pragma once
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <gmpxx.h>
+
+/** @file
+ * The double-description method (Motzkin; Fukuda & Prodon 1996) for the
+ * extreme rays of a pointed polyhedral cone { y ∈ R^D : M y ≥ 0 }, templated
+ * on the scalar (double, or mpq_class for exact arithmetic) and on the
+ * dimension (a compile-time D for the fast paths, 0 for a run-time one).
+ *
+ * Techniques (DESIGN.md §4): rays stored contiguously, zero sets as machine
+ * words compared with popcount, the combinatorial adjacency test with the
+ * D − 2 cardinality prefilter, rows inserted in index order after an initial
+ * simplicial cone.
+ */
+
+namespace actpoly::internal {
+
+/** Sign tests and ray normalisation for one scalar type. */
+template <typename T>
+struct DdArithmetic;
+
+template <>
+struct DdArithmetic<double> {
+  /** |v| ≤ zero_tol counts as 0; rows are unit-normalised and rays
+   * max-normalised, so values are O(1) and an absolute tolerance is relative. */
+  double zero_tol = 1e-10;
+
+  int Sign(double v) const { return v > zero_tol ? 1 : (v < -zero_tol ? -1 : 0); }
+
+  /** Divides r by its largest |entry|; false if r is (numerically) zero. */
+  bool Normalise(double* r, int D) const {
+    double largest = 0.0;
+    for (int k = 0; k < D; ++k) largest = std::max(largest, std::abs(r[k]));
+    if (!(largest > zero_tol)) return false;
+    for (int k = 0; k < D; ++k) r[k] /= largest;
+    return true;
+  }
+};
+
+template <>
+struct DdArithmetic<mpq_class> {
+  int Sign(const mpq_class& v) const { return sgn(v); }
+
+  /** Scales r to the primitive integer vector on its ray. */
+  bool Normalise(mpq_class* r, int D) const {
+    mpz_class denominators = 1;
+    mpz_class numerators = 0;
+    for (int k = 0; k < D; ++k) {
+      if (sgn(r[k]) == 0) continue;
+      denominators = lcm(denominators, r[k].get_den());
+      numerators = gcd(numerators, r[k].get_num());
+    }
+    if (numerators == 0) return false;
+    const mpq_class factor(denominators, numerators);
+    for (int k = 0; k < D; ++k) r[k] *= factor;
+    return true;
+  }
+};
+
+/** The extreme rays of a cone and, per ray, the set of rows it makes tight. */
+template <typename T>
+struct DdOutput {
+  bool ok = false;
+  std::string message;  ///< why it failed, when !ok
+  int dimension = 0;    ///< D
+  int words = 0;        ///< 64-bit words per zero set
+  std::vector<T> rays;  ///< num_rays() × D, row-major
+  std::vector<std::uint64_t> zero_sets;  ///< num_rays() × words
+  int num_rays() const { return dimension == 0 ? 0 : static_cast<int>(rays.size()) / dimension; }
+};
+
+/**
+ * Extreme rays of the pointed cone { y : M y ≥ 0 }. M is m × D, row-major,
+ * and must have rank D (the caller removes lineality first); otherwise the
+ * output is !ok with a message. kD is D at compile time, or 0.
+ */
+template <typename T, int kD>
+class DoubleDescription {
+ public:
+  explicit DoubleDescription(DdArithmetic<T> arithmetic = {}) : arithmetic_(arithmetic) {}
+
+  DdOutput<T> Run(const std::vector<T>& M, int m, int run_time_D) {
+    D_ = kD > 0 ? kD : run_time_D;
+    m_ = m;
+    words_ = (m + 63) / 64;
+    DdOutput<T> out;
+    out.dimension = D_;
+    out.words = words_;
+    rays_.clear();
+    zero_sets_.clear();
+    std::vector<int> basis;
+    if (!InitialCone(M, basis, out.message)) return out;
+    std::vector<bool> in_basis(m, false);
+    for (const int i : basis) in_basis[i] = true;
+    for (int i = 0; i < m; ++i) {
+      if (in_basis[i]) continue;
+      if (!AddRow(&M[static_cast<std::size_t>(i) * D_], i, out.message)) return out;
+    }
+    out.ok = true;
+    out.rays = std::move(rays_);
+    out.zero_sets = std::move(zero_sets_);
+    return out;
+  }
+
+ private:
+  int D() const { return kD > 0 ? kD : D_; }
+  int num_rays() const { return static_cast<int>(rays_.size()) / D(); }
+  T* ray(int r) { return &rays_[static_cast<std::size_t>(r) * D()]; }
+  std::uint64_t* zero_set(int r) { return &zero_sets_[static_cast<std::size_t>(r) * words_]; }
+
+  T Dot(const T* row, const T* y) const {
+    T sum = row[0] * y[0];
+    for (int k = 1; k < D(); ++k) sum += row[k] * y[k];
+    return sum;
+  }
+
+  // Picks D independent rows (in index order) and starts from the simplicial
+  // cone they bound: its rays are the columns of the inverse of those rows.
+  bool InitialCone(const std::vector<T>& M, std::vector<int>& basis, std::string& message) {
+    using std::abs;
+    const int n = D();
+    std::vector<T> echelon;  // reduced copies of the chosen rows
+    std::vector<int> pivots;
+    std::vector<T> row(n);
+    for (int i = 0; i < m_ && static_cast<int>(basis.size()) < n; ++i) {
+      for (int k = 0; k < n; ++k) row[k] = M[static_cast<std::size_t>(i) * n + k];
+      for (std::size_t e = 0; e < pivots.size(); ++e) {
+        const T* reduced = &echelon[e * n];
+        const T factor = row[pivots[e]] / reduced[pivots[e]];
+        if (factor == 0) continue;
+        for (int k = 0; k < n; ++k) row[k] -= factor * reduced[k];
+      }
+      int pivot = -1;
+      T best = 0;
+      for (int k = 0; k < n; ++k) {
+        const T magnitude = abs(row[k]);
+        if (arithmetic_.Sign(magnitude) > 0 && (pivot < 0 || magnitude > best)) {
+          pivot = k;
+          best = magnitude;
+        }
+      }
+      if (pivot < 0) continue;
+      echelon.insert(echelon.end(), row.begin(), row.end());
+      pivots.push_back(pivot);
+      basis.push_back(i);
+    }
+    if (static_cast<int>(basis.size()) < n) {
+      message = "the constraint matrix has rank " + std::to_string(basis.size()) + " < " + std::to_string(n);
+      return false;
+    }
+    // Gauss–Jordan on [B | I] gives B⁻¹; its column j is tight at every basis
+    // row but the j-th.
+    std::vector<T> B(static_cast<std::size_t>(n) * 2 * n, T(0));
+    for (int r = 0; r < n; ++r) {
+      for (int k = 0; k < n; ++k) B[r * 2 * n + k] = M[static_cast<std::size_t>(basis[r]) * n + k];
+      B[r * 2 * n + n + r] = 1;
+    }
+    for (int col = 0; col < n; ++col) {
+      int pivot = col;
+      for (int r = col + 1; r < n; ++r) {
+        if (abs(B[r * 2 * n + col]) > abs(B[pivot * 2 * n + col])) pivot = r;
+      }
+      if (arithmetic_.Sign(B[pivot * 2 * n + col]) == 0) {
+        message = "the initial basis is numerically singular";
+        return false;
+      }
+      if (pivot != col) {
+        for (int k = 0; k < 2 * n; ++k) std::swap(B[pivot * 2 * n + k], B[col * 2 * n + k]);
+      }
+      const T inverse = T(1) / B[col * 2 * n + col];
+      for (int k = 0; k < 2 * n; ++k) B[col * 2 * n + k] *= inverse;
+      for (int r = 0; r < n; ++r) {
+        if (r == col) continue;
+        const T factor = B[r * 2 * n + col];
+        if (factor == 0) continue;
+        for (int k = 0; k < 2 * n; ++k) B[r * 2 * n + k] -= factor * B[col * 2 * n + k];
+      }
+    }
+    rays_.assign(static_cast<std::size_t>(n) * n, T(0));
+    zero_sets_.assign(static_cast<std::size_t>(n) * words_, 0);
+    for (int j = 0; j < n; ++j) {
+      for (int k = 0; k < n; ++k) ray(j)[k] = B[k * 2 * n + n + j];
+      if (!arithmetic_.Normalise(ray(j), n)) {
+        message = "a ray of the initial cone vanished";
+        return false;
+      }
+      for (int r = 0; r < n; ++r) {
+        if (r != j) zero_set(j)[basis[r] / 64] |= std::uint64_t{1} << (basis[r] % 64);
+      }
+    }
+    return true;
+  }
+
+  // Intersects the current cone with the half-space row · y ≥ 0.
+  bool AddRow(const T* row, int index, std::string& message) {
+    const int R = num_rays();
+    values_.resize(R);
+    signs_.resize(R);
+    positive_.clear();
+    negative_.clear();
+    for (int r = 0; r < R; ++r) {
+      values_[r] = Dot(row, ray(r));
+      signs_[r] = arithmetic_.Sign(values_[r]);
+      if (signs_[r] > 0) positive_.push_back(r);
+      if (signs_[r] < 0) negative_.push_back(r);
+    }
+    const std::uint64_t bit = std::uint64_t{1} << (index % 64);
+    const int word = index / 64;
+    if (negative_.empty()) {
+      for (int r = 0; r < R; ++r) {
+        if (signs_[r] == 0) zero_set(r)[word] |= bit;
+      }
+      return true;
+    }
+    // New rays on the hyperplane, one per adjacent (positive, negative) pair.
+    new_rays_.clear();
+    new_zero_sets_.clear();
+    common_.resize(words_);
+    std::vector<T> combined(D());
+    for (const int p : positive_) {
+      for (const int n : negative_) {
+        if (!Adjacent(p, n, R)) continue;
+        // y = v_p · n − v_n · p  has row · y = 0 and lies between p and n.
+        const T& vp = values_[p];
+        const T& vn = values_[n];
+        for (int k = 0; k < D(); ++k) combined[k] = vp * ray(n)[k] - vn * ray(p)[k];
+        if (!arithmetic_.Normalise(combined.data(), D())) {
+          message = "a new ray vanished while adding row " + std::to_string(index);
+          return false;
+        }
+        new_rays_.insert(new_rays_.end(), combined.begin(), combined.end());
+        for (int w = 0; w < words_; ++w) new_zero_sets_.push_back(common_[w] | (w == word ? bit : 0));
+      }
+    }
+    // Keep the rays with row · y ≥ 0, compacting in place.
+    int kept = 0;
+    for (int r = 0; r < R; ++r) {
+      if (signs_[r] < 0) continue;
+      if (signs_[r] == 0) zero_set(r)[word] |= bit;
+      if (kept != r) {
+        std::copy(ray(r), ray(r) + D(), ray(kept));
+        std::copy(zero_set(r), zero_set(r) + words_, zero_set(kept));
+      }
+      ++kept;
+    }
+    rays_.resize(static_cast<std::size_t>(kept) * D());
+    zero_sets_.resize(static_cast<std::size_t>(kept) * words_);
+    rays_.insert(rays_.end(), new_rays_.begin(), new_rays_.end());
+    zero_sets_.insert(zero_sets_.end(), new_zero_sets_.begin(), new_zero_sets_.end());
+    return true;
+  }
+
+  // The combinatorial test: p and n span a 2-face iff their common zero set
+  // has ≥ D − 2 rows and no third ray's zero set contains it. Leaves the
+  // common zero set in common_.
+  bool Adjacent(int p, int n, int R) {
+    const std::uint64_t* zp = zero_set(p);
+    const std::uint64_t* zn = zero_set(n);
+    int count = 0;
+    for (int w = 0; w < words_; ++w) {
+      common_[w] = zp[w] & zn[w];
+      count += std::popcount(common_[w]);
+    }
+    if (count < D() - 2) return false;
+    for (int t = 0; t < R; ++t) {
+      if (t == p || t == n) continue;
+      const std::uint64_t* zt = zero_set(t);
+      bool contains = true;
+      for (int w = 0; w < words_ && contains; ++w) contains = (common_[w] & ~zt[w]) == 0;
+      if (contains) return false;
+    }
+    return true;
+  }
+
+  DdArithmetic<T> arithmetic_;
+  int D_ = 0;
+  int m_ = 0;
+  int words_ = 1;
+  std::vector<T> rays_;
+  std::vector<std::uint64_t> zero_sets_;
+  std::vector<T> values_;
+  std::vector<int> signs_;
+  std::vector<int> positive_;
+  std::vector<int> negative_;
+  std::vector<T> new_rays_;
+  std::vector<std::uint64_t> new_zero_sets_;
+  std::vector<std::uint64_t> common_;
+};
+
+}  // namespace actpoly::internal

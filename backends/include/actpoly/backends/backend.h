@@ -1,0 +1,94 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "actpoly/backends/conversion.h"
+
+namespace actpoly {
+
+/** What a backend can do. An input outside these gets kUnsupported. */
+struct BackendCapabilities {
+  bool unbounded = true;   ///< handles rays and unbounded H-reps
+  bool exact = false;      ///< exact rational arithmetic on exact inputs
+  int max_dimension = -1;  ///< largest ambient dimension handled, −1 for any
+};
+
+/**
+ * A conversion between H- and V-representations (DESIGN.md §2–§3).
+ *
+ * The public methods do what every backend shares: argument checks, trivial
+ * cases (empty V-rep, a single point, equalities, lineality), the reduction of
+ * a lower-dimensional set to its affine hull, redundancy removal, incidence
+ * and the validity check. A backend implements only the full-dimensional core:
+ * DoFacets and DoGenerators. Backends are re-entrant: const and free of
+ * global state (or serialise it inside).
+ */
+class ConversionBackend {
+ public:
+  virtual ~ConversionBackend() = default;
+  ConversionBackend(const ConversionBackend&) = delete;
+  ConversionBackend& operator=(const ConversionBackend&) = delete;
+
+  /** The registry name ("dd", "cdd_exact", …). */
+  const std::string& name() const { return name_; }
+  const BackendCapabilities& capabilities() const { return capabilities_; }
+
+  /** conv(V) + cone(R) as inequalities (facets) and equalities (affine hull),
+   * with the extreme points and rays and their incidence. */
+  [[nodiscard]] Conversion ToHRepresentation(const VPolytope& P) const;
+
+  /** { A x ≤ b, C x = d } as extreme points and rays (lines as ± pairs), with
+   * its irredundant H-rep and their incidence. */
+  [[nodiscard]] Conversion ToVRepresentation(const HPolytope& P) const;
+
+ protected:
+  ConversionBackend(std::string name, BackendCapabilities capabilities)
+      : name_(std::move(name)), capabilities_(capabilities) {}
+
+  /** What a backend core returns. Redundant rows or generators are allowed;
+   * the base class removes them. */
+  struct CoreResult {
+    ConversionStatus status = ConversionStatus::kOk;  ///< kOk, kEmpty, kNumericalFailure or kUnsupported
+    Eigen::MatrixXd first;   ///< DoFacets: rows A (m × k); DoGenerators: points (k × n)
+    Eigen::VectorXd second;  ///< DoFacets: b (m)
+    Eigen::MatrixXd rays;    ///< DoGenerators: rays (k × r)
+    bool exact_fallback = false;
+    std::string message;
+  };
+
+  /** Facet-defining inequalities A z ≤ b of conv(points) + cone(rays) ⊂ Rᵏ,
+   * where the points and rays affinely span Rᵏ (k ≥ 1, at least one point). */
+  virtual CoreResult DoFacets(const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays) const = 0;
+
+  /** Points and rays generating { z ∈ Rᵏ : A z ≤ b }, where A (m × k) has rank
+   * k (so the set has no lines), or status kEmpty. */
+  virtual CoreResult DoGenerators(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const = 0;
+
+ private:
+  std::string name_;
+  BackendCapabilities capabilities_;
+};
+
+/** backend.ToHRepresentation(P): the backend is named at the call. */
+[[nodiscard]] inline Conversion ToHRepresentation(const VPolytope& P, const ConversionBackend& backend) {
+  return backend.ToHRepresentation(P);
+}
+
+/** backend.ToVRepresentation(P). */
+[[nodiscard]] inline Conversion ToVRepresentation(const HPolytope& P, const ConversionBackend& backend) {
+  return backend.ToVRepresentation(P);
+}
+
+/** A backend by registry name.
+ * @throws std::invalid_argument for an unknown name, listing the known ones. */
+std::unique_ptr<ConversionBackend> MakeBackend(std::string_view name);
+
+/** The registry names of the backends this build has, e.g. {"cdd", "cdd_exact", "dd", "dd_exact"}. */
+std::vector<std::string> KnownBackends();
+
+}  // namespace actpoly

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <memory>
+
+#include "actpoly/backends/backend.h"
+
+/** @file
+ * The constructors behind the registry (MakeBackend). Users call MakeBackend;
+ * tests reach the options here.
+ */
+
+namespace actpoly::internal {
+
+/** Options of our double-description backend. */
+struct DdOptions {
+  /** Skip the floating-point run and compute in GMP rationals ("dd_exact"). */
+  bool exact_only = false;
+  /** |row · ray| below this counts as zero in the floating-point run (rows
+   * unit, rays max-normalised). Tests raise it to force the exact fallback. */
+  double zero_tolerance = 1e-10;
+};
+
+std::unique_ptr<ConversionBackend> MakeDdBackend(const DdOptions& options);
+
+/** cddlib 0.94 (Debian): floating point ("cdd") or GMP rational ("cdd_exact"). */
+std::unique_ptr<ConversionBackend> MakeCddBackend(bool exact);
+
+}  // namespace actpoly::internal

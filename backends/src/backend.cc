@@ -1,0 +1,327 @@
+#include "actpoly/backends/backend.h"
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
+#include "actpoly/geometry/affine_hull.h"
+#include "actpoly/geometry/tolerances.h"
+#include "actpoly/backends/internal/canonical_form.h"
+
+namespace actpoly {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Largest violation of A x ≤ b, C x = d by the points (A r ≤ 0, C r = 0 by
+// the rays); rays are unit and their violation is scaled to `scale`.
+double MaxViolation(const HPolytope& H, const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays, double scale) {
+  double violation = 0.0;
+  if (H.num_inequalities() > 0) {
+    if (points.cols() > 0) violation = std::max(violation, ((H.A() * points).colwise() - H.b()).maxCoeff());
+    if (rays.cols() > 0) violation = std::max(violation, scale * (H.A() * rays).maxCoeff());
+  }
+  if (H.num_equalities() > 0) {
+    if (points.cols() > 0) {
+      violation = std::max(violation, ((H.C() * points).colwise() - H.d()).cwiseAbs().maxCoeff());
+    }
+    if (rays.cols() > 0) violation = std::max(violation, scale * (H.C() * rays).cwiseAbs().maxCoeff());
+  }
+  return violation;
+}
+
+// Divides each row of A (and b) by its norm; rows of norm ≤ zero are removed
+// and their indices dropped from `index`.
+void NormaliseRows(Eigen::MatrixXd& A, Eigen::VectorXd& b, std::vector<int>& index, double zero) {
+  std::vector<int> kept;
+  for (int i = 0; i < A.rows(); ++i) {
+    const double norm = A.row(i).norm();
+    if (norm <= zero) continue;
+    A.row(i) /= norm;
+    b(i) /= norm;
+    kept.push_back(i);
+  }
+  if (static_cast<int>(kept.size()) == A.rows()) return;
+  A = A(kept, Eigen::all).eval();
+  b = b(kept).eval();
+  std::vector<int> kept_index;
+  for (const int i : kept) kept_index.push_back(index[i]);
+  index = std::move(kept_index);
+}
+
+Eigen::MatrixXd NormaliseColumns(Eigen::MatrixXd M) {
+  for (Eigen::Index j = 0; j < M.cols(); ++j) M.col(j).normalize();
+  return M;
+}
+
+// An orthonormal basis of the row space of M (first) and of its kernel.
+std::pair<Eigen::MatrixXd, Eigen::MatrixXd> RowSpaceAndKernel(const Eigen::MatrixXd& M, double relative_tol) {
+  const Eigen::Index n = M.cols();
+  if (M.rows() == 0) return {Eigen::MatrixXd(n, 0), Eigen::MatrixXd::Identity(n, n)};
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullV);
+  svd.setThreshold(relative_tol);
+  const Eigen::Index rank = svd.rank();
+  return {svd.matrixV().leftCols(rank), svd.matrixV().rightCols(n - rank)};
+}
+
+void SetEmpty(Conversion& out, int dimension) {
+  out.status = ConversionStatus::kEmpty;
+  out.h_rep = HPolytope::MakeEmpty(dimension);
+  out.v_rep = VPolytope::MakeEmpty(dimension);
+  out.incidence = {};
+  out.diagnostics.verified = true;
+}
+
+// Incidence gathered from a CanonicalForm, plus `lines` rays (indices after
+// the form's own rays) that lie on every facet.
+Incidence WithLines(Incidence incidence, int first_line, int lines) {
+  for (auto& rays : incidence.facet_rays) {
+    for (int l = 0; l < lines; ++l) rays.push_back(first_line + l);
+  }
+  return incidence;
+}
+
+}  // namespace
+
+std::string_view ToString(ConversionStatus status) {
+  switch (status) {
+    case ConversionStatus::kOk:
+      return "ok";
+    case ConversionStatus::kUnbounded:
+      return "unbounded";
+    case ConversionStatus::kEmpty:
+      return "empty";
+    case ConversionStatus::kVerificationFailed:
+      return "verification failed";
+    case ConversionStatus::kNumericalFailure:
+      return "numerical failure";
+    case ConversionStatus::kUnsupported:
+      return "unsupported";
+  }
+  return "unknown";
+}
+
+int Conversion::dimension() const {
+  if (status == ConversionStatus::kEmpty) return -1;
+  return h_rep->ambient_dimension() - h_rep->num_equalities();
+}
+
+Conversion ConversionBackend::ToHRepresentation(const VPolytope& P) const {
+  const Clock::time_point start = Clock::now();
+  Conversion out;
+  out.diagnostics.backend = name_;
+  const int dim = P.ambient_dimension();
+  auto finish = [&]() {
+    out.diagnostics.seconds = SecondsSince(start);
+    return out;
+  };
+  if (capabilities_.max_dimension > 0 && dim > capabilities_.max_dimension) {
+    out.status = ConversionStatus::kUnsupported;
+    out.diagnostics.message = name_ + " handles ambient dimension <= " + std::to_string(capabilities_.max_dimension);
+    return finish();
+  }
+  if (!capabilities_.unbounded && P.num_rays() > 0) {
+    out.status = ConversionStatus::kUnsupported;
+    out.diagnostics.message = name_ + " does not handle rays";
+    return finish();
+  }
+  if (P.IsEmpty()) {
+    SetEmpty(out, dim);
+    return finish();
+  }
+
+  const double scale = DataScale(P.vertices());
+  const double tol = kRelativeIncidenceTolerance * scale;
+  const AffineHull hull = ComputeAffineHull(P, kRelativeRankTolerance);
+  const int k = hull.dimension();
+  const bool full = k == dim;
+  const Eigen::MatrixXd Z = full ? P.vertices() : Eigen::MatrixXd(hull.basis.transpose() * (P.vertices().colwise() - hull.point));
+  const Eigen::MatrixXd Rz = full ? P.rays() : NormaliseColumns(hull.basis.transpose() * P.rays());
+
+  Eigen::MatrixXd A_x(0, dim);
+  Eigen::VectorXd b_x(0);
+  internal::CanonicalForm form;
+  if (k == 0) {
+    form.vertex_columns = {0};
+  } else {
+    CoreResult core = DoFacets(Z, Rz);
+    out.diagnostics.exact_fallback = core.exact_fallback;
+    out.diagnostics.message = core.message;
+    if (core.status != ConversionStatus::kOk) {
+      out.status = core.status;
+      return finish();
+    }
+    std::vector<int> rows(core.first.rows());
+    for (int i = 0; i < static_cast<int>(rows.size()); ++i) rows[i] = i;
+    NormaliseRows(core.first, core.second, rows, kRelativeRankTolerance);
+    form = internal::Canonicalise(core.first, core.second, Z, Rz, tol);
+    const Eigen::MatrixXd A_z = core.first(form.facet_rows, Eigen::all);
+    A_x = full ? A_z : Eigen::MatrixXd(A_z * hull.basis.transpose());
+    b_x = core.second(form.facet_rows);
+    if (!full) b_x += A_x * hull.point;
+  }
+  out.h_rep = HPolytope(A_x, b_x, hull.C, hull.d);
+  out.v_rep = VPolytope(P.vertices()(Eigen::all, form.vertex_columns), P.rays()(Eigen::all, form.ray_columns));
+  out.incidence = std::move(form.incidence);
+  out.status = out.v_rep->num_rays() > 0 ? ConversionStatus::kUnbounded : ConversionStatus::kOk;
+
+  const double violation = MaxViolation(*out.h_rep, P.vertices(), P.rays(), scale);
+  out.diagnostics.verified = violation <= tol && out.v_rep->num_vertices() > 0;
+  if (!out.diagnostics.verified) {
+    out.status = ConversionStatus::kVerificationFailed;
+    out.diagnostics.message += (out.diagnostics.message.empty() ? "" : "; ") +
+                               std::string("an input generator violates an output inequality by ") +
+                               std::to_string(violation);
+  }
+  return finish();
+}
+
+Conversion ConversionBackend::ToVRepresentation(const HPolytope& P) const {
+  const Clock::time_point start = Clock::now();
+  Conversion out;
+  out.diagnostics.backend = name_;
+  const int dim = P.ambient_dimension();
+  auto finish = [&]() {
+    out.diagnostics.seconds = SecondsSince(start);
+    return out;
+  };
+  if (capabilities_.max_dimension > 0 && dim > capabilities_.max_dimension) {
+    out.status = ConversionStatus::kUnsupported;
+    out.diagnostics.message = name_ + " handles ambient dimension <= " + std::to_string(capabilities_.max_dimension);
+    return finish();
+  }
+  const double scale = std::max(DataScale(P.b()), DataScale(P.d()));
+  const double tol = kRelativeIncidenceTolerance * scale;
+
+  // Equalities: x = x0 + N z with N an orthonormal basis of ker C.
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(dim);
+  Eigen::MatrixXd N = Eigen::MatrixXd::Identity(dim, dim);
+  if (P.num_equalities() > 0) {
+    x0 = P.C().completeOrthogonalDecomposition().solve(P.d());
+    if ((P.C() * x0 - P.d()).cwiseAbs().maxCoeff() > tol) {
+      SetEmpty(out, dim);
+      return finish();
+    }
+    N = RowSpaceAndKernel(P.C(), kRelativeRankTolerance).second;
+  }
+  Eigen::MatrixXd A_z = P.A() * N;
+  Eigen::VectorXd b_z = P.b() - P.A() * x0;
+  std::vector<int> rows(P.num_inequalities());
+  for (int i = 0; i < P.num_inequalities(); ++i) {
+    // A row that vanishes on the subspace reads 0 ≤ b_z: void, or infeasible.
+    if (A_z.row(i).norm() <= kRelativeRankTolerance && b_z(i) < -tol) {
+      SetEmpty(out, dim);
+      return finish();
+    }
+    rows[i] = i;
+  }
+  NormaliseRows(A_z, b_z, rows, kRelativeRankTolerance);
+
+  // Lines: z = Q y + L w, with L spanning ker A_z; the core sees the pointed
+  // part { y : A_z Q y ≤ b_z }.
+  auto [Q, L] = RowSpaceAndKernel(A_z, kRelativeRankTolerance);
+  const Eigen::MatrixXd A_y = A_z * Q;
+  Eigen::MatrixXd Py;
+  Eigen::MatrixXd Ry;
+  if (Q.cols() == 0) {
+    Py = Eigen::MatrixXd::Zero(0, 1);
+    Ry = Eigen::MatrixXd(0, 0);
+  } else {
+    CoreResult core = DoGenerators(A_y, b_z);
+    out.diagnostics.exact_fallback = core.exact_fallback;
+    out.diagnostics.message = core.message;
+    if (core.status == ConversionStatus::kEmpty) {
+      SetEmpty(out, dim);
+      return finish();
+    }
+    if (core.status != ConversionStatus::kOk) {
+      out.status = core.status;
+      return finish();
+    }
+    Py = std::move(core.first);
+    Ry = NormaliseColumns(std::move(core.rays));
+    if (Py.cols() == 0) {
+      out.status = ConversionStatus::kNumericalFailure;
+      out.diagnostics.message += "the backend returned no point for a nonempty set";
+      return finish();
+    }
+  }
+
+  // Implicit equalities (rows tight at every generator) make the set
+  // lower-dimensional: canonicalise within the affine hull of the generators.
+  internal::CanonicalForm form;
+  bool lower_dimensional = P.num_equalities() > 0;
+  if (Q.cols() > 0) {
+    // dim = k − rank(implicit equalities), so without one the set is full.
+    const Eigen::MatrixXd point_slack = (-A_y * Py).colwise() + b_z;
+    const Eigen::MatrixXd ray_slack = -A_y * Ry;
+    bool implicit_equality = false;
+    for (Eigen::Index i = 0; i < A_y.rows() && !implicit_equality; ++i) {
+      implicit_equality = point_slack.row(i).cwiseAbs().maxCoeff() <= tol &&
+                          (Ry.cols() == 0 || ray_slack.row(i).cwiseAbs().maxCoeff() <= kRelativeIncidenceTolerance);
+    }
+    if (!implicit_equality) {
+      form = internal::Canonicalise(A_y, b_z, Py, Ry, tol);
+    } else {
+      lower_dimensional = true;
+      const AffineHull hull_y = ComputeAffineHull(VPolytope(Py, Ry), kRelativeRankTolerance);
+      Eigen::MatrixXd A_w = A_y * hull_y.basis;
+      Eigen::VectorXd b_w = b_z - A_y * hull_y.point;
+      std::vector<int> kept(A_w.rows());
+      for (int i = 0; i < static_cast<int>(kept.size()); ++i) kept[i] = i;
+      NormaliseRows(A_w, b_w, kept, kRelativeRankTolerance);
+      const Eigen::MatrixXd Pw = hull_y.basis.transpose() * (Py.colwise() - hull_y.point);
+      const Eigen::MatrixXd Rw = NormaliseColumns(hull_y.basis.transpose() * Ry);
+      if (hull_y.dimension() == 0) {
+        form.vertex_columns = {0};
+      } else {
+        form = internal::Canonicalise(A_w, b_w, Pw, Rw, tol);
+        for (int& f : form.facet_rows) f = kept[f];
+      }
+    }
+  } else {
+    form.vertex_columns = {0};
+  }
+
+  // Back to x: points x0 + N Q y, rays N Q r, and the lines ± N L.
+  const Eigen::MatrixXd NQ = N * Q;
+  Eigen::MatrixXd vertices = NQ * Py(Eigen::all, form.vertex_columns);
+  vertices.colwise() += x0;
+  const Eigen::Index lines = L.cols();
+  Eigen::MatrixXd rays(dim, static_cast<Eigen::Index>(form.ray_columns.size()) + 2 * lines);
+  rays.leftCols(form.ray_columns.size()) = NQ * Ry(Eigen::all, form.ray_columns);
+  rays.rightCols(2 * lines) << N * L, -N * L;
+  std::vector<int> facet_rows;
+  for (const int f : form.facet_rows) facet_rows.push_back(rows[f]);
+  out.v_rep = VPolytope(vertices, NormaliseColumns(rays));
+  Eigen::MatrixXd C(0, dim);
+  Eigen::VectorXd d(0);
+  if (lower_dimensional) {
+    const AffineHull hull_x = ComputeAffineHull(*out.v_rep, kRelativeRankTolerance);
+    C = hull_x.C;
+    d = hull_x.d;
+  }
+  out.h_rep = HPolytope(P.A()(facet_rows, Eigen::all), P.b()(facet_rows), C, d);
+  out.incidence = WithLines(std::move(form.incidence), static_cast<int>(form.ray_columns.size()),
+                            static_cast<int>(2 * lines));
+  out.status = out.v_rep->num_rays() > 0 ? ConversionStatus::kUnbounded : ConversionStatus::kOk;
+
+  const double violation = MaxViolation(P, out.v_rep->vertices(), out.v_rep->rays(), scale);
+  out.diagnostics.verified = violation <= tol;
+  if (!out.diagnostics.verified) {
+    out.status = ConversionStatus::kVerificationFailed;
+    out.diagnostics.message += (out.diagnostics.message.empty() ? "" : "; ") +
+                               std::string("an output generator violates an input constraint by ") +
+                               std::to_string(violation);
+  }
+  return finish();
+}
+
+}  // namespace actpoly

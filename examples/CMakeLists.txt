@@ -1,0 +1,3 @@
+add_executable(leg_cone_backends leg_cone_backends.cc)
+target_link_libraries(leg_cone_backends PRIVATE actpoly::backends actpoly_test_cases)
+actpoly_target_warnings(leg_cone_backends)

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include <Eigen/Core>
+
+/** @file
+ * Argument checks shared by the modules. Each throws std::invalid_argument
+ * with a message that names the argument and the offending value.
+ */
+
+namespace actpoly::internal {
+
+/** @throws std::invalid_argument naming `name` and the first non-finite entry. */
+void CheckFinite(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>& values);
+
+/** @throws std::invalid_argument unless `rows` × `cols` matches the expected size
+ * (a negative expected count matches anything). */
+void CheckSize(std::string_view name, Eigen::Index rows, Eigen::Index cols, Eigen::Index expected_rows,
+               Eigen::Index expected_cols);
+
+/** @throws std::invalid_argument unless tol is finite and ≥ 0. */
+void CheckTolerance(std::string_view name, double tol);
+
+}  // namespace actpoly::internal

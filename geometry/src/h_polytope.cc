@@ -1,0 +1,128 @@
+#include "actpoly/geometry/h_polytope.h"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "actpoly/geometry/internal/validation.h"
+#include "actpoly/geometry/linear_program.h"
+#include "actpoly/geometry/tolerances.h"
+
+namespace actpoly {
+namespace {
+
+// Divides each row of M and its right-hand side by the row's 2-norm.
+void NormaliseRows(std::string_view name, Eigen::MatrixXd& M, Eigen::VectorXd& rhs) {
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    const double norm = M.row(i).norm();
+    if (!(norm > 0.0)) {
+      std::ostringstream message;
+      message << name << " row " << i << " is zero: a zero row carries no half-space";
+      throw std::invalid_argument(message.str());
+    }
+    M.row(i) /= norm;
+    rhs(i) /= norm;
+  }
+}
+
+}  // namespace
+
+HPolytope::HPolytope(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b)
+    : HPolytope(A, b, Eigen::MatrixXd(0, A.cols()), Eigen::VectorXd(0)) {}
+
+HPolytope::HPolytope(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b,
+                     const Eigen::Ref<const Eigen::MatrixXd>& C, const Eigen::Ref<const Eigen::VectorXd>& d)
+    : ConvexSet(static_cast<int>(A.cols())), A_(A), b_(b), C_(C), d_(d) {
+  internal::CheckSize("b", b.rows(), b.cols(), A.rows(), 1);
+  internal::CheckSize("C", C.rows(), C.cols(), -1, A.cols());
+  internal::CheckSize("d", d.rows(), d.cols(), C.rows(), 1);
+  internal::CheckFinite("A", A);
+  internal::CheckFinite("b", b);
+  internal::CheckFinite("C", C);
+  internal::CheckFinite("d", d);
+  NormaliseRows("A", A_, b_);
+  NormaliseRows("C", C_, d_);
+}
+
+HPolytope HPolytope::MakeBox(const Eigen::Ref<const Eigen::VectorXd>& lower,
+                             const Eigen::Ref<const Eigen::VectorXd>& upper) {
+  internal::CheckSize("upper", upper.rows(), upper.cols(), lower.rows(), 1);
+  internal::CheckFinite("lower", lower);
+  internal::CheckFinite("upper", upper);
+  const Eigen::Index n = lower.rows();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (lower(i) > upper(i)) {
+      std::ostringstream message;
+      message << "box lower(" << i << ") = " << lower(i) << " > upper(" << i << ") = " << upper(i);
+      throw std::invalid_argument(message.str());
+    }
+  }
+  Eigen::MatrixXd A(2 * n, n);
+  A << Eigen::MatrixXd::Identity(n, n), -Eigen::MatrixXd::Identity(n, n);
+  Eigen::VectorXd b(2 * n);
+  b << upper, -lower;
+  return HPolytope(A, b);
+}
+
+HPolytope HPolytope::MakeEmpty(int ambient_dimension) {
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2, ambient_dimension);
+  if (ambient_dimension >= 1) {
+    A(0, 0) = 1.0;
+    A(1, 0) = -1.0;
+  }
+  return HPolytope(A, Eigen::Vector2d(-1.0, -1.0));
+}
+
+bool HPolytope::DoContains(const Eigen::Ref<const Eigen::VectorXd>& x, double tol) const {
+  if (A_.rows() > 0 && (A_ * x - b_).maxCoeff() > tol) return false;
+  if (C_.rows() > 0 && (C_ * x - d_).cwiseAbs().maxCoeff() > tol) return false;
+  return true;
+}
+
+SupportResult HPolytope::DoSupport(const Eigen::Ref<const Eigen::VectorXd>& u) const {
+  const LinearProgramResult lp = SolveLinearProgram(u, A_, b_, C_, d_, kRelativeLpTolerance);
+  SupportResult result;
+  switch (lp.status) {
+    case LpStatus::kOptimal:
+      result.status = SupportStatus::kFinite;
+      result.value = lp.value;
+      result.point = lp.x;
+      break;
+    case LpStatus::kUnbounded:
+      result.status = SupportStatus::kUnbounded;
+      break;
+    case LpStatus::kInfeasible:
+      result.status = SupportStatus::kEmpty;
+      break;
+    case LpStatus::kIterationLimit:
+      result.status = SupportStatus::kFailed;
+      break;
+  }
+  return result;
+}
+
+bool HPolytope::DoIsEmpty() const {
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(ambient_dimension());
+  return SolveLinearProgram(zero, A_, b_, C_, d_, kRelativeLpTolerance).status == LpStatus::kInfeasible;
+}
+
+bool HPolytope::DoIsBounded() const {
+  if (DoIsEmpty()) return true;
+  // P is bounded iff its recession cone { y : A y ≤ 0, C y = 0 } is {0}: no
+  // coordinate of a y in that cone, boxed to [-1, 1], can be nonzero.
+  const int n = ambient_dimension();
+  Eigen::MatrixXd A(A_.rows() + 2 * n, n);
+  A << A_, Eigen::MatrixXd::Identity(n, n), -Eigen::MatrixXd::Identity(n, n);
+  Eigen::VectorXd b(A.rows());
+  b << Eigen::VectorXd::Zero(A_.rows()), Eigen::VectorXd::Ones(2 * n);
+  const Eigen::VectorXd zero_d = Eigen::VectorXd::Zero(C_.rows());
+  for (int i = 0; i < n; ++i) {
+    for (const double sign : {1.0, -1.0}) {
+      const Eigen::VectorXd c = sign * Eigen::VectorXd::Unit(n, i);
+      const LinearProgramResult lp = SolveLinearProgram(c, A, b, C_, zero_d, kRelativeLpTolerance);
+      if (lp.status == LpStatus::kOptimal && lp.value > kRelativeLpTolerance) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace actpoly

@@ -1,0 +1,166 @@
+#include "actpoly/geometry/linear_program.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "actpoly/geometry/internal/validation.h"
+
+namespace actpoly {
+namespace {
+
+// Entries of magnitude below this are not used as pivots; the constraint
+// rows are unit-normalised, so tableau entries are of order one.
+constexpr double kPivotTolerance = 1e-11;
+
+// A dense simplex tableau [T | rhs] with one basic column per row.
+class Tableau {
+ public:
+  Tableau(Eigen::Index rows, Eigen::Index columns) : T_(Eigen::MatrixXd::Zero(rows, columns + 1)), basis_(rows, -1) {}
+
+  Eigen::MatrixXd& T() { return T_; }
+  std::vector<Eigen::Index>& basis() { return basis_; }
+  Eigen::Index columns() const { return T_.cols() - 1; }
+  double rhs(Eigen::Index i) const { return T_(i, T_.cols() - 1); }
+
+  void Pivot(Eigen::Index row, Eigen::Index column) {
+    T_.row(row) /= T_(row, column);
+    for (Eigen::Index i = 0; i < T_.rows(); ++i) {
+      if (i != row && T_(i, column) != 0.0) T_.row(i) -= T_(i, column) * T_.row(row);
+    }
+    basis_[row] = column;
+  }
+
+  // Maximises objectiveᵀy over the columns with allowed[j], Bland's rule.
+  LpStatus Maximise(const Eigen::VectorXd& objective, const std::vector<bool>& allowed, double tol) {
+    const Eigen::Index rows = T_.rows();
+    const Eigen::Index max_iterations = 50 * (rows + columns()) + 100;
+    for (Eigen::Index iteration = 0; iteration < max_iterations; ++iteration) {
+      Eigen::Index entering = -1;
+      for (Eigen::Index j = 0; j < columns() && entering < 0; ++j) {
+        if (!allowed[j]) continue;
+        double reduced = objective(j);
+        for (Eigen::Index i = 0; i < rows; ++i) reduced -= objective(basis_[i]) * T_(i, j);
+        if (reduced > tol) entering = j;
+      }
+      if (entering < 0) return LpStatus::kOptimal;
+      Eigen::Index leaving = -1;
+      double best_ratio = 0.0;
+      for (Eigen::Index i = 0; i < rows; ++i) {
+        if (T_(i, entering) <= kPivotTolerance) continue;
+        const double ratio = std::max(rhs(i), 0.0) / T_(i, entering);
+        if (leaving < 0 || ratio < best_ratio - tol ||
+            (ratio <= best_ratio + tol && basis_[i] < basis_[leaving])) {
+          leaving = i;
+          best_ratio = ratio;
+        }
+      }
+      if (leaving < 0) return LpStatus::kUnbounded;
+      Pivot(leaving, entering);
+    }
+    return LpStatus::kIterationLimit;
+  }
+
+ private:
+  Eigen::MatrixXd T_;
+  std::vector<Eigen::Index> basis_;
+};
+
+}  // namespace
+
+LinearProgramResult SolveLinearProgram(const Eigen::Ref<const Eigen::VectorXd>& c,
+                                       const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                       const Eigen::Ref<const Eigen::VectorXd>& b,
+                                       const Eigen::Ref<const Eigen::MatrixXd>& C,
+                                       const Eigen::Ref<const Eigen::VectorXd>& d, double tol) {
+  const Eigen::Index n = c.rows();
+  internal::CheckSize("A", A.rows(), A.cols(), -1, n);
+  internal::CheckSize("b", b.rows(), b.cols(), A.rows(), 1);
+  internal::CheckSize("C", C.rows(), C.cols(), -1, n);
+  internal::CheckSize("d", d.rows(), d.cols(), C.rows(), 1);
+  internal::CheckFinite("c", c);
+  internal::CheckFinite("A", A);
+  internal::CheckFinite("b", b);
+  internal::CheckFinite("C", C);
+  internal::CheckFinite("d", d);
+  internal::CheckTolerance("tol", tol);
+
+  double scale = 1.0;
+  if (b.rows() > 0) scale = std::max(scale, b.cwiseAbs().maxCoeff());
+  if (d.rows() > 0) scale = std::max(scale, d.cwiseAbs().maxCoeff());
+  const double feasibility_tol = tol * scale;
+  const double optimality_tol = tol * std::max(1.0, c.cwiseAbs().maxCoeff());
+
+  // Standard form: x = x⁺ − x⁻ ≥ 0, a slack per inequality, an artificial
+  // per equality and per inequality whose right-hand side is negative.
+  const Eigen::Index m = A.rows();
+  const Eigen::Index p = C.rows();
+  Eigen::Index artificials = p;
+  for (Eigen::Index i = 0; i < m; ++i) artificials += b(i) < 0.0 ? 1 : 0;
+  const Eigen::Index first_slack = 2 * n;
+  const Eigen::Index first_artificial = first_slack + m;
+  const Eigen::Index columns = first_artificial + artificials;
+
+  Tableau tableau(m + p, columns);
+  Eigen::MatrixXd& T = tableau.T();
+  Eigen::Index next_artificial = first_artificial;
+  for (Eigen::Index i = 0; i < m + p; ++i) {
+    const bool inequality = i < m;
+    const double sign = (inequality ? b(i) : d(i - m)) < 0.0 ? -1.0 : 1.0;
+    const auto row = inequality ? A.row(i) : C.row(i - m);
+    T.row(i).segment(0, n) = sign * row;
+    T.row(i).segment(n, n) = -sign * row;
+    if (inequality) T(i, first_slack + i) = sign;
+    T(i, columns) = sign * (inequality ? b(i) : d(i - m));
+    if (inequality && sign > 0.0) {
+      tableau.basis()[i] = first_slack + i;
+    } else {
+      T(i, next_artificial) = 1.0;
+      tableau.basis()[i] = next_artificial++;
+    }
+  }
+
+  LinearProgramResult result;
+  std::vector<bool> allowed(columns, true);
+  if (artificials > 0) {
+    Eigen::VectorXd phase1 = Eigen::VectorXd::Zero(columns);
+    phase1.tail(artificials).setConstant(-1.0);
+    const LpStatus status = tableau.Maximise(phase1, allowed, feasibility_tol * 1e-3);
+    if (status == LpStatus::kIterationLimit) {
+      result.status = status;
+      return result;
+    }
+    double infeasibility = 0.0;
+    for (Eigen::Index i = 0; i < m + p; ++i) {
+      if (tableau.basis()[i] >= first_artificial) infeasibility += tableau.rhs(i);
+    }
+    if (infeasibility > feasibility_tol) {
+      result.status = LpStatus::kInfeasible;
+      return result;
+    }
+    // Drive the remaining (zero) artificials out of the basis; a row with no
+    // usable pivot is redundant and keeps its artificial at zero.
+    for (Eigen::Index i = 0; i < m + p; ++i) {
+      if (tableau.basis()[i] < first_artificial) continue;
+      for (Eigen::Index j = 0; j < first_artificial; ++j) {
+        if (std::abs(T(i, j)) > 1e-9) {
+          tableau.Pivot(i, j);
+          break;
+        }
+      }
+    }
+    std::fill(allowed.begin() + first_artificial, allowed.end(), false);
+  }
+
+  Eigen::VectorXd phase2 = Eigen::VectorXd::Zero(columns);
+  phase2.head(n) = c;
+  phase2.segment(n, n) = -c;
+  result.status = tableau.Maximise(phase2, allowed, optimality_tol * 1e-3);
+  if (result.status != LpStatus::kOptimal) return result;
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(columns);
+  for (Eigen::Index i = 0; i < m + p; ++i) y(tableau.basis()[i]) = tableau.rhs(i);
+  result.x = y.head(n) - y.segment(n, n);
+  result.value = c.dot(result.x);
+  return result;
+}
+
+}  // namespace actpoly

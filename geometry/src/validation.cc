@@ -1,0 +1,50 @@
+#include "actpoly/geometry/internal/validation.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "actpoly/geometry/tolerances.h"
+
+namespace actpoly {
+
+double DataScale(const Eigen::Ref<const Eigen::MatrixXd>& values) {
+  const double largest = values.size() == 0 ? 0.0 : values.cwiseAbs().maxCoeff();
+  return largest > 0.0 ? largest : 1.0;
+}
+
+namespace internal {
+
+void CheckFinite(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>& values) {
+  for (Eigen::Index j = 0; j < values.cols(); ++j) {
+    for (Eigen::Index i = 0; i < values.rows(); ++i) {
+      if (!std::isfinite(values(i, j))) {
+        std::ostringstream message;
+        message << name << "(" << i << ", " << j << ") = " << values(i, j) << " is not finite";
+        throw std::invalid_argument(message.str());
+      }
+    }
+  }
+}
+
+void CheckSize(std::string_view name, Eigen::Index rows, Eigen::Index cols, Eigen::Index expected_rows,
+               Eigen::Index expected_cols) {
+  const bool rows_ok = expected_rows < 0 || rows == expected_rows;
+  const bool cols_ok = expected_cols < 0 || cols == expected_cols;
+  if (rows_ok && cols_ok) return;
+  std::ostringstream message;
+  message << name << " has size " << rows << " x " << cols << ", expected "
+          << (expected_rows < 0 ? std::string("any") : std::to_string(expected_rows)) << " x "
+          << (expected_cols < 0 ? std::string("any") : std::to_string(expected_cols));
+  throw std::invalid_argument(message.str());
+}
+
+void CheckTolerance(std::string_view name, double tol) {
+  if (std::isfinite(tol) && tol >= 0.0) return;
+  std::ostringstream message;
+  message << name << " = " << tol << " must be finite and >= 0";
+  throw std::invalid_argument(message.str());
+}
+
+}  // namespace internal
+}  // namespace actpoly

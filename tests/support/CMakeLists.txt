@@ -1,0 +1,5 @@
+# Polytopes with known combinatorics, shared by tests, benchmarks and the demo.
+add_library(actpoly_test_cases STATIC cases.cc compare.cc)
+target_include_directories(actpoly_test_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(actpoly_test_cases PUBLIC actpoly::geometry)
+actpoly_target_warnings(actpoly_test_cases)

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "actpoly/geometry/h_polytope.h"
+#include "actpoly/geometry/v_polytope.h"
+
+/** @file
+ * Polytopes whose combinatorics are known by construction, shared by the
+ * tests, the benchmarks and the demo.
+ */
+
+namespace actpoly::testing {
+
+/** The leg-like force polytope of DESIGN.md §1 for one 3-DOF leg with g = 0:
+ * the parallelepiped { f : |J_iᵀ f| ≤ τ_max,i } of a fixed, well-conditioned
+ * Jacobian (entries ~0.3 m) and torque limits (50, 100, 100) N·m, intersected
+ * with the inner friction pyramid of `edges` faces, μ = 0.8, normal +z:
+ * 6 + edges rows in R³. The pyramid's apex at the origin is a degenerate
+ * vertex (edges + 0 rows meet there). */
+HPolytope MakeLegCone(int edges, double scale = 1.0);
+
+/** All vertices of a bounded { A x ≤ b } in R³ by brute force: every triple of
+ * rows, solved and kept when feasible, duplicates merged. An oracle that
+ * shares no code with the backends. */
+Eigen::MatrixXd BruteForceVertices3(const HPolytope& P, double tol);
+
+/** n points on the unit sphere in Rᵈ, seeded (every point is a vertex). */
+Eigen::MatrixXd SpherePoints(int dimension, int n, unsigned seed);
+
+/** The 2ⁿ sums Σ ±g_j of the columns of `generators`: a zonotope's V-rep with
+ * its non-extreme points. */
+Eigen::MatrixXd ZonotopeSums(const Eigen::MatrixXd& generators);
+
+/** One conformance case: an input in one representation and the counts of
+ * the irredundant result, known from the construction. */
+struct ConformanceCase {
+  std::string name;
+  bool h_input = true;  ///< input in `h` (H→V) or in `v` (V→H)
+  HPolytope h = HPolytope::MakeEmpty(1);
+  VPolytope v = VPolytope::MakeEmpty(1);
+  int vertices = 0;
+  int rays = 0;
+  int facets = 0;
+  int dimension = 0;  ///< −1 for the empty set
+};
+
+/** The cases of the conformance suite (issue 2, item 11). */
+std::vector<ConformanceCase> ConformanceCases();
+
+}  // namespace actpoly::testing
