@@ -154,12 +154,14 @@ class CddBackend final : public ConversionBackend {
     for (Eigen::Index i = 0; i < out.rows(); ++i) {
       (out(i, 0) > 1e-12 * out.row(i).cwiseAbs().maxCoeff() ? points : rays).push_back(i);
     }
-    if (points.empty()) {
+    if (points.empty() && (rays.empty() || b.minCoeff() < 0.0)) {
       result.status = ConversionStatus::kEmpty;
       return result;
     }
     result.first = out(points, Eigen::seqN(1, k)).transpose();
     for (Eigen::Index j = 0; j < result.first.cols(); ++j) result.first.col(j) /= out(points[j], 0);
+    // For a cone (b = 0) cdd lists the rays only; its apex is the origin.
+    if (points.empty()) result.first = Eigen::MatrixXd::Zero(k, 1);
     result.rays = out(rays, Eigen::seqN(1, k)).transpose();
     return result;
   }

@@ -108,6 +108,8 @@ std::string_view ToString(ConversionStatus status) {
   return "unknown";
 }
 
+std::ostream& operator<<(std::ostream& os, ConversionStatus status) { return os << ToString(status); }
+
 int Conversion::dimension() const {
   if (status == ConversionStatus::kEmpty) return -1;
   return h_rep->ambient_dimension() - h_rep->num_equalities();

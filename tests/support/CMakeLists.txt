@@ -3,3 +3,11 @@ add_library(actpoly_test_cases STATIC cases.cc compare.cc)
 target_include_directories(actpoly_test_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(actpoly_test_cases PUBLIC actpoly::geometry)
 actpoly_target_warnings(actpoly_test_cases)
+
+if(ACTPOLY_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  # The correctness checks of DESIGN.md §5 as GoogleTest assertions.
+  add_library(actpoly_test_checks STATIC checks.cc)
+  target_link_libraries(actpoly_test_checks PUBLIC actpoly_test_cases actpoly::backend_interface GTest::gtest)
+  actpoly_target_warnings(actpoly_test_checks)
+endif()

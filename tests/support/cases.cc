@@ -129,6 +129,8 @@ Eigen::MatrixXd ZonotopeSums(const Eigen::MatrixXd& generators) {
   return V;
 }
 
+void PrintTo(const ConformanceCase& c, std::ostream* os) { *os << c.name; }
+
 std::vector<ConformanceCase> ConformanceCases() {
   std::vector<ConformanceCase> cases;
   for (const int d : {2, 3, 4}) {

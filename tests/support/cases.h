@@ -1,5 +1,6 @@
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,9 @@ struct ConformanceCase {
   int facets = 0;
   int dimension = 0;  ///< −1 for the empty set
 };
+
+/** GoogleTest prints a case by its name. */
+void PrintTo(const ConformanceCase& c, std::ostream* os);
 
 /** The cases of the conformance suite (issue 2, item 11). */
 std::vector<ConformanceCase> ConformanceCases();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,6 +23,9 @@ enum class ConversionStatus {
 
 /** "ok", "unbounded", "empty", "verification failed", … */
 std::string_view ToString(ConversionStatus status);
+
+/** Writes ToString(status). */
+std::ostream& operator<<(std::ostream& os, ConversionStatus status);
 
 /**
  * Which generators of the V-rep lie on which inequality of the H-rep of the

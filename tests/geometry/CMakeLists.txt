@@ -1,0 +1,8 @@
+actpoly_add_test(geometry_test
+  SOURCES
+    affine_hull_test.cc
+    h_polytope_test.cc
+    linear_program_test.cc
+    operations_test.cc
+    v_polytope_test.cc
+  LIBS actpoly::geometry)
