@@ -29,6 +29,14 @@ function(actpoly_target_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
 endfunction()
 
+# The DD's zero sets are compared with popcount: use the instruction (every
+# x86-64 CPU since 2008 has it) rather than libgcc's bit loop.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mpopcnt ACTPOLY_HAVE_MPOPCNT)
+if(ACTPOLY_HAVE_MPOPCNT AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_compile_options(-mpopcnt)
+endif()
+
 add_subdirectory(geometry)
 add_subdirectory(backends)
 add_subdirectory(tests/support)

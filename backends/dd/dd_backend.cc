@@ -1,3 +1,4 @@
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -44,11 +45,65 @@ std::string VerifyFloating(const ConeProblem& cone, const DdOutput<double>& out)
       double value = 0.0;
       for (int k = 0; k < cone.D; ++k) value += row[k] * y[k];
       if (value < -tol) return "a ray violates row " + std::to_string(i) + " by " + std::to_string(-value);
-      if (value <= tol) span.Add(row);
+      const bool in_zero_set = (out.zero_sets[static_cast<std::size_t>(r) * out.words + i / 64] >> (i % 64)) & 1;
+      if (in_zero_set != (value <= tol)) return "the zero set of a ray disagrees with row " + std::to_string(i);
+      if (in_zero_set && span.rank() < cone.D - 1) span.Add(row);
     }
     if (span.rank() != cone.D - 1) return "a ray is tight at rows of rank " + std::to_string(span.rank());
   }
   return {};
+}
+
+// The cone rows as sets of the DD's rays (the transpose of its zero sets),
+// row i at bits[i * words, (i + 1) * words).
+struct RowSets {
+  int words = 0;
+  std::vector<std::uint64_t> bits;
+  const std::uint64_t* row(int i) const { return &bits[static_cast<std::size_t>(i) * words]; }
+  bool Has(int i, int ray) const { return (row(i)[ray / 64] >> (ray % 64)) & 1; }
+};
+
+template <typename T>
+RowSets RaySetsOfRows(const DdOutput<T>& out, int m) {
+  RowSets sets;
+  sets.words = (out.num_rays() + 63) / 64;
+  sets.bits.assign(static_cast<std::size_t>(m) * sets.words, 0);
+  for (int r = 0; r < out.num_rays(); ++r) {
+    const std::uint64_t* zero = &out.zero_sets[static_cast<std::size_t>(r) * out.words];
+    for (int i = 0; i < m; ++i) {
+      if ((zero[i / 64] >> (i % 64)) & 1) sets.bits[static_cast<std::size_t>(i) * sets.words + r / 64] |= std::uint64_t{1} << (r % 64);
+    }
+  }
+  return sets;
+}
+
+// The rows ≥ first whose ray sets are nonempty, maximal under inclusion among
+// all rows, and first among equal ones. In a pointed cone the faces are
+// determined by their rays, so these are the rows that define distinct facets
+// (H→V), or the generators that are extreme (V→H, where the cone's "rows" are
+// the generators and its rays the facets). No rank test is needed.
+std::vector<int> MaximalRows(const RowSets& sets, int m, int first) {
+  std::vector<int> kept;
+  const int W = sets.words;
+  for (int i = first; i < m; ++i) {
+    const std::uint64_t* a = sets.row(i);
+    bool nonempty = false;
+    for (int w = 0; w < W; ++w) nonempty |= a[w] != 0;
+    bool keep = nonempty;
+    for (int j = 0; j < m && keep; ++j) {
+      if (j == i) continue;
+      const std::uint64_t* b = sets.row(j);
+      bool subset = true;
+      bool equal = true;
+      for (int w = 0; w < W && subset; ++w) {
+        subset = (a[w] & ~b[w]) == 0;
+        equal &= a[w] == b[w];
+      }
+      if (subset && (!equal || j < i)) keep = false;
+    }
+    if (keep) kept.push_back(i);
+  }
+  return kept;
 }
 
 class DdBackend final : public ConversionBackend {
@@ -81,7 +136,8 @@ class DdBackend final : public ConversionBackend {
     }
     CoreResult result;
     Eigen::MatrixXd Y;
-    const bool exact = Solve(cone, Y, result);
+    RowSets sets;
+    const bool exact = Solve(cone, Y, sets, result);
     if (result.status != ConversionStatus::kOk) return result;
     // y = (β, −a): a z ≤ β, in the centred and scaled frame when !exact.
     std::vector<Eigen::Index> kept;
@@ -91,6 +147,30 @@ class DdBackend final : public ConversionBackend {
     result.first = -Y(Eigen::seqN(1, k), kept).transpose();
     result.second = Y(0, kept).transpose();
     if (!exact) result.second = spread * result.second + result.first * centre;
+    // Extreme generators and incidence from the zero sets.
+    internal::CanonicalForm form;
+    const int n = static_cast<int>(points.cols());
+    const std::vector<int> generators = MaximalRows(sets, cone.m, 0);
+    for (const int g : generators) (g < n ? form.vertex_columns : form.ray_columns).push_back(g < n ? g : g - n);
+    form.facet_rows.resize(kept.size());
+    form.incidence.facet_vertices.resize(kept.size());
+    form.incidence.facet_rays.resize(kept.size());
+    for (std::size_t f = 0; f < kept.size(); ++f) {
+      form.facet_rows[f] = static_cast<int>(f);
+      int vertex = 0;
+      int ray = 0;
+      for (const int g : generators) {
+        const bool on = sets.Has(g, static_cast<int>(kept[f]));
+        if (g < n) {
+          if (on) form.incidence.facet_vertices[f].push_back(vertex);
+          ++vertex;
+        } else {
+          if (on) form.incidence.facet_rays[f].push_back(ray);
+          ++ray;
+        }
+      }
+    }
+    result.form = std::move(form);
     return result;
   }
 
@@ -115,7 +195,8 @@ class DdBackend final : public ConversionBackend {
     }
     CoreResult result;
     Eigen::MatrixXd Y;
-    const bool exact = Solve(cone, Y, result);
+    RowSets sets;
+    const bool exact = Solve(cone, Y, sets, result);
     if (result.status != ConversionStatus::kOk) return result;
     const double t_zero = exact ? 0.0 : DdArithmetic<double>{}.zero_tol;
     std::vector<Eigen::Index> points;
@@ -130,19 +211,40 @@ class DdBackend final : public ConversionBackend {
       result.first.col(j) = Y.col(points[j]).tail(k) / Y(0, points[j]) * (exact ? 1.0 : scale);
     }
     result.rays = Y(Eigen::seqN(1, k), rays);
+    // Facets (never the row t ≥ 0, which is compared but not output) and
+    // incidence from the zero sets.
+    internal::CanonicalForm form;
+    std::vector<int> generator_index(Y.cols());
+    for (std::size_t j = 0; j < points.size(); ++j) generator_index[points[j]] = static_cast<int>(j);
+    for (std::size_t j = 0; j < rays.size(); ++j) generator_index[rays[j]] = static_cast<int>(j);
+    for (std::size_t j = 0; j < points.size(); ++j) form.vertex_columns.push_back(static_cast<int>(j));
+    for (std::size_t j = 0; j < rays.size(); ++j) form.ray_columns.push_back(static_cast<int>(j));
+    for (const int row : MaximalRows(sets, cone.m, 1)) {
+      form.facet_rows.push_back(row - 1);
+      std::vector<int>& on_points = form.incidence.facet_vertices.emplace_back();
+      std::vector<int>& on_rays = form.incidence.facet_rays.emplace_back();
+      for (const Eigen::Index p : points) {
+        if (sets.Has(row, static_cast<int>(p))) on_points.push_back(generator_index[p]);
+      }
+      for (const Eigen::Index r : rays) {
+        if (sets.Has(row, static_cast<int>(r))) on_rays.push_back(generator_index[r]);
+      }
+    }
+    result.form = std::move(form);
     return result;
   }
 
  private:
   // Runs the DD (floating, verified, with the exact fallback) and returns the
   // extreme rays as columns of Y; true when they came from the exact run.
-  bool Solve(const ConeProblem& cone, Eigen::MatrixXd& Y, CoreResult& result) const {
+  bool Solve(const ConeProblem& cone, Eigen::MatrixXd& Y, RowSets& sets, CoreResult& result) const {
     if (!options_.exact_only) {
       const DdOutput<double> out =
           RunCone<double>(cone.rows, cone.m, cone.D, DdArithmetic<double>{.zero_tol = options_.zero_tolerance});
       const std::string problem = out.ok ? VerifyFloating(cone, out) : out.message;
       if (problem.empty()) {
         Y = Eigen::Map<const Eigen::MatrixXd>(out.rays.data(), cone.D, out.num_rays());
+        sets = RaySetsOfRows(out, cone.m);
         return false;
       }
       result.exact_fallback = true;
@@ -155,6 +257,7 @@ class DdBackend final : public ConversionBackend {
       result.message += (result.message.empty() ? "" : "; ") + std::string("exact DD: ") + out.message;
       return true;
     }
+    sets = RaySetsOfRows(out, cone.m);
     Y.resize(cone.D, out.num_rays());
     for (int r = 0; r < out.num_rays(); ++r) {
       for (int k = 0; k < cone.D; ++k) Y(k, r) = out.rays[static_cast<std::size_t>(r) * cone.D + k].get_d();

@@ -96,6 +96,14 @@ class DoubleDescription {
     out.words = words_;
     rays_.clear();
     zero_sets_.clear();
+    // Room for the typical small problem, so that growth does not allocate.
+    for (auto* v : {&values_, &new_rays_}) v->reserve(64 * D_);
+    for (auto* v : {&positive_, &negative_, &signs_}) v->reserve(64);
+    new_zero_sets_.reserve(64 * words_);
+    rays_.reserve(64 * D_);
+    zero_sets_.reserve(64 * words_);
+    combined_.resize(D_);
+    common_.resize(words_);
     std::vector<int> basis;
     if (!InitialCone(M, basis, out.message)) return out;
     std::vector<bool> in_basis(m, false);
@@ -223,8 +231,7 @@ class DoubleDescription {
     // New rays on the hyperplane, one per adjacent (positive, negative) pair.
     new_rays_.clear();
     new_zero_sets_.clear();
-    common_.resize(words_);
-    std::vector<T> combined(D());
+    std::vector<T>& combined = combined_;
     for (const int p : positive_) {
       for (const int n : negative_) {
         if (!Adjacent(p, n, R)) continue;
@@ -293,6 +300,7 @@ class DoubleDescription {
   std::vector<T> new_rays_;
   std::vector<std::uint64_t> new_zero_sets_;
   std::vector<std::uint64_t> common_;
+  std::vector<T> combined_;
 };
 
 }  // namespace actpoly::internal

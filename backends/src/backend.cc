@@ -25,8 +25,8 @@ double SecondsSince(Clock::time_point start) {
 double MaxViolation(const HPolytope& H, const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays, double scale) {
   double violation = 0.0;
   if (H.num_inequalities() > 0) {
-    if (points.cols() > 0) violation = std::max(violation, ((H.A() * points).colwise() - H.b()).maxCoeff());
-    if (rays.cols() > 0) violation = std::max(violation, scale * (H.A() * rays).maxCoeff());
+    if (points.cols() > 0) violation = std::max(violation, (H.A().lazyProduct(points).colwise() - H.b()).maxCoeff());
+    if (rays.cols() > 0) violation = std::max(violation, scale * H.A().lazyProduct(rays).maxCoeff());
   }
   if (H.num_equalities() > 0) {
     if (points.cols() > 0) {
@@ -119,24 +119,26 @@ Conversion ConversionBackend::ToHRepresentation(const VPolytope& P) const {
   const Clock::time_point start = Clock::now();
   Conversion out;
   out.diagnostics.backend = name_;
+  FillHRepresentation(P, out);
+  out.diagnostics.seconds = SecondsSince(start);
+  return out;
+}
+
+void ConversionBackend::FillHRepresentation(const VPolytope& P, Conversion& out) const {
   const int dim = P.ambient_dimension();
-  auto finish = [&]() {
-    out.diagnostics.seconds = SecondsSince(start);
-    return out;
-  };
   if (capabilities_.max_dimension > 0 && dim > capabilities_.max_dimension) {
     out.status = ConversionStatus::kUnsupported;
     out.diagnostics.message = name_ + " handles ambient dimension <= " + std::to_string(capabilities_.max_dimension);
-    return finish();
+    return;
   }
   if (!capabilities_.unbounded && P.num_rays() > 0) {
     out.status = ConversionStatus::kUnsupported;
     out.diagnostics.message = name_ + " does not handle rays";
-    return finish();
+    return;
   }
   if (P.IsEmpty()) {
     SetEmpty(out, dim);
-    return finish();
+    return;
   }
 
   const double scale = DataScale(P.vertices());
@@ -158,12 +160,16 @@ Conversion ConversionBackend::ToHRepresentation(const VPolytope& P) const {
     out.diagnostics.message = core.message;
     if (core.status != ConversionStatus::kOk) {
       out.status = core.status;
-      return finish();
+      return;
     }
     std::vector<int> rows(core.first.rows());
     for (int i = 0; i < static_cast<int>(rows.size()); ++i) rows[i] = i;
     NormaliseRows(core.first, core.second, rows, kRelativeRankTolerance);
-    form = internal::Canonicalise(core.first, core.second, Z, Rz, tol);
+    if (core.form && static_cast<Eigen::Index>(rows.size()) == core.first.rows()) {
+      form = std::move(*core.form);
+    } else {
+      form = internal::Canonicalise(core.first, core.second, Z, Rz, tol);
+    }
     const Eigen::MatrixXd A_z = core.first(form.facet_rows, Eigen::all);
     A_x = full ? A_z : Eigen::MatrixXd(A_z * hull.basis.transpose());
     b_x = core.second(form.facet_rows);
@@ -182,22 +188,23 @@ Conversion ConversionBackend::ToHRepresentation(const VPolytope& P) const {
                                std::string("an input generator violates an output inequality by ") +
                                std::to_string(violation);
   }
-  return finish();
 }
 
 Conversion ConversionBackend::ToVRepresentation(const HPolytope& P) const {
   const Clock::time_point start = Clock::now();
   Conversion out;
   out.diagnostics.backend = name_;
+  FillVRepresentation(P, out);
+  out.diagnostics.seconds = SecondsSince(start);
+  return out;
+}
+
+void ConversionBackend::FillVRepresentation(const HPolytope& P, Conversion& out) const {
   const int dim = P.ambient_dimension();
-  auto finish = [&]() {
-    out.diagnostics.seconds = SecondsSince(start);
-    return out;
-  };
   if (capabilities_.max_dimension > 0 && dim > capabilities_.max_dimension) {
     out.status = ConversionStatus::kUnsupported;
     out.diagnostics.message = name_ + " handles ambient dimension <= " + std::to_string(capabilities_.max_dimension);
-    return finish();
+    return;
   }
   const double scale = std::max(DataScale(P.b()), DataScale(P.d()));
   const double tol = kRelativeIncidenceTolerance * scale;
@@ -209,18 +216,18 @@ Conversion ConversionBackend::ToVRepresentation(const HPolytope& P) const {
     x0 = P.C().completeOrthogonalDecomposition().solve(P.d());
     if ((P.C() * x0 - P.d()).cwiseAbs().maxCoeff() > tol) {
       SetEmpty(out, dim);
-      return finish();
+      return;
     }
     N = RowSpaceAndKernel(P.C(), kRelativeRankTolerance).second;
   }
-  Eigen::MatrixXd A_z = P.A() * N;
-  Eigen::VectorXd b_z = P.b() - P.A() * x0;
+  Eigen::MatrixXd A_z = P.num_equalities() > 0 ? Eigen::MatrixXd(P.A() * N) : P.A();
+  Eigen::VectorXd b_z = P.num_equalities() > 0 ? Eigen::VectorXd(P.b() - P.A() * x0) : P.b();
   std::vector<int> rows(P.num_inequalities());
   for (int i = 0; i < P.num_inequalities(); ++i) {
     // A row that vanishes on the subspace reads 0 ≤ b_z: void, or infeasible.
     if (A_z.row(i).norm() <= kRelativeRankTolerance && b_z(i) < -tol) {
       SetEmpty(out, dim);
-      return finish();
+      return;
     }
     rows[i] = i;
   }
@@ -228,10 +235,19 @@ Conversion ConversionBackend::ToVRepresentation(const HPolytope& P) const {
 
   // Lines: z = Q y + L w, with L spanning ker A_z; the core sees the pointed
   // part { y : A_z Q y ≤ b_z }.
-  auto [Q, L] = RowSpaceAndKernel(A_z, kRelativeRankTolerance);
-  const Eigen::MatrixXd A_y = A_z * Q;
+  const bool has_lines = [&] {
+    internal::SpanCounter rows_span(static_cast<int>(A_z.cols()), kRelativeRankTolerance);
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_major = A_z;
+    for (Eigen::Index i = 0; i < A_z.rows() && rows_span.rank() < A_z.cols(); ++i) rows_span.Add(rows_major.row(i).data());
+    return rows_span.rank() < A_z.cols();
+  }();
+  auto [Q, L] = has_lines ? RowSpaceAndKernel(A_z, kRelativeRankTolerance)
+                          : std::pair<Eigen::MatrixXd, Eigen::MatrixXd>(
+                                Eigen::MatrixXd::Identity(A_z.cols(), A_z.cols()), Eigen::MatrixXd(A_z.cols(), 0));
+  const Eigen::MatrixXd A_y = has_lines ? Eigen::MatrixXd(A_z * Q) : A_z;
   Eigen::MatrixXd Py;
   Eigen::MatrixXd Ry;
+  std::optional<internal::CanonicalForm> core_form;
   if (Q.cols() == 0) {
     Py = Eigen::MatrixXd::Zero(0, 1);
     Ry = Eigen::MatrixXd(0, 0);
@@ -241,18 +257,19 @@ Conversion ConversionBackend::ToVRepresentation(const HPolytope& P) const {
     out.diagnostics.message = core.message;
     if (core.status == ConversionStatus::kEmpty) {
       SetEmpty(out, dim);
-      return finish();
+      return;
     }
     if (core.status != ConversionStatus::kOk) {
       out.status = core.status;
-      return finish();
+      return;
     }
     Py = std::move(core.first);
     Ry = NormaliseColumns(std::move(core.rays));
+    core_form = std::move(core.form);
     if (Py.cols() == 0) {
       out.status = ConversionStatus::kNumericalFailure;
       out.diagnostics.message += "the backend returned no point for a nonempty set";
-      return finish();
+      return;
     }
   }
 
@@ -262,15 +279,15 @@ Conversion ConversionBackend::ToVRepresentation(const HPolytope& P) const {
   bool lower_dimensional = P.num_equalities() > 0;
   if (Q.cols() > 0) {
     // dim = k − rank(implicit equalities), so without one the set is full.
-    const Eigen::MatrixXd point_slack = (-A_y * Py).colwise() + b_z;
-    const Eigen::MatrixXd ray_slack = -A_y * Ry;
+    const Eigen::MatrixXd point_slack = (-A_y.lazyProduct(Py)).colwise() + b_z;
+    const Eigen::MatrixXd ray_slack = -A_y.lazyProduct(Ry);
     bool implicit_equality = false;
     for (Eigen::Index i = 0; i < A_y.rows() && !implicit_equality; ++i) {
       implicit_equality = point_slack.row(i).cwiseAbs().maxCoeff() <= tol &&
                           (Ry.cols() == 0 || ray_slack.row(i).cwiseAbs().maxCoeff() <= kRelativeIncidenceTolerance);
     }
     if (!implicit_equality) {
-      form = internal::Canonicalise(A_y, b_z, Py, Ry, tol);
+      form = core_form ? std::move(*core_form) : internal::Canonicalise(A_y, b_z, Py, Ry, tol);
     } else {
       lower_dimensional = true;
       const AffineHull hull_y = ComputeAffineHull(VPolytope(Py, Ry), kRelativeRankTolerance);
@@ -323,7 +340,6 @@ Conversion ConversionBackend::ToVRepresentation(const HPolytope& P) const {
                                std::string("an output generator violates an input constraint by ") +
                                std::to_string(violation);
   }
-  return finish();
 }
 
 }  // namespace actpoly

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -8,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "actpoly/backends/conversion.h"
+#include "actpoly/backends/internal/canonical_form.h"
 
 namespace actpoly {
 
@@ -59,6 +61,11 @@ class ConversionBackend {
     Eigen::MatrixXd rays;    ///< DoGenerators: rays (k × r)
     bool exact_fallback = false;
     std::string message;
+    /** Optional: a core that knows the irredundant form and incidence of
+     * its result (the DD does, from its zero sets) returns it here, indexed
+     * into its own rows (DoFacets) or its input rows and own generators
+     * (DoGenerators); the base class then skips its own canonicalisation. */
+    std::optional<internal::CanonicalForm> form;
   };
 
   /** Facet-defining inequalities A z ≤ b of conv(points) + cone(rays) ⊂ Rᵏ,
@@ -70,6 +77,9 @@ class ConversionBackend {
   virtual CoreResult DoGenerators(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const = 0;
 
  private:
+  void FillHRepresentation(const VPolytope& P, Conversion& out) const;
+  void FillVRepresentation(const HPolytope& P, Conversion& out) const;
+
   std::string name_;
   BackendCapabilities capabilities_;
 };

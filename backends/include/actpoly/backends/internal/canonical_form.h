@@ -41,7 +41,8 @@ CanonicalForm Canonicalise(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, c
  */
 class SpanCounter {
  public:
-  SpanCounter(int dimension, double relative_tol) : dimension_(dimension), tol_(relative_tol), basis_(dimension * dimension) {}
+  SpanCounter(int dimension, double relative_tol)
+      : dimension_(dimension), tol_(relative_tol), basis_(dimension * dimension), work_(dimension) {}
   void Reset() { rank_ = 0; }
   int rank() const { return rank_; }
   /** Adds v (length dimension); returns whether the rank grew. */
