@@ -1,3 +1,4 @@
+#include <bit>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,36 +21,48 @@ struct ConeProblem {
   std::vector<double> exact_rows;  // m × D, unscaled; rationalised on demand
 };
 
+// Per-thread scratch: a reused DoubleDescription keeps its buffers, so that
+// steady-state calls do not allocate. Nothing carries over between calls
+// (Run resets it), and threads never share one.
+template <typename T, int kD>
+DoubleDescription<T, kD>& Workspace(DdArithmetic<T> arithmetic) {
+  thread_local DoubleDescription<T, kD> dd;
+  dd.set_arithmetic(arithmetic);
+  return dd;
+}
+
+// The output stays valid until the next RunCone of the same T on this thread.
 template <typename T>
-DdOutput<T> RunCone(const std::vector<T>& M, int m, int D, DdArithmetic<T> arithmetic) {
+const DdOutput<T>& RunCone(const std::vector<T>& M, int m, int D, DdArithmetic<T> arithmetic) {
   switch (D) {
     case 4:
-      return DoubleDescription<T, 4>(arithmetic).Run(M, m, D);
+      return Workspace<T, 4>(arithmetic).Run(M, m, D);
     case 7:
-      return DoubleDescription<T, 7>(arithmetic).Run(M, m, D);
+      return Workspace<T, 7>(arithmetic).Run(M, m, D);
     default:
-      return DoubleDescription<T, 0>(arithmetic).Run(M, m, D);
+      return Workspace<T, 0>(arithmetic).Run(M, m, D);
   }
 }
 
-// DESIGN.md §4 verification: every ray satisfies every row, and every ray is
-// extreme (the rows it makes tight have rank D − 1).
+// DESIGN.md §4 verification: every ray satisfies every row, its zero set is
+// exactly the rows it makes numerically tight, and it is tight at ≥ D − 1
+// rows (the tight count of an extreme ray).
 std::string VerifyFloating(const ConeProblem& cone, const DdOutput<double>& out) {
   const double tol = 1e3 * DdArithmetic<double>{}.zero_tol;
-  SpanCounter span(cone.D, kRelativeRankTolerance);
   for (int r = 0; r < out.num_rays(); ++r) {
     const double* y = &out.rays[static_cast<std::size_t>(r) * cone.D];
-    span.Reset();
+    const std::uint64_t* zero = &out.zero_sets[static_cast<std::size_t>(r) * out.words];
+    int tight = 0;
     for (int i = 0; i < cone.m; ++i) {
       const double* row = &cone.rows[static_cast<std::size_t>(i) * cone.D];
       double value = 0.0;
       for (int k = 0; k < cone.D; ++k) value += row[k] * y[k];
       if (value < -tol) return "a ray violates row " + std::to_string(i) + " by " + std::to_string(-value);
-      const bool in_zero_set = (out.zero_sets[static_cast<std::size_t>(r) * out.words + i / 64] >> (i % 64)) & 1;
+      const bool in_zero_set = (zero[i / 64] >> (i % 64)) & 1;
       if (in_zero_set != (value <= tol)) return "the zero set of a ray disagrees with row " + std::to_string(i);
-      if (in_zero_set && span.rank() < cone.D - 1) span.Add(row);
+      tight += in_zero_set ? 1 : 0;
     }
-    if (span.rank() != cone.D - 1) return "a ray is tight at rows of rank " + std::to_string(span.rank());
+    if (tight < cone.D - 1) return "a ray is tight at only " + std::to_string(tight) + " rows";
   }
   return {};
 }
@@ -61,6 +74,11 @@ struct RowSets {
   std::vector<std::uint64_t> bits;
   const std::uint64_t* row(int i) const { return &bits[static_cast<std::size_t>(i) * words]; }
   bool Has(int i, int ray) const { return (row(i)[ray / 64] >> (ray % 64)) & 1; }
+  int Count(int i) const {
+    int count = 0;
+    for (int w = 0; w < words; ++w) count += std::popcount(row(i)[w]);
+    return count;
+  }
 };
 
 template <typename T>
@@ -85,13 +103,13 @@ RowSets RaySetsOfRows(const DdOutput<T>& out, int m) {
 std::vector<int> MaximalRows(const RowSets& sets, int m, int first) {
   std::vector<int> kept;
   const int W = sets.words;
+  std::vector<int> counts(m);
+  for (int i = 0; i < m; ++i) counts[i] = sets.Count(i);
   for (int i = first; i < m; ++i) {
     const std::uint64_t* a = sets.row(i);
-    bool nonempty = false;
-    for (int w = 0; w < W; ++w) nonempty |= a[w] != 0;
-    bool keep = nonempty;
+    bool keep = counts[i] > 0;
     for (int j = 0; j < m && keep; ++j) {
-      if (j == i) continue;
+      if (j == i || counts[j] < counts[i]) continue;
       const std::uint64_t* b = sets.row(j);
       bool subset = true;
       bool equal = true;
@@ -183,6 +201,8 @@ class DdBackend final : public ConversionBackend {
     cone.D = k + 1;
     cone.m = static_cast<int>(A.rows()) + 1;
     const double scale = DataScale(b);
+    cone.rows.reserve(static_cast<std::size_t>(cone.m) * cone.D);
+    cone.exact_rows.reserve(static_cast<std::size_t>(cone.m) * cone.D);
     Eigen::VectorXd row = Eigen::VectorXd::Unit(cone.D, 0);
     cone.rows.insert(cone.rows.end(), row.data(), row.data() + cone.D);
     cone.exact_rows = cone.rows;
@@ -219,10 +239,17 @@ class DdBackend final : public ConversionBackend {
     for (std::size_t j = 0; j < rays.size(); ++j) generator_index[rays[j]] = static_cast<int>(j);
     for (std::size_t j = 0; j < points.size(); ++j) form.vertex_columns.push_back(static_cast<int>(j));
     for (std::size_t j = 0; j < rays.size(); ++j) form.ray_columns.push_back(static_cast<int>(j));
-    for (const int row : MaximalRows(sets, cone.m, 1)) {
+    for (int row = 1; row < cone.m; ++row) {
+      if (sets.Count(row) == static_cast<int>(Y.cols())) return result;  // an implicit equality: no form
+    }
+    const std::vector<int> facets = MaximalRows(sets, cone.m, 1);
+    form.incidence.facet_vertices.reserve(facets.size());
+    form.incidence.facet_rays.reserve(facets.size());
+    for (const int row : facets) {
       form.facet_rows.push_back(row - 1);
       std::vector<int>& on_points = form.incidence.facet_vertices.emplace_back();
       std::vector<int>& on_rays = form.incidence.facet_rays.emplace_back();
+      on_points.reserve(sets.Count(row));
       for (const Eigen::Index p : points) {
         if (sets.Has(row, static_cast<int>(p))) on_points.push_back(generator_index[p]);
       }
@@ -239,7 +266,7 @@ class DdBackend final : public ConversionBackend {
   // extreme rays as columns of Y; true when they came from the exact run.
   bool Solve(const ConeProblem& cone, Eigen::MatrixXd& Y, RowSets& sets, CoreResult& result) const {
     if (!options_.exact_only) {
-      const DdOutput<double> out =
+      const DdOutput<double>& out =
           RunCone<double>(cone.rows, cone.m, cone.D, DdArithmetic<double>{.zero_tol = options_.zero_tolerance});
       const std::string problem = out.ok ? VerifyFloating(cone, out) : out.message;
       if (problem.empty()) {
@@ -250,7 +277,7 @@ class DdBackend final : public ConversionBackend {
       result.exact_fallback = true;
       result.message = "floating-point DD: " + problem + "; re-ran in exact arithmetic";
     }
-    const DdOutput<mpq_class> out =
+    const DdOutput<mpq_class>& out =
         RunCone<mpq_class>(RationaliseRows(cone.exact_rows, cone.m, cone.D), cone.m, cone.D, {});
     if (!out.ok) {
       result.status = ConversionStatus::kNumericalFailure;

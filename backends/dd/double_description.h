@@ -87,42 +87,39 @@ class DoubleDescription {
  public:
   explicit DoubleDescription(DdArithmetic<T> arithmetic = {}) : arithmetic_(arithmetic) {}
 
-  DdOutput<T> Run(const std::vector<T>& M, int m, int run_time_D) {
+  void set_arithmetic(DdArithmetic<T> arithmetic) { arithmetic_ = arithmetic; }
+
+  /** Runs the method. The output lives in this object (so that a reused
+   * object does not allocate in steady state) until the next Run. */
+  const DdOutput<T>& Run(const std::vector<T>& M, int m, int run_time_D) {
     D_ = kD > 0 ? kD : run_time_D;
     m_ = m;
     words_ = (m + 63) / 64;
-    DdOutput<T> out;
-    out.dimension = D_;
-    out.words = words_;
-    rays_.clear();
-    zero_sets_.clear();
-    // Room for the typical small problem, so that growth does not allocate.
-    for (auto* v : {&values_, &new_rays_}) v->reserve(64 * D_);
-    for (auto* v : {&positive_, &negative_, &signs_}) v->reserve(64);
-    new_zero_sets_.reserve(64 * words_);
-    rays_.reserve(64 * D_);
-    zero_sets_.reserve(64 * words_);
+    out_.ok = false;
+    out_.message.clear();
+    out_.dimension = D_;
+    out_.words = words_;
+    out_.rays.clear();
+    out_.zero_sets.clear();
     combined_.resize(D_);
     common_.resize(words_);
-    std::vector<int> basis;
-    if (!InitialCone(M, basis, out.message)) return out;
-    std::vector<bool> in_basis(m, false);
-    for (const int i : basis) in_basis[i] = true;
+    basis_.clear();
+    if (!InitialCone(M, out_.message)) return out_;
+    in_basis_.assign(m, false);
+    for (const int i : basis_) in_basis_[i] = true;
     for (int i = 0; i < m; ++i) {
-      if (in_basis[i]) continue;
-      if (!AddRow(&M[static_cast<std::size_t>(i) * D_], i, out.message)) return out;
+      if (in_basis_[i]) continue;
+      if (!AddRow(&M[static_cast<std::size_t>(i) * D_], i, out_.message)) return out_;
     }
-    out.ok = true;
-    out.rays = std::move(rays_);
-    out.zero_sets = std::move(zero_sets_);
-    return out;
+    out_.ok = true;
+    return out_;
   }
 
  private:
   int D() const { return kD > 0 ? kD : D_; }
-  int num_rays() const { return static_cast<int>(rays_.size()) / D(); }
-  T* ray(int r) { return &rays_[static_cast<std::size_t>(r) * D()]; }
-  std::uint64_t* zero_set(int r) { return &zero_sets_[static_cast<std::size_t>(r) * words_]; }
+  int num_rays() const { return static_cast<int>(out_.rays.size()) / D(); }
+  T* ray(int r) { return &out_.rays[static_cast<std::size_t>(r) * D()]; }
+  std::uint64_t* zero_set(int r) { return &out_.zero_sets[static_cast<std::size_t>(r) * words_]; }
 
   T Dot(const T* row, const T* y) const {
     T sum = row[0] * y[0];
@@ -132,12 +129,16 @@ class DoubleDescription {
 
   // Picks D independent rows (in index order) and starts from the simplicial
   // cone they bound: its rays are the columns of the inverse of those rows.
-  bool InitialCone(const std::vector<T>& M, std::vector<int>& basis, std::string& message) {
+  bool InitialCone(const std::vector<T>& M, std::string& message) {
     using std::abs;
     const int n = D();
-    std::vector<T> echelon;  // reduced copies of the chosen rows
-    std::vector<int> pivots;
-    std::vector<T> row(n);
+    std::vector<int>& basis = basis_;
+    std::vector<T>& echelon = echelon_;  // reduced copies of the chosen rows
+    std::vector<int>& pivots = pivots_;
+    std::vector<T>& row = row_;
+    echelon.clear();
+    pivots.clear();
+    row.resize(n);
     for (int i = 0; i < m_ && static_cast<int>(basis.size()) < n; ++i) {
       for (int k = 0; k < n; ++k) row[k] = M[static_cast<std::size_t>(i) * n + k];
       for (std::size_t e = 0; e < pivots.size(); ++e) {
@@ -166,7 +167,8 @@ class DoubleDescription {
     }
     // Gauss–Jordan on [B | I] gives B⁻¹; its column j is tight at every basis
     // row but the j-th.
-    std::vector<T> B(static_cast<std::size_t>(n) * 2 * n, T(0));
+    std::vector<T>& B = inverse_;
+    B.assign(static_cast<std::size_t>(n) * 2 * n, T(0));
     for (int r = 0; r < n; ++r) {
       for (int k = 0; k < n; ++k) B[r * 2 * n + k] = M[static_cast<std::size_t>(basis[r]) * n + k];
       B[r * 2 * n + n + r] = 1;
@@ -192,8 +194,8 @@ class DoubleDescription {
         for (int k = 0; k < 2 * n; ++k) B[r * 2 * n + k] -= factor * B[col * 2 * n + k];
       }
     }
-    rays_.assign(static_cast<std::size_t>(n) * n, T(0));
-    zero_sets_.assign(static_cast<std::size_t>(n) * words_, 0);
+    out_.rays.assign(static_cast<std::size_t>(n) * n, T(0));
+    out_.zero_sets.assign(static_cast<std::size_t>(n) * words_, 0);
     for (int j = 0; j < n; ++j) {
       for (int k = 0; k < n; ++k) ray(j)[k] = B[k * 2 * n + n + j];
       if (!arithmetic_.Normalise(ray(j), n)) {
@@ -243,8 +245,12 @@ class DoubleDescription {
           message = "a new ray vanished while adding row " + std::to_string(index);
           return false;
         }
-        new_rays_.insert(new_rays_.end(), combined.begin(), combined.end());
-        for (int w = 0; w < words_; ++w) new_zero_sets_.push_back(common_[w] | (w == word ? bit : 0));
+        const std::size_t ray_base = new_rays_.size();
+        new_rays_.resize(ray_base + D());
+        std::copy(combined.begin(), combined.end(), new_rays_.begin() + ray_base);
+        const std::size_t set_base = new_zero_sets_.size();
+        new_zero_sets_.resize(set_base + words_);
+        for (int w = 0; w < words_; ++w) new_zero_sets_[set_base + w] = common_[w] | (w == word ? bit : 0);
       }
     }
     // Keep the rays with row · y ≥ 0, compacting in place.
@@ -258,10 +264,10 @@ class DoubleDescription {
       }
       ++kept;
     }
-    rays_.resize(static_cast<std::size_t>(kept) * D());
-    zero_sets_.resize(static_cast<std::size_t>(kept) * words_);
-    rays_.insert(rays_.end(), new_rays_.begin(), new_rays_.end());
-    zero_sets_.insert(zero_sets_.end(), new_zero_sets_.begin(), new_zero_sets_.end());
+    out_.rays.resize(static_cast<std::size_t>(kept) * D());
+    out_.zero_sets.resize(static_cast<std::size_t>(kept) * words_);
+    out_.rays.insert(out_.rays.end(), new_rays_.begin(), new_rays_.end());
+    out_.zero_sets.insert(out_.zero_sets.end(), new_zero_sets_.begin(), new_zero_sets_.end());
     return true;
   }
 
@@ -269,6 +275,16 @@ class DoubleDescription {
   // has ≥ D − 2 rows and no third ray's zero set contains it. Leaves the
   // common zero set in common_.
   bool Adjacent(int p, int n, int R) {
+    if (words_ == 1) {  // the common case (≤ 64 rows), kept to one word
+      const std::uint64_t common = out_.zero_sets[p] & out_.zero_sets[n];
+      common_[0] = common;
+      if (std::popcount(common) < D() - 2) return false;
+      const std::uint64_t* z = out_.zero_sets.data();
+      for (int t = 0; t < R; ++t) {
+        if ((common & ~z[t]) == 0 && t != p && t != n) return false;
+      }
+      return true;
+    }
     const std::uint64_t* zp = zero_set(p);
     const std::uint64_t* zn = zero_set(n);
     int count = 0;
@@ -291,8 +307,13 @@ class DoubleDescription {
   int D_ = 0;
   int m_ = 0;
   int words_ = 1;
-  std::vector<T> rays_;
-  std::vector<std::uint64_t> zero_sets_;
+  DdOutput<T> out_;
+  std::vector<int> basis_;
+  std::vector<bool> in_basis_;
+  std::vector<T> echelon_;
+  std::vector<int> pivots_;
+  std::vector<T> row_;
+  std::vector<T> inverse_;
   std::vector<T> values_;
   std::vector<int> signs_;
   std::vector<int> positive_;

@@ -1,6 +1,7 @@
 #include "actpoly/backends/backend.h"
 
 #include <chrono>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@ double SecondsSince(Clock::time_point start) {
 // Largest violation of A x ≤ b, C x = d by the points (A r ≤ 0, C r = 0 by
 // the rays); rays are unit and their violation is scaled to `scale`.
 double MaxViolation(const HPolytope& H, const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays, double scale) {
+  // Lazy products reduced in place: no temporaries.
   double violation = 0.0;
   if (H.num_inequalities() > 0) {
     if (points.cols() > 0) violation = std::max(violation, (H.A().lazyProduct(points).colwise() - H.b()).maxCoeff());
@@ -30,9 +32,9 @@ double MaxViolation(const HPolytope& H, const Eigen::MatrixXd& points, const Eig
   }
   if (H.num_equalities() > 0) {
     if (points.cols() > 0) {
-      violation = std::max(violation, ((H.C() * points).colwise() - H.d()).cwiseAbs().maxCoeff());
+      violation = std::max(violation, (H.C().lazyProduct(points).colwise() - H.d()).cwiseAbs().maxCoeff());
     }
-    if (rays.cols() > 0) violation = std::max(violation, scale * (H.C() * rays).cwiseAbs().maxCoeff());
+    if (rays.cols() > 0) violation = std::max(violation, scale * H.C().lazyProduct(rays).cwiseAbs().maxCoeff());
   }
   return violation;
 }
@@ -209,46 +211,57 @@ void ConversionBackend::FillVRepresentation(const HPolytope& P, Conversion& out)
   const double scale = std::max(DataScale(P.b()), DataScale(P.d()));
   const double tol = kRelativeIncidenceTolerance * scale;
 
-  // Equalities: x = x0 + N z with N an orthonormal basis of ker C.
-  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(dim);
-  Eigen::MatrixXd N = Eigen::MatrixXd::Identity(dim, dim);
-  if (P.num_equalities() > 0) {
-    x0 = P.C().completeOrthogonalDecomposition().solve(P.d());
-    if ((P.C() * x0 - P.d()).cwiseAbs().maxCoeff() > tol) {
-      SetEmpty(out, dim);
-      return;
+  // The core sees a pointed, full-column-rank system A_y y ≤ b_y. Usually
+  // that is P itself; equalities and lines are reduced away first:
+  // x = x0 + N z with N spanning ker C, then z = Q y + L w with L spanning
+  // ker(A N) (the lines).
+  const auto full_column_rank = [](const Eigen::MatrixXd& A) {
+    internal::SpanCounter span(static_cast<int>(A.cols()), kRelativeRankTolerance);
+    for (Eigen::Index i = 0; i < A.rows() && span.rank() < A.cols(); ++i) span.Add(A.row(i));
+    return span.rank() == A.cols();
+  };
+  const bool reduce = P.num_equalities() > 0 || !full_column_rank(P.A());
+  Eigen::VectorXd x0;
+  Eigen::MatrixXd N;
+  Eigen::MatrixXd Q;
+  Eigen::MatrixXd L(dim, 0);
+  Eigen::MatrixXd A_reduced;
+  Eigen::VectorXd b_reduced;
+  std::vector<int> rows;  // reduced row → row of P, when reduced
+  if (reduce) {
+    x0 = Eigen::VectorXd::Zero(dim);
+    N = Eigen::MatrixXd::Identity(dim, dim);
+    if (P.num_equalities() > 0) {
+      x0 = P.C().completeOrthogonalDecomposition().solve(P.d());
+      if ((P.C() * x0 - P.d()).cwiseAbs().maxCoeff() > tol) {
+        SetEmpty(out, dim);
+        return;
+      }
+      N = RowSpaceAndKernel(P.C(), kRelativeRankTolerance).second;
     }
-    N = RowSpaceAndKernel(P.C(), kRelativeRankTolerance).second;
-  }
-  Eigen::MatrixXd A_z = P.num_equalities() > 0 ? Eigen::MatrixXd(P.A() * N) : P.A();
-  Eigen::VectorXd b_z = P.num_equalities() > 0 ? Eigen::VectorXd(P.b() - P.A() * x0) : P.b();
-  std::vector<int> rows(P.num_inequalities());
-  for (int i = 0; i < P.num_inequalities(); ++i) {
-    // A row that vanishes on the subspace reads 0 ≤ b_z: void, or infeasible.
-    if (A_z.row(i).norm() <= kRelativeRankTolerance && b_z(i) < -tol) {
-      SetEmpty(out, dim);
-      return;
+    Eigen::MatrixXd A_z = P.A() * N;
+    Eigen::VectorXd b_z = P.b() - P.A() * x0;
+    rows.resize(P.num_inequalities());
+    for (int i = 0; i < P.num_inequalities(); ++i) {
+      // A row that vanishes on the subspace reads 0 ≤ b_z: void, or infeasible.
+      if (A_z.row(i).norm() <= kRelativeRankTolerance && b_z(i) < -tol) {
+        SetEmpty(out, dim);
+        return;
+      }
+      rows[i] = i;
     }
-    rows[i] = i;
+    NormaliseRows(A_z, b_z, rows, kRelativeRankTolerance);
+    std::tie(Q, L) = RowSpaceAndKernel(A_z, kRelativeRankTolerance);
+    A_reduced = A_z * Q;
+    b_reduced = std::move(b_z);
   }
-  NormaliseRows(A_z, b_z, rows, kRelativeRankTolerance);
-
-  // Lines: z = Q y + L w, with L spanning ker A_z; the core sees the pointed
-  // part { y : A_z Q y ≤ b_z }.
-  const bool has_lines = [&] {
-    internal::SpanCounter rows_span(static_cast<int>(A_z.cols()), kRelativeRankTolerance);
-    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_major = A_z;
-    for (Eigen::Index i = 0; i < A_z.rows() && rows_span.rank() < A_z.cols(); ++i) rows_span.Add(rows_major.row(i).data());
-    return rows_span.rank() < A_z.cols();
-  }();
-  auto [Q, L] = has_lines ? RowSpaceAndKernel(A_z, kRelativeRankTolerance)
-                          : std::pair<Eigen::MatrixXd, Eigen::MatrixXd>(
-                                Eigen::MatrixXd::Identity(A_z.cols(), A_z.cols()), Eigen::MatrixXd(A_z.cols(), 0));
-  const Eigen::MatrixXd A_y = has_lines ? Eigen::MatrixXd(A_z * Q) : A_z;
+  const Eigen::MatrixXd& A_y = reduce ? A_reduced : P.A();
+  const Eigen::VectorXd& b_z = reduce ? b_reduced : P.b();
+  const Eigen::Index core_dimension = A_y.cols();
   Eigen::MatrixXd Py;
   Eigen::MatrixXd Ry;
   std::optional<internal::CanonicalForm> core_form;
-  if (Q.cols() == 0) {
+  if (core_dimension == 0) {
     Py = Eigen::MatrixXd::Zero(0, 1);
     Ry = Eigen::MatrixXd(0, 0);
   } else {
@@ -277,14 +290,17 @@ void ConversionBackend::FillVRepresentation(const HPolytope& P, Conversion& out)
   // lower-dimensional: canonicalise within the affine hull of the generators.
   internal::CanonicalForm form;
   bool lower_dimensional = P.num_equalities() > 0;
-  if (Q.cols() > 0) {
+  if (core_dimension > 0) {
     // dim = k − rank(implicit equalities), so without one the set is full.
-    const Eigen::MatrixXd point_slack = (-A_y.lazyProduct(Py)).colwise() + b_z;
-    const Eigen::MatrixXd ray_slack = -A_y.lazyProduct(Ry);
+    // A core that returns its form has checked this on its own incidence.
     bool implicit_equality = false;
-    for (Eigen::Index i = 0; i < A_y.rows() && !implicit_equality; ++i) {
-      implicit_equality = point_slack.row(i).cwiseAbs().maxCoeff() <= tol &&
-                          (Ry.cols() == 0 || ray_slack.row(i).cwiseAbs().maxCoeff() <= kRelativeIncidenceTolerance);
+    if (!core_form) {
+      const Eigen::MatrixXd point_slack = (-A_y.lazyProduct(Py)).colwise() + b_z;
+      const Eigen::MatrixXd ray_slack = -A_y.lazyProduct(Ry);
+      for (Eigen::Index i = 0; i < A_y.rows() && !implicit_equality; ++i) {
+        implicit_equality = point_slack.row(i).cwiseAbs().maxCoeff() <= tol &&
+                            (Ry.cols() == 0 || ray_slack.row(i).cwiseAbs().maxCoeff() <= kRelativeIncidenceTolerance);
+      }
     }
     if (!implicit_equality) {
       form = core_form ? std::move(*core_form) : internal::Canonicalise(A_y, b_z, Py, Ry, tol);
@@ -310,15 +326,18 @@ void ConversionBackend::FillVRepresentation(const HPolytope& P, Conversion& out)
   }
 
   // Back to x: points x0 + N Q y, rays N Q r, and the lines ± N L.
-  const Eigen::MatrixXd NQ = N * Q;
-  Eigen::MatrixXd vertices = NQ * Py(Eigen::all, form.vertex_columns);
-  vertices.colwise() += x0;
+  Eigen::MatrixXd vertices = Py(Eigen::all, form.vertex_columns);
   const Eigen::Index lines = L.cols();
   Eigen::MatrixXd rays(dim, static_cast<Eigen::Index>(form.ray_columns.size()) + 2 * lines);
-  rays.leftCols(form.ray_columns.size()) = NQ * Ry(Eigen::all, form.ray_columns);
-  rays.rightCols(2 * lines) << N * L, -N * L;
-  std::vector<int> facet_rows;
-  for (const int f : form.facet_rows) facet_rows.push_back(rows[f]);
+  rays.leftCols(form.ray_columns.size()) = Ry(Eigen::all, form.ray_columns);
+  if (reduce) {
+    const Eigen::MatrixXd NQ = N * Q;
+    vertices = (NQ * vertices).colwise() + x0;
+    rays.leftCols(form.ray_columns.size()) = NQ * rays.leftCols(form.ray_columns.size());
+    rays.rightCols(2 * lines) << N * L, -N * L;
+    for (int& f : form.facet_rows) f = rows[f];
+  }
+  const std::vector<int>& facet_rows = form.facet_rows;
   out.v_rep = VPolytope(vertices, NormaliseColumns(rays));
   Eigen::MatrixXd C(0, dim);
   Eigen::VectorXd d(0);

@@ -35,24 +35,33 @@ class BitRows {
 
 }  // namespace
 
-bool SpanCounter::Add(const double* v) {
-  if (rank_ == dimension_) return false;
-  std::copy(v, v + dimension_, work_.begin());
+SpanCounter::SpanCounter(int dimension, double relative_tol) : dimension_(dimension), tol_(relative_tol) {
+  if (dimension <= kInline) {
+    basis_ = inline_basis_.data();
+    work_ = inline_work_.data();
+  } else {
+    heap_.resize(static_cast<std::size_t>(dimension) * (dimension + 1));
+    basis_ = heap_.data();
+    work_ = heap_.data() + static_cast<std::size_t>(dimension) * dimension;
+  }
+}
+
+bool SpanCounter::AddWork() {
   double length = 0.0;
-  for (const double x : work_) length += x * x;
+  for (int k = 0; k < dimension_; ++k) length += work_[k] * work_[k];
   length = std::sqrt(length);
   if (!(length > 0.0)) return false;
   for (int q = 0; q < rank_; ++q) {
-    const double* e = &basis_[static_cast<std::size_t>(q) * dimension_];
+    const double* e = basis_ + static_cast<std::size_t>(q) * dimension_;
     double dot = 0.0;
     for (int k = 0; k < dimension_; ++k) dot += e[k] * work_[k];
     for (int k = 0; k < dimension_; ++k) work_[k] -= dot * e[k];
   }
   double residual = 0.0;
-  for (const double x : work_) residual += x * x;
+  for (int k = 0; k < dimension_; ++k) residual += work_[k] * work_[k];
   residual = std::sqrt(residual);
   if (residual <= tol_ * length) return false;
-  double* e = &basis_[static_cast<std::size_t>(rank_) * dimension_];
+  double* e = basis_ + static_cast<std::size_t>(rank_) * dimension_;
   for (int k = 0; k < dimension_; ++k) e[k] = work_[k] / residual;
   ++rank_;
   return true;
@@ -111,11 +120,7 @@ CanonicalForm Canonicalise(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, c
   // lines), a point is kept when its facets have rank ρ, a ray when they have
   // rank ρ − 1 (extreme) or ρ (a line); equal facet sets mean the same one.
   SpanCounter normals(k, kRelativeRankTolerance);
-  std::vector<double> a(k);
-  for (int f = 0; f < F && normals.rank() < k; ++f) {
-    for (int c = 0; c < k; ++c) a[c] = A(form.facet_rows[f], c);
-    normals.Add(a.data());
-  }
+  for (int f = 0; f < F && normals.rank() < k; ++f) normals.Add(A.row(form.facet_rows[f]));
   const int rho = normals.rank();
   BitRows on_generator(n + r, F);
   std::vector<int> kept;
@@ -124,10 +129,7 @@ CanonicalForm Canonicalise(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, c
     for (int f = 0; f < F; ++f) {
       if (!on_row.Test(form.facet_rows[f], j)) continue;
       on_generator.Set(j, f);
-      if (normals.rank() < rho) {
-        for (int c = 0; c < k; ++c) a[c] = A(form.facet_rows[f], c);
-        normals.Add(a.data());
-      }
+      if (normals.rank() < rho) normals.Add(A.row(form.facet_rows[f]));
     }
     const int rank = normals.rank();
     const bool is_point = j < n;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <array>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -37,23 +39,47 @@ CanonicalForm Canonicalise(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, c
 /**
  * Counts the rank of a set of vectors added one at a time (modified
  * Gram–Schmidt). A vector adds to the rank when the part of it orthogonal to
- * the span so far is longer than `relative_tol` times its length.
+ * the span so far is longer than `relative_tol` times its length. Up to
+ * dimension 8 it works in inline storage and never allocates.
  */
 class SpanCounter {
  public:
-  SpanCounter(int dimension, double relative_tol)
-      : dimension_(dimension), tol_(relative_tol), basis_(dimension * dimension), work_(dimension) {}
+  SpanCounter(int dimension, double relative_tol);
+  SpanCounter(const SpanCounter&) = delete;
+  SpanCounter& operator=(const SpanCounter&) = delete;
+
   void Reset() { rank_ = 0; }
   int rank() const { return rank_; }
-  /** Adds v (length dimension); returns whether the rank grew. */
-  bool Add(const double* v);
+
+  /** Adds v (any Eigen vector expression of length dimension, or a pointer
+   * to that many doubles); returns whether the rank grew. */
+  template <typename Vector>
+  bool Add(const Vector& v) {
+    if (rank_ == dimension_) return false;
+    for (int k = 0; k < dimension_; ++k) work_[k] = At(v, k);
+    return AddWork();
+  }
 
  private:
+  template <typename Vector>
+  static double At(const Vector& v, int k) {
+    if constexpr (std::is_pointer_v<Vector>) {
+      return v[k];
+    } else {
+      return v(k);
+    }
+  }
+  bool AddWork();
+
+  static constexpr int kInline = 8;
   int dimension_;
   double tol_;
   int rank_ = 0;
-  std::vector<double> basis_;
-  std::vector<double> work_;
+  std::array<double, kInline * kInline> inline_basis_{};
+  std::array<double, kInline> inline_work_{};
+  std::vector<double> heap_;
+  double* basis_;
+  double* work_;
 };
 
 }  // namespace actpoly::internal
