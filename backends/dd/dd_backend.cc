@@ -1,5 +1,6 @@
 #include <bit>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,8 @@ struct ConeProblem {
   int m = 0;
   int D = 0;
   std::vector<double> rows;        // m × D, row-major, unit rows
-  std::vector<double> exact_rows;  // m × D, unscaled; rationalised on demand
+  // m × D, row-major, of the unscaled data: built only for an exact run.
+  std::function<std::vector<double>()> exact_rows;
 };
 
 // Per-thread scratch: a reused DoubleDescription keeps its buffers, so that
@@ -124,6 +126,36 @@ std::vector<int> MaximalRows(const RowSets& sets, int m, int first) {
   return kept;
 }
 
+// The generators as cone rows (1, (p − centre)/spread) and (0, r), unit-
+// normalised when `normalise`: row j of the m × D row-major result.
+std::vector<double> HomogenisedGenerators(const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays,
+                                          const Eigen::VectorXd& centre, double spread, bool normalise) {
+  const Eigen::Index n = points.cols();
+  const Eigen::Index D = points.rows() + 1;
+  std::vector<double> data(static_cast<std::size_t>(n + rays.cols()) * D);
+  Eigen::Map<Eigen::MatrixXd> rows(data.data(), D, n + rays.cols());  // column j is cone row j
+  rows.topLeftCorner(1, n).setOnes();
+  rows.bottomLeftCorner(D - 1, n) = (points.colwise() - centre) / spread;
+  rows.topRightCorner(1, rays.cols()).setZero();
+  rows.bottomRightCorner(D - 1, rays.cols()) = rays;
+  if (normalise) rows.colwise().normalize();
+  return data;
+}
+
+// The inequalities A z ≤ b as cone rows: t ≥ 0 first, then (bᵢ/scale, −aᵢ),
+// unit-normalised when `normalise`.
+std::vector<double> HomogenisedInequalities(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, double scale,
+                                            bool normalise) {
+  const Eigen::Index D = A.cols() + 1;
+  std::vector<double> data(static_cast<std::size_t>(A.rows() + 1) * D);
+  Eigen::Map<Eigen::MatrixXd> rows(data.data(), D, A.rows() + 1);
+  rows.col(0) = Eigen::VectorXd::Unit(D, 0);
+  rows.block(0, 1, 1, A.rows()) = b.transpose() / scale;
+  rows.bottomRightCorner(D - 1, A.rows()) = -A.transpose();
+  if (normalise) rows.rightCols(A.rows()).colwise().normalize();
+  return data;
+}
+
 class DdBackend final : public ConversionBackend {
  public:
   explicit DdBackend(const DdOptions& options)
@@ -141,17 +173,10 @@ class DdBackend final : public ConversionBackend {
     cone.m = static_cast<int>(points.cols() + rays.cols());
     const Eigen::VectorXd centre = points.rowwise().mean();
     const double spread = DataScale(points.colwise() - centre);
-    for (Eigen::Index j = 0; j < points.cols() + rays.cols(); ++j) {
-      const bool is_point = j < points.cols();
-      const Eigen::VectorXd g = is_point ? Eigen::VectorXd(points.col(j)) : Eigen::VectorXd(rays.col(j - points.cols()));
-      const Eigen::VectorXd scaled = is_point ? Eigen::VectorXd((g - centre) / spread) : g;
-      Eigen::VectorXd row(cone.D);
-      row << (is_point ? 1.0 : 0.0), scaled;
-      row.normalize();
-      cone.rows.insert(cone.rows.end(), row.data(), row.data() + cone.D);
-      cone.exact_rows.push_back(is_point ? 1.0 : 0.0);
-      cone.exact_rows.insert(cone.exact_rows.end(), g.data(), g.data() + k);
-    }
+    cone.rows = HomogenisedGenerators(points, rays, centre, spread, true);
+    cone.exact_rows = [&points, &rays] {
+      return HomogenisedGenerators(points, rays, Eigen::VectorXd::Zero(points.rows()), 1.0, false);
+    };
     CoreResult result;
     Eigen::MatrixXd Y;
     RowSets sets;
@@ -201,18 +226,8 @@ class DdBackend final : public ConversionBackend {
     cone.D = k + 1;
     cone.m = static_cast<int>(A.rows()) + 1;
     const double scale = DataScale(b);
-    cone.rows.reserve(static_cast<std::size_t>(cone.m) * cone.D);
-    cone.exact_rows.reserve(static_cast<std::size_t>(cone.m) * cone.D);
-    Eigen::VectorXd row = Eigen::VectorXd::Unit(cone.D, 0);
-    cone.rows.insert(cone.rows.end(), row.data(), row.data() + cone.D);
-    cone.exact_rows = cone.rows;
-    for (Eigen::Index i = 0; i < A.rows(); ++i) {
-      row << b(i), -A.row(i).transpose();
-      cone.exact_rows.insert(cone.exact_rows.end(), row.data(), row.data() + cone.D);
-      row(0) /= scale;
-      row.normalize();
-      cone.rows.insert(cone.rows.end(), row.data(), row.data() + cone.D);
-    }
+    cone.rows = HomogenisedInequalities(A, b, scale, true);
+    cone.exact_rows = [&A, &b] { return HomogenisedInequalities(A, b, 1.0, false); };
     CoreResult result;
     Eigen::MatrixXd Y;
     RowSets sets;
@@ -278,7 +293,7 @@ class DdBackend final : public ConversionBackend {
       result.message = "floating-point DD: " + problem + "; re-ran in exact arithmetic";
     }
     const DdOutput<mpq_class>& out =
-        RunCone<mpq_class>(RationaliseRows(cone.exact_rows, cone.m, cone.D), cone.m, cone.D, {});
+        RunCone<mpq_class>(RationaliseRows(cone.exact_rows(), cone.m, cone.D), cone.m, cone.D, {});
     if (!out.ok) {
       result.status = ConversionStatus::kNumericalFailure;
       result.message += (result.message.empty() ? "" : "; ") + std::string("exact DD: ") + out.message;
