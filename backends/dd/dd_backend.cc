@@ -50,7 +50,7 @@ const DdOutput<T>& RunCone(const std::vector<T>& M, int m, int D, DdArithmetic<T
 // exactly the rows it makes numerically tight, and it is tight at ≥ D − 1
 // rows (the tight count of an extreme ray).
 std::string VerifyFloating(const ConeProblem& cone, const DdOutput<double>& out) {
-  const double tol = 1e3 * DdArithmetic<double>{}.zero_tol;
+  const double tol = kRelativeVerificationTolerance;
   for (int r = 0; r < out.num_rays(); ++r) {
     const double* y = &out.rays[static_cast<std::size_t>(r) * cone.D];
     const std::uint64_t* zero = &out.zero_sets[static_cast<std::size_t>(r) * out.words];

@@ -31,7 +31,7 @@ template <>
 struct DdArithmetic<double> {
   /** |v| ≤ zero_tol counts as 0; rows are unit-normalised and rays
    * max-normalised, so values are O(1) and an absolute tolerance is relative. */
-  double zero_tol = 1e-10;
+  double zero_tol = 1e-9;
 
   int Sign(double v) const { return v > zero_tol ? 1 : (v < -zero_tol ? -1 : 0); }
 

@@ -1,7 +1,9 @@
 #include "actpoly/backends/backend.h"
 
+#include <algorithm>
 #include <chrono>
-#include <tuple>
+#include <iomanip>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -71,6 +73,22 @@ std::pair<Eigen::MatrixXd, Eigen::MatrixXd> RowSpaceAndKernel(const Eigen::Matri
   svd.setThreshold(relative_tol);
   const Eigen::Index rank = svd.rank();
   return {svd.matrixV().leftCols(rank), svd.matrixV().rightCols(n - rank)};
+}
+
+std::string FormatScientific(double value) {
+  std::ostringstream text;
+  text << std::scientific << std::setprecision(3) << value;
+  return text.str();
+}
+
+// k coordinates onto which the span of the d × k basis projects one-to-one:
+// the pivot columns of basisᵀ, best conditioned first.
+std::vector<int> PivotCoordinates(const Eigen::MatrixXd& basis) {
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(basis.transpose());
+  std::vector<int> pivots;
+  for (Eigen::Index j = 0; j < basis.cols(); ++j) pivots.push_back(static_cast<int>(qr.colsPermutation().indices()(j)));
+  std::sort(pivots.begin(), pivots.end());
+  return pivots;
 }
 
 void SetEmpty(Conversion& out, int dimension) {
@@ -148,8 +166,12 @@ void ConversionBackend::FillHRepresentation(const VPolytope& P, Conversion& out)
   const AffineHull hull = ComputeAffineHull(P, kRelativeRankTolerance);
   const int k = hull.dimension();
   const bool full = k == dim;
-  const Eigen::MatrixXd Z = full ? P.vertices() : Eigen::MatrixXd(hull.basis.transpose() * (P.vertices().colwise() - hull.point));
-  const Eigen::MatrixXd Rz = full ? P.rays() : NormaliseColumns(hull.basis.transpose() * P.rays());
+  // A lower-dimensional set is converted in k of its coordinates, ones onto
+  // which its affine hull projects one-to-one (so that exact data stay
+  // exact); a facet aᵀz ≤ β there holds on the hull as it is.
+  const std::vector<int> coordinates = full ? std::vector<int>() : PivotCoordinates(hull.basis);
+  const Eigen::MatrixXd Z = full ? P.vertices() : Eigen::MatrixXd(P.vertices()(coordinates, Eigen::all));
+  const Eigen::MatrixXd Rz = full ? P.rays() : NormaliseColumns(P.rays()(coordinates, Eigen::all));
 
   Eigen::MatrixXd A_x(0, dim);
   Eigen::VectorXd b_x(0);
@@ -172,10 +194,17 @@ void ConversionBackend::FillHRepresentation(const VPolytope& P, Conversion& out)
     } else {
       form = internal::Canonicalise(core.first, core.second, Z, Rz, tol);
     }
-    const Eigen::MatrixXd A_z = core.first(form.facet_rows, Eigen::all);
-    A_x = full ? A_z : Eigen::MatrixXd(A_z * hull.basis.transpose());
+    A_x = core.first(form.facet_rows, Eigen::all);
     b_x = core.second(form.facet_rows);
-    if (!full) b_x += A_x * hull.point;
+    if (!full) {
+      // Lift, then remove the part of each normal along the equalities'
+      // normals (C x = d on the set), for one canonical row per facet.
+      Eigen::MatrixXd lifted = Eigen::MatrixXd::Zero(A_x.rows(), dim);
+      lifted(Eigen::all, coordinates) = A_x;
+      const Eigen::MatrixXd along = lifted * hull.C.transpose();
+      A_x = lifted - along * hull.C;
+      b_x -= along * hull.d;
+    }
   }
   out.h_rep = HPolytope(A_x, b_x, hull.C, hull.d);
   out.v_rep = VPolytope(P.vertices()(Eigen::all, form.vertex_columns), P.rays()(Eigen::all, form.ray_columns));
@@ -183,12 +212,12 @@ void ConversionBackend::FillHRepresentation(const VPolytope& P, Conversion& out)
   out.status = out.v_rep->num_rays() > 0 ? ConversionStatus::kUnbounded : ConversionStatus::kOk;
 
   const double violation = MaxViolation(*out.h_rep, P.vertices(), P.rays(), scale);
-  out.diagnostics.verified = violation <= tol && out.v_rep->num_vertices() > 0;
+  out.diagnostics.verified = violation <= kRelativeVerificationTolerance * scale && out.v_rep->num_vertices() > 0;
   if (!out.diagnostics.verified) {
     out.status = ConversionStatus::kVerificationFailed;
     out.diagnostics.message += (out.diagnostics.message.empty() ? "" : "; ") +
                                std::string("an input generator violates an output inequality by ") +
-                               std::to_string(violation);
+                               FormatScientific(violation);
   }
 }
 
@@ -251,9 +280,29 @@ void ConversionBackend::FillVRepresentation(const HPolytope& P, Conversion& out)
       rows[i] = i;
     }
     NormaliseRows(A_z, b_z, rows, kRelativeRankTolerance);
-    std::tie(Q, L) = RowSpaceAndKernel(A_z, kRelativeRankTolerance);
-    A_reduced = A_z * Q;
+    // The pointed part in coordinates rather than in an orthonormal basis,
+    // so that exact data stay exact: drop ℓ coordinates onto which the lines
+    // project one-to-one (the pivots of Lᵀ); every line meets { x_J = 0 } in
+    // one point, so the rest of the coordinates see a pointed set.
+    L = RowSpaceAndKernel(A_z, kRelativeRankTolerance).second;
+    std::vector<int> coordinates;
+    {
+      const std::vector<int> along_lines = PivotCoordinates(L);
+      for (int c = 0; c < A_z.cols(); ++c) {
+        if (std::find(along_lines.begin(), along_lines.end(), c) == along_lines.end()) coordinates.push_back(c);
+      }
+    }
+    const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(A_z.cols(), A_z.cols());
+    Q = identity(Eigen::all, coordinates);
+    A_reduced = A_z(Eigen::all, coordinates);
     b_reduced = std::move(b_z);
+    for (Eigen::Index i = 0; i < A_reduced.rows(); ++i) {
+      if (A_reduced.row(i).norm() <= kRelativeRankTolerance && b_reduced(i) < -tol) {
+        SetEmpty(out, dim);
+        return;
+      }
+    }
+    NormaliseRows(A_reduced, b_reduced, rows, kRelativeRankTolerance);
   }
   const Eigen::MatrixXd& A_y = reduce ? A_reduced : P.A();
   const Eigen::VectorXd& b_z = reduce ? b_reduced : P.b();
@@ -329,13 +378,13 @@ void ConversionBackend::FillVRepresentation(const HPolytope& P, Conversion& out)
   Eigen::MatrixXd vertices = Py(Eigen::all, form.vertex_columns);
   const Eigen::Index lines = L.cols();
   Eigen::MatrixXd rays(dim, static_cast<Eigen::Index>(form.ray_columns.size()) + 2 * lines);
-  rays.leftCols(form.ray_columns.size()) = Ry(Eigen::all, form.ray_columns);
   if (reduce) {
     const Eigen::MatrixXd NQ = N * Q;
     vertices = (NQ * vertices).colwise() + x0;
-    rays.leftCols(form.ray_columns.size()) = NQ * rays.leftCols(form.ray_columns.size());
-    rays.rightCols(2 * lines) << N * L, -N * L;
+    rays << NQ * Ry(Eigen::all, form.ray_columns), N * L, -N * L;
     for (int& f : form.facet_rows) f = rows[f];
+  } else {
+    rays = Ry(Eigen::all, form.ray_columns);
   }
   const std::vector<int>& facet_rows = form.facet_rows;
   out.v_rep = VPolytope(vertices, NormaliseColumns(rays));
@@ -352,12 +401,12 @@ void ConversionBackend::FillVRepresentation(const HPolytope& P, Conversion& out)
   out.status = out.v_rep->num_rays() > 0 ? ConversionStatus::kUnbounded : ConversionStatus::kOk;
 
   const double violation = MaxViolation(P, out.v_rep->vertices(), out.v_rep->rays(), scale);
-  out.diagnostics.verified = violation <= tol;
+  out.diagnostics.verified = violation <= kRelativeVerificationTolerance * scale;
   if (!out.diagnostics.verified) {
     out.status = ConversionStatus::kVerificationFailed;
     out.diagnostics.message += (out.diagnostics.message.empty() ? "" : "; ") +
                                std::string("an output generator violates an input constraint by ") +
-                               std::to_string(violation);
+                               FormatScientific(violation);
   }
 }
 

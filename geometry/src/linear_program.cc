@@ -1,6 +1,7 @@
 #include "actpoly/geometry/linear_program.h"
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "actpoly/geometry/internal/validation.h"
@@ -10,12 +11,13 @@ namespace {
 
 // Entries of magnitude below this are not used as pivots; the constraint
 // rows are unit-normalised, so tableau entries are of order one.
-constexpr double kPivotTolerance = 1e-11;
+constexpr double kPivotTolerance = 1e-9;
 
 // A dense simplex tableau [T | rhs] with one basic column per row.
 class Tableau {
  public:
-  Tableau(Eigen::Index rows, Eigen::Index columns) : T_(Eigen::MatrixXd::Zero(rows, columns + 1)), basis_(rows, -1) {}
+  Tableau(Eigen::Index rows, Eigen::Index columns, double feasibility_tol)
+      : T_(Eigen::MatrixXd::Zero(rows, columns + 1)), basis_(rows, -1), feasibility_tol_(feasibility_tol) {}
 
   Eigen::MatrixXd& T() { return T_; }
   std::vector<Eigen::Index>& basis() { return basis_; }
@@ -30,7 +32,8 @@ class Tableau {
     basis_[row] = column;
   }
 
-  // Maximises objectiveᵀy over the columns with allowed[j], Bland's rule.
+  // Maximises objectiveᵀy over the columns with allowed[j]; the entering
+  // column by Bland's rule (the first improving one).
   LpStatus Maximise(const Eigen::VectorXd& objective, const std::vector<bool>& allowed, double tol) {
     const Eigen::Index rows = T_.rows();
     const Eigen::Index max_iterations = 50 * (rows + columns()) + 100;
@@ -43,18 +46,19 @@ class Tableau {
         if (reduced > tol) entering = j;
       }
       if (entering < 0) return LpStatus::kOptimal;
-      Eigen::Index leaving = -1;
-      double best_ratio = 0.0;
+      // Harris' two-pass ratio test: the smallest ratio with the right-hand
+      // sides relaxed by the feasibility tolerance, then, among the rows within
+      // it, the largest pivot (small pivots are what ruins a dense tableau).
+      double bound = std::numeric_limits<double>::infinity();
       for (Eigen::Index i = 0; i < rows; ++i) {
-        if (T_(i, entering) <= kPivotTolerance) continue;
-        const double ratio = std::max(rhs(i), 0.0) / T_(i, entering);
-        if (leaving < 0 || ratio < best_ratio - tol ||
-            (ratio <= best_ratio + tol && basis_[i] < basis_[leaving])) {
-          leaving = i;
-          best_ratio = ratio;
-        }
+        if (T_(i, entering) > kPivotTolerance) bound = std::min(bound, (std::max(rhs(i), 0.0) + feasibility_tol_) / T_(i, entering));
       }
-      if (leaving < 0) return LpStatus::kUnbounded;
+      if (bound == std::numeric_limits<double>::infinity()) return LpStatus::kUnbounded;
+      Eigen::Index leaving = -1;
+      for (Eigen::Index i = 0; i < rows; ++i) {
+        if (T_(i, entering) <= kPivotTolerance || std::max(rhs(i), 0.0) / T_(i, entering) > bound) continue;
+        if (leaving < 0 || T_(i, entering) > T_(leaving, entering)) leaving = i;
+      }
       Pivot(leaving, entering);
     }
     return LpStatus::kIterationLimit;
@@ -63,6 +67,7 @@ class Tableau {
  private:
   Eigen::MatrixXd T_;
   std::vector<Eigen::Index> basis_;
+  double feasibility_tol_;
 };
 
 }  // namespace
@@ -100,7 +105,7 @@ LinearProgramResult SolveLinearProgram(const Eigen::Ref<const Eigen::VectorXd>& 
   const Eigen::Index first_artificial = first_slack + m;
   const Eigen::Index columns = first_artificial + artificials;
 
-  Tableau tableau(m + p, columns);
+  Tableau tableau(m + p, columns, feasibility_tol);
   Eigen::MatrixXd& T = tableau.T();
   Eigen::Index next_artificial = first_artificial;
   for (Eigen::Index i = 0; i < m + p; ++i) {

@@ -92,3 +92,31 @@ TEST(LinearProgramTest, RejectsBadSizesAndNonFiniteEntries) {
 
 }  // namespace
 }  // namespace actpoly
+
+namespace actpoly {
+namespace {
+
+// Regression: with Bland's rule alone the ratio test took pivots of 1e-11
+// and returned "optimal" points 5e-3 outside a 63-facet 6-D hull. Every
+// vertex of the 6-D cross-polytope lies on 32 of its 64 facets.
+TEST(LinearProgramTest, DegenerateCrossPolytopeSupportIsExactRegression) {
+  const int d = 6;
+  Eigen::MatrixXd A(1 << d, d);
+  for (int s = 0; s < (1 << d); ++s) {
+    for (int i = 0; i < d; ++i) A(s, i) = ((s >> i) & 1) ? 1.0 : -1.0;
+  }
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(1 << d);
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::VectorXd u(d);
+    for (int i = 0; i < d; ++i) u(i) = normal(rng);
+    const LinearProgramResult lp = SolveLinearProgram(u, A, b, Eigen::MatrixXd(0, d), Eigen::VectorXd(0), 1e-9);
+    ASSERT_EQ(lp.status, LpStatus::kOptimal);
+    EXPECT_NEAR(lp.value, u.cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LE((A * lp.x - b).maxCoeff(), 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace actpoly

@@ -41,7 +41,8 @@ double Support(const HPolytope& P, const Eigen::VectorXd& u) {
 }
 
 ::testing::AssertionResult CheckPair(const HPolytope& H, const VPolytope& V, const Incidence& incidence,
-                                     const HPolytope& h_for_support, const VPolytope& v_for_support, unsigned seed) {
+                                     const HPolytope& h_for_support, const VPolytope& v_for_support, unsigned seed,
+                                     int directions) {
   const int dim = H.ambient_dimension();
   const double scale = std::max({DataScale(V.vertices()), DataScale(H.b()), 1e-300});
   const double tol = 1e-7 * scale;
@@ -110,7 +111,7 @@ double Support(const HPolytope& P, const Eigen::VectorXd& u) {
   // Completeness: the support functions of the two descriptions agree.
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal;
-  for (int trial = 0; trial < 100; ++trial) {
+  for (int trial = 0; trial < directions; ++trial) {
     Eigen::VectorXd u(dim);
     for (int i = 0; i < dim; ++i) u(i) = normal(rng);
     u.normalize();
@@ -127,7 +128,8 @@ double Support(const HPolytope& P, const Eigen::VectorXd& u) {
 
 }  // namespace
 
-::testing::AssertionResult IsCorrectHRepresentation(const VPolytope& P, const Conversion& result, unsigned seed) {
+::testing::AssertionResult IsCorrectHRepresentation(const VPolytope& P, const Conversion& result, unsigned seed,
+                                                    int directions) {
   if (!result.h_rep || !result.v_rep) return ::testing::AssertionFailure() << "no result";
   // Validity against the input: every input point and ray satisfies the output.
   const double tol = 1e-7 * std::max(DataScale(P.vertices()), 1e-300);
@@ -142,10 +144,11 @@ double Support(const HPolytope& P, const Eigen::VectorXd& u) {
     }
   }
   // The output pair, and completeness of the output H-rep against the input.
-  return CheckPair(*result.h_rep, *result.v_rep, result.incidence, *result.h_rep, P, seed);
+  return CheckPair(*result.h_rep, *result.v_rep, result.incidence, *result.h_rep, P, seed, directions);
 }
 
-::testing::AssertionResult IsCorrectVRepresentation(const HPolytope& P, const Conversion& result, unsigned seed) {
+::testing::AssertionResult IsCorrectVRepresentation(const HPolytope& P, const Conversion& result, unsigned seed,
+                                                    int directions) {
   if (!result.h_rep || !result.v_rep) return ::testing::AssertionFailure() << "no result";
   // The output generators against the input inequalities' support function.
   for (Eigen::Index j = 0; j < result.v_rep->num_vertices(); ++j) {
@@ -153,7 +156,7 @@ double Support(const HPolytope& P, const Eigen::VectorXd& u) {
       return ::testing::AssertionFailure() << "vertex " << j << " violates the input";
     }
   }
-  return CheckPair(*result.h_rep, *result.v_rep, result.incidence, P, *result.v_rep, seed);
+  return CheckPair(*result.h_rep, *result.v_rep, result.incidence, P, *result.v_rep, seed, directions);
 }
 
 }  // namespace actpoly::testing

@@ -13,9 +13,11 @@
 namespace actpoly::testing {
 
 /** Checks a V→H result against its input P. */
-::testing::AssertionResult IsCorrectHRepresentation(const VPolytope& P, const Conversion& result, unsigned seed);
+::testing::AssertionResult IsCorrectHRepresentation(const VPolytope& P, const Conversion& result, unsigned seed,
+                                                    int directions = 100);
 
 /** Checks an H→V result against its input P. */
-::testing::AssertionResult IsCorrectVRepresentation(const HPolytope& P, const Conversion& result, unsigned seed);
+::testing::AssertionResult IsCorrectVRepresentation(const HPolytope& P, const Conversion& result, unsigned seed,
+                                                    int directions = 100);
 
 }  // namespace actpoly::testing

@@ -1,5 +1,8 @@
 #include "compare.h"
 
+#include <algorithm>
+#include <random>
+
 namespace actpoly::testing {
 namespace {
 
@@ -17,6 +20,23 @@ bool Covered(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y, double tol) {
 
 bool SameColumnSet(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y, double tol) {
   return X.rows() == Y.rows() && X.cols() == Y.cols() && Covered(X, Y, tol) && Covered(Y, X, tol);
+}
+
+bool SameSupport(const ConvexSet& P, const ConvexSet& Q, int directions, unsigned seed, double tol) {
+  if (P.ambient_dimension() != Q.ambient_dimension()) return false;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < directions; ++trial) {
+    Eigen::VectorXd u(P.ambient_dimension());
+    for (Eigen::Index i = 0; i < u.rows(); ++i) u(i) = normal(rng);
+    u.normalize();
+    const SupportResult p = P.Support(u);
+    const SupportResult q = Q.Support(u);
+    if (p.status != q.status) return false;
+    const double scale = std::max({1.0, std::abs(p.value), std::abs(q.value)});
+    if (p.status == SupportStatus::kFinite && std::abs(p.value - q.value) > tol * scale) return false;
+  }
+  return true;
 }
 
 bool SameFacets(const HPolytope& P, const HPolytope& Q, double tol) {

@@ -20,8 +20,9 @@ struct LinearProgramResult {
 
 /**
  * max cᵀx subject to A x ≤ b, C x = d, x ∈ Rⁿ free, by a dense two-phase
- * simplex method with Bland's rule (so it cannot cycle). Meant for the small
- * problems of geometry (tens of variables, hundreds of rows).
+ * simplex method: Bland's rule for the entering column, Harris' two-pass
+ * ratio test for the leaving row, an iteration cap against cycling. Meant for
+ * the small problems of geometry (tens of variables, hundreds of rows).
  *
  * @param tol feasibility and optimality tolerance, relative to
  *   max(1, ‖b‖∞, ‖d‖∞) (see kRelativeLpTolerance).

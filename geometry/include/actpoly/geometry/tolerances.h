@@ -18,6 +18,12 @@ namespace actpoly {
  * below this fraction of the data's scale: 1e-9 of a 100 N force is 0.1 µN. */
 inline constexpr double kRelativeIncidenceTolerance = 1e-9;
 
+/** A conversion result passes verification when no generator violates an
+ * inequality by more than this fraction of the data's scale: 1e-7 of a
+ * 100 N force is 10 µN. Looser than the incidence tolerance because it judges
+ * results computed in other arithmetic (cddlib's floating point, say). */
+inline constexpr double kRelativeVerificationTolerance = 1e-7;
+
 /** A direction counts as spanned (rank, affine hull) when the data extend
  * along it by more than this fraction of the data's scale. */
 inline constexpr double kRelativeRankTolerance = 1e-9;

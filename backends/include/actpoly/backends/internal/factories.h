@@ -17,7 +17,7 @@ struct DdOptions {
   bool exact_only = false;
   /** |row · ray| below this counts as zero in the floating-point run (rows
    * unit, rays max-normalised). Tests raise it to force the exact fallback. */
-  double zero_tolerance = 1e-10;
+  double zero_tolerance = 1e-9;
 };
 
 std::unique_ptr<ConversionBackend> MakeDdBackend(const DdOptions& options);

@@ -1,0 +1,167 @@
+// Property tests over random inputs (issue 2 item 12): round trips, the
+// three checks of DESIGN.md §5, and exact agreement on integer inputs.
+// Run with a fixed seed in CI: RC_PARAMS="seed=…" (scripts/test sets it);
+// a failure prints the seed and the shrunk case.
+
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
+
+#include "actpoly/backends/backend.h"
+#include "cases.h"
+#include "checks.h"
+#include "compare.h"
+
+namespace actpoly {
+namespace {
+
+// The backends the floating-point properties hold for. Floating cddlib is
+// not among them: on these inputs it silently drops facets (seen: 14 of 15
+// on a random 4-D H-rep round trip), which is why it is only a baseline.
+const std::vector<std::string> kFloatingBackends = {"dd"};
+
+bool Registered(const std::string& name) {
+  const std::vector<std::string> known = KnownBackends();
+  return std::find(known.begin(), known.end(), name) != known.end();
+}
+
+// n Gaussian points in Rᵈ, from a seed the property draws (so that a
+// failure shrinks on d, n and the seed).
+Eigen::MatrixXd GaussianPoints(int d, int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd V(d, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = 0; i < d; ++i) V(i, j) = normal(rng);
+  }
+  return V;
+}
+
+// Small points per dimension keep the facet counts (and the LP-based support
+// checks) modest in 6 and 7 dimensions.
+int MaxPoints(int d) { return d <= 4 ? 24 : (d == 5 ? 14 : 11); }
+
+RC_GTEST_PROP(ConversionPropertyTest, RandomPointCloudsRoundTrip, ()) {
+  const int d = *rc::gen::inRange(2, 8);
+  const int n = *rc::gen::inRange(d + 1, MaxPoints(d) + 1);
+  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  const VPolytope cloud(GaussianPoints(d, n, seed));
+  for (const std::string& name : kFloatingBackends) {
+    if (!Registered(name)) continue;
+    const std::unique_ptr<ConversionBackend> backend = MakeBackend(name);
+    const Conversion h = ToHRepresentation(cloud, *backend);
+    RC_ASSERT(h.status == ConversionStatus::kOk);
+    RC_ASSERT(h.dimension() == d);
+    const ::testing::AssertionResult correct = testing::IsCorrectHRepresentation(cloud, h, 5, 30);
+    RC_LOG() << name << ": " << correct.message();
+    RC_ASSERT(static_cast<bool>(correct));
+    // H → V → the same extreme points.
+    const Conversion v = ToVRepresentation(*h.h_rep, *backend);
+    RC_LOG() << name << " round trip: " << ToString(v.status) << " " << v.diagnostics.message << "\n";
+    RC_ASSERT(v.status == ConversionStatus::kOk);
+    RC_ASSERT(testing::SameSupport(*v.v_rep, *h.v_rep, 50, 9, 1e-7));
+    // An exact fallback on rounded data may split a degenerate vertex into
+    // close ones (DESIGN.md §4); otherwise the lists themselves agree.
+    if (!v.diagnostics.exact_fallback && !h.diagnostics.exact_fallback) {
+      RC_ASSERT(testing::SameColumnSet(v.v_rep->vertices(), h.v_rep->vertices(), 1e-6));
+      RC_ASSERT(v.h_rep->num_inequalities() == h.h_rep->num_inequalities());
+    }
+  }
+}
+
+RC_GTEST_PROP(ConversionPropertyTest, RandomHRepresentationsRoundTrip, ()) {
+  const int d = *rc::gen::inRange(2, 8);
+  const int m = *rc::gen::inRange(d + 1, (d <= 4 ? 20 : 12) + 1);
+  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  // Random unit normals with right-hand side 1: contains a ball around 0,
+  // unbounded when the normals do not positively span Rᵈ (handled too).
+  const Eigen::MatrixXd normals = GaussianPoints(d, m, seed);
+  const HPolytope P(normals.transpose(), Eigen::VectorXd::Ones(m));
+  for (const std::string& name : kFloatingBackends) {
+    if (!Registered(name)) continue;
+    const std::unique_ptr<ConversionBackend> backend = MakeBackend(name);
+    const Conversion v = ToVRepresentation(P, *backend);
+    RC_ASSERT(v.succeeded());
+    const ::testing::AssertionResult correct = testing::IsCorrectVRepresentation(P, v, 6, 30);
+    RC_LOG() << name << ": " << correct.message();
+    RC_ASSERT(static_cast<bool>(correct));
+    if (v.status != ConversionStatus::kOk) continue;  // V → H of unbounded sets is the point-cloud property's job
+    // V → H → the same facets.
+    const Conversion h = ToHRepresentation(*v.v_rep, *backend);
+    RC_LOG() << name << " round trip: " << ToString(h.status) << ", " << h.h_rep->num_inequalities() << " vs "
+             << v.h_rep->num_inequalities() << " facets\n";
+    RC_ASSERT(h.status == ConversionStatus::kOk);
+    RC_ASSERT(testing::SameSupport(*h.h_rep, *v.h_rep, 30, 10, 1e-7));
+    if (!v.diagnostics.exact_fallback && !h.diagnostics.exact_fallback) {
+      RC_ASSERT(testing::SameFacets(*h.h_rep, *v.h_rep, 1e-6));
+    }
+  }
+}
+
+RC_GTEST_PROP(ConversionPropertyTest, ExactBackendsAgreeOnIntegerInputs, ()) {
+  // Small integer points: duplicates, coplanar and collinear subsets and
+  // lower-dimensional clouds are common, which is the point.
+  const int d = *rc::gen::inRange(2, 6);
+  const int n = *rc::gen::inRange(1, (d <= 3 ? 16 : 10) + 1);
+  const auto coordinates = *rc::gen::container<std::vector<int>>(d * n, rc::gen::inRange(-3, 4));
+  Eigen::MatrixXd V(d, n);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < d; ++i) V(i, j) = coordinates[j * d + i];
+  }
+  const VPolytope cloud(V);
+  std::vector<std::string> names = {"dd", "dd_exact"};
+  if (Registered("cdd_exact")) names.push_back("cdd_exact");
+  std::vector<Conversion> results;
+  RC_LOG() << "V =\n" << V << "\n";
+  for (const std::string& name : names) {
+    results.push_back(ToHRepresentation(cloud, *MakeBackend(name)));
+    RC_ASSERT(results.back().succeeded());
+    const ::testing::AssertionResult correct = testing::IsCorrectHRepresentation(cloud, results.back(), 7, 20);
+    RC_LOG() << name << ": " << correct.message() << "\n";
+    RC_ASSERT(static_cast<bool>(correct));
+  }
+  for (std::size_t i = 1; i < results.size(); ++i) {
+    RC_LOG() << names[0] << " vs " << names[i];
+    RC_ASSERT(results[i].dimension() == results[0].dimension());
+    RC_ASSERT(testing::SameColumnSet(results[i].v_rep->vertices(), results[0].v_rep->vertices(), 1e-9));
+    RC_ASSERT(testing::SameFacets(*results[i].h_rep, *results[0].h_rep, 1e-9));
+  }
+}
+
+RC_GTEST_PROP(ConversionPropertyTest, ExactBackendsAgreeOnIntegerHRepresentations, ()) {
+  const int d = *rc::gen::inRange(2, 6);
+  const int m = *rc::gen::inRange(d + 1, (d <= 3 ? 14 : 10) + 1);
+  const auto entries = *rc::gen::container<std::vector<int>>(m * (d + 1), rc::gen::inRange(-3, 4));
+  Eigen::MatrixXd A(m, d);
+  Eigen::VectorXd b(m);
+  for (int i = 0; i < m; ++i) {
+    for (int c = 0; c < d; ++c) A(i, c) = entries[i * (d + 1) + c];
+    b(i) = std::abs(entries[i * (d + 1) + d]);  // 0 is inside: never empty
+    if (A.row(i).isZero()) A(i, i % d) = 1;    // no zero rows
+  }
+  const HPolytope P(A, b);
+  std::vector<std::string> names = {"dd", "dd_exact"};
+  if (Registered("cdd_exact")) names.push_back("cdd_exact");
+  std::vector<Conversion> results;
+  RC_LOG() << "A =\n" << A << "\nb = " << b.transpose() << "\n";
+  for (const std::string& name : names) {
+    results.push_back(ToVRepresentation(P, *MakeBackend(name)));
+    RC_ASSERT(results.back().succeeded());
+    const ::testing::AssertionResult correct = testing::IsCorrectVRepresentation(P, results.back(), 8, 20);
+    RC_LOG() << name << ": " << correct.message() << "\n";
+    RC_ASSERT(static_cast<bool>(correct));
+  }
+  for (std::size_t i = 1; i < results.size(); ++i) {
+    RC_LOG() << names[0] << " vs " << names[i];
+    RC_ASSERT(results[i].status == results[0].status);
+    RC_ASSERT(testing::SameColumnSet(results[i].v_rep->vertices(), results[0].v_rep->vertices(), 1e-9));
+    RC_ASSERT(testing::SameColumnSet(results[i].v_rep->rays(), results[0].v_rep->rays(), 1e-9));
+    RC_ASSERT(testing::SameFacets(*results[i].h_rep, *results[0].h_rep, 1e-9));
+  }
+}
+
+}  // namespace
+}  // namespace actpoly
