@@ -34,16 +34,17 @@ double MedianMicroseconds(const actpoly::ConversionBackend& backend, const actpo
 
 int main() {
   const actpoly::HPolytope leg = actpoly::testing::MakeLegCone(4);
-  std::printf("Leg force polytope: torque box of a 3-DOF leg (|tau| <= 50/100/100 N m) through J^-T,\n"
-              "intersected with the inner 4-sided friction pyramid (mu = 0.8): %d inequalities in R^3.\n\n",
-              leg.num_inequalities());
+  std::printf(
+      "Leg force polytope: torque box of a 3-DOF leg (|tau| <= 50/100/100 N m) through J^-T,\n"
+      "intersected with the inner 4-sided friction pyramid (mu = 0.8): %d inequalities in R^3.\n\n",
+      leg.num_inequalities());
 
   // The reference: exact rational arithmetic, then an oracle that shares no
   // code with any backend (every triple of rows solved by brute force).
   const actpoly::Conversion reference = actpoly::ToVRepresentation(leg, *actpoly::MakeBackend("dd_exact"));
   const Eigen::MatrixXd brute_force = actpoly::testing::BruteForceVertices3(leg, 1e-7);
-  const bool reference_ok = reference.succeeded() &&
-                            actpoly::testing::SameColumnSet(reference.v_rep->vertices(), brute_force, 1e-7);
+  const bool reference_ok =
+      reference.succeeded() && actpoly::testing::SameColumnSet(reference.v_rep->vertices(), brute_force, 1e-7);
   std::printf("reference dd_exact: %d vertices, %d facets; brute-force vertex enumeration agrees: %s\n\n",
               reference.v_rep->num_vertices(), reference.h_rep->num_inequalities(), reference_ok ? "yes" : "NO");
 

@@ -4,11 +4,11 @@
 #include <string>
 #include <vector>
 
-#include "actpoly/backends/internal/factories.h"
 #include "actpoly/backends/internal/canonical_form.h"
+#include "actpoly/backends/internal/factories.h"
+#include "actpoly/backends/internal/rational.h"
 #include "actpoly/geometry/tolerances.h"
 #include "double_description.h"
-#include "actpoly/backends/internal/rational.h"
 
 namespace actpoly::internal {
 namespace {
@@ -18,7 +18,7 @@ namespace {
 struct ConeProblem {
   int m = 0;
   int D = 0;
-  std::vector<double> rows;        // m × D, row-major, unit rows
+  std::vector<double> rows;  // m × D, row-major, unit rows
   // m × D, row-major, of the unscaled data: built only for an exact run.
   std::function<std::vector<double>()> exact_rows;
 };
@@ -91,7 +91,8 @@ RowSets RaySetsOfRows(const DdOutput<T>& out, int m) {
   for (int r = 0; r < out.num_rays(); ++r) {
     const std::uint64_t* zero = &out.zero_sets[static_cast<std::size_t>(r) * out.words];
     for (int i = 0; i < m; ++i) {
-      if ((zero[i / 64] >> (i % 64)) & 1) sets.bits[static_cast<std::size_t>(i) * sets.words + r / 64] |= std::uint64_t{1} << (r % 64);
+      if ((zero[i / 64] >> (i % 64)) & 1)
+        sets.bits[static_cast<std::size_t>(i) * sets.words + r / 64] |= std::uint64_t{1} << (r % 64);
     }
   }
   return sets;

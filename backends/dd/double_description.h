@@ -1,13 +1,13 @@
 #pragma once
 
+#include <gmpxx.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <gmpxx.h>
 
 /** @file
  * The double-description method (Motzkin; Fukuda & Prodon 1996) for the
@@ -69,10 +69,10 @@ struct DdArithmetic<mpq_class> {
 template <typename T>
 struct DdOutput {
   bool ok = false;
-  std::string message;  ///< why it failed, when !ok
-  int dimension = 0;    ///< D
-  int words = 0;        ///< 64-bit words per zero set
-  std::vector<T> rays;  ///< num_rays() × D, row-major
+  std::string message;                   ///< why it failed, when !ok
+  int dimension = 0;                     ///< D
+  int words = 0;                         ///< 64-bit words per zero set
+  std::vector<T> rays;                   ///< num_rays() × D, row-major
   std::vector<std::uint64_t> zero_sets;  ///< num_rays() × words
   int num_rays() const { return dimension == 0 ? 0 : static_cast<int>(rays.size()) / dimension; }
 };

@@ -1,5 +1,7 @@
 #include "actpoly/backends/backend.h"
 
+#include <Eigen/QR>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <chrono>
 #include <iomanip>
@@ -7,21 +9,17 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/QR>
-#include <Eigen/SVD>
-
-#include "actpoly/geometry/affine_hull.h"
-#include "actpoly/geometry/tolerances.h"
 #include "actpoly/backends/internal/canonical_form.h"
+#include "actpoly/geometry/affine_hull.h"
+#include "actpoly/geometry/demand.h"
+#include "actpoly/geometry/tolerances.h"
 
 namespace actpoly {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double SecondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // Largest violation of A x ≤ b, C x = d by the points (A r ≤ 0, C r = 0 by
 // the rays); rays are unit and their violation is scaled to `scale`.
@@ -191,6 +189,7 @@ void ConversionBackend::FillHRepresentation(const VPolytope& P, Conversion& out)
     NormaliseRows(core.first, core.second, rows, kRelativeRankTolerance);
     if (core.form && static_cast<Eigen::Index>(rows.size()) == core.first.rows()) {
       form = std::move(*core.form);
+      ACTPOLY_DEMAND(form.incidence.num_facets() == static_cast<int>(form.facet_rows.size()));
     } else {
       form = internal::Canonicalise(core.first, core.second, Z, Rz, tol);
     }
@@ -353,6 +352,7 @@ void ConversionBackend::FillVRepresentation(const HPolytope& P, Conversion& out)
     }
     if (!implicit_equality) {
       form = core_form ? std::move(*core_form) : internal::Canonicalise(A_y, b_z, Py, Ry, tol);
+      ACTPOLY_DEMAND(form.incidence.num_facets() == static_cast<int>(form.facet_rows.size()));
     } else {
       lower_dimensional = true;
       const AffineHull hull_y = ComputeAffineHull(VPolytope(Py, Ry), kRelativeRankTolerance);
@@ -396,8 +396,8 @@ void ConversionBackend::FillVRepresentation(const HPolytope& P, Conversion& out)
     d = hull_x.d;
   }
   out.h_rep = HPolytope(P.A()(facet_rows, Eigen::all), P.b()(facet_rows), C, d);
-  out.incidence = WithLines(std::move(form.incidence), static_cast<int>(form.ray_columns.size()),
-                            static_cast<int>(2 * lines));
+  out.incidence =
+      WithLines(std::move(form.incidence), static_cast<int>(form.ray_columns.size()), static_cast<int>(2 * lines));
   out.status = out.v_rep->num_rays() > 0 ? ConversionStatus::kUnbounded : ConversionStatus::kOk;
 
   const double violation = MaxViolation(P, out.v_rep->vertices(), out.v_rep->rays(), scale);

@@ -14,13 +14,13 @@ namespace {
 class BitRows {
  public:
   BitRows(int rows, int bits) : words_((bits + 63) / 64), data_(static_cast<std::size_t>(rows) * words_, 0) {}
-  void Set(int row, int bit) { data_[static_cast<std::size_t>(row) * words_ + bit / 64] |= std::uint64_t{1} << (bit % 64); }
+  void Set(int row, int bit) {
+    data_[static_cast<std::size_t>(row) * words_ + bit / 64] |= std::uint64_t{1} << (bit % 64);
+  }
   bool Test(int row, int bit) const {
     return (data_[static_cast<std::size_t>(row) * words_ + bit / 64] >> (bit % 64)) & 1;
   }
-  bool Equal(int a, int b) const {
-    return std::equal(Row(a), Row(a) + words_, Row(b));
-  }
+  bool Equal(int a, int b) const { return std::equal(Row(a), Row(a) + words_, Row(b)); }
   int Count(int row) const {
     int count = 0;
     for (int w = 0; w < words_; ++w) count += std::popcount(Row(row)[w]);
@@ -110,8 +110,8 @@ CanonicalForm Canonicalise(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, c
       span.Add(h.data());
     }
     if (span.rank() != k) continue;
-    const bool duplicate = std::any_of(form.facet_rows.begin(), form.facet_rows.end(),
-                                       [&](int f) { return on_row.Equal(f, i); });
+    const bool duplicate =
+        std::any_of(form.facet_rows.begin(), form.facet_rows.end(), [&](int f) { return on_row.Equal(f, i); });
     if (!duplicate) form.facet_rows.push_back(i);
   }
   const int F = static_cast<int>(form.facet_rows.size());

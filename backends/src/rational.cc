@@ -12,7 +12,8 @@ mpq_class Rationalise(double x) {
   long long p = static_cast<long long>(std::floor(x)), q = 1;
   double remainder = x - std::floor(x);
   for (int iteration = 0; iteration < 64; ++iteration) {
-    if (std::abs(x - static_cast<double>(p) / static_cast<double>(q)) <= allowed) return mpq_class(mpz_class(static_cast<long>(p)), mpz_class(static_cast<long>(q)));
+    if (std::abs(x - static_cast<double>(p) / static_cast<double>(q)) <= allowed)
+      return mpq_class(mpz_class(static_cast<long>(p)), mpz_class(static_cast<long>(q)));
     if (remainder == 0.0) break;
     const double inverse = 1.0 / remainder;
     const double a = std::floor(inverse);

@@ -6,10 +6,10 @@
 //
 //   build/bench/actpoly_bench --benchmark_format=json
 
+#include <benchmark/benchmark.h>
+
 #include <map>
 #include <string>
-
-#include <benchmark/benchmark.h>
 
 #include "actpoly/backends/backend.h"
 #include "cases.h"

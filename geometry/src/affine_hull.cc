@@ -1,9 +1,8 @@
 #include "actpoly/geometry/affine_hull.h"
 
+#include <Eigen/SVD>
 #include <stdexcept>
 #include <vector>
-
-#include <Eigen/SVD>
 
 #include "actpoly/geometry/internal/validation.h"
 #include "actpoly/geometry/tolerances.h"

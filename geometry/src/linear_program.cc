@@ -51,7 +51,8 @@ class Tableau {
       // it, the largest pivot (small pivots are what ruins a dense tableau).
       double bound = std::numeric_limits<double>::infinity();
       for (Eigen::Index i = 0; i < rows; ++i) {
-        if (T_(i, entering) > kPivotTolerance) bound = std::min(bound, (std::max(rhs(i), 0.0) + feasibility_tol_) / T_(i, entering));
+        if (T_(i, entering) > kPivotTolerance)
+          bound = std::min(bound, (std::max(rhs(i), 0.0) + feasibility_tol_) / T_(i, entering));
       }
       if (bound == std::numeric_limits<double>::infinity()) return LpStatus::kUnbounded;
       Eigen::Index leaving = -1;

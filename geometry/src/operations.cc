@@ -98,8 +98,7 @@ Eigen::VectorXd Stack(const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
 }  // namespace
 
 HPolytope CartesianProduct(const HPolytope& P, const HPolytope& Q) {
-  return HPolytope(BlockDiagonal(P.A(), Q.A()), Stack(P.b(), Q.b()), BlockDiagonal(P.C(), Q.C()),
-                   Stack(P.d(), Q.d()));
+  return HPolytope(BlockDiagonal(P.A(), Q.A()), Stack(P.b(), Q.b()), BlockDiagonal(P.C(), Q.C()), Stack(P.d(), Q.d()));
 }
 
 VPolytope CartesianProduct(const VPolytope& P, const VPolytope& Q) {

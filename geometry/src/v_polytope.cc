@@ -31,9 +31,7 @@ VPolytope::VPolytope(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const Ei
   }
 }
 
-VPolytope VPolytope::MakeEmpty(int ambient_dimension) {
-  return VPolytope(Eigen::MatrixXd(ambient_dimension, 0));
-}
+VPolytope VPolytope::MakeEmpty(int ambient_dimension) { return VPolytope(Eigen::MatrixXd(ambient_dimension, 0)); }
 
 bool VPolytope::DoContains(const Eigen::Ref<const Eigen::VectorXd>& x, double tol) const {
   if (vertices_.cols() == 0) return false;

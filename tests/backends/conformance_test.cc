@@ -2,10 +2,10 @@
 // (issue 2 item 11); the expected counts come from the constructions in
 // tests/support/cases.cc, never from a backend.
 
+#include <gtest/gtest.h>
+
 #include <string>
 #include <tuple>
-
-#include <gtest/gtest.h>
 
 #include "actpoly/backends/backend.h"
 #include "cases.h"

@@ -3,12 +3,12 @@
 // Run with a fixed seed in CI: RC_PARAMS="seed=…" (scripts/test sets it);
 // a failure prints the seed and the shrunk case.
 
-#include <random>
-#include <string>
-
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
+
+#include <random>
+#include <string>
 
 #include "actpoly/backends/backend.h"
 #include "cases.h"
@@ -140,7 +140,7 @@ RC_GTEST_PROP(ConversionPropertyTest, ExactBackendsAgreeOnIntegerHRepresentation
   for (int i = 0; i < m; ++i) {
     for (int c = 0; c < d; ++c) A(i, c) = entries[i * (d + 1) + c];
     b(i) = std::abs(entries[i * (d + 1) + d]);  // 0 is inside: never empty
-    if (A.row(i).isZero()) A(i, i % d) = 1;    // no zero rows
+    if (A.row(i).isZero()) A(i, i % d) = 1;     // no zero rows
   }
   const HPolytope P(A, b);
   std::vector<std::string> names = {"dd", "dd_exact"};

@@ -1,7 +1,7 @@
+#include <gtest/gtest.h>
+
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "actpoly/backends/backend.h"
 #include "actpoly/backends/internal/factories.h"
@@ -46,7 +46,7 @@ TEST(DdBackendTest, ExactRunRecoversIntegerRowsAfterNormalisation) {
     Eigen::MatrixXd expected(2, 3);
     expected << 0, 3, 0, 0, 0, 1;
     EXPECT_TRUE(testing::SameColumnSet(result.v_rep->vertices(), expected, 0.0)) << name << "\n"
-                                                                                  << result.v_rep->vertices();
+                                                                                 << result.v_rep->vertices();
   }
 }
 

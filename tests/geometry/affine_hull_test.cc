@@ -1,8 +1,8 @@
 #include "actpoly/geometry/affine_hull.h"
 
-#include <stdexcept>
-
 #include <gtest/gtest.h>
+
+#include <stdexcept>
 
 #include "actpoly/geometry/tolerances.h"
 

@@ -1,10 +1,10 @@
 #include "actpoly/geometry/h_polytope.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-
-#include <gtest/gtest.h>
 
 namespace actpoly {
 namespace {

@@ -1,9 +1,9 @@
 #include "actpoly/geometry/linear_program.h"
 
+#include <gtest/gtest.h>
+
 #include <random>
 #include <stdexcept>
-
-#include <gtest/gtest.h>
 
 #include "actpoly/geometry/tolerances.h"
 
@@ -29,9 +29,9 @@ TEST(LinearProgramTest, HandlesFreeVariablesNegativeRightHandSidesAndEqualities)
   // max −x  s.t. x ≥ 2 (−x ≤ −2), y free, x + y = 5  →  x = 2, y = 3.
   Eigen::MatrixXd A(1, 2);
   A << -1, 0;
-  const LinearProgramResult lp = SolveLinearProgram(Eigen::Vector2d(-1, 0), A, Eigen::VectorXd::Constant(1, -2),
-                                                    Eigen::RowVector2d(1, 1), Eigen::VectorXd::Constant(1, 5),
-                                                    kRelativeLpTolerance);
+  const LinearProgramResult lp =
+      SolveLinearProgram(Eigen::Vector2d(-1, 0), A, Eigen::VectorXd::Constant(1, -2), Eigen::RowVector2d(1, 1),
+                         Eigen::VectorXd::Constant(1, 5), kRelativeLpTolerance);
   ASSERT_EQ(lp.status, LpStatus::kOptimal);
   EXPECT_TRUE(lp.x.isApprox(Eigen::Vector2d(2, 3), 1e-9));
 }
@@ -82,8 +82,8 @@ TEST(LinearProgramTest, MatchesTheBestVertexOnRandomBoxes) {
 }
 
 TEST(LinearProgramTest, RejectsBadSizesAndNonFiniteEntries) {
-  EXPECT_THROW((void)SolveLinearProgram(Eigen::Vector2d(1, 0), Eigen::MatrixXd::Identity(3, 3),
-                                        Eigen::Vector3d::Ones(), kNoC, kNoD, 1e-9),
+  EXPECT_THROW((void)SolveLinearProgram(Eigen::Vector2d(1, 0), Eigen::MatrixXd::Identity(3, 3), Eigen::Vector3d::Ones(),
+                                        kNoC, kNoD, 1e-9),
                std::invalid_argument);
   EXPECT_THROW((void)SolveLinearProgram(Eigen::Vector2d(std::nan(""), 0), Eigen::MatrixXd::Identity(2, 2),
                                         Eigen::Vector2d::Ones(), kNoC, kNoD, 1e-9),

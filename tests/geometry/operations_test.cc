@@ -1,8 +1,8 @@
 #include "actpoly/geometry/operations.h"
 
-#include <stdexcept>
-
 #include <gtest/gtest.h>
+
+#include <stdexcept>
 
 namespace actpoly {
 namespace {

@@ -1,9 +1,9 @@
 #include "actpoly/geometry/v_polytope.h"
 
+#include <gtest/gtest.h>
+
 #include <limits>
 #include <stdexcept>
-
-#include <gtest/gtest.h>
 
 namespace actpoly {
 namespace {

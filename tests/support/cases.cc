@@ -1,10 +1,9 @@
 #include "cases.h"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <numbers>
 #include <random>
-
-#include <Eigen/LU>
 
 namespace actpoly::testing {
 namespace {
@@ -155,8 +154,9 @@ std::vector<ConformanceCase> ConformanceCases() {
     Eigen::MatrixXd V(d, 2 * d);
     V << Eigen::MatrixXd::Identity(d, d), -Eigen::MatrixXd::Identity(d, d);
     cases.push_back(VCase("cross_polytope_v", VPolytope(V), 2 * d, 0, 1 << d, d));
-    cases.push_back(HCase("cross_polytope_h", HPolytope(CubeVertices(d, 1.0).transpose(), Eigen::VectorXd::Ones(1 << d)),
-                          2 * d, 0, 1 << d, d));
+    cases.push_back(HCase("cross_polytope_h",
+                          HPolytope(CubeVertices(d, 1.0).transpose(), Eigen::VectorXd::Ones(1 << d)), 2 * d, 0, 1 << d,
+                          d));
   }
   {
     // A zonotope of 4 generators in general position in R³:
@@ -195,8 +195,8 @@ std::vector<ConformanceCase> ConformanceCases() {
     cases.push_back(VCase("square_in_r3_v", VPolytope(V), 4, 0, 4, 2));
     Eigen::MatrixXd A(4, 3);
     A << 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0;
-    cases.push_back(HCase("square_in_r3_h", HPolytope(A, Eigen::VectorXd::Ones(4), Eigen::RowVector3d::UnitZ(),
-                                                      Eigen::VectorXd::Zero(1)),
+    cases.push_back(HCase("square_in_r3_h",
+                          HPolytope(A, Eigen::VectorXd::Ones(4), Eigen::RowVector3d::UnitZ(), Eigen::VectorXd::Zero(1)),
                           4, 0, 4, 2));
     // The same square cut out by a pair of opposite inequalities instead.
     Eigen::MatrixXd A2(6, 3);
@@ -238,8 +238,8 @@ std::vector<ConformanceCase> ConformanceCases() {
   }
   {
     // A sliver [0, 1]² × [0, 10⁻⁶]: still full-dimensional.
-    cases.push_back(HCase("thin_sliver_h", HPolytope::MakeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 1, 1e-6)),
-                          8, 0, 6, 3));
+    cases.push_back(
+        HCase("thin_sliver_h", HPolytope::MakeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 1, 1e-6)), 8, 0, 6, 3));
     Eigen::MatrixXd V = (CubeVertices(3, 0.5).array() + 0.5).matrix();
     V.row(2) *= 1e-6;
     cases.push_back(VCase("thin_sliver_v", VPolytope(V), 8, 0, 6, 3));

@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <ostream>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "actpoly/geometry/h_polytope.h"
 #include "actpoly/geometry/v_polytope.h"

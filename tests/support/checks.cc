@@ -1,9 +1,8 @@
 #include "checks.h"
 
+#include <Eigen/LU>
 #include <random>
 #include <sstream>
-
-#include <Eigen/LU>
 
 #include "actpoly/geometry/tolerances.h"
 
@@ -81,8 +80,8 @@ double Support(const HPolytope& P, const Eigen::VectorXd& u) {
     for (const int j : on_vertices) homogeneous.col(column++) << scale, V.vertices().col(j);
     for (const int j : on_rays) homogeneous.col(column++) << 0.0, scale * V.rays().col(j);
     if (Rank(homogeneous, scale) != set_dim) {
-      return ::testing::AssertionFailure() << "facet " << f << " holds generators of rank "
-                                           << Rank(homogeneous, scale) << ", not " << set_dim;
+      return ::testing::AssertionFailure()
+             << "facet " << f << " holds generators of rank " << Rank(homogeneous, scale) << ", not " << set_dim;
     }
   }
   // Tightness: a vertex of a pointed set is cut out by its tight rows and

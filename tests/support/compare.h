@@ -15,7 +15,8 @@ bool SameColumnSet(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y, double to
 
 /** Whether two convex sets are the same set: their support functions agree
  * (both unbounded, or within tol) in `directions` seeded random directions. */
-bool SameSupport(const ConvexSet& P, const ConvexSet& Q, int directions, unsigned seed, double tol);  // tol relative to max(1, |h|)
+bool SameSupport(const ConvexSet& P, const ConvexSet& Q, int directions, unsigned seed,
+                 double tol);  // tol relative to max(1, |h|)
 
 /** Whether two irredundant H-reps have the same rows [aᵀ b] as a set and the
  * same number of equalities. */

@@ -1,12 +1,11 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "actpoly/backends/conversion.h"
 #include "actpoly/backends/internal/canonical_form.h"
@@ -56,9 +55,9 @@ class ConversionBackend {
    * the base class removes them. */
   struct CoreResult {
     ConversionStatus status = ConversionStatus::kOk;  ///< kOk, kEmpty, kNumericalFailure or kUnsupported
-    Eigen::MatrixXd first;   ///< DoFacets: rows A (m × k); DoGenerators: points (k × n)
-    Eigen::VectorXd second;  ///< DoFacets: b (m)
-    Eigen::MatrixXd rays;    ///< DoGenerators: rays (k × r)
+    Eigen::MatrixXd first;                            ///< DoFacets: rows A (m × k); DoGenerators: points (k × n)
+    Eigen::VectorXd second;                           ///< DoFacets: b (m)
+    Eigen::MatrixXd rays;                             ///< DoGenerators: rays (k × r)
     bool exact_fallback = false;
     std::string message;
     /** Optional: a core that knows the irredundant form and incidence of

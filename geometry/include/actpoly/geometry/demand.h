@@ -11,9 +11,9 @@ namespace actpoly::internal {
 [[noreturn]] void DemandFailed(const char* condition, const char* file, int line);
 }  // namespace actpoly::internal
 
-#define ACTPOLY_DEMAND(condition)                                          \
-  do {                                                                     \
-    if (!(condition)) {                                                    \
-      ::actpoly::internal::DemandFailed(#condition, __FILE__, __LINE__);   \
-    }                                                                      \
+#define ACTPOLY_DEMAND(condition)                                        \
+  do {                                                                   \
+    if (!(condition)) {                                                  \
+      ::actpoly::internal::DemandFailed(#condition, __FILE__, __LINE__); \
+    }                                                                    \
   } while (false)

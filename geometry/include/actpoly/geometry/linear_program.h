@@ -6,9 +6,9 @@ namespace actpoly {
 
 /** How a linear program ended. */
 enum class LpStatus {
-  kOptimal,     ///< x is a maximiser
-  kInfeasible,  ///< no x satisfies the constraints (within tolerance)
-  kUnbounded,   ///< cᵀx is unbounded above on the feasible set
+  kOptimal,         ///< x is a maximiser
+  kInfeasible,      ///< no x satisfies the constraints (within tolerance)
+  kUnbounded,       ///< cᵀx is unbounded above on the feasible set
   kIterationLimit,  ///< rounding kept the simplex from terminating; no answer
 };
 

@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <type_traits>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "actpoly/backends/conversion.h"
 

@@ -1,8 +1,8 @@
 #pragma once
 
-#include <vector>
-
 #include <gmpxx.h>
+
+#include <vector>
 
 namespace actpoly::internal {
 

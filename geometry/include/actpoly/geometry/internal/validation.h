@@ -1,9 +1,8 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <string_view>
-
-#include <Eigen/Core>
 
 /** @file
  * Argument checks shared by the modules. Each throws std::invalid_argument
