@@ -1,6 +1,7 @@
 #include <bit>
 #include <cstdint>
 #include <functional>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -105,6 +106,7 @@ RowSets RaySetsOfRows(const DdOutput<T>& out, int m) {
 // the generators and its rays the facets). No rank test is needed.
 std::vector<int> MaximalRows(const RowSets& sets, int m, int first) {
   std::vector<int> kept;
+  kept.reserve(m);
   const int W = sets.words;
   std::vector<int> counts(m);
   for (int i = 0; i < m; ++i) counts[i] = sets.Count(i);
@@ -253,14 +255,17 @@ class DdBackend final : public ConversionBackend {
     std::vector<int> generator_index(Y.cols());
     for (std::size_t j = 0; j < points.size(); ++j) generator_index[points[j]] = static_cast<int>(j);
     for (std::size_t j = 0; j < rays.size(); ++j) generator_index[rays[j]] = static_cast<int>(j);
-    for (std::size_t j = 0; j < points.size(); ++j) form.vertex_columns.push_back(static_cast<int>(j));
-    for (std::size_t j = 0; j < rays.size(); ++j) form.ray_columns.push_back(static_cast<int>(j));
+    form.vertex_columns.resize(points.size());
+    form.ray_columns.resize(rays.size());
+    std::iota(form.vertex_columns.begin(), form.vertex_columns.end(), 0);
+    std::iota(form.ray_columns.begin(), form.ray_columns.end(), 0);
     for (int row = 1; row < cone.m; ++row) {
       if (sets.Count(row) == static_cast<int>(Y.cols())) return result;  // an implicit equality: no form
     }
     const std::vector<int> facets = MaximalRows(sets, cone.m, 1);
     form.incidence.facet_vertices.reserve(facets.size());
     form.incidence.facet_rays.reserve(facets.size());
+    form.facet_rows.reserve(facets.size());
     for (const int row : facets) {
       form.facet_rows.push_back(row - 1);
       std::vector<int>& on_points = form.incidence.facet_vertices.emplace_back();
