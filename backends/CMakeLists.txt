@@ -36,6 +36,16 @@ if(ACTPOLY_WITH_CDD)
   list(APPEND registry_backends actpoly::backend_cdd)
 endif()
 
+if(ACTPOLY_WITH_QHULL)
+  find_package(Qhull CONFIG REQUIRED)
+  add_library(actpoly_backend_qhull qhull/qhull_backend.cc)
+  add_library(actpoly::backend_qhull ALIAS actpoly_backend_qhull)
+  target_link_libraries(actpoly_backend_qhull PUBLIC actpoly::backend_interface PRIVATE Qhull::qhull_r)
+  actpoly_target_warnings(actpoly_backend_qhull)
+  list(APPEND registry_definitions ACTPOLY_HAVE_QHULL)
+  list(APPEND registry_backends actpoly::backend_qhull)
+endif()
+
 # The registry: MakeBackend(name), KnownBackends().
 add_library(actpoly_backends src/registry.cc)
 add_library(actpoly::backends ALIAS actpoly_backends)

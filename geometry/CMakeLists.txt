@@ -3,6 +3,7 @@ add_library(actpoly_geometry
   src/convex_set.cc
   src/demand.cc
   src/h_polytope.cc
+  src/interior.cc
   src/linear_program.cc
   src/operations.cc
   src/v_polytope.cc

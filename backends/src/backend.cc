@@ -12,6 +12,7 @@
 #include "actpoly/backends/internal/canonical_form.h"
 #include "actpoly/geometry/affine_hull.h"
 #include "actpoly/geometry/demand.h"
+#include "actpoly/geometry/interior.h"
 #include "actpoly/geometry/tolerances.h"
 
 namespace actpoly {
@@ -238,6 +239,11 @@ void ConversionBackend::FillVRepresentation(const HPolytope& P, Conversion& out)
   }
   const double scale = std::max(DataScale(P.b()), DataScale(P.d()));
   const double tol = kRelativeIncidenceTolerance * scale;
+  if (!capabilities_.unbounded && !P.IsEmpty() && !P.IsBounded()) {
+    out.status = ConversionStatus::kUnsupported;
+    out.diagnostics.message = name_ + " handles bounded sets only, and this one is unbounded";
+    return;
+  }
 
   // The core sees a pointed, full-column-rank system A_y y ≤ b_y. Usually
   // that is P itself; equalities and lines are reduced away first:
@@ -306,6 +312,30 @@ void ConversionBackend::FillVRepresentation(const HPolytope& P, Conversion& out)
   const Eigen::MatrixXd& A_y = reduce ? A_reduced : P.A();
   const Eigen::VectorXd& b_z = reduce ? b_reduced : P.b();
   const Eigen::Index core_dimension = A_y.cols();
+  if (capabilities_.needs_interior_point && core_dimension > 0) {
+    // No interior: re-enter with the implicit equalities as equalities.
+    const HPolytope pointed(A_y, b_z);
+    const InscribedBall ball = LargestInscribedBall(pointed);
+    if (ball.status == LpStatus::kOptimal && ball.radius < -tol) {
+      SetEmpty(out, dim);
+      return;
+    }
+    const std::vector<int> implicit =
+        ball.status == LpStatus::kOptimal && ball.radius <= tol ? ImplicitEqualities(pointed, tol) : std::vector<int>();
+    if (!implicit.empty()) {
+      std::vector<bool> is_implicit(P.num_inequalities(), false);
+      for (const int i : implicit) is_implicit[reduce ? rows[i] : i] = true;
+      std::vector<int> inequalities;
+      std::vector<int> equalities;
+      for (int i = 0; i < P.num_inequalities(); ++i) (is_implicit[i] ? equalities : inequalities).push_back(i);
+      Eigen::MatrixXd C(P.num_equalities() + static_cast<Eigen::Index>(equalities.size()), dim);
+      C << P.C(), P.A()(equalities, Eigen::all);
+      Eigen::VectorXd d(C.rows());
+      d << P.d(), P.b()(equalities);
+      FillVRepresentation(HPolytope(P.A()(inequalities, Eigen::all), P.b()(inequalities), C, d), out);
+      return;
+    }
+  }
   Eigen::MatrixXd Py;
   Eigen::MatrixXd Ry;
   std::optional<internal::CanonicalForm> core_form;

@@ -23,6 +23,9 @@ const std::vector<RegistryEntry>& Registry() {
 #endif
       {"dd", [] { return internal::MakeDdBackend({}); }},
       {"dd_exact", [] { return internal::MakeDdBackend({.exact_only = true}); }},
+#ifdef ACTPOLY_HAVE_QHULL
+      {"qhull", [] { return internal::MakeQhullBackend(); }},
+#endif
   };
   return entries;
 }

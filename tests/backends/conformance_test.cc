@@ -22,6 +22,12 @@ TEST_P(ConformanceTest, ConvertsToTheKnownIrredundantResult) {
   const auto& [backend_name, c] = GetParam();
   const std::unique_ptr<ConversionBackend> backend = MakeBackend(backend_name);
   const Conversion result = c.h_input ? ToVRepresentation(c.h, *backend) : ToHRepresentation(c.v, *backend);
+  if (c.rays > 0 && !backend->capabilities().unbounded) {
+    // A backend that cannot do unbounded sets must say so, not guess.
+    EXPECT_EQ(result.status, ConversionStatus::kUnsupported);
+    EXPECT_FALSE(result.diagnostics.message.empty());
+    return;
+  }
   ASSERT_TRUE(result.succeeded()) << ToString(result.status) << ": " << result.diagnostics.message;
   EXPECT_TRUE(result.diagnostics.verified);
   EXPECT_EQ(result.diagnostics.backend, backend_name);

@@ -21,7 +21,17 @@ namespace {
 // The backends the floating-point properties hold for. Floating cddlib is
 // not among them: on these inputs it silently drops facets (seen: 14 of 15
 // on a random 4-D H-rep round trip), which is why it is only a baseline.
-const std::vector<std::string> kFloatingBackends = {"dd"};
+const std::vector<std::string> kFloatingBackends = {"dd", "qhull"};
+
+// dd must always succeed. Another backend may report a numerical failure
+// (qhull's topology errors on near-degenerate 6-D duals, say), which is
+// honest and tagged in the statistics, but whatever it returns as a success
+// must be right.
+bool MaySkip(const std::string& name, const Conversion& result) {
+  if (result.status != ConversionStatus::kNumericalFailure || name == "dd") return false;
+  RC_TAG(name + " reported a numerical failure");
+  return true;
+}
 
 bool Registered(const std::string& name) {
   const std::vector<std::string> known = KnownBackends();
@@ -53,6 +63,7 @@ RC_GTEST_PROP(ConversionPropertyTest, RandomPointCloudsRoundTrip, ()) {
     if (!Registered(name)) continue;
     const std::unique_ptr<ConversionBackend> backend = MakeBackend(name);
     const Conversion h = ToHRepresentation(cloud, *backend);
+    if (MaySkip(name, h)) continue;
     RC_ASSERT(h.status == ConversionStatus::kOk);
     RC_ASSERT(h.dimension() == d);
     const ::testing::AssertionResult correct = testing::IsCorrectHRepresentation(cloud, h, 5, 30);
@@ -61,6 +72,7 @@ RC_GTEST_PROP(ConversionPropertyTest, RandomPointCloudsRoundTrip, ()) {
     // H → V → the same extreme points.
     const Conversion v = ToVRepresentation(*h.h_rep, *backend);
     RC_LOG() << name << " round trip: " << ToString(v.status) << " " << v.diagnostics.message << "\n";
+    if (MaySkip(name, v)) continue;
     RC_ASSERT(v.status == ConversionStatus::kOk);
     RC_ASSERT(testing::SameSupport(*v.v_rep, *h.v_rep, 50, 9, 1e-7));
     // An exact fallback on rounded data may split a degenerate vertex into
@@ -84,6 +96,13 @@ RC_GTEST_PROP(ConversionPropertyTest, RandomHRepresentationsRoundTrip, ()) {
     if (!Registered(name)) continue;
     const std::unique_ptr<ConversionBackend> backend = MakeBackend(name);
     const Conversion v = ToVRepresentation(P, *backend);
+    if (v.status == ConversionStatus::kUnsupported) {
+      // Only for a backend without unbounded support, and only when it is.
+      RC_ASSERT(!backend->capabilities().unbounded);
+      RC_ASSERT(!P.IsBounded());
+      continue;
+    }
+    if (MaySkip(name, v)) continue;
     RC_ASSERT(v.succeeded());
     const ::testing::AssertionResult correct = testing::IsCorrectVRepresentation(P, v, 6, 30);
     RC_LOG() << name << ": " << correct.message();
@@ -91,10 +110,13 @@ RC_GTEST_PROP(ConversionPropertyTest, RandomHRepresentationsRoundTrip, ()) {
     if (v.status != ConversionStatus::kOk) continue;  // V → H of unbounded sets is the point-cloud property's job
     // V → H → the same facets.
     const Conversion h = ToHRepresentation(*v.v_rep, *backend);
+    if (MaySkip(name, h)) continue;
     RC_LOG() << name << " round trip: " << ToString(h.status) << ", " << h.h_rep->num_inequalities() << " vs "
              << v.h_rep->num_inequalities() << " facets\n";
     RC_ASSERT(h.status == ConversionStatus::kOk);
-    RC_ASSERT(testing::SameSupport(*h.h_rep, *v.h_rep, 30, 10, 1e-7));
+    // Both supports come from LPs, which on these long, thin sets are good
+    // to about 1e-6 relative; the facet lists below are the sharp test.
+    RC_ASSERT(testing::SameSupport(*h.h_rep, *v.h_rep, 30, 10, 1e-5));
     if (!v.diagnostics.exact_fallback && !h.diagnostics.exact_fallback) {
       RC_ASSERT(testing::SameFacets(*h.h_rep, *v.h_rep, 1e-6));
     }

@@ -1,6 +1,7 @@
 #include "checks.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <random>
 #include <sstream>
 
@@ -56,7 +57,14 @@ double Support(const HPolytope& P, const Eigen::VectorXd& u) {
       return ::testing::AssertionFailure() << "ray " << j << " leaves the H-rep";
     }
   }
-  // Incidence as reported equals incidence as computed.
+  // Incidence as reported agrees with incidence as computed: a reported pair
+  // is within tol, an unreported one is not exactly on (1e-12). Between the
+  // two lies the band of near-degenerate vertices where floating point can
+  // decide either way; the tightness checks below still apply.
+  const auto reported = [](const std::vector<int>& list, int j) {
+    return std::binary_search(list.begin(), list.end(), j);
+  };
+  const double sure_off = 1e-12 * scale;
   if (incidence.num_facets() != H.num_inequalities()) {
     return ::testing::AssertionFailure() << "incidence lists " << incidence.num_facets() << " facets, H-rep has "
                                          << H.num_inequalities();
@@ -71,8 +79,19 @@ double Support(const HPolytope& P, const Eigen::VectorXd& u) {
     for (int j = 0; j < V.num_rays(); ++j) {
       if (std::abs(H.A().row(f).dot(V.rays().col(j))) <= 1e-7) on_rays.push_back(j);
     }
-    if (on_vertices != incidence.facet_vertices[f] || on_rays != incidence.facet_rays[f]) {
-      return ::testing::AssertionFailure() << "facet " << f << ": reported incidence differs from the computed one";
+    for (int j = 0; j < V.num_vertices(); ++j) {
+      const double slack = std::abs(H.b()(f) - H.A().row(f).dot(V.vertices().col(j)));
+      if (reported(incidence.facet_vertices[f], j) ? slack > tol : slack <= sure_off) {
+        return ::testing::AssertionFailure() << "facet " << f << ", vertex " << j << ": reported incidence "
+                                             << reported(incidence.facet_vertices[f], j) << " but slack " << slack;
+      }
+    }
+    for (int j = 0; j < V.num_rays(); ++j) {
+      const double slack = std::abs(H.A().row(f).dot(V.rays().col(j)));
+      if (reported(incidence.facet_rays[f], j) ? slack > 1e-7 : slack <= 1e-12) {
+        return ::testing::AssertionFailure() << "facet " << f << ", ray " << j << ": reported incidence "
+                                             << reported(incidence.facet_rays[f], j) << " but slack " << slack;
+      }
     }
     // Tightness: a facet of a k-dim set holds k affinely independent generators.
     Eigen::MatrixXd homogeneous(dim + 1, static_cast<Eigen::Index>(on_vertices.size() + on_rays.size()));

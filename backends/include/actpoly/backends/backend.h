@@ -16,6 +16,9 @@ namespace actpoly {
 struct BackendCapabilities {
   bool unbounded = true;   ///< handles rays and unbounded H-reps
   bool exact = false;      ///< exact rational arithmetic on exact inputs
+  /** The core's H→V needs an interior point: the base class first moves
+   * implicit equalities (found by LP) into the equalities. */
+  bool needs_interior_point = false;
   int max_dimension = -1;  ///< largest ambient dimension handled, −1 for any
 };
 

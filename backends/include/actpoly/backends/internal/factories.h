@@ -25,4 +25,8 @@ std::unique_ptr<ConversionBackend> MakeDdBackend(const DdOptions& options);
 /** cddlib 0.94 (Debian): floating point ("cdd") or GMP rational ("cdd_exact"). */
 std::unique_ptr<ConversionBackend> MakeCddBackend(bool exact);
 
+/** qhull (Debian libqhull-r): facets with qhull's default merging; H→V by
+ * polarity about an interior point. Bounded sets only. */
+std::unique_ptr<ConversionBackend> MakeQhullBackend();
+
 }  // namespace actpoly::internal

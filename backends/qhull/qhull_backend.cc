@@ -1,0 +1,135 @@
+#include <cstdio>
+#include <string>
+#include <vector>
+
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
+
+#include "actpoly/backends/internal/factories.h"
+#include "actpoly/geometry/interior.h"
+#include "actpoly/geometry/tolerances.h"
+
+namespace actpoly::internal {
+namespace {
+
+// The facets { x : nᵀx + offset ≤ 0 } of conv(points) (k × n, full-
+// dimensional, k ≥ 2) from qhull with its default options: facets merged
+// into true (non-simplicial) ones, no QbB scaling. Reentrant: one qhT per call.
+bool QhullFacets(const Eigen::MatrixXd& points, Eigen::MatrixXd& normals, Eigen::VectorXd& offsets,
+                 std::string& message) {
+  const int dim = static_cast<int>(points.rows());
+  std::vector<coordT> coordinates(points.data(), points.data() + points.size());  // column-major = point-major
+  FILE* errors = std::tmpfile();
+  qhT qh_storage;
+  qhT* qh = &qh_storage;
+  qh_zero(qh, errors);
+  char options[] = "qhull";
+  const int exit_code =
+      qh_new_qhull(qh, dim, static_cast<int>(points.cols()), coordinates.data(), False, options, nullptr, errors);
+  bool ok = exit_code == 0;
+  if (ok) {
+    std::vector<facetT*> facets;
+    facetT* facet;
+    FORALLfacets { facets.push_back(facet); }
+    normals.resize(static_cast<Eigen::Index>(facets.size()), dim);
+    offsets.resize(static_cast<Eigen::Index>(facets.size()));
+    for (std::size_t f = 0; f < facets.size(); ++f) {
+      for (int c = 0; c < dim; ++c) normals(static_cast<Eigen::Index>(f), c) = facets[f]->normal[c];
+      offsets(static_cast<Eigen::Index>(f)) = facets[f]->offset;
+    }
+  } else if (errors != nullptr) {
+    std::rewind(errors);
+    char line[256] = {0};
+    if (std::fgets(line, sizeof(line), errors) != nullptr) message = line;
+    message = "qhull exit code " + std::to_string(exit_code) + ": " + message;
+  }
+  qh_freeqhull(qh, !qh_ALL);
+  int still_long = 0;
+  int total_long = 0;
+  qh_memfreeshort(qh, &still_long, &total_long);
+  if (errors != nullptr) std::fclose(errors);
+  return ok;
+}
+
+class QhullBackend final : public ConversionBackend {
+ public:
+  QhullBackend() : ConversionBackend("qhull", {.unbounded = false, .exact = false, .needs_interior_point = true}) {}
+
+ protected:
+  CoreResult DoFacets(const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays) const final {
+    CoreResult result;
+    if (rays.cols() > 0) {
+      result.status = ConversionStatus::kUnsupported;
+      result.message = "qhull does not take rays";
+      return result;
+    }
+    if (points.rows() == 1) {  // qhull starts at 2-D; a segment's facets are its ends
+      result.first = Eigen::Vector2d(1.0, -1.0);
+      result.second = Eigen::Vector2d(points.maxCoeff(), -points.minCoeff());
+      return result;
+    }
+    Eigen::MatrixXd normals;
+    Eigen::VectorXd offsets;
+    if (!QhullFacets(points, normals, offsets, result.message)) {
+      result.status = ConversionStatus::kNumericalFailure;
+      return result;
+    }
+    result.first = normals;
+    result.second = -offsets;
+    return result;
+  }
+
+  CoreResult DoGenerators(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const final {
+    // Polarity about an interior point c (the centre of the largest inscribed
+    // ball): { aᵢᵀx ≤ bᵢ } is bounded with c inside iff the dual points
+    // qᵢ = aᵢ/(bᵢ − aᵢᵀc) have c's origin inside their hull, and every dual
+    // facet nᵀq + offset ≤ 0 is a vertex c − n/offset.
+    CoreResult result;
+    const Eigen::Index k = A.cols();
+    const InscribedBall ball = LargestInscribedBall(HPolytope(A, b));
+    const double tol = kRelativeIncidenceTolerance * DataScale(b);
+    if (ball.status == LpStatus::kOptimal && ball.radius < -tol) {
+      result.status = ConversionStatus::kEmpty;
+      return result;
+    }
+    if (ball.status != LpStatus::kOptimal || ball.radius <= tol) {
+      result.status = ConversionStatus::kUnsupported;
+      result.message = "qhull needs an interior point; the set is lower-dimensional";
+      return result;
+    }
+    const Eigen::VectorXd& centre = ball.centre;
+    const Eigen::VectorXd slack = b - A * centre;
+    const Eigen::MatrixXd dual = (A.array().colwise() / slack.array()).matrix().transpose();
+    if (k == 1) {
+      if (dual.maxCoeff() <= 0.0 || dual.minCoeff() >= 0.0) {
+        result.status = ConversionStatus::kUnsupported;
+        result.message = "the set is unbounded";
+        return result;
+      }
+      result.first = Eigen::RowVector2d(centre(0) + 1.0 / dual.maxCoeff(), centre(0) + 1.0 / dual.minCoeff());
+      return result;
+    }
+    Eigen::MatrixXd normals;
+    Eigen::VectorXd offsets;
+    if (!QhullFacets(dual, normals, offsets, result.message)) {
+      result.status = ConversionStatus::kNumericalFailure;
+      return result;
+    }
+    if ((offsets.array() >= 0.0).any()) {
+      result.status = ConversionStatus::kUnsupported;
+      result.message = "the set is unbounded; qhull's halfspace intersection needs a bounded one";
+      return result;
+    }
+    result.first = (-(normals.array().colwise() / offsets.array())).matrix().transpose();
+    result.first.colwise() += centre;
+    result.rays.resize(k, 0);
+    return result;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ConversionBackend> MakeQhullBackend() { return std::make_unique<QhullBackend>(); }
+
+}  // namespace actpoly::internal
