@@ -28,7 +28,7 @@ def main(path):
     for run in data["benchmarks"]:
         if run.get("aggregate_name", "median") != "median":
             continue
-        name = run.get("run_name", run["name"])
+        name = run.get("run_name", run["name"]).replace("/iterations:1", "")
         case, backend = name.rsplit("/", 1)
         seconds = run["real_time"] * UNITS[run["time_unit"]]
         cases.setdefault(case, {})[backend] = (seconds, run)
@@ -36,10 +36,10 @@ def main(path):
     print(f"Machine: {context['num_cpus']} CPUs at {context['mhz_per_cpu']} MHz, "
           f"load average {', '.join(f'{x:.2f}' for x in context.get('load_avg', []))}; "
           f"{context['date']}.\n")
-    for case, backends in cases.items():
+    for case, backends in sorted(cases.items()):
         baseline = backends.get("dd", (None,))[0]
         print(f"### {case}\n")
-        print("| backend | median | ratio to dd | vertices | facets | correct | exact fallback |")
+        print("| backend | median | time / dd time | vertices | facets | correct | exact fallback |")
         print("| --- | ---: | ---: | ---: | ---: | :---: | :---: |")
         for backend, (seconds, run) in sorted(backends.items(), key=lambda item: item[1][0]):
             ratio = f"{seconds / baseline:.1f}×" if baseline else "—"
