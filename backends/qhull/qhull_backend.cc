@@ -13,45 +13,6 @@ extern "C" {
 namespace actpoly::internal {
 namespace {
 
-// The facets { x : nᵀx + offset ≤ 0 } of conv(points) (k × n, full-
-// dimensional, k ≥ 2) from qhull with its default options: facets merged
-// into true (non-simplicial) ones, no QbB scaling. Reentrant: one qhT per call.
-bool QhullFacets(const Eigen::MatrixXd& points, Eigen::MatrixXd& normals, Eigen::VectorXd& offsets,
-                 std::string& message) {
-  const int dim = static_cast<int>(points.rows());
-  std::vector<coordT> coordinates(points.data(), points.data() + points.size());  // column-major = point-major
-  FILE* errors = std::tmpfile();
-  qhT qh_storage;
-  qhT* qh = &qh_storage;
-  qh_zero(qh, errors);
-  char options[] = "qhull";
-  const int exit_code =
-      qh_new_qhull(qh, dim, static_cast<int>(points.cols()), coordinates.data(), False, options, nullptr, errors);
-  bool ok = exit_code == 0;
-  if (ok) {
-    std::vector<facetT*> facets;
-    facetT* facet;
-    FORALLfacets { facets.push_back(facet); }
-    normals.resize(static_cast<Eigen::Index>(facets.size()), dim);
-    offsets.resize(static_cast<Eigen::Index>(facets.size()));
-    for (std::size_t f = 0; f < facets.size(); ++f) {
-      for (int c = 0; c < dim; ++c) normals(static_cast<Eigen::Index>(f), c) = facets[f]->normal[c];
-      offsets(static_cast<Eigen::Index>(f)) = facets[f]->offset;
-    }
-  } else if (errors != nullptr) {
-    std::rewind(errors);
-    char line[256] = {0};
-    if (std::fgets(line, sizeof(line), errors) != nullptr) message = line;
-    message = "qhull exit code " + std::to_string(exit_code) + ": " + message;
-  }
-  qh_freeqhull(qh, !qh_ALL);
-  int still_long = 0;
-  int total_long = 0;
-  qh_memfreeshort(qh, &still_long, &total_long);
-  if (errors != nullptr) std::fclose(errors);
-  return ok;
-}
-
 class QhullBackend final : public ConversionBackend {
  public:
   QhullBackend() : ConversionBackend("qhull", {.unbounded = false, .exact = false, .needs_interior_point = true}) {}
@@ -69,13 +30,8 @@ class QhullBackend final : public ConversionBackend {
       result.second = Eigen::Vector2d(points.maxCoeff(), -points.minCoeff());
       return result;
     }
-    Eigen::MatrixXd normals;
     Eigen::VectorXd offsets;
-    if (!QhullFacets(points, normals, offsets, result.message)) {
-      result.status = ConversionStatus::kNumericalFailure;
-      return result;
-    }
-    result.first = normals;
+    if (!QhullFacets(points, result.first, offsets, result)) return result;
     result.second = -offsets;
     return result;
   }
@@ -112,10 +68,7 @@ class QhullBackend final : public ConversionBackend {
     }
     Eigen::MatrixXd normals;
     Eigen::VectorXd offsets;
-    if (!QhullFacets(dual, normals, offsets, result.message)) {
-      result.status = ConversionStatus::kNumericalFailure;
-      return result;
-    }
+    if (!QhullFacets(dual, normals, offsets, result)) return result;
     if ((offsets.array() >= 0.0).any()) {
       result.status = ConversionStatus::kUnsupported;
       result.message = "the set is unbounded; qhull's halfspace intersection needs a bounded one";
@@ -125,6 +78,49 @@ class QhullBackend final : public ConversionBackend {
     result.first.colwise() += centre;
     result.rays.resize(k, 0);
     return result;
+  }
+
+ private:
+  // The facets { x : nᵀx + offset ≤ 0 } of conv(points) (k × n, full-
+  // dimensional, k ≥ 2) from qhull with its default options: facets merged
+  // into true (non-simplicial) ones, no QbB scaling. Reentrant: one qhT per call.
+  // On failure, sets result's status and message and returns false.
+  static bool QhullFacets(const Eigen::MatrixXd& points, Eigen::MatrixXd& normals, Eigen::VectorXd& offsets,
+                          CoreResult& result) {
+    std::string& message = result.message;
+    const int dim = static_cast<int>(points.rows());
+    std::vector<coordT> coordinates(points.data(), points.data() + points.size());  // column-major = point-major
+    FILE* errors = std::tmpfile();
+    qhT qh_storage;
+    qhT* qh = &qh_storage;
+    qh_zero(qh, errors);
+    char options[] = "qhull";
+    const int exit_code =
+        qh_new_qhull(qh, dim, static_cast<int>(points.cols()), coordinates.data(), False, options, nullptr, errors);
+    bool ok = exit_code == 0;
+    if (ok) {
+      std::vector<facetT*> facets;
+      facetT* facet;
+      FORALLfacets { facets.push_back(facet); }
+      normals.resize(static_cast<Eigen::Index>(facets.size()), dim);
+      offsets.resize(static_cast<Eigen::Index>(facets.size()));
+      for (std::size_t f = 0; f < facets.size(); ++f) {
+        for (int c = 0; c < dim; ++c) normals(static_cast<Eigen::Index>(f), c) = facets[f]->normal[c];
+        offsets(static_cast<Eigen::Index>(f)) = facets[f]->offset;
+      }
+    } else if (errors != nullptr) {
+      std::rewind(errors);
+      char line[256] = {0};
+      if (std::fgets(line, sizeof(line), errors) != nullptr) message = line;
+      message = "qhull exit code " + std::to_string(exit_code) + ": " + message;
+    }
+    qh_freeqhull(qh, !qh_ALL);
+    int still_long = 0;
+    int total_long = 0;
+    qh_memfreeshort(qh, &still_long, &total_long);
+    if (errors != nullptr) std::fclose(errors);
+    if (!ok) result.status = ConversionStatus::kNumericalFailure;
+    return ok;
   }
 };
 

@@ -123,6 +123,30 @@ RC_GTEST_PROP(ConversionPropertyTest, RandomHRepresentationsRoundTrip, ()) {
   }
 }
 
+// dd, dd_exact and cdd_exact on one exact input: each result correct by
+// DESIGN.md §5, and all of them equal to the last bit.
+template <typename Input, typename Convert, typename Check>
+void RequireExactAgreement(const Input& input, Convert convert, Check check) {
+  std::vector<std::string> names = {"dd", "dd_exact"};
+  if (Registered("cdd_exact")) names.push_back("cdd_exact");
+  std::vector<Conversion> results;
+  for (const std::string& name : names) {
+    results.push_back(convert(input, *MakeBackend(name)));
+    RC_ASSERT(results.back().succeeded());
+    const ::testing::AssertionResult correct = check(input, results.back());
+    RC_LOG() << name << ": " << correct.message() << "\n";
+    RC_ASSERT(static_cast<bool>(correct));
+  }
+  for (std::size_t i = 1; i < results.size(); ++i) {
+    RC_LOG() << names[0] << " vs " << names[i];
+    RC_ASSERT(results[i].status == results[0].status);
+    RC_ASSERT(results[i].dimension() == results[0].dimension());
+    RC_ASSERT(testing::SameColumnSet(results[i].v_rep->vertices(), results[0].v_rep->vertices(), 1e-9));
+    RC_ASSERT(testing::SameColumnSet(results[i].v_rep->rays(), results[0].v_rep->rays(), 1e-9));
+    RC_ASSERT(testing::SameFacets(*results[i].h_rep, *results[0].h_rep, 1e-9));
+  }
+}
+
 RC_GTEST_PROP(ConversionPropertyTest, ExactBackendsAgreeOnIntegerInputs, ()) {
   // Small integer points: duplicates, coplanar and collinear subsets and
   // lower-dimensional clouds are common, which is the point.
@@ -133,24 +157,10 @@ RC_GTEST_PROP(ConversionPropertyTest, ExactBackendsAgreeOnIntegerInputs, ()) {
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < d; ++i) V(i, j) = coordinates[j * d + i];
   }
-  const VPolytope cloud(V);
-  std::vector<std::string> names = {"dd", "dd_exact"};
-  if (Registered("cdd_exact")) names.push_back("cdd_exact");
-  std::vector<Conversion> results;
   RC_LOG() << "V =\n" << V << "\n";
-  for (const std::string& name : names) {
-    results.push_back(ToHRepresentation(cloud, *MakeBackend(name)));
-    RC_ASSERT(results.back().succeeded());
-    const ::testing::AssertionResult correct = testing::IsCorrectHRepresentation(cloud, results.back(), 7, 20);
-    RC_LOG() << name << ": " << correct.message() << "\n";
-    RC_ASSERT(static_cast<bool>(correct));
-  }
-  for (std::size_t i = 1; i < results.size(); ++i) {
-    RC_LOG() << names[0] << " vs " << names[i];
-    RC_ASSERT(results[i].dimension() == results[0].dimension());
-    RC_ASSERT(testing::SameColumnSet(results[i].v_rep->vertices(), results[0].v_rep->vertices(), 1e-9));
-    RC_ASSERT(testing::SameFacets(*results[i].h_rep, *results[0].h_rep, 1e-9));
-  }
+  RequireExactAgreement(
+      VPolytope(V), [](const VPolytope& P, const ConversionBackend& backend) { return ToHRepresentation(P, backend); },
+      [](const VPolytope& P, const Conversion& result) { return testing::IsCorrectHRepresentation(P, result, 7, 20); });
 }
 
 RC_GTEST_PROP(ConversionPropertyTest, ExactBackendsAgreeOnIntegerHRepresentations, ()) {
@@ -164,25 +174,11 @@ RC_GTEST_PROP(ConversionPropertyTest, ExactBackendsAgreeOnIntegerHRepresentation
     b(i) = std::abs(entries[i * (d + 1) + d]);  // 0 is inside: never empty
     if (A.row(i).isZero()) A(i, i % d) = 1;     // no zero rows
   }
-  const HPolytope P(A, b);
-  std::vector<std::string> names = {"dd", "dd_exact"};
-  if (Registered("cdd_exact")) names.push_back("cdd_exact");
-  std::vector<Conversion> results;
   RC_LOG() << "A =\n" << A << "\nb = " << b.transpose() << "\n";
-  for (const std::string& name : names) {
-    results.push_back(ToVRepresentation(P, *MakeBackend(name)));
-    RC_ASSERT(results.back().succeeded());
-    const ::testing::AssertionResult correct = testing::IsCorrectVRepresentation(P, results.back(), 8, 20);
-    RC_LOG() << name << ": " << correct.message() << "\n";
-    RC_ASSERT(static_cast<bool>(correct));
-  }
-  for (std::size_t i = 1; i < results.size(); ++i) {
-    RC_LOG() << names[0] << " vs " << names[i];
-    RC_ASSERT(results[i].status == results[0].status);
-    RC_ASSERT(testing::SameColumnSet(results[i].v_rep->vertices(), results[0].v_rep->vertices(), 1e-9));
-    RC_ASSERT(testing::SameColumnSet(results[i].v_rep->rays(), results[0].v_rep->rays(), 1e-9));
-    RC_ASSERT(testing::SameFacets(*results[i].h_rep, *results[0].h_rep, 1e-9));
-  }
+  RequireExactAgreement(
+      HPolytope(A, b),
+      [](const HPolytope& P, const ConversionBackend& backend) { return ToVRepresentation(P, backend); },
+      [](const HPolytope& P, const Conversion& result) { return testing::IsCorrectVRepresentation(P, result, 8, 20); });
 }
 
 }  // namespace
