@@ -405,7 +405,13 @@ void ConversionBackend::FillVRepresentation(const HPolytope& P, Conversion& out)
   }
 
   // Back to x: points x0 + N Q y, rays N Q r, and the lines ± N L.
-  Eigen::MatrixXd vertices = Py(Eigen::all, form.vertex_columns);
+  // A core that returns its form lists every generator it returns, in order.
+  const auto all_of = [](const std::vector<int>& columns, Eigen::Index n) {
+    return static_cast<Eigen::Index>(columns.size()) == n &&
+           (columns.empty() || columns.back() == static_cast<int>(n) - 1);
+  };
+  Eigen::MatrixXd vertices =
+      all_of(form.vertex_columns, Py.cols()) ? std::move(Py) : Eigen::MatrixXd(Py(Eigen::all, form.vertex_columns));
   const Eigen::Index lines = L.cols();
   Eigen::MatrixXd rays(dim, static_cast<Eigen::Index>(form.ray_columns.size()) + 2 * lines);
   if (reduce) {
@@ -413,11 +419,13 @@ void ConversionBackend::FillVRepresentation(const HPolytope& P, Conversion& out)
     vertices = (NQ * vertices).colwise() + x0;
     rays << NQ * Ry(Eigen::all, form.ray_columns), N * L, -N * L;
     for (int& f : form.facet_rows) f = rows[f];
+  } else if (all_of(form.ray_columns, Ry.cols())) {
+    rays = std::move(Ry);
   } else {
     rays = Ry(Eigen::all, form.ray_columns);
   }
   const std::vector<int>& facet_rows = form.facet_rows;
-  out.v_rep = VPolytope(vertices, NormaliseColumns(rays));
+  out.v_rep = VPolytope(vertices, rays);
   Eigen::MatrixXd C(0, dim);
   Eigen::VectorXd d(0);
   if (lower_dimensional) {
