@@ -169,8 +169,11 @@ void ConversionBackend::FillHRepresentation(const VPolytope& P, Conversion& out)
   // which its affine hull projects one-to-one (so that exact data stay
   // exact); a facet aᵀz ≤ β there holds on the hull as it is.
   const std::vector<int> coordinates = full ? std::vector<int>() : PivotCoordinates(hull.basis);
-  const Eigen::MatrixXd Z = full ? P.vertices() : Eigen::MatrixXd(P.vertices()(coordinates, Eigen::all));
-  const Eigen::MatrixXd Rz = full ? P.rays() : NormaliseColumns(P.rays()(coordinates, Eigen::all));
+  const Eigen::MatrixXd projected_points =
+      full ? Eigen::MatrixXd() : Eigen::MatrixXd(P.vertices()(coordinates, Eigen::all));
+  const Eigen::MatrixXd projected_rays = full ? Eigen::MatrixXd() : NormaliseColumns(P.rays()(coordinates, Eigen::all));
+  const Eigen::MatrixXd& Z = full ? P.vertices() : projected_points;
+  const Eigen::MatrixXd& Rz = full ? P.rays() : projected_rays;
 
   Eigen::MatrixXd A_x(0, dim);
   Eigen::VectorXd b_x(0);
