@@ -1,8 +1,8 @@
 // Conversion benchmarks, each registered once per backend with the backend's
 // name as the last path element, so that every run carries its baselines
-// (cdd, cdd_exact) beside dd. Counters: the output size and `correct`, which
-// is 1 when the result matches the exact reference (cdd_exact, or the
-// construction) and 0 otherwise.
+// (cdd, cdd_exact, qhull) beside dd. Counters: the output size, whether an
+// exact fallback ran, and `correct`, which is 1 when the result matches the
+// exact reference (cdd_exact, or the construction) and 0 otherwise.
 //
 //   build/bench/actpoly_bench --benchmark_format=json
 
@@ -75,6 +75,26 @@ void VToHSphere6D(benchmark::State& state, const std::string& backend_name, int 
   SetCounters(state, result, result.succeeded() && result.v_rep->num_vertices() == n && SameResult(result, reference));
 }
 
+// The slow generic route to an actuation wrench polytope: V→H of all 8^legs
+// vertex sums (a zonotope in R⁶). Correct means the facet normals are exactly
+// those of the zonotope formula (tests/support/cases.h), counted and matched.
+void VToHWrenchSums(benchmark::State& state, const std::string& backend_name, int legs) {
+  const std::unique_ptr<ConversionBackend> backend = MakeBackend(backend_name);
+  Eigen::MatrixXd generators;
+  const VPolytope sums(testing::WrenchSums(legs, 7, &generators));
+  Conversion result;
+  for (auto _ : state) {
+    result = ToHRepresentation(sums, *backend);
+    benchmark::DoNotOptimize(result);
+  }
+  const Eigen::MatrixXd normals = testing::ZonotopeFacetNormals(generators);
+  bool correct = result.succeeded() && result.h_rep->num_inequalities() == normals.cols();
+  for (Eigen::Index i = 0; correct && i < result.h_rep->num_inequalities(); ++i) {
+    correct = (normals.transpose() * result.h_rep->A().row(i).transpose()).maxCoeff() > 1.0 - 1e-9;
+  }
+  SetCounters(state, result, correct);
+}
+
 int RegisterAll() {
   for (const std::string& name : KnownBackends()) {
     const bool slow = name.ends_with("_exact");
@@ -85,6 +105,17 @@ int RegisterAll() {
                                              VToHSphere6D, name, n);
       b->Unit(benchmark::kMillisecond);
       if (slow) b->Iterations(1);
+    }
+    // Exact backends on these rounded sums compute the exact hull of the
+    // rounding, with tens of thousands of sliver facets (dd_exact: 46 912
+    // facets in 107 s for 3 legs; cdd_exact: over 2 minutes), so only the
+    // floating ones run here.
+    if (slow) continue;
+    for (const int legs : {3, 4}) {
+      auto* b = benchmark::RegisterBenchmark(("BM_VToH_WrenchSums/" + std::to_string(legs) + "/" + name).c_str(),
+                                             VToHWrenchSums, name, legs);
+      b->Unit(benchmark::kMillisecond);
+      if (legs == 4) b->Iterations(1);
     }
   }
   return 0;

@@ -108,3 +108,30 @@ TEST(DdBackendTest, IsSafeToCallFromTwoThreadsAtOnce) {
 
 }  // namespace
 }  // namespace actpoly
+
+namespace actpoly {
+namespace {
+
+// The generic route to a 3-leg actuation wrench polytope (512 vertex sums in
+// R⁶) must find exactly the zonotope's facets: floating cddlib returns 172 of
+// the 222 here with status ok, which is what this guards dd and qhull against.
+TEST(WrenchSumsTest, MatchTheZonotopeFormula) {
+  Eigen::MatrixXd generators;
+  const VPolytope sums(testing::WrenchSums(3, 7, &generators));
+  const Eigen::MatrixXd normals = testing::ZonotopeFacetNormals(generators);
+  ASSERT_EQ(normals.cols(), 222);
+  for (const char* name : {"dd", "qhull"}) {
+    const std::vector<std::string> known = KnownBackends();
+    if (std::find(known.begin(), known.end(), name) == known.end()) continue;
+    const Conversion result = ToHRepresentation(sums, *MakeBackend(name));
+    ASSERT_EQ(result.status, ConversionStatus::kOk) << name;
+    EXPECT_EQ(result.h_rep->num_inequalities(), normals.cols()) << name;
+    for (int i = 0; i < result.h_rep->num_inequalities(); ++i) {
+      EXPECT_GT((normals.transpose() * result.h_rep->A().row(i).transpose()).maxCoeff(), 1.0 - 1e-9) << name;
+    }
+    EXPECT_TRUE(testing::IsCorrectHRepresentation(sums, result, 3, 20)) << name;
+  }
+}
+
+}  // namespace
+}  // namespace actpoly

@@ -128,6 +128,69 @@ Eigen::MatrixXd ZonotopeSums(const Eigen::MatrixXd& generators) {
   return V;
 }
 
+Eigen::MatrixXd WrenchSums(int legs, unsigned seed, Eigen::MatrixXd* generators) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  std::uniform_real_distribution<double> entry(-0.35, 0.35);
+  std::uniform_real_distribution<double> torque(80.0, 120.0);
+  const double x[4] = {0.35, 0.35, -0.35, -0.35};
+  const double y[4] = {0.2, -0.2, 0.2, -0.2};
+  Eigen::MatrixXd G_all(6, 3 * legs);
+  for (int leg = 0; leg < legs; ++leg) {
+    const Eigen::Vector3d p(x[leg] + jitter(rng), y[leg] + jitter(rng), -0.5 + jitter(rng));
+    Eigen::Matrix3d J;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) J(i, j) = entry(rng) + (i == j ? 0.3 : 0.0);
+    }
+    // The force parallelepiped { f : |Jᵀ f| ≤ τ } has the generators
+    // J⁻ᵀ τ_j e_j; the wrench map G = [I; [p]×] takes them to R⁶.
+    const Eigen::Matrix3d force_generators =
+        J.transpose().inverse() * Eigen::Vector3d(torque(rng), torque(rng), torque(rng)).asDiagonal();
+    Eigen::Matrix<double, 6, 3> G;
+    G.topRows(3).setIdentity();
+    G.bottomRows(3) << 0, -p.z(), p.y(), p.z(), 0, -p.x(), -p.y(), p.x(), 0;
+    G_all.middleCols(3 * leg, 3) = G * force_generators;
+  }
+  if (generators != nullptr) *generators = G_all;
+  return ZonotopeSums(G_all);
+}
+
+Eigen::MatrixXd ZonotopeFacetNormals(const Eigen::MatrixXd& generators) {
+  const int n = static_cast<int>(generators.cols());
+  std::vector<Eigen::VectorXd> normals;
+  std::vector<int> subset(5);
+  // All 5-subsets in lexicographic order.
+  for (int i = 0; i < 5; ++i) subset[i] = i;
+  while (true) {
+    Eigen::MatrixXd S(6, 5);
+    for (int i = 0; i < 5; ++i) S.col(i) = generators.col(subset[i]).normalized();
+    // The generalised cross product: the cofactors of [S | e_k].
+    Eigen::VectorXd u(6);
+    for (int k = 0; k < 6; ++k) {
+      Eigen::Matrix<double, 6, 6> M;
+      M << S, Eigen::VectorXd::Unit(6, k);
+      u(k) = M.determinant();
+    }
+    if (u.norm() > 1e-9) {
+      u.normalize();
+      bool parallel = false;
+      for (const Eigen::VectorXd& v : normals) parallel |= (u - v).norm() < 1e-10 || (u + v).norm() < 1e-10;
+      if (!parallel) normals.push_back(u);
+    }
+    int i = 4;
+    while (i >= 0 && subset[i] == n - 5 + i) --i;
+    if (i < 0) break;
+    ++subset[i];
+    for (int j = i + 1; j < 5; ++j) subset[j] = subset[j - 1] + 1;
+  }
+  Eigen::MatrixXd both(6, 2 * static_cast<Eigen::Index>(normals.size()));
+  for (std::size_t j = 0; j < normals.size(); ++j) {
+    both.col(static_cast<Eigen::Index>(2 * j)) = normals[j];
+    both.col(static_cast<Eigen::Index>(2 * j + 1)) = -normals[j];
+  }
+  return both;
+}
+
 void PrintTo(const ConformanceCase& c, std::ostream* os) { *os << c.name; }
 
 std::vector<ConformanceCase> ConformanceCases() {

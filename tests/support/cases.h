@@ -35,6 +35,20 @@ Eigen::MatrixXd SpherePoints(int dimension, int n, unsigned seed);
  * its non-extreme points. */
 Eigen::MatrixXd ZonotopeSums(const Eigen::MatrixXd& generators);
 
+/** The 6-D wrench sums Σ_i G_i v_i over all vertex combinations of `legs`
+ * (3 or 4) leg force parallelepipeds of a quadruped (DESIGN.md §1): feet near
+ * (±0.35, ±0.2, −0.5) m, torque limits of order 100 N·m, Jacobian entries of
+ * order 0.3 m, seeded; 8^legs points, the V-rep of the zonotope
+ * Σ_i G_i P_i with its non-extreme points. `generators` receives the
+ * zonotope's 3·legs generators (centred at 0). */
+Eigen::MatrixXd WrenchSums(int legs, unsigned seed, Eigen::MatrixXd* generators);
+
+/** The facet normals of the zonotope with these generators (columns, in
+ * R⁶), by the formula: every 5-subset of rank 5 gives a normal through the
+ * generalised cross product, parallel ones merged, and both signs kept
+ * (Althoff et al. 2010). An oracle independent of every backend. */
+Eigen::MatrixXd ZonotopeFacetNormals(const Eigen::MatrixXd& generators);
+
 /** One conformance case: an input in one representation and the counts of
  * the irredundant result, known from the construction. */
 struct ConformanceCase {
