@@ -26,19 +26,19 @@ void NormaliseRows(std::string_view name, Eigen::MatrixXd& M, Eigen::VectorXd& r
 
 }  // namespace
 
-HPolytope::HPolytope(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b)
-    : HPolytope(A, b, Eigen::MatrixXd(0, A.cols()), Eigen::VectorXd(0)) {}
+HPolytope::HPolytope(Eigen::MatrixXd A, Eigen::VectorXd b)
+    : HPolytope(std::move(A), std::move(b), Eigen::MatrixXd(), Eigen::VectorXd()) {}
 
-HPolytope::HPolytope(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b,
-                     const Eigen::Ref<const Eigen::MatrixXd>& C, const Eigen::Ref<const Eigen::VectorXd>& d)
-    : ConvexSet(static_cast<int>(A.cols())), A_(A), b_(b), C_(C), d_(d) {
-  internal::CheckSize("b", b.rows(), b.cols(), A.rows(), 1);
-  internal::CheckSize("C", C.rows(), C.cols(), -1, A.cols());
-  internal::CheckSize("d", d.rows(), d.cols(), C.rows(), 1);
-  internal::CheckFinite("A", A);
-  internal::CheckFinite("b", b);
-  internal::CheckFinite("C", C);
-  internal::CheckFinite("d", d);
+HPolytope::HPolytope(Eigen::MatrixXd A, Eigen::VectorXd b, Eigen::MatrixXd C, Eigen::VectorXd d)
+    : ConvexSet(static_cast<int>(A.cols())), A_(std::move(A)), b_(std::move(b)), C_(std::move(C)), d_(std::move(d)) {
+  if (C_.size() == 0 && C_.rows() == 0) C_.resize(0, A_.cols());  // no equalities
+  internal::CheckSize("b", b_.rows(), b_.cols(), A_.rows(), 1);
+  internal::CheckSize("C", C_.rows(), C_.cols(), -1, A_.cols());
+  internal::CheckSize("d", d_.rows(), d_.cols(), C_.rows(), 1);
+  internal::CheckFinite("A", A_);
+  internal::CheckFinite("b", b_);
+  internal::CheckFinite("C", C_);
+  internal::CheckFinite("d", d_);
   NormaliseRows("A", A_, b_);
   NormaliseRows("C", C_, d_);
 }

@@ -9,15 +9,15 @@
 
 namespace actpoly {
 
-VPolytope::VPolytope(const Eigen::Ref<const Eigen::MatrixXd>& vertices)
-    : VPolytope(vertices, Eigen::MatrixXd(vertices.rows(), 0)) {}
+VPolytope::VPolytope(Eigen::MatrixXd vertices) : VPolytope(std::move(vertices), Eigen::MatrixXd()) {}
 
-VPolytope::VPolytope(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const Eigen::Ref<const Eigen::MatrixXd>& rays)
-    : ConvexSet(static_cast<int>(vertices.rows())), vertices_(vertices), rays_(rays) {
-  internal::CheckSize("rays", rays.rows(), rays.cols(), vertices.rows(), -1);
-  internal::CheckFinite("vertices", vertices);
-  internal::CheckFinite("rays", rays);
-  if (vertices.cols() == 0 && rays.cols() > 0) {
+VPolytope::VPolytope(Eigen::MatrixXd vertices, Eigen::MatrixXd rays)
+    : ConvexSet(static_cast<int>(vertices.rows())), vertices_(std::move(vertices)), rays_(std::move(rays)) {
+  if (rays_.size() == 0 && rays_.rows() == 0) rays_.resize(vertices_.rows(), 0);  // no rays
+  internal::CheckSize("rays", rays_.rows(), rays_.cols(), vertices_.rows(), -1);
+  internal::CheckFinite("vertices", vertices_);
+  internal::CheckFinite("rays", rays_);
+  if (vertices_.cols() == 0 && rays_.cols() > 0) {
     throw std::invalid_argument("rays given without any point: conv(∅) + cone(R) is empty; pass a point such as 0");
   }
   for (Eigen::Index j = 0; j < rays_.cols(); ++j) {

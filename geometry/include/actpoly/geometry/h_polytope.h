@@ -20,15 +20,16 @@ namespace actpoly {
  */
 class HPolytope final : public ConvexSet {
  public:
-  /** { x : A x ≤ b }.
+  /** { x : A x ≤ b }. The matrices are taken by value because they are
+   * stored: pass temporaries (or std::move) and nothing is copied.
    * @throws std::invalid_argument if A has no columns, sizes disagree, an
    * entry is NaN/Inf, or a row of A is zero (the message names the row). */
-  HPolytope(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b);
+  HPolytope(Eigen::MatrixXd A, Eigen::VectorXd b);
 
-  /** { x : A x ≤ b, C x = d }; C must have as many columns as A.
+  /** { x : A x ≤ b, C x = d }; C must have as many columns as A (a 0 × 0 C
+   * means no equalities).
    * @throws std::invalid_argument as above, for C and d too. */
-  HPolytope(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b,
-            const Eigen::Ref<const Eigen::MatrixXd>& C, const Eigen::Ref<const Eigen::VectorXd>& d);
+  HPolytope(Eigen::MatrixXd A, Eigen::VectorXd b, Eigen::MatrixXd C, Eigen::VectorXd d);
 
   /** The axis-aligned box { x : lower ≤ x ≤ upper }.
    * @throws std::invalid_argument if sizes differ, entries are not finite or

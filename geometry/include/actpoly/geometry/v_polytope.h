@@ -17,15 +17,16 @@ namespace actpoly {
  */
 class VPolytope final : public ConvexSet {
  public:
-  /** conv(V). `vertices` is d × n; n = 0 gives the empty set in Rᵈ.
+  /** conv(V). `vertices` is d × n; n = 0 gives the empty set in Rᵈ. Taken
+   * by value because it is stored: pass a temporary and nothing is copied.
    * @throws std::invalid_argument if d = 0 or an entry is NaN/Inf. */
-  explicit VPolytope(const Eigen::Ref<const Eigen::MatrixXd>& vertices);
+  explicit VPolytope(Eigen::MatrixXd vertices);
 
-  /** conv(V) + cone(R).
+  /** conv(V) + cone(R) (a 0 × 0 R means no rays).
    * @throws std::invalid_argument if d = 0, the row counts differ, an entry
    * is NaN/Inf, a ray is zero (named by its column), or there are rays but no
    * points. */
-  VPolytope(const Eigen::Ref<const Eigen::MatrixXd>& vertices, const Eigen::Ref<const Eigen::MatrixXd>& rays);
+  VPolytope(Eigen::MatrixXd vertices, Eigen::MatrixXd rays);
 
   /** The empty set in Rᵈ. */
   static VPolytope MakeEmpty(int ambient_dimension);
