@@ -40,6 +40,8 @@ endif()
 
 add_subdirectory(geometry)
 add_subdirectory(backends)
+add_subdirectory(legs)
+add_subdirectory(wrench)
 add_subdirectory(tests/support)
 add_subdirectory(examples)
 

@@ -14,3 +14,5 @@ endfunction()
 
 add_subdirectory(geometry)
 add_subdirectory(backends)
+add_subdirectory(legs)
+add_subdirectory(wrench)

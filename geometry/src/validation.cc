@@ -27,6 +27,18 @@ void CheckFinite(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>&
   }
 }
 
+void CheckOrdered(std::string_view lower_name, const Eigen::Ref<const Eigen::VectorXd>& lower,
+                  std::string_view upper_name, const Eigen::Ref<const Eigen::VectorXd>& upper) {
+  for (Eigen::Index i = 0; i < lower.size() && i < upper.size(); ++i) {
+    if (!(lower[i] <= upper[i])) {
+      std::ostringstream message;
+      message << lower_name << "[" << i << "] = " << lower[i] << " exceeds " << upper_name << "[" << i
+              << "] = " << upper[i];
+      throw std::invalid_argument(message.str());
+    }
+  }
+}
+
 void CheckSize(std::string_view name, Eigen::Index rows, Eigen::Index cols, Eigen::Index expected_rows,
                Eigen::Index expected_cols) {
   const bool rows_ok = expected_rows < 0 || rows == expected_rows;

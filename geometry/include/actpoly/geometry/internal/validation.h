@@ -19,6 +19,11 @@ void CheckFinite(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>&
 void CheckSize(std::string_view name, Eigen::Index rows, Eigen::Index cols, Eigen::Index expected_rows,
                Eigen::Index expected_cols);
 
+/** @throws std::invalid_argument naming both arguments and the first index i
+ * with lower[i] > upper[i] (or a NaN). */
+void CheckOrdered(std::string_view lower_name, const Eigen::Ref<const Eigen::VectorXd>& lower,
+                  std::string_view upper_name, const Eigen::Ref<const Eigen::VectorXd>& upper);
+
 /** @throws std::invalid_argument unless tol is finite and ≥ 0. */
 void CheckTolerance(std::string_view name, double tol);
 

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+
+#include "actpoly/legs/leg_model.h"
+
+namespace actpoly {
+
+/**
+ * A leg given by the user's functions: the "plug in your own Jacobian" path
+ * (and the one the Python bindings use).
+ *
+ * foot_position(q) returns p_WF (base frame, m); foot_jacobian(q) the 3×n
+ * J_WF = ∂p_WF/∂q; gravity_torques(q), optional, the leg's own gravity
+ * torques g(q) (N·m, zero if not given). Inverse kinematics is numerical: a
+ * Levenberg–Marquardt iteration on ‖p(q) − p_WF‖² projected onto the joint
+ * limits, started from the middle of the joint range (or from `ik_seed` when
+ * one is given); it reports kNotConverged with the residual when it stalls
+ * above 1e-10 m.
+ */
+class CallbackLeg final : public LegModel {
+ public:
+  using Position = std::function<Eigen::Vector3d(const Eigen::VectorXd& q)>;
+  using Jacobian = std::function<Eigen::MatrixXd(const Eigen::VectorXd& q)>;
+  using Torques = std::function<Eigen::VectorXd(const Eigen::VectorXd& q)>;
+
+  /** @throws std::invalid_argument for empty functions or bad limits. */
+  CallbackLeg(std::string name, Position foot_position, Jacobian foot_jacobian, Eigen::VectorXd q_min,
+              Eigen::VectorXd q_max, Eigen::VectorXd tau_min, Eigen::VectorXd tau_max,
+              Torques gravity_torques = nullptr);
+
+  /** Where the numerical IK starts; defaults to the middle of the joint range. */
+  void set_ik_seed(Eigen::VectorXd q);
+
+ protected:
+  /** @throws std::invalid_argument when a callback returns the wrong size or a
+   * non-finite value (naming the callback). */
+  void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const final;
+  IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF) const final;
+
+ private:
+  Position foot_position_;
+  Jacobian foot_jacobian_;
+  Torques gravity_torques_;
+  Eigen::VectorXd ik_seed_;
+};
+
+}  // namespace actpoly

@@ -1,0 +1,93 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+namespace actpoly {
+
+/**
+ * What one leg's kinematics give at a configuration q, in caller storage: the
+ * foot position p_WF, the 3×n linear foot Jacobian J_WF = ∂p_WF/∂q, and the
+ * gravity torques g(q) of the leg's own links (zero when the model has no
+ * masses). All in the base frame W; m, rad, N·m.
+ *
+ * Make one with LegModel::MakeKinematics() and reuse it: LegModel::Compute
+ * writes into it without allocating.
+ */
+struct LegKinematics {
+  Eigen::Vector3d p_WF = Eigen::Vector3d::Zero();
+  Eigen::Matrix<double, 3, Eigen::Dynamic> J_WF;
+  Eigen::VectorXd g;
+};
+
+/** Why inverse kinematics has no answer. */
+enum class IkStatus {
+  kOk,
+  kOutOfReach,          ///< no configuration puts the foot there
+  kOutsideJointLimits,  ///< the documented branch reaches it only outside the joint limits
+  kNotConverged,        ///< a numerical solver stopped before reaching the target
+};
+
+/** The joint angles q with p(q) = p_WF, or why there are none. */
+struct IkResult {
+  IkStatus status = IkStatus::kNotConverged;
+  Eigen::VectorXd q;        ///< the solution when status is kOk (else the best attempt, if any)
+  double residual = 0.0;    ///< ‖p(q) − p_WF‖ in m
+  std::string message;      ///< why it failed, with the numbers
+  bool ok() const { return status == IkStatus::kOk; }
+};
+
+/**
+ * An immutable model of one serial leg with n joints (DESIGN.md §1): joint
+ * limits q_min ≤ q ≤ q_max (rad), joint-torque limits τ_min ≤ τ ≤ τ_max
+ * (N·m), forward kinematics, the linear foot Jacobian, gravity torques and
+ * inverse kinematics.
+ *
+ * Non-virtual public interface: the public methods check sizes and finiteness
+ * and call the protected DoXxx, which concrete models implement. A model is
+ * const after construction and may be shared between threads; per-call state
+ * lives in the caller's LegKinematics.
+ */
+class LegModel {
+ public:
+  virtual ~LegModel() = default;
+
+  const std::string& name() const { return name_; }
+  int num_joints() const { return static_cast<int>(q_min_.size()); }
+  const Eigen::VectorXd& q_min() const { return q_min_; }
+  const Eigen::VectorXd& q_max() const { return q_max_; }
+  const Eigen::VectorXd& tau_min() const { return tau_min_; }
+  const Eigen::VectorXd& tau_max() const { return tau_max_; }
+
+  /** Storage sized for this leg. */
+  LegKinematics MakeKinematics() const;
+
+  /** Fills p_WF, J_WF and g at q.
+   * @throws std::invalid_argument if q has the wrong size or a non-finite entry,
+   * or if out was not made by MakeKinematics() of a leg with n joints. */
+  void Compute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const;
+
+  /** Joint angles within the joint limits that put the foot at p_WF (the
+   * branch a model uses is documented on the model).
+   * @throws std::invalid_argument for a non-finite p_WF. */
+  [[nodiscard]] IkResult InverseKinematics(const Eigen::Vector3d& p_WF) const;
+
+  /** True when q_min ≤ q ≤ q_max entrywise, within tol rad. */
+  bool WithinJointLimits(const Eigen::Ref<const Eigen::VectorXd>& q, double tol = 1e-12) const;
+
+ protected:
+  /** @throws std::invalid_argument naming the argument when the limits have
+   * different sizes, are not finite (joint limits may be ±∞ only if the model
+   * says so), or have a minimum above its maximum. */
+  LegModel(std::string name, Eigen::VectorXd q_min, Eigen::VectorXd q_max, Eigen::VectorXd tau_min,
+           Eigen::VectorXd tau_max);
+
+  virtual void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const = 0;
+  virtual IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF) const = 0;
+
+ private:
+  std::string name_;
+  Eigen::VectorXd q_min_, q_max_, tau_min_, tau_max_;
+};
+
+}  // namespace actpoly

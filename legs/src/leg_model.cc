@@ -1,0 +1,61 @@
+#include "actpoly/legs/leg_model.h"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "actpoly/geometry/internal/validation.h"
+
+namespace actpoly {
+
+LegModel::LegModel(std::string name, Eigen::VectorXd q_min, Eigen::VectorXd q_max, Eigen::VectorXd tau_min,
+                   Eigen::VectorXd tau_max)
+    : name_(std::move(name)),
+      q_min_(std::move(q_min)),
+      q_max_(std::move(q_max)),
+      tau_min_(std::move(tau_min)),
+      tau_max_(std::move(tau_max)) {
+  const Eigen::Index n = q_min_.size();
+  if (n < 1 || q_max_.size() != n || tau_min_.size() != n || tau_max_.size() != n) {
+    std::ostringstream message;
+    message << "leg '" << name_ << "': q_min, q_max, tau_min, tau_max must have one entry per joint (sizes "
+            << q_min_.size() << ", " << q_max_.size() << ", " << tau_min_.size() << ", " << tau_max_.size()
+            << ")";
+    throw std::invalid_argument(message.str());
+  }
+  internal::CheckFinite("tau_min", tau_min_);
+  internal::CheckFinite("tau_max", tau_max_);
+  internal::CheckOrdered("q_min", q_min_, "q_max", q_max_);
+  internal::CheckOrdered("tau_min", tau_min_, "tau_max", tau_max_);
+}
+
+LegKinematics LegModel::MakeKinematics() const {
+  LegKinematics out;
+  out.J_WF.setZero(3, num_joints());
+  out.g.setZero(num_joints());
+  return out;
+}
+
+void LegModel::Compute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const {
+  if (q.size() != num_joints()) {
+    std::ostringstream message;
+    message << "leg '" << name_ << "': q has " << q.size() << " entries, the leg has " << num_joints() << " joints";
+    throw std::invalid_argument(message.str());
+  }
+  internal::CheckFinite("q", q);
+  if (out.J_WF.cols() != num_joints() || out.g.size() != num_joints()) {
+    throw std::invalid_argument("leg '" + name_ + "': the LegKinematics was not made by this leg's MakeKinematics()");
+  }
+  DoCompute(q, out);
+}
+
+IkResult LegModel::InverseKinematics(const Eigen::Vector3d& p_WF) const {
+  internal::CheckFinite("p_WF", p_WF);
+  return DoInverseKinematics(p_WF);
+}
+
+bool LegModel::WithinJointLimits(const Eigen::Ref<const Eigen::VectorXd>& q, double tol) const {
+  return q.size() == num_joints() && (q.array() >= q_min_.array() - tol).all() &&
+         (q.array() <= q_max_.array() + tol).all();
+}
+
+}  // namespace actpoly

@@ -1,0 +1,7 @@
+actpoly_add_test(wrench_test
+  SOURCES actuation_polytope_test.cc
+  LIBS actpoly::wrench actpoly::backends actpoly_test_checks)
+
+actpoly_add_test(wrench_property_test
+  SOURCES actuation_polytope_property_test.cc
+  LIBS actpoly::wrench actpoly::backends actpoly_test_checks rapidcheck rapidcheck_gtest)
