@@ -1,6 +1,11 @@
 # Force polytopes, friction cones, wrench polytopes and feasibility queries.
 add_library(actpoly_wrench
   src/actuation_polytope.cc
+  src/friction_cone.cc
+  src/minkowski_sum.cc
+  src/robot_stance.cc
+  src/stance.cc
+  src/wrench_polytopes.cc
 )
 add_library(actpoly::wrench ALIAS actpoly_wrench)
 target_include_directories(actpoly_wrench PUBLIC

@@ -193,9 +193,14 @@ class DdBackend final : public ConversionBackend {
     result.first = -Y(Eigen::seqN(1, k), kept).transpose();
     result.second = Y(0, kept).transpose();
     if (!exact) result.second = spread * result.second + result.first * centre;
-    // Extreme generators and incidence from the zero sets.
-    internal::CanonicalForm form;
+    // Extreme generators and incidence from the zero sets. A line direction
+    // (±r both given) is on every cone ray and would dominate every point:
+    // then the set is not pointed, and the base class canonicalises by rank.
     const int n = static_cast<int>(points.cols());
+    for (int g = n; g < cone.m; ++g) {
+      if (sets.Count(g) == Y.cols()) return result;
+    }
+    internal::CanonicalForm form;
     const std::vector<int> generators = MaximalRows(sets, cone.m, 0);
     for (const int g : generators) (g < n ? form.vertex_columns : form.ray_columns).push_back(g < n ? g : g - n);
     form.facet_rows.resize(kept.size());

@@ -61,10 +61,39 @@ bool SpanCounter::AddWork() {
   for (int k = 0; k < dimension_; ++k) residual += work_[k] * work_[k];
   residual = std::sqrt(residual);
   if (residual <= tol_ * length) return false;
+  if (residual < 0.5 * length) {
+    // Much of v was cancelled: orthogonalise once more ("twice is enough")
+    // so that the new basis vector is orthogonal to working precision.
+    for (int q = 0; q < rank_; ++q) {
+      const double* e = basis_ + static_cast<std::size_t>(q) * dimension_;
+      double dot = 0.0;
+      for (int k = 0; k < dimension_; ++k) dot += e[k] * work_[k];
+      for (int k = 0; k < dimension_; ++k) work_[k] -= dot * e[k];
+    }
+    residual = 0.0;
+    for (int k = 0; k < dimension_; ++k) residual += work_[k] * work_[k];
+    residual = std::sqrt(residual);
+  }
   double* e = basis_ + static_cast<std::size_t>(rank_) * dimension_;
   for (int k = 0; k < dimension_; ++k) e[k] = work_[k] / residual;
   ++rank_;
   return true;
+}
+
+void SpanCounter::CompleteBasis() {
+  // Each unit vector in turn; one at least keeps a part of length ≥ 1/√d
+  // orthogonal to any proper subspace, so the loop fills the space.
+  for (int j = 0; j < dimension_ && rank_ < dimension_; ++j) {
+    for (int k = 0; k < dimension_; ++k) work_[k] = k == j ? 1.0 : 0.0;
+    const double saved = tol_;
+    tol_ = std::max(tol_, 0.5 / std::sqrt(static_cast<double>(dimension_)));
+    AddWork();
+    tol_ = saved;
+  }
+  for (int j = 0; j < dimension_ && rank_ < dimension_; ++j) {
+    for (int k = 0; k < dimension_; ++k) work_[k] = k == j ? 1.0 : 0.0;
+    AddWork();
+  }
 }
 
 CanonicalForm Canonicalise(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::MatrixXd& points,

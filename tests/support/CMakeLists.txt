@@ -11,3 +11,9 @@ if(ACTPOLY_BUILD_TESTS)
   target_link_libraries(actpoly_test_checks PUBLIC actpoly_test_cases actpoly::backend_interface GTest::gtest)
   actpoly_target_warnings(actpoly_test_checks)
 endif()
+
+# Stances shared by the wrench tests and benchmarks.
+add_library(actpoly_wrench_cases STATIC wrench_cases.cc)
+target_include_directories(actpoly_wrench_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(actpoly_wrench_cases PUBLIC actpoly::wrench)
+actpoly_target_warnings(actpoly_wrench_cases)

@@ -252,6 +252,18 @@ std::vector<ConformanceCase> ConformanceCases() {
     cases.push_back(VCase("unbounded_prism_v", VPolytope(V, Eigen::Vector3d::UnitZ()), 4, 1, 5, 3));
   }
   {
+    // The strip |x| ≤ 1 in R², with the line along y: 2 points, the line as
+    // ±e_y, 2 facets. (The DD once dropped both points of the V-rep: the line
+    // rays lie on every facet and dominated them.)
+    Eigen::MatrixXd A(2, 2);
+    A << 1, 0, -1, 0;
+    cases.push_back(HCase("strip_with_line_h", HPolytope(A, Eigen::Vector2d(1, 1)), 2, 2, 2, 2));
+    Eigen::MatrixXd V(2, 2), R(2, 2);
+    V << -1, 1, 0, 0;
+    R << 0, 0, 1, -1;
+    cases.push_back(VCase("strip_with_line_v", VPolytope(V, R), 2, 2, 2, 2));
+  }
+  {
     // The square [−1, 1]² × {0} in R³: 4 vertices, 4 facets, 1 equality.
     Eigen::MatrixXd V(3, 4);
     V << -1, 1, -1, 1, -1, -1, 1, 1, 0, 0, 0, 0;

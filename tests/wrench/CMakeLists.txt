@@ -1,6 +1,6 @@
 actpoly_add_test(wrench_test
-  SOURCES actuation_polytope_test.cc
-  LIBS actpoly::wrench actpoly::backends actpoly_test_checks)
+  SOURCES actuation_polytope_test.cc friction_cone_test.cc wrench_polytopes_test.cc
+  LIBS actpoly::wrench actpoly::backends actpoly_wrench_cases actpoly_test_checks)
 
 actpoly_add_test(wrench_property_test
   SOURCES actuation_polytope_property_test.cc

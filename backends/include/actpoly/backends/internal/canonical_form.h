@@ -50,6 +50,14 @@ class SpanCounter {
   void Reset() { rank_ = 0; }
   int rank() const { return rank_; }
 
+  /** The q-th vector (q < rank()) of the orthonormal basis of the span. */
+  const double* basis_vector(int q) const { return basis_ + static_cast<std::size_t>(q) * dimension_; }
+
+  /** Extends the basis by unit vectors to the whole space; the vectors from
+   * the old rank on are then an orthonormal basis of the orthogonal
+   * complement of the span. */
+  void CompleteBasis();
+
   /** Adds v (any Eigen vector expression of length dimension, or a pointer
    * to that many doubles); returns whether the rank grew. */
   template <typename Vector>

@@ -1,0 +1,58 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "actpoly/backends/backend.h"
+
+namespace actpoly::internal {
+
+/** One summand G·Q of a Minkowski sum in R⁶: a bounded polytope Q ⊂ R³
+ * (its vertices and, for each of its facets, the vertices on it) and the
+ * 6×3 map G. */
+struct Summand {
+  Eigen::Matrix<double, 6, 3> G;
+  Eigen::Matrix3Xd vertices;
+  std::vector<std::vector<int>> facet_vertices;
+};
+
+/** The largest summand count and per-summand vertex count the structured
+ * sum handles (faces are 64-bit vertex sets). */
+inline constexpr int kMaxSummands = 8;
+inline constexpr int kMaxSummandVertices = 64;
+
+/**
+ * Σ_i G_i Q_i by walking from facet to facet (DESIGN.md §4). A face of the
+ * sum is the tuple (S_1, …, S_L) of the summands' faces that maximise the
+ * same direction; it is a facet when its directions span the sum's affine
+ * hull minus one. From one facet, each ridge (a facet of the facet: when the
+ * S_i's directions are independent, a facet of one S_i with the others
+ * kept; otherwise a facet of the same walk over the S_i, one dimension down)
+ * is a hinge: rotating the facet's normal about it until another vertex of
+ * some summand becomes tight gives the neighbouring facet. Facets are keyed
+ * by their face tuples, so no floating comparison decides identity.
+ *
+ * Returns the H-rep (unit rows, the affine hull as equalities when the sum is
+ * lower-dimensional) and, when `with_vertices`, the extreme points (sums of
+ * one vertex per summand) with the facet incidence. Status kUnsupported when
+ * there are more than kMaxSummands summands or a summand has more than
+ * kMaxSummandVertices vertices.
+ */
+Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices);
+
+/** Σ_i G_i Q_i as the hull of every vertex sum, by `backend`: the slow,
+ * independent route. Rays (unbounded summands) are mapped and added. */
+Conversion GenericMinkowskiSum(const std::vector<Eigen::Matrix<double, 6, 3>>& G,
+                               const std::vector<VPolytope>& summands, const ConversionBackend& backend);
+
+/**
+ * The H-rep of the zonotope c + Σ_j [−1, 1] g_j (generators as the columns
+ * of `generators`, in R⁶): for every set of (k − 1) generators spanning a
+ * hyperplane of the zonotope's k-dimensional linear hull, the normal u gives
+ * the facets ±uᵀx ≤ ±uᵀc + Σ_j |uᵀg_j| (Althoff et al. 2010); hyperplanes
+ * spanned by several subsets are one facet pair, keyed by the set of
+ * generators they contain. At most 64 generators.
+ */
+Conversion ZonotopeHRepresentation(const Eigen::MatrixXd& generators, const Eigen::VectorXd& center);
+
+}  // namespace actpoly::internal

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "actpoly/legs/robot.h"
+#include "actpoly/wrench/actuation_polytope.h"
+#include "actpoly/wrench/stance.h"
+
+namespace actpoly {
+
+/** A foot of a robot on the ground: which leg, where (base frame W, m), and
+ * its friction cone when it differs from the stance's default. */
+struct FootContact {
+  std::string leg;
+  Eigen::Vector3d p_WF = Eigen::Vector3d::Zero();
+  std::optional<FrictionCone> friction;
+};
+
+/** A contact of a robot with what its kinematics gave: the joint angles
+ * (IK) and the foot Jacobian and gravity torques there. */
+struct RobotContact {
+  Contact contact;
+  Eigen::VectorXd q;
+  LegKinematics kinematics;
+};
+
+/**
+ * The contacts of `robot` standing on `feet`: inverse kinematics for each
+ * foot, the Jacobian there, and the exact actuation H-rep
+ * τ_min ≤ g(q) − Jᵀ f ≤ τ_max (g(q) only when include_leg_gravity).
+ * @throws std::invalid_argument for an unknown leg, a leg used twice, or a
+ * foot its leg cannot reach (the IK's message, with the numbers).
+ */
+std::vector<RobotContact> MakeRobotContacts(const Robot& robot, const std::vector<FootContact>& feet,
+                                            const FrictionCone& friction, bool include_leg_gravity);
+
+/** The contacts of MakeRobotContacts, for a Stance. */
+std::vector<Contact> Contacts(const std::vector<RobotContact>& robot_contacts);
+
+}  // namespace actpoly

@@ -1,0 +1,66 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "actpoly/backends/backend.h"
+#include "actpoly/wrench/friction_cone.h"
+
+namespace actpoly {
+
+/** The 6×3 map from a contact force at p_WC to the wrench about p_WO:
+ * G = [I₃ ; [p_WC − p_WO]×], so G f = [f ; (p_WC − p_WO) × f]. */
+Eigen::Matrix<double, 6, 3> WrenchMap(const Eigen::Vector3d& p_WC, const Eigen::Vector3d& p_WO);
+
+/** One active contact as the user describes it: where the foot is (W, m),
+ * the force polytope P its motors allow (N; an H-rep, possibly unbounded),
+ * and its friction cone. */
+struct Contact {
+  std::string name;
+  Eigen::Vector3d p_WC = Eigen::Vector3d::Zero();
+  HPolytope actuation = HPolytope::MakeEmpty(3);
+  FrictionCone friction;
+};
+
+/** A contact's sets, both representations each: the actuation polytope P,
+ * the friction cone C (H-rep and edge rays) and the feasible contact forces
+ * F = P ∩ C. */
+struct ContactSets {
+  std::string name;
+  Eigen::Vector3d p_WC;
+  FrictionCone friction;
+  Conversion actuation;        ///< P
+  Conversion feasible;         ///< F = P ∩ C; status kEmpty when the leg cannot push within its limits
+  HPolytope cone;              ///< C
+  Eigen::Matrix3Xd cone_edges;  ///< the edge rays of C (unit columns)
+};
+
+/**
+ * A stance: the active contacts and the reference point O about which
+ * moments are taken (DESIGN.md §1). Constructing it converts every P and F
+ * with the named backend, once.
+ */
+class Stance {
+ public:
+  /** @throws std::invalid_argument for no contacts, a non-finite position or
+   * p_WO, an invalid friction cone (naming the contact), or an actuation
+   * polytope not in R³. */
+  Stance(const std::vector<Contact>& contacts, const Eigen::Vector3d& p_WO, const ConversionBackend& backend);
+
+  int num_contacts() const { return static_cast<int>(contacts_.size()); }
+  const std::vector<ContactSets>& contacts() const { return contacts_; }
+  const Eigen::Vector3d& p_WO() const { return p_WO_; }
+  /** G_i of contact i. */
+  Eigen::Matrix<double, 6, 3> G(int i) const { return WrenchMap(contacts_.at(i).p_WC, p_WO_); }
+
+  /** The names of the contacts whose F is empty (their FWP is then empty). */
+  std::vector<std::string> EmptyContacts() const;
+
+ private:
+  std::vector<ContactSets> contacts_;
+  Eigen::Vector3d p_WO_;
+};
+
+}  // namespace actpoly

@@ -1,0 +1,704 @@
+#include "actpoly/wrench/internal/minkowski_sum.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <Eigen/QR>
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "actpoly/backends/internal/canonical_form.h"
+#include "actpoly/geometry/demand.h"
+#include "actpoly/geometry/tolerances.h"
+
+namespace actpoly::internal {
+namespace {
+
+using Mask = std::uint64_t;
+/** A vector of a walk's linear hull (k ≤ 6), zero-padded to 6 entries so
+ * that every product is fixed-size. */
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+/** Summand points in those coordinates, one column each. */
+using Points6 = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+
+
+/** A face of the sum: one vertex set per summand. */
+struct FaceKey {
+  std::array<Mask, kMaxSummands> masks{};
+  bool operator==(const FaceKey& other) const = default;
+};
+
+struct FaceKeyHash {
+  size_t operator()(const FaceKey& key) const {
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+    for (Mask m : key.masks) h = (h ^ m) * 0x100000001b3ULL + (h >> 29);
+    return static_cast<size_t>(h);
+  }
+};
+
+/** One vertex of the sum: a vertex index per summand. */
+using VertexKey = std::array<std::uint8_t, kMaxSummands>;
+
+struct VertexKeyHash {
+  size_t operator()(const VertexKey& key) const {
+    std::uint64_t h = 0;
+    for (std::uint8_t v : key) h = h * 131 + v;
+    return static_cast<size_t>(h);
+  }
+};
+
+/** An orthogonal Q whose first `rank` columns span the columns of D. */
+struct SpanBasis {
+  int rank = 0;
+  Eigen::MatrixXd Q;
+};
+
+SpanBasis Span(const Eigen::MatrixXd& D, int ambient) {
+  if (D.cols() == 0) return {0, Eigen::MatrixXd::Identity(ambient, ambient)};
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(D);
+  qr.setThreshold(kRelativeRankTolerance);
+  return {static_cast<int>(qr.rank()), qr.householderQ()};
+}
+
+/** A summand of a walk: its points (columns, in the walk's ambient space)
+ * and its facets as sets of those points. */
+struct PointSummand {
+  Eigen::MatrixXd points;
+  std::vector<Mask> facets;
+};
+
+/**
+ * The facet-to-facet walk over Σ_i Q_i, the Q_i given by their points in an
+ * ambient Rᵈ (d ≤ 6). Works in the k-dimensional linear hull of the sum's
+ * directions; a facet whose summand faces are not independent gets its
+ * ridges from a walk over those faces, one dimension down.
+ */
+class FacetWalk {
+ public:
+  explicit FacetWalk(const std::vector<PointSummand>& summands) {
+    L_ = static_cast<int>(summands.size());
+    const Eigen::Index d = summands.front().points.rows();
+    offset_ = Eigen::VectorXd::Zero(d);
+    Eigen::MatrixXd directions(d, 0);
+    std::vector<Eigen::MatrixXd> centred(L_);
+    for (int i = 0; i < L_; ++i) {
+      const Eigen::VectorXd centroid = summands[i].points.rowwise().mean();
+      offset_ += centroid;
+      centred[i] = summands[i].points.colwise() - centroid;
+      directions.conservativeResize(d, directions.cols() + centred[i].cols());
+      directions.rightCols(centred[i].cols()) = centred[i];
+      leg_facets_.push_back(summands[i].facets);
+    }
+    const SpanBasis hull = Span(directions, static_cast<int>(d));
+    k_ = hull.rank;
+    basis_ = hull.Q.leftCols(k_);
+    complement_ = hull.Q.rightCols(d - k_);
+    for (int i = 0; i < L_; ++i) {
+      W_.push_back(Points6::Zero(6, centred[i].cols()));
+      W_[i].topRows(k_) = basis_.transpose() * centred[i];
+      const double extent = W_[i].colwise().norm().maxCoeff();
+      tol_.push_back(kRelativeIncidenceTolerance * std::max(extent, 1e-300));
+    }
+    leg_faces_.resize(L_);
+    for (int i = 0; i < L_; ++i) adjacent_.push_back(Adjacency(leg_facets_[i], static_cast<int>(W_[i].cols())));
+  }
+
+  int dimension() const { return k_; }
+  int num_facets() const { return static_cast<int>(faces_.size()); }
+  const std::string& message() const { return message_; }
+  /** The linear hull's basis (d × k), its complement (d × (d − k)) and the
+   * offset: the sum lies in offset + span(basis). */
+  const Eigen::MatrixXd& basis() const { return basis_; }
+  const Eigen::MatrixXd& complement() const { return complement_; }
+  const Eigen::VectorXd& offset() const { return offset_; }
+  /** Facet f: its face, unit normal in the ambient space and support value
+   * (relative to the offset). */
+  const FaceKey& face(int f) const { return faces_[f]; }
+  Eigen::VectorXd AmbientNormal(int f) const { return basis_ * normals_[f].head(k_); }
+  double value(int f) const { return values_[f]; }
+
+  /** Finds every facet; false (with message()) on a numerical failure. */
+  bool Walk() {
+    if (k_ == 0) return true;
+    Vec6 u = StartDirection();
+    if (k_ == 1) {
+      AddFacet(u);
+      AddFacet(-u);
+      return true;
+    }
+    if (!LiftToFacet(u)) return Fail("could not reach a first facet");
+    AddFacet(u);
+    std::vector<Ridge> ridges;
+    while (!queue_.empty()) {
+      const int f = queue_.front();
+      queue_.pop_front();
+      const Vec6 normal = normals_[f];
+      const FaceKey face = faces_[f];
+      ridges.clear();
+      if (!Ridges(face, normal, ridges)) return false;
+      for (const Ridge& ridge : ridges) {
+        // Each ridge joins two facets: the second to reach it learns nothing.
+        if (!seen_ridges_.insert(ridge.face).second) continue;
+        Vec6 next = Rotate(normal, ridge.normal, ridge.face);
+        if (next.isZero()) return Fail("a ridge has no neighbouring facet");
+        if (index_.contains(Support(next))) continue;
+        if (!SnapToFacet(next)) return Fail("a rotation did not land on a facet");
+        AddFacet(next);
+      }
+    }
+    return true;
+  }
+
+  /** The vertices (as keys) on facet f: every member sum when the summand
+   * faces are independent (the facet is a product), else the vertices of
+   * the walk over those faces. */
+  bool FacetVertexKeys(int f, std::vector<VertexKey>& keys) {
+    const FaceKey& S = faces_[f];
+    if (FaceDimensionSum(S) == k_ - 1) {
+      keys = MemberKeys(S);
+      return true;
+    }
+    std::vector<std::vector<int>> members;
+    FacetWalk sub(FaceSummands(S, members));
+    if (!sub.Walk()) return Fail(sub.message());
+    std::vector<VertexKey> sub_keys;
+    if (!sub.AllVertexKeys(sub_keys)) return Fail(sub.message());
+    keys.clear();
+    for (const VertexKey& sub_key : sub_keys) {
+      VertexKey key{};
+      for (int i = 0; i < L_; ++i) key[i] = static_cast<std::uint8_t>(members[i][sub_key[i]]);
+      keys.push_back(key);
+    }
+    return true;
+  }
+
+  /** Every vertex of the sum, as keys. */
+  bool AllVertexKeys(std::vector<VertexKey>& keys) {
+    keys.clear();
+    if (k_ == 0) {
+      keys.push_back(VertexKey{});
+      return true;
+    }
+    std::unordered_set<VertexKey, VertexKeyHash> seen;
+    std::vector<VertexKey> on_facet;
+    for (int f = 0; f < num_facets(); ++f) {
+      if (!FacetVertexKeys(f, on_facet)) return false;
+      for (const VertexKey& key : on_facet) {
+        if (seen.insert(key).second) keys.push_back(key);
+      }
+    }
+    return true;
+  }
+
+ private:
+  /** A facet of a facet, with its outward normal r inside the facet. */
+  struct Ridge {
+    FaceKey face;
+    Vec6 normal;
+  };
+
+  /** What is known about a face of one summand: its dimension, points
+   * whose differences span it (span[0] and span[1..dim]), and its facets. */
+  struct LegFace {
+    int dim = 0;
+    std::array<int, 4> span{};
+    bool facets_known = false;
+    std::vector<Mask> facets;
+  };
+
+  /** Vertex v's neighbours in the summand's edge graph: w is one iff the
+   * facets containing both meet in exactly {v, w}. */
+  static std::vector<Mask> Adjacency(const std::vector<Mask>& facets, int n) {
+    const Mask all = n == 64 ? ~Mask{0} : (Mask{1} << n) - 1;
+    std::vector<Mask> adjacent(n, 0);
+    for (int v = 0; v < n; ++v) {
+      for (int w = v + 1; w < n; ++w) {
+        const Mask pair = (Mask{1} << v) | (Mask{1} << w);
+        Mask common = all;
+        for (Mask facet : facets) {
+          if ((facet & pair) == pair) common &= facet;
+        }
+        if (common == pair) adjacent[v] |= Mask{1} << w, adjacent[w] |= Mask{1} << v;
+      }
+    }
+    return adjacent;
+  }
+
+  bool Fail(const std::string& why) {
+    message_ = why;
+    return false;
+  }
+
+  Vec6 StartDirection() const {
+    // Fixed and irrational-looking, so that it is generic for real inputs.
+    static const double kStart[6] = {0.8173, -0.3109, 0.5407, 0.2213, -0.6871, 0.1597};
+    Vec6 u = Vec6::Zero();
+    u.head(k_) = Eigen::Map<const Eigen::VectorXd>(kStart, k_).normalized();
+    return u;
+  }
+
+  LegFace& Face(int i, Mask m) {
+    auto [it, inserted] = leg_faces_[i].try_emplace(m);
+    LegFace& face = it->second;
+    if (inserted) {
+      face.span[0] = std::countr_zero(m);
+      SpanCounter span(k_, kRelativeRankTolerance);
+      for (Mask rest = m & (m - 1); rest && face.dim < 3; rest &= rest - 1) {
+        const int j = std::countr_zero(rest);
+        const Vec6 d = W_[i].col(j) - W_[i].col(face.span[0]);
+        if (span.Add(d)) face.span[++face.dim] = j;
+      }
+    }
+    return face;
+  }
+
+  /** The facets of face m of summand i: its intersections with the summand's
+   * facets that have one dimension less. */
+  const std::vector<Mask>& FaceFacets(int i, Mask m) {
+    if (!Face(i, m).facets_known) {
+      const int dim = Face(i, m).dim;
+      std::vector<Mask> facets;
+      for (Mask facet : leg_facets_[i]) {
+        const Mask sub = m & facet;
+        if (sub == m || sub == 0 || Face(i, sub).dim != dim - 1) continue;
+        if (std::find(facets.begin(), facets.end(), sub) == facets.end()) facets.push_back(sub);
+      }
+      LegFace& face = Face(i, m);  // the map may have grown: look it up again
+      face.facets = std::move(facets);
+      face.facets_known = true;
+    }
+    return Face(i, m).facets;
+  }
+
+  int FaceDimensionSum(const FaceKey& S) {
+    int dims = 0;
+    for (int i = 0; i < L_; ++i) dims += Face(i, S.masks[i]).dim;
+    return dims;
+  }
+
+  /** The face of summand i maximising u, with the maximum. */
+  Mask LegSupport(int i, const Vec6& u, double* value) const {
+    const Points6& W = W_[i];
+    double h[kMaxSummandVertices];
+    double best = -INFINITY;
+    for (Eigen::Index j = 0; j < W.cols(); ++j) {
+      h[j] = W.col(j).dot(u);
+      best = std::max(best, h[j]);
+    }
+    Mask m = 0;
+    for (Eigen::Index j = 0; j < W.cols(); ++j) {
+      if (h[j] >= best - tol_[i]) m |= Mask{1} << j;
+    }
+    *value = best;
+    return m;
+  }
+
+  FaceKey Support(const Vec6& u, double* value = nullptr) const {
+    FaceKey key;
+    double total = 0.0;
+    for (int i = 0; i < L_; ++i) {
+      double best = 0.0;
+      key.masks[i] = LegSupport(i, u, &best);
+      total += best;
+    }
+    if (value) *value = total;
+    return key;
+  }
+
+  /** Adds the directions spanning face S (with summand skip_leg's face
+   * replaced by `replacement`) to `span`. */
+  void AddDirections(const FaceKey& S, SpanCounter& span, int skip_leg = -1, Mask replacement = 0) {
+    for (int i = 0; i < L_; ++i) {
+      const LegFace& face = Face(i, i == skip_leg ? replacement : S.masks[i]);
+      for (int t = 1; t <= face.dim; ++t) {
+        const Vec6 d = W_[i].col(face.span[t]) - W_[i].col(face.span[0]);
+        span.Add(d);
+      }
+    }
+  }
+
+  static Vec6 Vector(const SpanCounter& span, int q, int k) {
+    Vec6 v = Vec6::Zero();
+    v.head(k) = Eigen::Map<const Eigen::VectorXd>(span.basis_vector(q), k);
+    return v;
+  }
+
+  /** Rotates u towards r (r ⊥ u, r ⊥ face S of u) until a new vertex of some
+   * summand becomes tight; zero if none does (every vertex is on S). The
+   * tie of vertex j is at angle θ with cos θ a + sin θ b = 0, a = u·(w_j − x)
+   * < 0 and b = r·(w_j − x); θ ∈ (0, π) falls as b/(−a) grows, so the first
+   * tie maximises b/(−a), and then u' ∝ b u − a r. Only the neighbours of
+   * S_i in the edge graph can tie first: the face they join S_i in is
+   * connected. */
+  Vec6 Rotate(const Vec6& u, const Vec6& r, const FaceKey& S) const {
+    double best_a = 0.0, best_b = 0.0, best_ratio = -INFINITY;
+    for (int i = 0; i < L_; ++i) {
+      const Points6& W = W_[i];
+      const int on = std::countr_zero(S.masks[i]);
+      const double top_u = W.col(on).dot(u), top_r = W.col(on).dot(r);
+      Mask candidates = 0;
+      for (Mask m = S.masks[i]; m; m &= m - 1) candidates |= adjacent_[i][std::countr_zero(m)];
+      for (candidates &= ~S.masks[i]; candidates; candidates &= candidates - 1) {
+        const int j = std::countr_zero(candidates);
+        const double a = W.col(j).dot(u) - top_u, b = W.col(j).dot(r) - top_r;
+        if (a >= 0.0) continue;  // on S within tolerance: cannot be the first tie
+        const double ratio = b / -a;
+        if (ratio > best_ratio) best_ratio = ratio, best_a = a, best_b = b;
+      }
+    }
+    if (!std::isfinite(best_ratio)) return Vec6::Zero();
+    return (best_b * u - best_a * r).normalized();
+  }
+
+  /** Replaces u by the exact normal of its support face; false when that face
+   * is not a facet. */
+  bool SnapToFacet(Vec6& u) {
+    SpanCounter span(k_, kRelativeRankTolerance);
+    AddDirections(Support(u), span);
+    if (span.rank() != k_ - 1) return false;
+    span.CompleteBasis();
+    const Vec6 n = Vector(span, k_ - 1, k_);
+    u = n.dot(u) < 0.0 ? Vec6(-n) : n;
+    return true;
+  }
+
+  /** Rotates a generic direction about its support face until it is a facet. */
+  bool LiftToFacet(Vec6& u) {
+    for (int step = 0; step < k_; ++step) {
+      const FaceKey S = Support(u);
+      SpanCounter span(k_, kRelativeRankTolerance);
+      span.Add(u);
+      AddDirections(S, span);
+      if (span.rank() == k_) break;
+      const int free = span.rank();
+      span.CompleteBasis();
+      const Vec6 r = Vector(span, free, k_);
+      Vec6 next = Rotate(u, r, S);
+      if (next.isZero()) next = Rotate(u, -r, S);
+      if (next.isZero()) return false;
+      u = next;
+    }
+    return SnapToFacet(u);
+  }
+
+  /** The ridges of the facet (S, u). */
+  bool Ridges(const FaceKey& S, const Vec6& u, std::vector<Ridge>& ridges) {
+    if (FaceDimensionSum(S) != k_ - 1) return DegenerateRidges(S, u, ridges);
+    // Independent directions: the facet is a product, its directions D the
+    // direct sum of the faces' D_i, and its facets replace one S_i by a facet
+    // T of S_i. The ridge normal lies in D, ⊥ every D_j (j ≠ i) and ⊥ D(T):
+    // in the dual basis E of D's spanning vectors (Eᵀ d_m = δ), it is E_i c
+    // with c ⊥ the coordinates (E_iᵀ t) of T's directions.
+    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> M(6, k_ - 1);
+    std::array<int, kMaxSummands> block{};
+    int column = 0;
+    for (int i = 0; i < L_; ++i) {
+      const LegFace& face = Face(i, S.masks[i]);
+      block[i] = column;
+      for (int t = 1; t <= face.dim; ++t) M.col(column++) = W_[i].col(face.span[t]) - W_[i].col(face.span[0]);
+    }
+    const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> E =
+        M * (M.transpose() * M).ldlt().solve(Eigen::MatrixXd::Identity(k_ - 1, k_ - 1));
+    for (int i = 0; i < L_; ++i) {
+      const int dim = Face(i, S.masks[i]).dim;
+      if (dim == 0) continue;
+      const std::vector<Mask>& facets = FaceFacets(i, S.masks[i]);
+      const auto Ei = E.middleCols(block[i], dim);
+      for (Mask T : facets) {
+        const LegFace& sub = Face(i, T);
+        Eigen::Vector3d c = Eigen::Vector3d::Zero();
+        auto coordinates = [&](int s) -> Eigen::Vector3d {
+          Eigen::Vector3d tau = Eigen::Vector3d::Zero();
+          tau.head(dim) = Ei.transpose() * (W_[i].col(sub.span[s]) - W_[i].col(sub.span[0]));
+          return tau;
+        };
+        if (dim == 1) {
+          c[0] = 1.0;
+        } else if (dim == 2) {
+          const Eigen::Vector3d tau = coordinates(1);
+          c << tau[1], -tau[0], 0.0;
+        } else {
+          c = coordinates(1).cross(coordinates(2));
+        }
+        Vec6 r = Ei * c.head(dim);
+        const double length = r.norm();
+        if (!(length > 0.0)) return Fail("a ridge of a product facet has no normal");
+        r /= length;
+        const int inside = std::countr_zero(S.masks[i] & ~T), on = std::countr_zero(T);
+        if (r.dot(W_[i].col(inside) - W_[i].col(on)) > 0.0) r = -r;
+        Ridge ridge{S, r};
+        ridge.face.masks[i] = T;
+        ridges.push_back(std::move(ridge));
+      }
+    }
+    return true;
+  }
+
+  /** The faces S_i of a facet as the summands of a walk in the facet's own
+   * (k − 1)-dimensional coordinates; members[i] lists S_i's points. */
+  std::vector<PointSummand> FaceSummands(const FaceKey& S, std::vector<std::vector<int>>& members) {
+    SpanCounter span(k_, kRelativeRankTolerance);
+    AddDirections(S, span);
+    ACTPOLY_DEMAND(span.rank() == k_ - 1);
+    Eigen::MatrixXd B(6, k_ - 1);
+    for (int q = 0; q < k_ - 1; ++q) B.col(q) = Vector(span, q, k_);
+    facet_basis_ = B;
+    members.assign(L_, {});
+    std::vector<PointSummand> summands(L_);
+    for (int i = 0; i < L_; ++i) {
+      std::array<int, kMaxSummandVertices> position{};
+      for (Mask m = S.masks[i]; m; m &= m - 1) {
+        position[std::countr_zero(m)] = static_cast<int>(members[i].size());
+        members[i].push_back(std::countr_zero(m));
+      }
+      summands[i].points.resize(k_ - 1, static_cast<Eigen::Index>(members[i].size()));
+      for (size_t c = 0; c < members[i].size(); ++c) {
+        summands[i].points.col(static_cast<Eigen::Index>(c)) = B.transpose() * W_[i].col(members[i][c]);
+      }
+      for (Mask T : FaceFacets(i, S.masks[i])) {
+        Mask local = 0;
+        for (Mask m = T; m; m &= m - 1) local |= Mask{1} << position[std::countr_zero(m)];
+        summands[i].facets.push_back(local);
+      }
+    }
+    return summands;
+  }
+
+  /** Ridges of a facet whose summand faces are not independent: the facets
+   * of the walk over those faces. */
+  bool DegenerateRidges(const FaceKey& S, const Vec6& u, std::vector<Ridge>& ridges) {
+    std::vector<std::vector<int>> members;
+    FacetWalk sub(FaceSummands(S, members));
+    if (!sub.Walk()) return Fail("in a degenerate facet: " + sub.message());
+    for (int f = 0; f < sub.num_facets(); ++f) {
+      Vec6 r = facet_basis_ * sub.AmbientNormal(f);
+      r -= r.dot(u) * u;
+      r.normalize();
+      Ridge ridge{FaceKey{}, r};
+      for (int i = 0; i < L_; ++i) {
+        for (Mask m = sub.face(f).masks[i]; m; m &= m - 1) {
+          ridge.face.masks[i] |= Mask{1} << members[i][std::countr_zero(m)];
+        }
+      }
+      ridges.push_back(std::move(ridge));
+    }
+    return true;
+  }
+
+  /** Every sum of one member of each S_i. */
+  std::vector<VertexKey> MemberKeys(const FaceKey& S) const {
+    std::vector<VertexKey> keys(1, VertexKey{});
+    for (int i = 0; i < L_; ++i) {
+      std::vector<VertexKey> next;
+      for (const VertexKey& key : keys) {
+        for (Mask m = S.masks[i]; m; m &= m - 1) {
+          VertexKey extended = key;
+          extended[i] = static_cast<std::uint8_t>(std::countr_zero(m));
+          next.push_back(extended);
+        }
+      }
+      keys = std::move(next);
+    }
+    return keys;
+  }
+
+  void AddFacet(const Vec6& u) {
+    double value = 0.0;
+    const FaceKey face = Support(u, &value);
+    if (!index_.try_emplace(face, static_cast<int>(faces_.size())).second) return;
+    faces_.push_back(face);
+    normals_.push_back(u);
+    values_.push_back(value);
+    queue_.push_back(static_cast<int>(faces_.size()) - 1);
+  }
+
+  int L_ = 0, k_ = 0;
+  std::vector<Points6> W_;
+  std::vector<double> tol_;
+  std::vector<std::vector<Mask>> leg_facets_;
+  std::vector<std::vector<Mask>> adjacent_;
+  Eigen::MatrixXd basis_, complement_, facet_basis_;
+  Eigen::VectorXd offset_;
+  std::vector<std::unordered_map<Mask, LegFace>> leg_faces_;
+  std::vector<FaceKey> faces_;
+  std::vector<Vec6> normals_;
+  std::vector<double> values_;
+  std::unordered_map<FaceKey, int, FaceKeyHash> index_;
+  std::unordered_set<FaceKey, FaceKeyHash> seen_ridges_;
+  std::deque<int> queue_;
+  std::string message_;
+};
+
+}  // namespace
+
+Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices) {
+  Conversion out;
+  out.diagnostics.backend = "structured";
+  if (summands.empty() || static_cast<int>(summands.size()) > kMaxSummands) {
+    out.status = ConversionStatus::kUnsupported;
+    out.diagnostics.message = "the structured sum takes 1 to " + std::to_string(kMaxSummands) + " summands, not " +
+                              std::to_string(summands.size());
+    return out;
+  }
+  for (size_t i = 0; i < summands.size(); ++i) {
+    const Eigen::Index n = summands[i].vertices.cols();
+    if (n == 0) {
+      out.status = ConversionStatus::kEmpty;
+      out.h_rep = HPolytope::MakeEmpty(6);
+      out.v_rep = VPolytope::MakeEmpty(6);
+      out.diagnostics.message = "summand " + std::to_string(i) + " is empty";
+      return out;
+    }
+    if (n > kMaxSummandVertices) {
+      out.status = ConversionStatus::kUnsupported;
+      out.diagnostics.message = "summand " + std::to_string(i) + " has " + std::to_string(n) + " vertices, more than " +
+                                std::to_string(kMaxSummandVertices);
+      return out;
+    }
+  }
+  std::vector<PointSummand> points;
+  for (const Summand& summand : summands) {
+    PointSummand p{summand.G * summand.vertices, {}};
+    for (const std::vector<int>& facet : summand.facet_vertices) {
+      Mask m = 0;
+      for (int v : facet) m |= Mask{1} << v;
+      p.facets.push_back(m);
+    }
+    points.push_back(std::move(p));
+  }
+  FacetWalk walk(points);
+  if (!walk.Walk()) {
+    out.status = ConversionStatus::kNumericalFailure;
+    out.diagnostics.message = walk.message();
+    return out;
+  }
+  const int m = walk.num_facets();
+  Eigen::MatrixXd A(m, 6);
+  Eigen::VectorXd b(m);
+  for (int f = 0; f < m; ++f) {
+    A.row(f) = walk.AmbientNormal(f).transpose();
+    b[f] = walk.value(f) + A.row(f).dot(walk.offset());
+  }
+  const Eigen::MatrixXd C = walk.complement().transpose();
+  const Eigen::VectorXd d = C * walk.offset();
+  out.h_rep = HPolytope(std::move(A), std::move(b), C, d);
+  out.status = ConversionStatus::kOk;
+  if (!with_vertices) return out;
+
+  std::unordered_map<VertexKey, int, VertexKeyHash> vertex_index;
+  std::vector<VertexKey> vertices;
+  std::vector<VertexKey> keys;
+  auto index_of = [&](const VertexKey& key) {
+    auto [it, inserted] = vertex_index.try_emplace(key, static_cast<int>(vertices.size()));
+    if (inserted) vertices.push_back(key);
+    return it->second;
+  };
+  if (walk.dimension() == 0) index_of(VertexKey{});
+  out.incidence.facet_vertices.resize(m);
+  for (int f = 0; f < m; ++f) {
+    if (!walk.FacetVertexKeys(f, keys)) {
+      out.status = ConversionStatus::kNumericalFailure;
+      out.diagnostics.message = walk.message();
+      return out;
+    }
+    std::vector<int>& on = out.incidence.facet_vertices[f];
+    for (const VertexKey& key : keys) on.push_back(index_of(key));
+    std::sort(on.begin(), on.end());
+  }
+  Eigen::MatrixXd V = Eigen::MatrixXd::Zero(6, static_cast<Eigen::Index>(vertices.size()));
+  for (size_t c = 0; c < vertices.size(); ++c) {
+    for (size_t i = 0; i < summands.size(); ++i) {
+      V.col(static_cast<Eigen::Index>(c)) += summands[i].G * summands[i].vertices.col(vertices[c][i]);
+    }
+  }
+  out.v_rep = VPolytope(std::move(V));
+  return out;
+}
+
+Conversion GenericMinkowskiSum(const std::vector<Eigen::Matrix<double, 6, 3>>& G,
+                               const std::vector<VPolytope>& summands, const ConversionBackend& backend) {
+  ACTPOLY_DEMAND(G.size() == summands.size());
+  Eigen::MatrixXd points = Eigen::MatrixXd::Zero(6, 1);
+  Eigen::MatrixXd rays(6, 0);
+  for (size_t i = 0; i < summands.size(); ++i) {
+    const Eigen::MatrixXd mapped = G[i] * summands[i].vertices();
+    Eigen::MatrixXd next(6, points.cols() * mapped.cols());
+    for (Eigen::Index a = 0; a < points.cols(); ++a) {
+      for (Eigen::Index c = 0; c < mapped.cols(); ++c) next.col(a * mapped.cols() + c) = points.col(a) + mapped.col(c);
+    }
+    points = std::move(next);
+    const Eigen::MatrixXd mapped_rays = G[i] * summands[i].rays();
+    rays.conservativeResize(6, rays.cols() + mapped_rays.cols());
+    rays.rightCols(mapped_rays.cols()) = mapped_rays;
+  }
+  Conversion out = backend.ToHRepresentation(VPolytope(std::move(points), std::move(rays)));
+  out.diagnostics.backend = "generic_" + backend.name();
+  return out;
+}
+
+Conversion ZonotopeHRepresentation(const Eigen::MatrixXd& generators, const Eigen::VectorXd& center) {
+  ACTPOLY_DEMAND(generators.rows() == 6 && center.size() == 6 && generators.cols() <= 64);
+  Conversion out;
+  out.diagnostics.backend = "zonotope";
+  const SpanBasis hull = Span(generators, 6);
+  const int k = hull.rank;
+  const Eigen::Index m = generators.cols();
+  const Eigen::MatrixXd basis = hull.Q.leftCols(k);
+  const Eigen::MatrixXd W = basis.transpose() * generators;
+  const Eigen::VectorXd lengths = W.colwise().norm();
+  std::vector<Eigen::VectorXd> normals;
+  std::unordered_set<Mask> seen;
+  auto consider = [&](const Eigen::VectorXd& n) {
+    Mask in_plane = 0;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      if (std::abs(n.dot(W.col(j))) <= kRelativeIncidenceTolerance * lengths[j]) in_plane |= Mask{1} << j;
+    }
+    if (seen.insert(in_plane).second) normals.push_back(n);
+  };
+  if (k == 1) {
+    consider(Eigen::VectorXd::Ones(1));
+  } else if (k > 1) {
+    // Every (k−1)-subset of the generators, as a bit pattern in lexicographic order.
+    std::vector<int> subset(k - 1);
+    for (int j = 0; j < k - 1; ++j) subset[j] = j;
+    SpanCounter span(k, kRelativeRankTolerance);
+    while (true) {
+      span.Reset();
+      for (int j = 0; j < k - 1; ++j) span.Add(W.col(subset[j]));
+      if (span.rank() == k - 1) {
+        span.CompleteBasis();
+        consider(Eigen::Map<const Eigen::VectorXd>(span.basis_vector(k - 1), k));
+      }
+      int pos = k - 2;
+      while (pos >= 0 && subset[pos] == m - (k - 1) + pos) --pos;
+      if (pos < 0) break;
+      ++subset[pos];
+      for (int j = pos + 1; j < k - 1; ++j) subset[j] = subset[j - 1] + 1;
+    }
+  }
+  const Eigen::Index facets = 2 * static_cast<Eigen::Index>(normals.size());
+  Eigen::MatrixXd A(facets, 6);
+  Eigen::VectorXd b(facets);
+  for (size_t f = 0; f < normals.size(); ++f) {
+    const Eigen::VectorXd a = basis * normals[f];
+    const double reach = (normals[f].transpose() * W).cwiseAbs().sum();
+    const double c = a.dot(center);
+    A.row(2 * f) = a.transpose();
+    b[2 * f] = c + reach;
+    A.row(2 * f + 1) = -a.transpose();
+    b[2 * f + 1] = -c + reach;
+  }
+  const Eigen::MatrixXd C = hull.Q.rightCols(6 - k).transpose();
+  const Eigen::VectorXd d = C * center;
+  out.h_rep = HPolytope(std::move(A), std::move(b), C, d);
+  out.status = ConversionStatus::kOk;
+  return out;
+}
+
+}  // namespace actpoly::internal

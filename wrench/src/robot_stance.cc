@@ -1,0 +1,34 @@
+#include "actpoly/wrench/robot_stance.h"
+
+#include <stdexcept>
+
+namespace actpoly {
+
+std::vector<RobotContact> MakeRobotContacts(const Robot& robot, const std::vector<FootContact>& feet,
+                                            const FrictionCone& friction, bool include_leg_gravity) {
+  std::vector<RobotContact> contacts;
+  for (const FootContact& foot : feet) {
+    for (const RobotContact& c : contacts) {
+      if (c.contact.name == foot.leg) throw std::invalid_argument("leg '" + foot.leg + "' is in the stance twice");
+    }
+    const LegModel& leg = robot.leg(foot.leg);
+    const IkResult ik = leg.InverseKinematics(foot.p_WF);
+    if (!ik.ok()) throw std::invalid_argument(ik.message);
+    LegKinematics kinematics = leg.MakeKinematics();
+    leg.Compute(ik.q, kinematics);
+    const Eigen::VectorXd g = include_leg_gravity ? kinematics.g : Eigen::VectorXd::Zero(leg.num_joints());
+    Contact contact{foot.leg, kinematics.p_WF,
+                    ActuationHRepresentation(kinematics.J_WF, g, leg.tau_min(), leg.tau_max()),
+                    foot.friction.value_or(friction)};
+    contacts.push_back(RobotContact{std::move(contact), ik.q, std::move(kinematics)});
+  }
+  return contacts;
+}
+
+std::vector<Contact> Contacts(const std::vector<RobotContact>& robot_contacts) {
+  std::vector<Contact> contacts;
+  for (const RobotContact& c : robot_contacts) contacts.push_back(c.contact);
+  return contacts;
+}
+
+}  // namespace actpoly
