@@ -42,6 +42,8 @@ add_subdirectory(geometry)
 add_subdirectory(backends)
 add_subdirectory(legs)
 add_subdirectory(wrench)
+add_subdirectory(plot)
+add_subdirectory(cli)
 add_subdirectory(tests/support)
 add_subdirectory(examples)
 

@@ -1,6 +1,8 @@
 # Force polytopes, friction cones, wrench polytopes and feasibility queries.
 add_library(actpoly_wrench
   src/actuation_polytope.cc
+  src/feasibility.cc
+  src/feasible_region.cc
   src/friction_cone.cc
   src/minkowski_sum.cc
   src/robot_stance.cc

@@ -12,8 +12,12 @@ if(ACTPOLY_BUILD_TESTS)
   actpoly_target_warnings(actpoly_test_checks)
 endif()
 
-# Stances shared by the wrench tests and benchmarks.
-add_library(actpoly_wrench_cases STATIC wrench_cases.cc)
+# Stances shared by the wrench tests and benchmarks, and GLPK as the
+# reference LP solver.
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(GLPK_LIBRARY glpk REQUIRED)
+add_library(actpoly_wrench_cases STATIC wrench_cases.cc glpk_lp.cc)
 target_include_directories(actpoly_wrench_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(actpoly_wrench_cases PUBLIC actpoly::wrench)
+target_include_directories(actpoly_wrench_cases SYSTEM PRIVATE ${GLPK_INCLUDE_DIR})
+target_link_libraries(actpoly_wrench_cases PUBLIC actpoly::wrench PRIVATE ${GLPK_LIBRARY})
 actpoly_target_warnings(actpoly_wrench_cases)

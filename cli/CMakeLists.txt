@@ -1,0 +1,5 @@
+# The `actpoly` command.
+find_package(CLI11 CONFIG REQUIRED)
+add_executable(actpoly main.cc demo.cc)
+target_link_libraries(actpoly PRIVATE actpoly::wrench actpoly::backends actpoly::plot CLI11::CLI11)
+actpoly_target_warnings(actpoly)

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace actpoly {
+
+/** One polygon of a region figure (vertices in m, counter-clockwise). */
+struct PlotPolygon {
+  std::string label;
+  Eigen::Matrix2Xd vertices;
+  std::array<double, 3> rgb = {0.2, 0.4, 0.8};
+};
+
+/** A top view (x forward, y left, m) of CoM regions with the feet and the CoM. */
+struct RegionPlot {
+  std::string title;
+  std::vector<PlotPolygon> regions;   ///< drawn in order, filled translucent, edged
+  Eigen::Matrix2Xd feet;              ///< foot positions
+  std::vector<std::string> foot_names;
+  std::optional<Eigen::Vector2d> com;
+  std::string com_label;              ///< e.g. "CoM, margin 12.3 N"
+  int width = 960;                    ///< pixels (PNG) or points (SVG)
+  int height = 720;
+};
+
+/**
+ * Draws `plot` to `path`, PNG or SVG by its extension, with axes in metres,
+ * a grid and a legend.
+ * @throws std::invalid_argument for another extension or a figure with
+ * nothing to draw; std::runtime_error when the file cannot be written.
+ */
+void DrawRegionPlot(const RegionPlot& plot, const std::string& path);
+
+}  // namespace actpoly

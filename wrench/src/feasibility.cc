@@ -1,0 +1,209 @@
+#include "actpoly/wrench/feasibility.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "actpoly/geometry/internal/validation.h"
+#include "actpoly/geometry/operations.h"
+#include "actpoly/geometry/tolerances.h"
+
+namespace actpoly {
+namespace {
+
+void CheckSixDimensional(const HPolytope& P) {
+  if (P.ambient_dimension() != 6) {
+    throw std::invalid_argument("a wrench polytope lives in R^6, not R^" + std::to_string(P.ambient_dimension()));
+  }
+}
+
+// Whether row a (unit) of an H-rep is one of the rows of Q (unit rows).
+bool IsRowOf(const Eigen::Ref<const Eigen::RowVector3d>& a, double b, const HPolytope& Q, double tol) {
+  for (int j = 0; j < Q.num_inequalities(); ++j) {
+    if ((Q.A().row(j) - a).norm() <= 1e-9 && std::abs(Q.b()[j] - b) <= tol) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+Wrench RequiredWrench(double mass, const Eigen::Vector3d& p_WCoM, const Eigen::Vector3d& p_WO,
+                      const Eigen::Vector3d& gravity, const Eigen::Vector3d& acceleration,
+                      const Eigen::Vector3d& angular_momentum_rate) {
+  if (!std::isfinite(mass) || mass <= 0.0) {
+    std::ostringstream message;
+    message << "mass = " << mass << " kg must be finite and positive";
+    throw std::invalid_argument(message.str());
+  }
+  internal::CheckFinite("p_WCoM", p_WCoM);
+  internal::CheckFinite("p_WO", p_WO);
+  internal::CheckFinite("gravity", gravity);
+  internal::CheckFinite("acceleration", acceleration);
+  internal::CheckFinite("angular_momentum_rate", angular_momentum_rate);
+  const Eigen::Vector3d force = mass * (acceleration - gravity);
+  Wrench w;
+  w << force, (p_WCoM - p_WO).cross(force) + angular_momentum_rate;
+  return w;
+}
+
+std::vector<bool> ContainsBatch(const HPolytope& P, const Eigen::Ref<const Eigen::MatrixXd>& W, double tol) {
+  internal::CheckSize("W", W.rows(), W.cols(), P.ambient_dimension(), -1);
+  internal::CheckTolerance("tol", tol);
+  std::vector<bool> inside(W.cols(), !P.IsEmpty());
+  if (P.IsEmpty()) return inside;
+  if (P.num_inequalities() > 0) {
+    const Eigen::MatrixXd slack = (P.A() * W).colwise() - P.b();
+    for (Eigen::Index j = 0; j < W.cols(); ++j) inside[j] = slack.col(j).maxCoeff() <= tol;
+  }
+  if (P.num_equalities() > 0) {
+    const Eigen::MatrixXd residual = (P.C() * W).colwise() - P.d();
+    for (Eigen::Index j = 0; j < W.cols(); ++j) inside[j] = inside[j] && residual.col(j).cwiseAbs().maxCoeff() <= tol;
+  }
+  return inside;
+}
+
+WrenchMargin Margin(const HPolytope& P, const Wrench& w, double characteristic_length, double tol) {
+  CheckSixDimensional(P);
+  if (!std::isfinite(characteristic_length) || characteristic_length <= 0.0) {
+    std::ostringstream message;
+    message << "characteristic_length = " << characteristic_length << " m must be finite and positive";
+    throw std::invalid_argument(message.str());
+  }
+  internal::CheckFinite("w", w);
+  WrenchMargin result;
+  result.characteristic_length = characteristic_length;
+  if (P.num_equalities() > 0 && (P.C() * w - P.d()).cwiseAbs().maxCoeff() > tol) {
+    result.margin = -std::numeric_limits<double>::infinity();
+    return result;
+  }
+  // In the scaled coordinates w' = [f ; m/L] a row a·w ≤ b reads
+  // [a_f ; L a_m]·w' ≤ b: its distance divides by that row's length.
+  result.margin = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < P.num_inequalities(); ++j) {
+    Wrench scaled = P.A().row(j).transpose();
+    scaled.tail<3>() *= characteristic_length;
+    const double distance = (P.b()[j] - P.A().row(j).dot(w)) / scaled.norm();
+    if (distance < result.margin) {
+      result.margin = distance;
+      result.closest_facet = j;
+    }
+  }
+  return result;
+}
+
+double MaxScaling(const HPolytope& P, const Wrench& d, double tol) {
+  CheckSixDimensional(P);
+  internal::CheckFinite("d", d);
+  const Wrench zero = Wrench::Zero();
+  if (!P.Contains(zero, tol)) return -1.0;
+  if (P.num_equalities() > 0 && (P.C() * d).cwiseAbs().maxCoeff() > tol) return 0.0;
+  double s = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < P.num_inequalities(); ++j) {
+    const double rate = P.A().row(j).dot(d);
+    if (rate > 0.0) s = std::min(s, std::max(P.b()[j], 0.0) / rate);
+  }
+  return s;
+}
+
+std::vector<BindingLimits> BindingLimitsOnFacet(const Stance& stance, const Eigen::Ref<const Wrench>& a) {
+  internal::CheckFinite("a", a);
+  std::vector<BindingLimits> result;
+  for (int i = 0; i < stance.num_contacts(); ++i) {
+    const ContactSets& c = stance.contacts()[i];
+    BindingLimits limits{c.name, 0, 0};
+    if (c.feasible.status != ConversionStatus::kOk) {
+      result.push_back(limits);
+      continue;
+    }
+    const Eigen::Vector3d u = stance.G(i).transpose() * a;
+    const Eigen::MatrixXd& V = c.feasible.v_rep->vertices();
+    const Eigen::RowVectorXd heights = u.transpose() * V;
+    const double top = heights.maxCoeff();
+    const double tol = kRelativeIncidenceTolerance * std::max(1.0, V.cwiseAbs().maxCoeff()) * std::max(1.0, u.norm());
+    const HPolytope& F = *c.feasible.h_rep;
+    const HPolytope actuation = c.actuation.h_rep ? *c.actuation.h_rep : HPolytope::MakeEmpty(3);
+    for (int row = 0; row < F.num_inequalities(); ++row) {
+      bool tight = true;
+      for (Eigen::Index v = 0; v < V.cols() && tight; ++v) {
+        if (heights[v] >= top - tol) tight = std::abs(F.b()[row] - F.A().row(row).dot(V.col(v))) <= 1e-7 * (1.0 + std::abs(F.b()[row]));
+      }
+      if (!tight) continue;
+      const double row_tol = 1e-7 * (1.0 + std::abs(F.b()[row]));
+      if (IsRowOf(F.A().row(row), F.b()[row], c.cone, row_tol)) {
+        ++limits.friction_faces;
+      } else if (IsRowOf(F.A().row(row), F.b()[row], actuation, row_tol)) {
+        ++limits.torque_limits;
+      }
+    }
+    result.push_back(limits);
+  }
+  return result;
+}
+
+LiftedSystem MakeLiftedSystem(const Stance& stance, ContactLimits limits) {
+  const int L = stance.num_contacts();
+  std::vector<HPolytope> sets;
+  Eigen::Index rows = 0;
+  for (int i = 0; i < L; ++i) {
+    const ContactSets& c = stance.contacts()[i];
+    const HPolytope& actuation = *c.actuation.h_rep;
+    switch (limits) {
+      case ContactLimits::kFrictionAndActuation: sets.push_back(Intersection(actuation, c.cone)); break;
+      case ContactLimits::kFrictionOnly: sets.push_back(c.cone); break;
+      case ContactLimits::kActuationOnly: sets.push_back(actuation); break;
+    }
+    rows += sets.back().num_inequalities() + 2 * sets.back().num_equalities();
+  }
+  LiftedSystem system;
+  system.A = Eigen::MatrixXd::Zero(rows, 3 * L);
+  system.b = Eigen::VectorXd::Zero(rows);
+  system.G = Eigen::MatrixXd::Zero(6, 3 * L);
+  Eigen::Index row = 0;
+  for (int i = 0; i < L; ++i) {
+    const HPolytope& S = sets[i];
+    system.first_row.push_back(static_cast<int>(row));
+    system.A.block(row, 3 * i, S.num_inequalities(), 3) = S.A();
+    system.b.segment(row, S.num_inequalities()) = S.b();
+    row += S.num_inequalities();
+    // Equalities (a lower-dimensional P_i) as two inequalities each.
+    for (int e = 0; e < S.num_equalities(); ++e) {
+      system.A.block(row, 3 * i, 1, 3) = S.C().row(e);
+      system.b[row++] = S.d()[e];
+      system.A.block(row, 3 * i, 1, 3) = -S.C().row(e);
+      system.b[row++] = -S.d()[e];
+    }
+    system.G.middleCols(3 * i, 3) = stance.G(i);
+  }
+  return system;
+}
+
+LiftedContainment ContainsLifted(const Stance& stance, const Wrench& w, double tol, double slack_cap) {
+  internal::CheckFinite("w", w);
+  internal::CheckTolerance("tol", tol);
+  const LiftedSystem system = MakeLiftedSystem(stance);
+  const Eigen::Index n = system.A.cols();
+  const Eigen::Index m = system.A.rows();
+  // Variables (f, t): rows A f + t·1 ≤ b, t ≤ cap; G f = w; maximise t.
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m + 1, n + 1);
+  A.topLeftCorner(m, n) = system.A;
+  A.topRightCorner(m, 1).setOnes();
+  A(m, n) = 1.0;
+  Eigen::VectorXd b(m + 1);
+  b << system.b, slack_cap;
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(6, n + 1);
+  C.leftCols(n) = system.G;
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(n + 1);
+  c[n] = 1.0;
+  const LinearProgramResult lp = SolveLinearProgram(c, A, b, C, w, tol);
+  LiftedContainment result;
+  result.status = lp.status;
+  if (lp.status != LpStatus::kOptimal) return result;
+  result.slack = lp.x[n];
+  result.feasible = result.slack >= -tol * std::max(1.0, system.b.cwiseAbs().maxCoeff());
+  for (int i = 0; i < stance.num_contacts(); ++i) result.forces.push_back(lp.x.segment<3>(3 * i));
+  return result;
+}
+
+}  // namespace actpoly

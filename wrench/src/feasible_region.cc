@@ -1,0 +1,226 @@
+#include "actpoly/wrench/feasible_region.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <list>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "actpoly/geometry/internal/validation.h"
+#include "actpoly/geometry/tolerances.h"
+
+namespace actpoly {
+namespace {
+
+void CheckQuery(const RegionQuery& query) {
+  if (!std::isfinite(query.mass) || query.mass <= 0.0) {
+    std::ostringstream message;
+    message << "mass = " << query.mass << " kg must be finite and positive";
+    throw std::invalid_argument(message.str());
+  }
+  if (!std::isfinite(query.height)) throw std::invalid_argument("height is not finite");
+  internal::CheckFinite("gravity", query.gravity);
+}
+
+/** w_req(x, y) = w0 + M (x, y). */
+struct AffineWrench {
+  Wrench w0;
+  Eigen::Matrix<double, 6, 2> M;
+};
+
+AffineWrench RequiredWrenchMap(const Eigen::Vector3d& p_WO, const RegionQuery& query) {
+  AffineWrench map;
+  map.w0 = RequiredWrench(query.mass, Eigen::Vector3d(0.0, 0.0, query.height), p_WO, query.gravity);
+  const Eigen::Vector3d force = -query.mass * query.gravity;
+  map.M.setZero();
+  map.M.block<3, 1>(3, 0) = Eigen::Vector3d::UnitX().cross(force);
+  map.M.block<3, 1>(3, 1) = Eigen::Vector3d::UnitY().cross(force);
+  return map;
+}
+
+/** Counter-clockwise order about the centroid, repeated and collinear points
+ * dropped (within tol, m), and the area. */
+Region Polygon(const Eigen::Matrix2Xd& points, double tol) {
+  Region region;
+  region.status = Region::Status::kOk;
+  std::vector<Eigen::Vector2d> p;
+  for (Eigen::Index c = 0; c < points.cols(); ++c) {
+    bool repeated = false;
+    for (const Eigen::Vector2d& q : p) repeated = repeated || (q - points.col(c)).norm() <= tol;
+    if (!repeated) p.push_back(points.col(c));
+  }
+  if (p.size() > 2) {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector2d& q : p) centre += q;
+    centre /= static_cast<double>(p.size());
+    std::sort(p.begin(), p.end(), [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return std::atan2(a.y() - centre.y(), a.x() - centre.x()) < std::atan2(b.y() - centre.y(), b.x() - centre.x());
+    });
+    // Drop a point within tol of the segment joining its neighbours.
+    for (bool changed = true; changed && p.size() > 2;) {
+      changed = false;
+      for (size_t i = 0; i < p.size() && p.size() > 2; ++i) {
+        const Eigen::Vector2d& a = p[(i + p.size() - 1) % p.size()];
+        const Eigen::Vector2d& c = p[(i + 1) % p.size()];
+        const Eigen::Vector2d edge = c - a;
+        const double off = std::abs(edge.x() * (p[i].y() - a.y()) - edge.y() * (p[i].x() - a.x())) /
+                           std::max(edge.norm(), 1e-300);
+        if (off <= tol) {
+          p.erase(p.begin() + static_cast<std::ptrdiff_t>(i));
+          changed = true;
+          break;
+        }
+      }
+    }
+  }
+  region.vertices.resize(2, static_cast<Eigen::Index>(p.size()));
+  for (size_t i = 0; i < p.size(); ++i) region.vertices.col(static_cast<Eigen::Index>(i)) = p[i];
+  for (size_t i = 0; p.size() > 2 && i < p.size(); ++i) {
+    const Eigen::Vector2d& a = p[i];
+    const Eigen::Vector2d& b = p[(i + 1) % p.size()];
+    region.area += 0.5 * (a.x() * b.y() - b.x() * a.y());
+  }
+  return region;
+}
+
+}  // namespace
+
+Region RegionByPreimage(const HPolytope& wrench_set, const Eigen::Vector3d& p_WO, const RegionQuery& query,
+                        const ConversionBackend& backend) {
+  CheckQuery(query);
+  internal::CheckFinite("p_WO", p_WO);
+  if (wrench_set.ambient_dimension() != 6) {
+    throw std::invalid_argument("wrench_set must be in R^6, not R^" + std::to_string(wrench_set.ambient_dimension()));
+  }
+  Region empty;
+  empty.status = Region::Status::kEmpty;
+  const AffineWrench map = RequiredWrenchMap(p_WO, query);
+  // A (w0 + M xy) ≤ b and C (w0 + M xy) = d; rows that do not involve
+  // (x, y) either hold everywhere or nowhere.
+  const double tol = kRelativeIncidenceTolerance * std::max(1.0, map.w0.cwiseAbs().maxCoeff());
+  const double row_floor = kRelativeRankTolerance * map.M.cwiseAbs().maxCoeff();
+  std::vector<Eigen::RowVector2d> rows;
+  std::vector<double> rhs;
+  for (int j = 0; j < wrench_set.num_inequalities(); ++j) {
+    const Eigen::RowVector2d a = wrench_set.A().row(j) * map.M;
+    const double beta = wrench_set.b()[j] - wrench_set.A().row(j).dot(map.w0);
+    if (a.norm() > row_floor) {
+      rows.push_back(a);
+      rhs.push_back(beta);
+    } else if (beta < -tol) {
+      return empty;
+    }
+  }
+  std::vector<Eigen::RowVector2d> eq_rows;
+  std::vector<double> eq_rhs;
+  for (int j = 0; j < wrench_set.num_equalities(); ++j) {
+    const Eigen::RowVector2d a = wrench_set.C().row(j) * map.M;
+    const double beta = wrench_set.d()[j] - wrench_set.C().row(j).dot(map.w0);
+    if (a.norm() > row_floor) {
+      eq_rows.push_back(a);
+      eq_rhs.push_back(beta);
+    } else if (std::abs(beta) > tol) {
+      return empty;
+    }
+  }
+  Eigen::MatrixXd A(rows.size(), 2), C(eq_rows.size(), 2);
+  Eigen::VectorXd b(rows.size()), d(eq_rows.size());
+  for (size_t j = 0; j < rows.size(); ++j) A.row(j) = rows[j], b[j] = rhs[j];
+  for (size_t j = 0; j < eq_rows.size(); ++j) C.row(j) = eq_rows[j], d[j] = eq_rhs[j];
+  const Conversion polygon = backend.ToVRepresentation(HPolytope(A, b, C, d));
+  if (polygon.status == ConversionStatus::kEmpty) return empty;
+  if (polygon.status == ConversionStatus::kUnbounded) {
+    Region unbounded;
+    unbounded.status = Region::Status::kUnbounded;
+    unbounded.message = "the wrench set does not bound the CoM";
+    return unbounded;
+  }
+  if (polygon.status != ConversionStatus::kOk) {
+    Region failed;
+    failed.message = "the half-plane intersection failed: " + polygon.diagnostics.message;
+    return failed;
+  }
+  return Polygon(polygon.v_rep->vertices(), 1e-9);
+}
+
+Region RegionByProjection(const Stance& stance, ContactLimits limits, const RegionQuery& query, double tol) {
+  CheckQuery(query);
+  internal::CheckTolerance("tol", tol);
+  const LiftedSystem system = MakeLiftedSystem(stance, limits);
+  const AffineWrench map = RequiredWrenchMap(stance.p_WO(), query);
+  const Eigen::Index n = system.A.cols();
+  // Variables (f, x, y): A f ≤ b; G f − M (x, y) = w0.
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(system.A.rows(), n + 2);
+  A.leftCols(n) = system.A;
+  Eigen::MatrixXd C(6, n + 2);
+  C << system.G, -map.M;
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(n + 2);
+  Region failed;
+  auto support = [&](const Eigen::Vector2d& direction, Eigen::Vector2d& point) -> LpStatus {
+    c.tail<2>() = direction;
+    const LinearProgramResult lp = SolveLinearProgram(c, A, system.b, C, map.w0, kRelativeLpTolerance);
+    if (lp.status == LpStatus::kOptimal) point = lp.x.tail<2>();
+    return lp.status;
+  };
+  // Three generic directions to start; then every edge of the inner polygon
+  // is tested with its outward normal until all of them support the region.
+  std::list<Eigen::Vector2d> inner;
+  for (int j = 0; j < 3; ++j) {
+    const double angle = 0.3141592653 + 2.0 * std::numbers::pi * j / 3.0;
+    Eigen::Vector2d point;
+    const LpStatus status = support(Eigen::Vector2d(std::cos(angle), std::sin(angle)), point);
+    if (status == LpStatus::kInfeasible) {
+      Region empty;
+      empty.status = Region::Status::kEmpty;
+      return empty;
+    }
+    if (status == LpStatus::kUnbounded) {
+      Region unbounded;
+      unbounded.status = Region::Status::kUnbounded;
+      unbounded.message = "the contact limits do not bound the CoM";
+      return unbounded;
+    }
+    if (status != LpStatus::kOptimal) {
+      failed.message = "the lifted LP hit its iteration limit";
+      return failed;
+    }
+    inner.push_back(point);
+  }
+  constexpr int kMaxEdges = 10000;
+  auto edge = inner.begin();
+  int confirmed_in_a_row = 0;
+  for (int steps = 0; steps < kMaxEdges && confirmed_in_a_row < static_cast<int>(inner.size()); ++steps) {
+    auto next = std::next(edge) == inner.end() ? inner.begin() : std::next(edge);
+    const Eigen::Vector2d along = *next - *edge;
+    if (along.norm() <= tol) {
+      // Repeated point (a segment or point region so far): test the
+      // perpendicular both ways from here.
+      ++confirmed_in_a_row;
+      edge = next;
+      continue;
+    }
+    const Eigen::Vector2d normal = Eigen::Vector2d(along.y(), -along.x()).normalized();  // outward for ccw
+    Eigen::Vector2d point;
+    if (support(normal, point) != LpStatus::kOptimal) {
+      failed.message = "the lifted LP failed on an edge";
+      return failed;
+    }
+    if (normal.dot(point - *edge) > tol) {
+      inner.insert(next == inner.begin() ? inner.end() : next, point);
+      confirmed_in_a_row = 0;
+    } else {
+      ++confirmed_in_a_row;
+      edge = next;
+    }
+  }
+  // The start may be clockwise (three points are always ordered, but a
+  // degenerate start is not): Polygon orders them.
+  Eigen::Matrix2Xd points(2, static_cast<Eigen::Index>(inner.size()));
+  Eigen::Index col = 0;
+  for (const Eigen::Vector2d& p : inner) points.col(col++) = p;
+  return Polygon(points, tol);
+}
+
+}  // namespace actpoly
