@@ -3,6 +3,9 @@ find_package(benchmark REQUIRED)
 # One benchmark binary for every suite: build/bench/actpoly_bench.
 add_executable(actpoly_bench
   backends/conversion_benchmark.cc
+  legs/leg_benchmark.cc
+  wrench/wrench_benchmark.cc
 )
-target_link_libraries(actpoly_bench PRIVATE actpoly::backends actpoly_test_cases benchmark::benchmark)
+target_link_libraries(actpoly_bench PRIVATE actpoly::backends actpoly::wrench actpoly_test_cases actpoly_wrench_cases
+  benchmark::benchmark)
 actpoly_target_warnings(actpoly_bench)

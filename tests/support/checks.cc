@@ -74,7 +74,10 @@ double Support(const HPolytope& P, const Eigen::VectorXd& u) {
     std::vector<int> on_vertices;
     std::vector<int> on_rays;
     for (int j = 0; j < V.num_vertices(); ++j) {
-      if (std::abs(H.b()(f) - H.A().row(f).dot(V.vertices().col(j))) <= tol) on_vertices.push_back(j);
+      // On the facet for the rank test: within the backends' incidence band
+      // (1e-8 relative), so that near-coplanar generators a little further
+      // off (up to the validity tolerance) do not raise the rank.
+      if (std::abs(H.b()(f) - H.A().row(f).dot(V.vertices().col(j))) <= 1e-8 * scale) on_vertices.push_back(j);
     }
     for (int j = 0; j < V.num_rays(); ++j) {
       if (std::abs(H.A().row(f).dot(V.rays().col(j))) <= 1e-7) on_rays.push_back(j);

@@ -1,9 +1,38 @@
 #include "wrench_cases.h"
 
 #include "actpoly/legs/hyq.h"
+#include "actpoly/wrench/actuation_polytope.h"
 #include "actpoly/wrench/robot_stance.h"
 
 namespace actpoly::testing {
+
+Contact RandomContact(int index, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0), entry(-0.4, 0.4);
+  const double sx = index % 2 ? -1.0 : 1.0, sy = index / 2 % 2 ? -1.0 : 1.0;
+  Contact c;
+  c.name = "leg" + std::to_string(index);
+  c.p_WC << sx * (0.2 + 0.2 * unit(rng)), sy * (0.1 + 0.2 * unit(rng)), -0.45 - 0.1 * unit(rng);
+  Eigen::Matrix3d J;
+  for (Eigen::Index i = 0; i < 9; ++i) J.data()[i] = entry(rng);
+  J(2, 1) += 0.35;  // keep the leg away from singular configurations
+  const Eigen::Vector3d limit(30 + 70 * unit(rng), 60 + 90 * unit(rng), 60 + 90 * unit(rng));
+  // A leg weight inside the limits: the set need not contain 0.
+  const Eigen::Vector3d g = (2 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).array() - 1).matrix().cwiseProduct(
+      0.3 * limit);
+  c.actuation = ActuationHRepresentation(J, g, -limit, limit);
+  c.friction.normal << 0.4 * (unit(rng) - 0.5), 0.4 * (unit(rng) - 0.5), 1.0;
+  c.friction.mu = 0.3 + 0.9 * unit(rng);
+  c.friction.edges = 3 + static_cast<int>(4 * unit(rng));
+  c.friction.approximation = unit(rng) < 0.5 ? ConeApproximation::kInner : ConeApproximation::kOuter;
+  return c;
+}
+
+Stance RandomQuadrupedStance(int legs, std::uint64_t seed, const ConversionBackend& backend) {
+  std::mt19937_64 rng(seed);
+  std::vector<Contact> contacts;
+  for (int i = 0; i < legs; ++i) contacts.push_back(RandomContact(i, rng));
+  return Stance(contacts, Eigen::Vector3d::Zero(), backend);
+}
 
 std::vector<Eigen::Vector3d> HyQFeet() {
   return {{0.32, 0.21, -0.5}, {0.3, -0.2, -0.52}, {-0.31, 0.2, -0.49}, {-0.3, -0.22, -0.51}};

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <cstdint>
+#include <random>
+
 #include "actpoly/backends/backend.h"
 #include "actpoly/wrench/stance.h"
 
@@ -9,6 +12,16 @@ namespace actpoly::testing {
  * torque limits 50/100/100 N·m, μ = 0.8, k = 4 (inner), moments about the
  * base origin: the fixture of issue 5. */
 Stance HyQStance(int legs, const ConversionBackend& backend, const FrictionCone& friction = FrictionCone{});
+
+/** A random contact `index` of a quadruped (the sign pattern of its foot
+ * follows the index): a foot near (±0.3, ±0.2, −0.5) m, a random 3×3 Jacobian
+ * with entries of order 0.3 m, torque limits of 30–150 N·m, a leg weight
+ * within them, a cone normal tilted up to 0.2 rad, μ ∈ [0.3, 1.2], 3–6
+ * faces, inner or outer. */
+Contact RandomContact(int index, std::mt19937_64& rng);
+
+/** A random quadruped on `legs` of RandomContact's feet, from `seed`. */
+Stance RandomQuadrupedStance(int legs, std::uint64_t seed, const ConversionBackend& backend);
 
 /** The feet of HyQStance. */
 std::vector<Eigen::Vector3d> HyQFeet();

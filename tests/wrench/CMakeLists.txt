@@ -4,4 +4,4 @@ actpoly_add_test(wrench_test
 
 actpoly_add_test(wrench_property_test
   SOURCES actuation_polytope_property_test.cc wrench_polytopes_property_test.cc
-  LIBS actpoly::wrench actpoly::backends actpoly_test_checks rapidcheck rapidcheck_gtest)
+  LIBS actpoly::wrench actpoly::backends actpoly_wrench_cases actpoly_test_checks rapidcheck rapidcheck_gtest)

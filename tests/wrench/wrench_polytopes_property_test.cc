@@ -14,33 +14,13 @@
 #include "actpoly/wrench/wrench_polytopes.h"
 #include "checks.h"
 #include "compare.h"
+#include "wrench_cases.h"
 
 namespace actpoly {
 namespace {
 
 using testing::IsCorrectHRepresentation;
 using testing::SameFacets;
-
-Contact RandomContact(int index, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> unit(0.0, 1.0), entry(-0.4, 0.4);
-  const double sx = index % 2 ? -1.0 : 1.0, sy = index / 2 % 2 ? -1.0 : 1.0;
-  Contact c;
-  c.name = "leg" + std::to_string(index);
-  c.p_WC << sx * (0.2 + 0.2 * unit(rng)), sy * (0.1 + 0.2 * unit(rng)), -0.45 - 0.1 * unit(rng);
-  Eigen::Matrix3d J;
-  for (Eigen::Index i = 0; i < 9; ++i) J.data()[i] = entry(rng);
-  J(2, 1) += 0.35;  // keep the leg away from singular configurations
-  const Eigen::Vector3d limit(30 + 70 * unit(rng), 60 + 90 * unit(rng), 60 + 90 * unit(rng));
-  // A leg weight inside the limits: the set need not contain 0.
-  const Eigen::Vector3d g = (2 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).array() - 1).matrix().cwiseProduct(
-      0.3 * limit);
-  c.actuation = ActuationHRepresentation(J, g, -limit, limit);
-  c.friction.normal << 0.4 * (unit(rng) - 0.5), 0.4 * (unit(rng) - 0.5), 1.0;
-  c.friction.mu = 0.3 + 0.9 * unit(rng);
-  c.friction.edges = 3 + static_cast<int>(4 * unit(rng));
-  c.friction.approximation = unit(rng) < 0.5 ? ConeApproximation::kInner : ConeApproximation::kOuter;
-  return c;
-}
 
 VPolytope VertexSums(const Stance& stance) {
   Eigen::MatrixXd points = Eigen::MatrixXd::Zero(6, 1);
@@ -59,10 +39,12 @@ RC_GTEST_PROP(WrenchPolytopesPropertyTest, StructuredFwpIsValidTightCompleteAndM
   const int contacts = *rc::gen::inRange(1, 4);
   std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
   std::vector<Contact> list;
-  for (int i = 0; i < contacts; ++i) list.push_back(RandomContact(i, rng));
+  for (int i = 0; i < contacts; ++i) list.push_back(testing::RandomContact(i, rng));
   static const auto dd = MakeBackend("dd");
   const Stance stance(list, Eigen::Vector3d::Zero(), *dd);
-  const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *dd, true);
+  // qhull is the fallback should the walk meet a tie it cannot settle.
+  static const auto qhull = MakeBackend("qhull");
+  const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *qhull, true);
   if (!stance.EmptyContacts().empty()) {
     RC_TAG("a contact's force set is empty");
     RC_ASSERT(fwp.status == ConversionStatus::kEmpty);
@@ -75,13 +57,20 @@ RC_GTEST_PROP(WrenchPolytopesPropertyTest, StructuredFwpIsValidTightCompleteAndM
   const ::testing::AssertionResult checks = IsCorrectHRepresentation(sums, fwp, 7, 4);
   if (!checks) std::cerr << checks.message() << "\n";
   RC_ASSERT(static_cast<bool>(checks));
-  // The generic hull of every vertex sum, by our exact-when-needed DD.
+  if (fwp.diagnostics.message.find("structured walk failed") != std::string::npos) RC_TAG("structured walk fell back");
+  // The generic hull of every vertex sum by qhull, which merges coplanar
+  // facets (an exact hull of these rounded sums would split them into
+  // slivers, DESIGN.md §4). qhull may give up on a near-degenerate input:
+  // that is tagged, not counted as agreement.
   if (sums.num_vertices() > 600) {
     RC_TAG("too many vertex sums for the generic route");
     return;
   }
-  const Conversion generic = ComputeFWP(stance, SumMethod::kGeneric, *dd);
-  RC_ASSERT(generic.status == ConversionStatus::kOk);
+  const Conversion generic = ComputeFWP(stance, SumMethod::kGeneric, *qhull);
+  if (generic.status != ConversionStatus::kOk) {
+    RC_TAG("qhull failed");
+    return;
+  }
   RC_ASSERT(generic.h_rep->num_inequalities() == fwp.h_rep->num_inequalities());
   // Rows [a ; b] agree to 1e-9 relative to the polytope's size (b is in N).
   RC_ASSERT(SameFacets(*generic.h_rep, *fwp.h_rep, 1e-9 * std::max(1.0, fwp.h_rep->b().cwiseAbs().maxCoeff())));
@@ -91,7 +80,7 @@ RC_GTEST_PROP(WrenchPolytopesPropertyTest, ZonotopeAwpMatchesTheStructuredSum, (
   const int contacts = *rc::gen::inRange(1, 5);
   std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
   std::vector<Contact> list;
-  for (int i = 0; i < contacts; ++i) list.push_back(RandomContact(i, rng));
+  for (int i = 0; i < contacts; ++i) list.push_back(testing::RandomContact(i, rng));
   static const auto dd = MakeBackend("dd");
   const Stance stance(list, Eigen::Vector3d::Zero(), *dd);
   const Conversion zonotope = ComputeAWP(stance, SumMethod::kZonotope, *dd);

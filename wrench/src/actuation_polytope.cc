@@ -1,6 +1,7 @@
 #include "actpoly/wrench/actuation_polytope.h"
 
 #include <Eigen/LU>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <limits>
 #include <sstream>
@@ -46,22 +47,29 @@ Eigen::MatrixXd MapTorqueBoxVertices(const Eigen::Matrix3Xd& M, const Eigen::Ref
 }
 
 /** Chiacchio et al.: every choice of three torque limits with independent
- * normals pins one f; keep those satisfying all 2n limits. */
+ * normals pins one f; keep those satisfying all 2n limits. By Cramer's rule
+ * with the rows' pairwise cross products, computed once. */
 Eigen::MatrixXd ChiacchioVertices(const HPolytope& P) {
-  const Eigen::MatrixXd& A = P.A();
+  const Eigen::Index m = P.num_inequalities();
+  std::vector<Eigen::Vector3d> a(m);
+  for (Eigen::Index i = 0; i < m; ++i) a[i] = P.A().row(i).transpose();
   const Eigen::VectorXd& b = P.b();
-  const Eigen::Index m = A.rows();
+  std::vector<Eigen::Vector3d> cross(static_cast<size_t>(m * m));
+  for (Eigen::Index i = 0; i < m; ++i) {
+    for (Eigen::Index j = i + 1; j < m; ++j) cross[i * m + j] = a[i].cross(a[j]);
+  }
   const double tol = kRelativeVerificationTolerance * DataScale(b);
   std::vector<Eigen::Vector3d> vertices;
   for (Eigen::Index i = 0; i < m; ++i) {
     for (Eigen::Index j = i + 1; j < m; ++j) {
       for (Eigen::Index k = j + 1; k < m; ++k) {
-        Eigen::Matrix3d M;
-        M << A.row(i), A.row(j), A.row(k);
-        const double det = M.determinant();
+        const Eigen::Vector3d& jk = cross[j * m + k];
+        const double det = a[i].dot(jk);
         if (std::abs(det) <= kRelativeRankTolerance) continue;  // rows are unit: det is scale-free
-        const Eigen::Vector3d f = M.partialPivLu().solve(Eigen::Vector3d(b[i], b[j], b[k]));
-        if (((A * f - b).array() > tol).any()) continue;
+        const Eigen::Vector3d f = (b[i] * jk - b[j] * cross[i * m + k] + b[k] * cross[i * m + j]) / det;
+        bool feasible = true;
+        for (Eigen::Index r = 0; r < m && feasible; ++r) feasible = a[r].dot(f) <= b[r] + tol;
+        if (!feasible) continue;
         bool duplicate = false;
         for (const Eigen::Vector3d& v : vertices) duplicate = duplicate || (v - f).cwiseAbs().maxCoeff() <= tol;
         if (!duplicate) vertices.push_back(f);
@@ -71,6 +79,23 @@ Eigen::MatrixXd ChiacchioVertices(const HPolytope& P) {
   Eigen::MatrixXd points(3, static_cast<Eigen::Index>(vertices.size()));
   for (size_t c = 0; c < vertices.size(); ++c) points.col(static_cast<Eigen::Index>(c)) = vertices[c];
   return points;
+}
+
+/** σ_max/σ_min of J (∞ below rank 3): for n = 3 from the closed-form
+ * eigenvalues of J Jᵀ, otherwise by the SVD. */
+double ConditionNumber(const Eigen::Ref<const Eigen::MatrixXd>& J) {
+  if (J.cols() < 3) return std::numeric_limits<double>::infinity();
+  if (J.cols() == 3) {
+    const Eigen::Matrix3d JJt = J * J.transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(JJt, Eigen::EigenvaluesOnly);
+    const Eigen::Vector3d& lambda = eigen.eigenvalues();  // ascending
+    const double floor = kRelativeRankTolerance * kRelativeRankTolerance * lambda[2];
+    return lambda[0] > floor ? std::sqrt(lambda[2] / lambda[0]) : std::numeric_limits<double>::infinity();
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  return sigma[2] > kRelativeRankTolerance * sigma[0] ? sigma[0] / sigma[2] : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace
@@ -118,59 +143,71 @@ HPolytope ActuationHRepresentation(const Eigen::Ref<const Eigen::MatrixXd>& J,
   return HPolytope(A.topRows(rows), b.head(rows));
 }
 
+Eigen::Matrix3Xd ActuationVertices(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& g,
+                                   const Eigen::Ref<const Eigen::VectorXd>& tau_min,
+                                   const Eigen::Ref<const Eigen::VectorXd>& tau_max, ActuationMethod method,
+                                   ActuationStatus* status, std::string* why, double* condition_number) {
+  CheckLegArguments(J, g, tau_min, tau_max);
+  if (method == ActuationMethod::kHRep) throw std::invalid_argument("hrep is not a vertex method");
+  const Eigen::Index n = J.cols();
+  const double kappa = ConditionNumber(J);
+  const bool full_rank = std::isfinite(kappa);
+  if (condition_number) *condition_number = kappa;
+  auto refuse = [&](ActuationStatus s, const std::string& message) {
+    if (status) *status = s;
+    if (why) *why = message;
+    return Eigen::Matrix3Xd(3, 0);
+  };
+  if (!full_rank) {
+    std::ostringstream message;
+    message << ToString(method) << " needs a 3×n Jacobian of rank 3 (n = " << n
+            << "); the polytope is unbounded along ker Jᵀ: use hrep";
+    return refuse(ActuationStatus::kNotApplicable, message.str());
+  }
+  if (method == ActuationMethod::kVertexMapping && n != 3) {
+    std::ostringstream message;
+    message << "vertex_mapping needs n = 3 joints (n = " << n << "); use chiacchio or hrep";
+    return refuse(ActuationStatus::kNotApplicable, message.str());
+  }
+  if (method != ActuationMethod::kChiacchio && kappa > kMaxConditionNumber) {
+    std::ostringstream message;
+    message << ToString(method) << ": the Jacobian's condition number " << kappa << " exceeds " << kMaxConditionNumber
+            << " (the leg is at a singularity); use chiacchio or hrep";
+    return refuse(ActuationStatus::kIllConditioned, message.str());
+  }
+  if (status) *status = ActuationStatus::kOk;
+  switch (method) {
+    case ActuationMethod::kVertexMapping: {
+      const Eigen::Matrix3d Jt = J.transpose();
+      return MapTorqueBoxVertices(Jt.inverse(), g, tau_min, tau_max);
+    }
+    case ActuationMethod::kPseudoInverse:
+      // (Jᵀ)⁺ = (J Jᵀ)⁻¹ J for J of full row rank.
+      return MapTorqueBoxVertices((J * J.transpose()).ldlt().solve(J), g, tau_min, tau_max);
+    case ActuationMethod::kChiacchio:
+      return ChiacchioVertices(ActuationHRepresentation(J, g, tau_min, tau_max));
+    case ActuationMethod::kHRep: break;
+  }
+  return Eigen::Matrix3Xd(3, 0);
+}
+
 ActuationPolytope ComputeActuationPolytope(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                            const Eigen::Ref<const Eigen::VectorXd>& g,
                                            const Eigen::Ref<const Eigen::VectorXd>& tau_min,
                                            const Eigen::Ref<const Eigen::VectorXd>& tau_max, ActuationMethod method,
                                            const ConversionBackend& backend) {
-  CheckLegArguments(J, g, tau_min, tau_max);
   ActuationPolytope result;
   result.method = method;
-  const Eigen::Index n = J.cols();
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
-  const Eigen::VectorXd& sigma = svd.singularValues();
-  const bool full_rank = n >= 3 && sigma[2] > kRelativeRankTolerance * sigma[0];
-  result.condition_number = full_rank ? sigma[0] / sigma[2] : std::numeric_limits<double>::infinity();
-
   if (method == ActuationMethod::kHRep) {
+    const HPolytope P = ActuationHRepresentation(J, g, tau_min, tau_max);
+    result.condition_number = ConditionNumber(J);
     result.status = ActuationStatus::kOk;
-    result.polytope = backend.ToVRepresentation(ActuationHRepresentation(J, g, tau_min, tau_max));
+    result.polytope = backend.ToVRepresentation(P);
     return result;
   }
-  std::ostringstream why;
-  if (!full_rank) {
-    why << ToString(method) << " needs a 3×n Jacobian of rank 3 (n = " << n << ", singular values "
-        << sigma.transpose() << "); the polytope is unbounded along ker Jᵀ: use hrep";
-  } else if (method == ActuationMethod::kVertexMapping && n != 3) {
-    why << "vertex_mapping needs n = 3 joints (n = " << n << "); use chiacchio or hrep";
-  }
-  if (!why.str().empty()) {
-    result.status = ActuationStatus::kNotApplicable;
-    result.message = why.str();
-    return result;
-  }
-  if (method != ActuationMethod::kChiacchio && result.condition_number > kMaxConditionNumber) {
-    why << ToString(method) << ": the Jacobian's condition number " << result.condition_number << " exceeds "
-        << kMaxConditionNumber << " (the leg is at a singularity); use chiacchio or hrep";
-    result.status = ActuationStatus::kIllConditioned;
-    result.message = why.str();
-    return result;
-  }
-  Eigen::MatrixXd points;
-  switch (method) {
-    case ActuationMethod::kVertexMapping:
-      points = MapTorqueBoxVertices(J.transpose().partialPivLu().inverse(), g, tau_min, tau_max);
-      break;
-    case ActuationMethod::kPseudoInverse:
-      // (Jᵀ)⁺ = (J Jᵀ)⁻¹ J for J of full row rank.
-      points = MapTorqueBoxVertices((J * J.transpose()).ldlt().solve(J), g, tau_min, tau_max);
-      break;
-    case ActuationMethod::kChiacchio:
-      points = ChiacchioVertices(ActuationHRepresentation(J, g, tau_min, tau_max));
-      break;
-    case ActuationMethod::kHRep: break;
-  }
-  result.status = ActuationStatus::kOk;
+  Eigen::Matrix3Xd points =
+      ActuationVertices(J, g, tau_min, tau_max, method, &result.status, &result.message, &result.condition_number);
+  if (result.status != ActuationStatus::kOk) return result;
   result.polytope = backend.ToHRepresentation(VPolytope(std::move(points)));
   return result;
 }

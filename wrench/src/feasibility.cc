@@ -51,15 +51,23 @@ Wrench RequiredWrench(double mass, const Eigen::Vector3d& p_WCoM, const Eigen::V
 std::vector<bool> ContainsBatch(const HPolytope& P, const Eigen::Ref<const Eigen::MatrixXd>& W, double tol) {
   internal::CheckSize("W", W.rows(), W.cols(), P.ambient_dimension(), -1);
   internal::CheckTolerance("tol", tol);
-  std::vector<bool> inside(W.cols(), !P.IsEmpty());
-  if (P.IsEmpty()) return inside;
-  if (P.num_inequalities() > 0) {
-    const Eigen::MatrixXd slack = (P.A() * W).colwise() - P.b();
-    for (Eigen::Index j = 0; j < W.cols(); ++j) inside[j] = slack.col(j).maxCoeff() <= tol;
-  }
-  if (P.num_equalities() > 0) {
-    const Eigen::MatrixXd residual = (P.C() * W).colwise() - P.d();
-    for (Eigen::Index j = 0; j < W.cols(); ++j) inside[j] = inside[j] && residual.col(j).cwiseAbs().maxCoeff() <= tol;
+  std::vector<bool> inside(W.cols(), true);
+  // In blocks of wrenches, so that the slack matrix stays in cache and is
+  // allocated once.
+  constexpr Eigen::Index kBlock = 32;
+  Eigen::MatrixXd slack(P.num_inequalities(), kBlock), residual(P.num_equalities(), kBlock);
+  for (Eigen::Index start = 0; start < W.cols(); start += kBlock) {
+    const Eigen::Index n = std::min(kBlock, W.cols() - start);
+    if (P.num_inequalities() > 0) {
+      slack.leftCols(n).noalias() = P.A() * W.middleCols(start, n);
+      for (Eigen::Index j = 0; j < n; ++j) inside[start + j] = (slack.col(j) - P.b()).maxCoeff() <= tol;
+    }
+    if (P.num_equalities() > 0) {
+      residual.leftCols(n).noalias() = P.C() * W.middleCols(start, n);
+      for (Eigen::Index j = 0; j < n; ++j) {
+        inside[start + j] = inside[start + j] && (residual.col(j) - P.d()).cwiseAbs().maxCoeff() <= tol;
+      }
+    }
   }
   return inside;
 }
@@ -80,15 +88,16 @@ WrenchMargin Margin(const HPolytope& P, const Wrench& w, double characteristic_l
   }
   // In the scaled coordinates w' = [f ; m/L] a row a·w ≤ b reads
   // [a_f ; L a_m]·w' ≤ b: its distance divides by that row's length.
+  const Eigen::VectorXd lengths = (P.A().leftCols<3>().rowwise().squaredNorm() +
+                                   characteristic_length * characteristic_length *
+                                       P.A().rightCols<3>().rowwise().squaredNorm())
+                                      .cwiseSqrt();
+  const Eigen::VectorXd distances = (P.b() - P.A() * w).cwiseQuotient(lengths);
   result.margin = std::numeric_limits<double>::infinity();
-  for (int j = 0; j < P.num_inequalities(); ++j) {
-    Wrench scaled = P.A().row(j).transpose();
-    scaled.tail<3>() *= characteristic_length;
-    const double distance = (P.b()[j] - P.A().row(j).dot(w)) / scaled.norm();
-    if (distance < result.margin) {
-      result.margin = distance;
-      result.closest_facet = j;
-    }
+  if (distances.size() > 0) {
+    Eigen::Index row = 0;
+    result.margin = distances.minCoeff(&row);
+    result.closest_facet = static_cast<int>(row);
   }
   return result;
 }

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
+#include <memory>
+#include <numeric>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -81,8 +83,22 @@ struct PointSummand {
  */
 class FacetWalk {
  public:
-  explicit FacetWalk(const std::vector<PointSummand>& summands) {
+  /** Facets of faces already walked, as face keys in the top walk's vertex
+   * numbers: a face shared by several facets is walked once. */
+  using FaceMemo = std::unordered_map<FaceKey, std::vector<FaceKey>, FaceKeyHash>;
+
+  /** `global` numbers each summand's points as the top walk does (empty:
+   * this is the top walk). */
+  explicit FacetWalk(const std::vector<PointSummand>& summands, std::shared_ptr<FaceMemo> memo = nullptr,
+                     std::vector<std::vector<int>> global = {})
+      : memo_(memo ? std::move(memo) : std::make_shared<FaceMemo>()), global_(std::move(global)) {
     L_ = static_cast<int>(summands.size());
+    if (global_.empty()) {
+      for (const PointSummand& summand : summands) {
+        global_.emplace_back(summand.points.cols());
+        std::iota(global_.back().begin(), global_.back().end(), 0);
+      }
+    }
     const Eigen::Index d = summands.front().points.rows();
     offset_ = Eigen::VectorXd::Zero(d);
     Eigen::MatrixXd directions(d, 0);
@@ -165,7 +181,7 @@ class FacetWalk {
       return true;
     }
     std::vector<std::vector<int>> members;
-    FacetWalk sub(FaceSummands(S, members));
+    FacetWalk sub = SubWalk(S, members);
     if (!sub.Walk()) return Fail(sub.message());
     std::vector<VertexKey> sub_keys;
     if (!sub.AllVertexKeys(sub_keys)) return Fail(sub.message());
@@ -473,9 +489,20 @@ class FacetWalk {
   /** Ridges of a facet whose summand faces are not independent: the facets
    * of the walk over those faces. */
   bool DegenerateRidges(const FaceKey& S, const Vec6& u, std::vector<Ridge>& ridges) {
+    if (k_ <= 3) return LowDimensionalRidges(S, ridges);
+    const FaceKey global = ToGlobal(S);
+    if (const auto known = memo_->find(global); known != memo_->end()) {
+      for (const FaceKey& ridge_face : known->second) {
+        Ridge ridge{ToLocal(ridge_face), Vec6::Zero()};
+        if (!RidgeNormal(S, ridge.face, ridge.normal)) return Fail("a known ridge has no normal");
+        ridges.push_back(std::move(ridge));
+      }
+      return true;
+    }
     std::vector<std::vector<int>> members;
-    FacetWalk sub(FaceSummands(S, members));
+    FacetWalk sub = SubWalk(S, members);
     if (!sub.Walk()) return Fail("in a degenerate facet: " + sub.message());
+    std::vector<FaceKey> known;
     for (int f = 0; f < sub.num_facets(); ++f) {
       Vec6 r = facet_basis_ * sub.AmbientNormal(f);
       r -= r.dot(u) * u;
@@ -486,9 +513,131 @@ class FacetWalk {
           ridge.face.masks[i] |= Mask{1} << members[i][std::countr_zero(m)];
         }
       }
+      known.push_back(ToGlobal(ridge.face));
+      ridges.push_back(std::move(ridge));
+    }
+    memo_->emplace(global, std::move(known));
+    return true;
+  }
+
+  /** The walk over the faces S_i of facet S, sharing the memo. */
+  FacetWalk SubWalk(const FaceKey& S, std::vector<std::vector<int>>& members) {
+    std::vector<PointSummand> summands = FaceSummands(S, members);
+    std::vector<std::vector<int>> global(L_);
+    for (int i = 0; i < L_; ++i) {
+      for (int local : members[i]) global[i].push_back(global_[i][local]);
+    }
+    return FacetWalk(summands, memo_, std::move(global));
+  }
+
+  FaceKey ToGlobal(const FaceKey& S) const {
+    FaceKey key;
+    for (int i = 0; i < L_; ++i) {
+      for (Mask m = S.masks[i]; m; m &= m - 1) key.masks[i] |= Mask{1} << global_[i][std::countr_zero(m)];
+    }
+    return key;
+  }
+
+  FaceKey ToLocal(const FaceKey& global) const {
+    FaceKey key;
+    for (int i = 0; i < L_; ++i) {
+      for (size_t local = 0; local < global_[i].size(); ++local) {
+        if ((global.masks[i] >> global_[i][local]) & 1) key.masks[i] |= Mask{1} << local;
+      }
+    }
+    return key;
+  }
+
+  /** The unit normal r of ridge R within facet S: in D(S), orthogonal to
+   * D(R), pointing away from the members of S off R. */
+  bool RidgeNormal(const FaceKey& S, const FaceKey& R, Vec6& r) {
+    SpanCounter span(k_, kRelativeRankTolerance);
+    AddDirections(R, span);
+    const int ridge_rank = span.rank();
+    for (int i = 0; i < L_ && span.rank() == ridge_rank; ++i) {
+      const LegFace& face = Face(i, S.masks[i]);
+      for (int t = 1; t <= face.dim && span.rank() == ridge_rank; ++t) {
+        const Vec6 d = W_[i].col(face.span[t]) - W_[i].col(face.span[0]);
+        span.Add(d);
+      }
+    }
+    if (span.rank() != ridge_rank + 1) return false;
+    r = Vector(span, ridge_rank, k_);
+    for (int i = 0; i < L_; ++i) {
+      const Mask off = S.masks[i] & ~R.masks[i];
+      if (!off) continue;
+      const int on = std::countr_zero(R.masks[i]);
+      if (r.dot(W_[i].col(std::countr_zero(off)) - W_[i].col(on)) > 0.0) r = -r;
+      return true;
+    }
+    return false;
+  }
+
+  /** The ridges of a facet of dimension k − 1 ≤ 2 without a sub-walk: a
+   * segment's two ends (r = ±its direction), or a polygon's edges, whose
+   * normals are those of its summands' polygons (a Minkowski sum of polygons
+   * has the union of their edge normals). */
+  bool LowDimensionalRidges(const FaceKey& S, std::vector<Ridge>& ridges) {
+    SpanCounter span(k_, kRelativeRankTolerance);
+    AddDirections(S, span);
+    ACTPOLY_DEMAND(span.rank() == k_ - 1);
+    std::vector<Vec6> normals;
+    if (k_ == 2) {
+      normals = {Vector(span, 0, k_), -Vector(span, 0, k_)};
+    } else {
+      const Vec6 e1 = Vector(span, 0, k_), e2 = Vector(span, 1, k_);
+      for (int i = 0; i < L_; ++i) {
+        if (std::popcount(S.masks[i]) < 2) continue;
+        std::vector<Eigen::Vector2d> points;
+        for (Mask m = S.masks[i]; m; m &= m - 1) {
+          const auto w = W_[i].col(std::countr_zero(m));
+          points.emplace_back(w.dot(e1), w.dot(e2));
+        }
+        for (const Eigen::Vector2d& n : ConvexHullEdgeNormals(points, tol_[i])) normals.push_back(n.x() * e1 + n.y() * e2);
+      }
+    }
+    for (const Vec6& r : normals) {
+      Ridge ridge{FaceKey{}, r};
+      for (int i = 0; i < L_; ++i) {
+        double best = -INFINITY;
+        for (Mask m = S.masks[i]; m; m &= m - 1) best = std::max(best, W_[i].col(std::countr_zero(m)).dot(r));
+        for (Mask m = S.masks[i]; m; m &= m - 1) {
+          const int j = std::countr_zero(m);
+          if (W_[i].col(j).dot(r) >= best - tol_[i]) ridge.face.masks[i] |= Mask{1} << j;
+        }
+      }
       ridges.push_back(std::move(ridge));
     }
     return true;
+  }
+
+  /** The outward unit normals of the edges of the convex hull of `points`
+   * (a segment has two opposite ones), by Andrew's monotone chain; points
+   * within tol of an edge are on it. */
+  static std::vector<Eigen::Vector2d> ConvexHullEdgeNormals(std::vector<Eigen::Vector2d> points, double tol) {
+    std::sort(points.begin(), points.end(),
+              [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+    auto turn = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      const Eigen::Vector2d oa = a - o, ob = b - o;
+      return (oa.x() * ob.y() - oa.y() * ob.x()) / std::max(oa.norm(), 1e-300);  // distance of b from line oa
+    };
+    std::vector<Eigen::Vector2d> hull(2 * points.size());
+    size_t h = 0;
+    for (size_t i = 0; i < points.size(); ++i) {
+      while (h >= 2 && turn(hull[h - 2], hull[h - 1], points[i]) <= tol) --h;
+      hull[h++] = points[i];
+    }
+    for (size_t i = points.size() - 1, lower = h + 1; i-- > 0;) {
+      while (h >= lower && turn(hull[h - 2], hull[h - 1], points[i]) <= tol) --h;
+      hull[h++] = points[i];
+    }
+    hull.resize(h > 1 ? h - 1 : h);  // the last point repeats the first
+    std::vector<Eigen::Vector2d> normals;
+    for (size_t i = 0; i < hull.size() && hull.size() >= 2; ++i) {
+      const Eigen::Vector2d edge = hull[(i + 1) % hull.size()] - hull[i];
+      if (edge.norm() > tol) normals.emplace_back(Eigen::Vector2d(edge.y(), -edge.x()).normalized());
+    }
+    return normals;
   }
 
   /** Every sum of one member of each S_i. */
@@ -533,6 +682,8 @@ class FacetWalk {
   std::unordered_set<FaceKey, FaceKeyHash> seen_ridges_;
   std::deque<int> queue_;
   std::string message_;
+  std::shared_ptr<FaceMemo> memo_;
+  std::vector<std::vector<int>> global_;
 };
 
 }  // namespace

@@ -48,23 +48,33 @@ std::optional<Conversion> CheckSummands(const Stance& stance, ContactSet set, Su
   return std::nullopt;
 }
 
+Conversion GenericSum(const Stance& stance, ContactSet set, const ConversionBackend& backend) {
+  std::vector<Eigen::Matrix<double, 6, 3>> G;
+  std::vector<VPolytope> summands;
+  for (int i = 0; i < stance.num_contacts(); ++i) {
+    G.push_back(stance.G(i));
+    summands.push_back(*(stance.contacts()[i].*set).v_rep);
+  }
+  return internal::GenericMinkowskiSum(G, summands, backend);
+}
+
 Conversion Sum(const Stance& stance, ContactSet set, SumMethod method, const ConversionBackend& backend,
                bool with_vertices) {
-  if (method == SumMethod::kGeneric) {
-    std::vector<Eigen::Matrix<double, 6, 3>> G;
-    std::vector<VPolytope> summands;
-    for (int i = 0; i < stance.num_contacts(); ++i) {
-      G.push_back(stance.G(i));
-      summands.push_back(*(stance.contacts()[i].*set).v_rep);
-    }
-    return internal::GenericMinkowskiSum(G, summands, backend);
-  }
+  if (method == SumMethod::kGeneric) return GenericSum(stance, set, backend);
   std::vector<internal::Summand> summands;
   for (int i = 0; i < stance.num_contacts(); ++i) {
     const Conversion& s = stance.contacts()[i].*set;
     summands.push_back({stance.G(i), s.v_rep->vertices(), s.incidence.facet_vertices});
   }
-  return internal::StructuredMinkowskiSum(summands, with_vertices);
+  Conversion result = internal::StructuredMinkowskiSum(summands, with_vertices);
+  if (result.status != ConversionStatus::kNumericalFailure) return result;
+  // A near-degenerate tie the walk's tolerances cannot settle: the generic
+  // hull (verified, exact fallback when needed) still gives the right set.
+  const std::string why = result.diagnostics.message;
+  result = GenericSum(stance, set, backend);
+  result.diagnostics.message = "structured walk failed (" + why + "); generic hull by " + backend.name() +
+                               (result.diagnostics.message.empty() ? "" : ": " + result.diagnostics.message);
+  return result;
 }
 
 /** P = c + Σ_j [−1, 1] g_j when P has 8 vertices, each neighbour of vertex 0

@@ -66,6 +66,17 @@ inline constexpr double kMaxConditionNumber = 1e8;
                                                          const Eigen::Ref<const Eigen::VectorXd>& tau_max,
                                                          ActuationMethod method, const ConversionBackend& backend);
 
+/** The points a vertex method gives, without converting them (3 × 2ⁿ for
+ * kVertexMapping and kPseudoInverse, the distinct feasible vertices for
+ * kChiacchio): the fast path for one leg. Empty, with `why` set, when the
+ * method does not apply (see ComputeActuationPolytope).
+ * @throws std::invalid_argument as ComputeActuationPolytope, and for kHRep. */
+Eigen::Matrix3Xd ActuationVertices(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& g,
+                                   const Eigen::Ref<const Eigen::VectorXd>& tau_min,
+                                   const Eigen::Ref<const Eigen::VectorXd>& tau_max, ActuationMethod method,
+                                   ActuationStatus* status = nullptr, std::string* why = nullptr,
+                                   double* condition_number = nullptr);
+
 /** The exact H-rep of P: rows [−Jᵀ; Jᵀ] f ≤ [τ_max − g; g − τ_min], with the
  * rows of joints that do not move the foot (a zero column of J) dropped when
  * they hold and the result empty when one does not. */

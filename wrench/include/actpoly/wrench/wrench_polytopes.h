@@ -33,8 +33,9 @@ std::string_view ToString(SumMethod method);
  * always by the generic route), and diagnostics whose `backend` names the
  * method ("structured", "zonotope", "generic_qhull", …).
  *
- * `backend` forms the hull for kGeneric; the structured and zonotope
- * methods use no backend. Status kEmpty when some F_i is
+ * `backend` forms the hull for kGeneric, and for kStructured when the walk
+ * meets a near-degenerate tie its tolerances cannot settle (rare; the
+ * diagnostics then say "structured walk failed" and name the backend). Status kEmpty when some F_i is
  * empty (the message names the contacts); kUnsupported when the method does
  * not apply (the message says why: a non-parallelepiped P_i for kZonotope, an
  * unbounded set for kStructured).

@@ -1,0 +1,201 @@
+// Wrench polytopes and feasibility queries (issues 5 and 6), with the
+// generic routes and GLPK as baselines in the same run.
+//   build/bench/actpoly_bench --benchmark_filter='BM_AWP|BM_FWP|BM_CWC|BM_Contains|BM_Margin|BM_FeasibleRegion'
+// Fixtures: `hyq` (HyQ, feet near (±0.3, ±0.2, −0.5) m, slightly uneven),
+// `hyq_symmetric` (the demo's rectangular stance, many degenerate facets)
+// and `random` (a random quadruped).
+
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "actpoly/legs/hyq.h"
+#include "actpoly/wrench/feasibility.h"
+#include "actpoly/wrench/feasible_region.h"
+#include "actpoly/wrench/robot_stance.h"
+#include "actpoly/wrench/wrench_polytopes.h"
+#include "glpk_lp.h"
+#include "wrench_cases.h"
+
+namespace actpoly {
+namespace {
+
+constexpr double kHyQMass = 85.0;
+
+const ConversionBackend& Dd() {
+  static const auto dd = MakeBackend("dd");
+  return *dd;
+}
+
+const Stance& Fixture(const std::string& name) {
+  static const Stance hyq = testing::HyQStance(4, Dd());
+  static const Stance random = testing::RandomQuadrupedStance(4, 20261214, Dd());
+  static const Stance symmetric = [] {
+    const Robot robot = MakeHyQ(HyQDefaultTorqueLimits());
+    const std::vector<FootContact> feet = {{"LF", {0.35, 0.25, -0.55}, std::nullopt},
+                                           {"RF", {0.35, -0.25, -0.55}, std::nullopt},
+                                           {"LH", {-0.35, 0.25, -0.55}, std::nullopt},
+                                           {"RH", {-0.35, -0.25, -0.55}, std::nullopt}};
+    return Stance(Contacts(MakeRobotContacts(robot, feet, FrictionCone{}, true)), Eigen::Vector3d::Zero(), Dd());
+  }();
+  return name == "hyq" ? hyq : name == "random" ? random : symmetric;
+}
+
+void Report(benchmark::State& state, const Conversion& result) {
+  if (!result.succeeded()) {
+    state.SkipWithError(result.diagnostics.message.c_str());
+    return;
+  }
+  state.counters["facets"] = result.h_rep->num_inequalities();
+  state.counters["dimension"] = result.dimension();
+}
+
+void BM_AWP(benchmark::State& state, SumMethod method, const std::string& backend, const std::string& fixture) {
+  const Stance& stance = Fixture(fixture);
+  const auto b = MakeBackend(backend);
+  Conversion result;
+  for (auto _ : state) {
+    result = ComputeAWP(stance, method, *b);
+    benchmark::DoNotOptimize(result);
+  }
+  Report(state, result);
+}
+BENCHMARK_CAPTURE(BM_AWP, zonotope/hyq, SumMethod::kZonotope, "dd", "hyq")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_AWP, structured/hyq, SumMethod::kStructured, "dd", "hyq")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_AWP, generic_qhull/hyq, SumMethod::kGeneric, "qhull", "hyq")
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_AWP, zonotope/random, SumMethod::kZonotope, "dd", "random")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_AWP, generic_qhull/random, SumMethod::kGeneric, "qhull", "random")
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_FWP(benchmark::State& state, SumMethod method, const std::string& backend, const std::string& fixture) {
+  const Stance& stance = Fixture(fixture);
+  const auto b = MakeBackend(backend);
+  Conversion result;
+  for (auto _ : state) {
+    result = ComputeFWP(stance, method, *b);
+    benchmark::DoNotOptimize(result);
+  }
+  Report(state, result);
+}
+BENCHMARK_CAPTURE(BM_FWP, structured/hyq, SumMethod::kStructured, "dd", "hyq")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FWP, generic_qhull/hyq, SumMethod::kGeneric, "qhull", "hyq")
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_FWP, structured/hyq_symmetric, SumMethod::kStructured, "dd", "hyq_symmetric")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FWP, generic_qhull/hyq_symmetric, SumMethod::kGeneric, "qhull", "hyq_symmetric")
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_FWP, structured/random, SumMethod::kStructured, "dd", "random")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FWP, generic_qhull/random, SumMethod::kGeneric, "qhull", "random")
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_CWC(benchmark::State& state, const std::string& backend, const std::string& fixture) {
+  const Stance& stance = Fixture(fixture);
+  const auto b = MakeBackend(backend);
+  Conversion result;
+  for (auto _ : state) {
+    result = ComputeCWC(stance, *b);
+    benchmark::DoNotOptimize(result);
+  }
+  Report(state, result);
+}
+BENCHMARK_CAPTURE(BM_CWC, dd/hyq, "dd", "hyq");
+BENCHMARK_CAPTURE(BM_CWC, cdd/hyq, "cdd", "hyq");
+BENCHMARK_CAPTURE(BM_CWC, dd/random, "dd", "random");
+
+const HPolytope& Fwp() {
+  static const HPolytope fwp = *ComputeFWP(Fixture("hyq"), SumMethod::kStructured, Dd()).h_rep;
+  return fwp;
+}
+
+// Wrenches around the standing one: about half feasible.
+Eigen::MatrixXd QueryWrenches(int n) {
+  const Wrench standing = RequiredWrench(kHyQMass, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd W(6, n);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < 6; ++i) W(i, j) = standing[i] + (i < 3 ? 200.0 : 50.0) * normal(rng);
+  }
+  return W;
+}
+
+void BM_ContainsHRep(benchmark::State& state) {
+  const HPolytope& fwp = Fwp();
+  const Eigen::MatrixXd W = QueryWrenches(64);
+  int j = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(fwp.Contains(W.col(j), 1e-9));
+    j = (j + 1) & 63;
+  }
+  state.counters["facets"] = fwp.num_inequalities();
+}
+BENCHMARK(BM_ContainsHRep);
+
+void BM_ContainsBatch(benchmark::State& state) {
+  const HPolytope& fwp = Fwp();
+  const Eigen::MatrixXd W = QueryWrenches(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    std::vector<bool> inside = ContainsBatch(fwp, W, 1e-9);
+    benchmark::DoNotOptimize(inside);
+  }
+  state.counters["wrenches_per_s"] = benchmark::Counter(static_cast<double>(state.iterations() * W.cols()),
+                                                        benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ContainsBatch)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+void BM_ContainsLP(benchmark::State& state, const std::string& solver) {
+  const Stance& stance = Fixture("hyq");
+  const LiftedSystem system = MakeLiftedSystem(stance);
+  const Eigen::MatrixXd W = QueryWrenches(64);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(system.A.cols());
+  int j = 0, feasible = 0;
+  for (auto _ : state) {
+    const Wrench w = W.col(j);
+    bool inside;
+    if (solver == "ours") {
+      inside = ContainsLifted(stance, w).feasible;
+    } else {
+      inside = testing::SolveWithGlpk(zero, system.A, system.b, system.G, w).status == LpStatus::kOptimal;
+    }
+    feasible += inside;
+    j = (j + 1) & 63;
+  }
+  state.counters["feasible_fraction"] = static_cast<double>(feasible) / static_cast<double>(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_ContainsLP, ours, std::string("ours"));
+BENCHMARK_CAPTURE(BM_ContainsLP, glpk, std::string("glpk"));
+
+void BM_Margin(benchmark::State& state) {
+  const HPolytope& fwp = Fwp();
+  const Eigen::MatrixXd W = QueryWrenches(64);
+  int j = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(Margin(fwp, W.col(j)));
+    j = (j + 1) & 63;
+  }
+}
+BENCHMARK(BM_Margin);
+
+// The feasible region of the HyQ fixture; the preimage route includes the
+// FWP's computation.
+void BM_FeasibleRegion(benchmark::State& state, const std::string& route) {
+  const Stance& stance = Fixture("hyq");
+  const RegionQuery query{kHyQMass, 0.0, kDefaultGravity};
+  Region region;
+  for (auto _ : state) {
+    if (route == "preimage") {
+      const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, Dd());
+      region = RegionByPreimage(*fwp.h_rep, stance.p_WO(), query, Dd());
+    } else {
+      region = RegionByProjection(stance, ContactLimits::kFrictionAndActuation, query);
+    }
+    benchmark::DoNotOptimize(region);
+  }
+  state.counters["vertices"] = static_cast<double>(region.vertices.cols());
+}
+BENCHMARK_CAPTURE(BM_FeasibleRegion, preimage, std::string("preimage"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FeasibleRegion, projection, std::string("projection"))->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace actpoly
