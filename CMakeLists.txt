@@ -38,6 +38,10 @@ if(ACTPOLY_HAVE_MPOPCNT AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   add_compile_options(-mpopcnt)
 endif()
 
+if(ACTPOLY_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(geometry)
 add_subdirectory(backends)
 add_subdirectory(legs)
@@ -48,7 +52,6 @@ add_subdirectory(tests/support)
 add_subdirectory(examples)
 
 if(ACTPOLY_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(ACTPOLY_BUILD_BENCHMARKS)

@@ -1,3 +1,11 @@
 add_executable(leg_cone_backends leg_cone_backends.cc)
 target_link_libraries(leg_cone_backends PRIVATE actpoly::backends actpoly_test_cases)
 actpoly_target_warnings(leg_cone_backends)
+
+add_executable(hyq_stance hyq_stance.cc)
+target_link_libraries(hyq_stance PRIVATE actpoly::wrench actpoly::backends)
+actpoly_target_warnings(hyq_stance)
+if(ACTPOLY_BUILD_TESTS)
+  add_test(NAME Examples.HyQStance COMMAND hyq_stance)
+  add_test(NAME Examples.LegConeBackends COMMAND leg_cone_backends)
+endif()

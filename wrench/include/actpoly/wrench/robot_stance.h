@@ -14,8 +14,11 @@ namespace actpoly {
 /** A foot of a robot on the ground: which leg, where (base frame W, m), and
  * its friction cone when it differs from the stance's default. */
 struct FootContact {
+  FootContact(std::string leg_name, const Eigen::Vector3d& position, std::optional<FrictionCone> cone = std::nullopt)
+      : leg(std::move(leg_name)), p_WF(position), friction(std::move(cone)) {}
+
   std::string leg;
-  Eigen::Vector3d p_WF = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_WF;
   std::optional<FrictionCone> friction;
 };
 
