@@ -30,6 +30,17 @@ function(actpoly_target_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
 endfunction()
 
+# actpoly_add_module(target alias sources...): one of our libraries, with its
+# public headers under include/ and our warnings.
+function(actpoly_add_module target alias)
+  add_library(${target} ${ARGN})
+  add_library(actpoly::${alias} ALIAS ${target})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  actpoly_target_warnings(${target})
+endfunction()
+
 # The DD's zero sets are compared with popcount: use the instruction (every
 # x86-64 CPU since 2008 has it) rather than libgcc's bit loop.
 include(CheckCXXCompilerFlag)

@@ -1,16 +1,11 @@
 # The conversion interface and what every backend shares (reduction to the
 # full-dimensional case, canonical form, verification).
-add_library(actpoly_backend_interface
+actpoly_add_module(actpoly_backend_interface backend_interface
   src/backend.cc
   src/canonical_form.cc
   src/rational.cc
 )
-add_library(actpoly::backend_interface ALIAS actpoly_backend_interface)
-target_include_directories(actpoly_backend_interface PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
 target_link_libraries(actpoly_backend_interface PUBLIC actpoly::geometry PkgConfig::GMPXX)
-actpoly_target_warnings(actpoly_backend_interface)
 
 # dd: our double-description method, floating point with an exact fallback.
 add_library(actpoly_backend_dd dd/dd_backend.cc)

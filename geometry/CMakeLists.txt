@@ -1,4 +1,4 @@
-add_library(actpoly_geometry
+actpoly_add_module(actpoly_geometry geometry
   src/affine_hull.cc
   src/convex_set.cc
   src/demand.cc
@@ -9,9 +9,4 @@ add_library(actpoly_geometry
   src/v_polytope.cc
   src/validation.cc
 )
-add_library(actpoly::geometry ALIAS actpoly_geometry)
-target_include_directories(actpoly_geometry PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
 target_link_libraries(actpoly_geometry PUBLIC Eigen3::Eigen)
-actpoly_target_warnings(actpoly_geometry)

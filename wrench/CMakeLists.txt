@@ -1,5 +1,5 @@
 # Force polytopes, friction cones, wrench polytopes and feasibility queries.
-add_library(actpoly_wrench
+actpoly_add_module(actpoly_wrench wrench
   src/actuation_polytope.cc
   src/feasibility.cc
   src/feasible_region.cc
@@ -9,9 +9,4 @@ add_library(actpoly_wrench
   src/stance.cc
   src/wrench_polytopes.cc
 )
-add_library(actpoly::wrench ALIAS actpoly_wrench)
-target_include_directories(actpoly_wrench PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
 target_link_libraries(actpoly_wrench PUBLIC actpoly::backend_interface actpoly::legs)
-actpoly_target_warnings(actpoly_wrench)

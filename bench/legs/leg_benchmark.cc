@@ -8,26 +8,14 @@
 #include "actpoly/legs/callback_leg.h"
 #include "actpoly/legs/hyq.h"
 #include "actpoly/wrench/actuation_polytope.h"
+#include "wrench_cases.h"
 
 namespace actpoly {
 namespace {
 
 std::shared_ptr<const LegModel> MakeLeg(const std::string& model) {
-  auto hyq = std::make_shared<HyQLeg>(HyQLegName::kLF, HyQDefaultTorqueLimits());
-  if (model == "hyq") return hyq;
-  // The same leg through user callbacks, as Python users plug one in.
-  auto position = [hyq](const Eigen::VectorXd& q) -> Eigen::Vector3d {
-    LegKinematics k = hyq->MakeKinematics();
-    hyq->Compute(q, k);
-    return k.p_WF;
-  };
-  auto jacobian = [hyq](const Eigen::VectorXd& q) -> Eigen::MatrixXd {
-    LegKinematics k = hyq->MakeKinematics();
-    hyq->Compute(q, k);
-    return k.J_WF;
-  };
-  auto leg = std::make_shared<CallbackLeg>("LF", position, jacobian, hyq->q_min(), hyq->q_max(), hyq->tau_min(),
-                                           hyq->tau_max());
+  if (model == "hyq") return std::make_shared<HyQLeg>(HyQLegName::kLF, HyQDefaultTorqueLimits());
+  auto leg = testing::HyQThroughCallbacks(HyQLegName::kLF);
   leg->set_ik_seed(Eigen::Vector3d(0.0, 0.8, -1.6));
   return leg;
 }

@@ -50,15 +50,22 @@ void Report(benchmark::State& state, const Conversion& result) {
   state.counters["dimension"] = result.dimension();
 }
 
-void BM_AWP(benchmark::State& state, SumMethod method, const std::string& backend, const std::string& fixture) {
+using SumFunction = Conversion (*)(const Stance&, SumMethod, const ConversionBackend&, bool);
+
+void BM_Sum(benchmark::State& state, SumFunction sum, SumMethod method, const std::string& backend,
+            const std::string& fixture) {
   const Stance& stance = Fixture(fixture);
   const auto b = MakeBackend(backend);
   Conversion result;
   for (auto _ : state) {
-    result = ComputeAWP(stance, method, *b);
+    result = sum(stance, method, *b, false);
     benchmark::DoNotOptimize(result);
   }
   Report(state, result);
+}
+
+void BM_AWP(benchmark::State& state, SumMethod method, const std::string& backend, const std::string& fixture) {
+  BM_Sum(state, &ComputeAWP, method, backend, fixture);
 }
 BENCHMARK_CAPTURE(BM_AWP, zonotope/hyq, SumMethod::kZonotope, "dd", "hyq")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_AWP, structured/hyq, SumMethod::kStructured, "dd", "hyq")->Unit(benchmark::kMillisecond);
@@ -69,14 +76,7 @@ BENCHMARK_CAPTURE(BM_AWP, generic_qhull/random, SumMethod::kGeneric, "qhull", "r
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_FWP(benchmark::State& state, SumMethod method, const std::string& backend, const std::string& fixture) {
-  const Stance& stance = Fixture(fixture);
-  const auto b = MakeBackend(backend);
-  Conversion result;
-  for (auto _ : state) {
-    result = ComputeFWP(stance, method, *b);
-    benchmark::DoNotOptimize(result);
-  }
-  Report(state, result);
+  BM_Sum(state, &ComputeFWP, method, backend, fixture);
 }
 BENCHMARK_CAPTURE(BM_FWP, structured/hyq, SumMethod::kStructured, "dd", "hyq")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FWP, generic_qhull/hyq, SumMethod::kGeneric, "qhull", "hyq")

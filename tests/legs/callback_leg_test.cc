@@ -5,6 +5,7 @@
 #include <random>
 
 #include "actpoly/legs/hyq.h"
+#include "wrench_cases.h"
 
 namespace actpoly {
 namespace {
@@ -52,22 +53,13 @@ TEST(CallbackLegTest, NumericalInverseKinematicsRoundTrips) {
 }
 
 TEST(CallbackLegTest, HyQThroughCallbacksMatchesTheAnalyticModel) {
-  auto hyq = std::make_shared<HyQLeg>(HyQLegName::kRH, HyQDefaultTorqueLimits());
-  auto position = [hyq](const Eigen::VectorXd& q) -> Eigen::Vector3d {
-    LegKinematics k = hyq->MakeKinematics();
-    hyq->Compute(q, k);
-    return k.p_WF;
-  };
-  auto jacobian = [hyq](const Eigen::VectorXd& q) -> Eigen::MatrixXd {
-    LegKinematics k = hyq->MakeKinematics();
-    hyq->Compute(q, k);
-    return k.J_WF;
-  };
-  CallbackLeg leg("RH", position, jacobian, hyq->q_min(), hyq->q_max(), hyq->tau_min(), hyq->tau_max());
+  const HyQLeg hyq(HyQLegName::kRH, HyQDefaultTorqueLimits());
+  const std::shared_ptr<CallbackLeg> callbacks = testing::HyQThroughCallbacks(HyQLegName::kRH);
+  CallbackLeg& leg = *callbacks;
   leg.set_ik_seed(Eigen::Vector3d(0, -0.7, 1.4));
   const Eigen::Vector3d target(-0.35, -0.25, -0.55);
   const IkResult numeric = leg.InverseKinematics(target);
-  const IkResult analytic = hyq->InverseKinematics(target);
+  const IkResult analytic = hyq.InverseKinematics(target);
   ASSERT_TRUE(numeric.ok()) << numeric.message;
   ASSERT_TRUE(analytic.ok()) << analytic.message;
   EXPECT_LT((numeric.q - analytic.q).norm(), 1e-8);

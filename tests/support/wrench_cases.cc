@@ -34,6 +34,22 @@ Stance RandomQuadrupedStance(int legs, std::uint64_t seed, const ConversionBacke
   return Stance(contacts, Eigen::Vector3d::Zero(), backend);
 }
 
+std::shared_ptr<CallbackLeg> HyQThroughCallbacks(HyQLegName name) {
+  auto hyq = std::make_shared<HyQLeg>(name, HyQDefaultTorqueLimits());
+  auto position = [hyq](const Eigen::VectorXd& q) -> Eigen::Vector3d {
+    LegKinematics k = hyq->MakeKinematics();
+    hyq->Compute(q, k);
+    return k.p_WF;
+  };
+  auto jacobian = [hyq](const Eigen::VectorXd& q) -> Eigen::MatrixXd {
+    LegKinematics k = hyq->MakeKinematics();
+    hyq->Compute(q, k);
+    return k.J_WF;
+  };
+  return std::make_shared<CallbackLeg>(std::string(ToString(name)), position, jacobian, hyq->q_min(), hyq->q_max(),
+                                       hyq->tau_min(), hyq->tau_max());
+}
+
 std::vector<Eigen::Vector3d> HyQFeet() {
   return {{0.32, 0.21, -0.5}, {0.3, -0.2, -0.52}, {-0.31, 0.2, -0.49}, {-0.3, -0.22, -0.51}};
 }

@@ -3,7 +3,11 @@
 #include <cstdint>
 #include <random>
 
+#include <memory>
+
 #include "actpoly/backends/backend.h"
+#include "actpoly/legs/callback_leg.h"
+#include "actpoly/legs/hyq.h"
 #include "actpoly/wrench/stance.h"
 
 namespace actpoly::testing {
@@ -22,6 +26,10 @@ Contact RandomContact(int index, std::mt19937_64& rng);
 
 /** A random quadruped on `legs` of RandomContact's feet, from `seed`. */
 Stance RandomQuadrupedStance(int legs, std::uint64_t seed, const ConversionBackend& backend);
+
+/** HyQ's leg `name` plugged in through user callbacks (its analytic p and
+ * J), as a Python user would: the CallbackLeg route on a known leg. */
+std::shared_ptr<CallbackLeg> HyQThroughCallbacks(HyQLegName name);
 
 /** The feet of HyQStance. */
 std::vector<Eigen::Vector3d> HyQFeet();
