@@ -57,25 +57,23 @@ void Draw(cairo_t* cr, const RegionPlot& plot) {
   // Grid and ticks every 0.1 m (0.05 m when zoomed in).
   const double step = (xmax - xmin) < 0.6 ? 0.05 : 0.1;
   cairo_set_line_width(cr, 1.0);
-  char label[32];
-  for (double x = std::ceil(xmin / step) * step; x <= xmax; x += step) {
+  // One grid line with its tick label at t along an axis (vertical lines for x).
+  auto grid_line = [&](double t, bool vertical) {
     cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
-    cairo_move_to(cr, view.X(x), view.Y(ymin));
-    cairo_line_to(cr, view.X(x), view.Y(ymax));
+    cairo_move_to(cr, vertical ? view.X(t) : view.X(xmin), vertical ? view.Y(ymin) : view.Y(t));
+    cairo_line_to(cr, vertical ? view.X(t) : view.X(xmax), vertical ? view.Y(ymax) : view.Y(t));
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-    std::snprintf(label, sizeof label, "%.2f", std::abs(x) < 1e-9 ? 0.0 : x);
-    Text(cr, view.X(x), view.Y(ymin) + 18, label, 12, 0.5);
-  }
-  for (double y = std::ceil(ymin / step) * step; y <= ymax; y += step) {
-    cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
-    cairo_move_to(cr, view.X(xmin), view.Y(y));
-    cairo_line_to(cr, view.X(xmax), view.Y(y));
-    cairo_stroke(cr);
-    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-    std::snprintf(label, sizeof label, "%.2f", std::abs(y) < 1e-9 ? 0.0 : y);
-    Text(cr, view.X(xmin) - 8, view.Y(y) + 4, label, 12, 1.0);
-  }
+    char label[32];
+    std::snprintf(label, sizeof label, "%.2f", std::abs(t) < 1e-9 ? 0.0 : t);
+    if (vertical) {
+      Text(cr, view.X(t), view.Y(ymin) + 18, label, 12, 0.5);
+    } else {
+      Text(cr, view.X(xmin) - 8, view.Y(t) + 4, label, 12, 1.0);
+    }
+  };
+  for (double x = std::ceil(xmin / step) * step; x <= xmax; x += step) grid_line(x, true);
+  for (double y = std::ceil(ymin / step) * step; y <= ymax; y += step) grid_line(y, false);
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_rectangle(cr, view.X(xmin), view.Y(ymax), (xmax - xmin) * scale, (ymax - ymin) * scale);
   cairo_stroke(cr);

@@ -85,6 +85,13 @@ Region Polygon(const Eigen::Matrix2Xd& points, double tol) {
   return region;
 }
 
+Region Outcome(Region::Status status, std::string message = "") {
+  Region region;
+  region.status = status;
+  region.message = std::move(message);
+  return region;
+}
+
 }  // namespace
 
 Region RegionByPreimage(const HPolytope& wrench_set, const Eigen::Vector3d& p_WO, const RegionQuery& query,
@@ -94,8 +101,7 @@ Region RegionByPreimage(const HPolytope& wrench_set, const Eigen::Vector3d& p_WO
   if (wrench_set.ambient_dimension() != 6) {
     throw std::invalid_argument("wrench_set must be in R^6, not R^" + std::to_string(wrench_set.ambient_dimension()));
   }
-  Region empty;
-  empty.status = Region::Status::kEmpty;
+  const Region empty = Outcome(Region::Status::kEmpty);
   const AffineWrench map = RequiredWrenchMap(p_WO, query);
   // A (w0 + M xy) ≤ b and C (w0 + M xy) = d; rows that do not involve
   // (x, y) either hold everywhere or nowhere.
@@ -132,15 +138,10 @@ Region RegionByPreimage(const HPolytope& wrench_set, const Eigen::Vector3d& p_WO
   const Conversion polygon = backend.ToVRepresentation(HPolytope(A, b, C, d));
   if (polygon.status == ConversionStatus::kEmpty) return empty;
   if (polygon.status == ConversionStatus::kUnbounded) {
-    Region unbounded;
-    unbounded.status = Region::Status::kUnbounded;
-    unbounded.message = "the wrench set does not bound the CoM";
-    return unbounded;
+    return Outcome(Region::Status::kUnbounded, "the wrench set does not bound the CoM");
   }
   if (polygon.status != ConversionStatus::kOk) {
-    Region failed;
-    failed.message = "the half-plane intersection failed: " + polygon.diagnostics.message;
-    return failed;
+    return Outcome(Region::Status::kFailed, "the half-plane intersection failed: " + polygon.diagnostics.message);
   }
   return Polygon(polygon.v_rep->vertices(), 1e-9);
 }
@@ -157,7 +158,6 @@ Region RegionByProjection(const Stance& stance, ContactLimits limits, const Regi
   Eigen::MatrixXd C(6, n + 2);
   C << system.G, -map.M;
   Eigen::VectorXd c = Eigen::VectorXd::Zero(n + 2);
-  Region failed;
   auto support = [&](const Eigen::Vector2d& direction, Eigen::Vector2d& point) -> LpStatus {
     c.tail<2>() = direction;
     const LinearProgramResult lp = SolveLinearProgram(c, A, system.b, C, map.w0, kRelativeLpTolerance);
@@ -172,19 +172,13 @@ Region RegionByProjection(const Stance& stance, ContactLimits limits, const Regi
     Eigen::Vector2d point;
     const LpStatus status = support(Eigen::Vector2d(std::cos(angle), std::sin(angle)), point);
     if (status == LpStatus::kInfeasible) {
-      Region empty;
-      empty.status = Region::Status::kEmpty;
-      return empty;
+      return Outcome(Region::Status::kEmpty);
     }
     if (status == LpStatus::kUnbounded) {
-      Region unbounded;
-      unbounded.status = Region::Status::kUnbounded;
-      unbounded.message = "the contact limits do not bound the CoM";
-      return unbounded;
+      return Outcome(Region::Status::kUnbounded, "the contact limits do not bound the CoM");
     }
     if (status != LpStatus::kOptimal) {
-      failed.message = "the lifted LP hit its iteration limit";
-      return failed;
+      return Outcome(Region::Status::kFailed, "the lifted LP hit its iteration limit");
     }
     inner.push_back(point);
   }
@@ -204,8 +198,7 @@ Region RegionByProjection(const Stance& stance, ContactLimits limits, const Regi
     const Eigen::Vector2d normal = Eigen::Vector2d(along.y(), -along.x()).normalized();  // outward for ccw
     Eigen::Vector2d point;
     if (support(normal, point) != LpStatus::kOptimal) {
-      failed.message = "the lifted LP failed on an edge";
-      return failed;
+      return Outcome(Region::Status::kFailed, "the lifted LP failed on an edge");
     }
     if (normal.dot(point - *edge) > tol) {
       inner.insert(next == inner.begin() ? inner.end() : next, point);
