@@ -36,7 +36,8 @@ inline constexpr int kMaxSummandVertices = 64;
  * lower-dimensional) and, when `with_vertices`, the extreme points (sums of
  * one vertex per summand) with the facet incidence. Status kUnsupported when
  * there are more than kMaxSummands summands or a summand has more than
- * kMaxSummandVertices vertices.
+ * kMaxSummandVertices vertices; kNumericalFailure (with the step in the
+ * message) when a near-degenerate tie leaves a rotation off a facet.
  */
 Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices);
 
