@@ -50,6 +50,19 @@ std::shared_ptr<CallbackLeg> HyQThroughCallbacks(HyQLegName name) {
                                        hyq->tau_min(), hyq->tau_max());
 }
 
+VPolytope VertexSums(const Stance& stance, Conversion ContactSets::*set) {
+  Eigen::MatrixXd points = Eigen::MatrixXd::Zero(6, 1);
+  for (int i = 0; i < stance.num_contacts(); ++i) {
+    const Eigen::MatrixXd mapped = stance.G(i) * (stance.contacts()[i].*set).v_rep->vertices();
+    Eigen::MatrixXd next(6, points.cols() * mapped.cols());
+    for (Eigen::Index a = 0; a < points.cols(); ++a) {
+      for (Eigen::Index c = 0; c < mapped.cols(); ++c) next.col(a * mapped.cols() + c) = points.col(a) + mapped.col(c);
+    }
+    points = std::move(next);
+  }
+  return VPolytope(std::move(points));
+}
+
 std::vector<Eigen::Vector3d> HyQFeet() {
   return {{0.32, 0.21, -0.5}, {0.3, -0.2, -0.52}, {-0.31, 0.2, -0.49}, {-0.3, -0.22, -0.51}};
 }

@@ -31,6 +31,10 @@ Stance RandomQuadrupedStance(int legs, std::uint64_t seed, const ConversionBacke
  * J), as a Python user would: the CallbackLeg route on a known leg. */
 std::shared_ptr<CallbackLeg> HyQThroughCallbacks(HyQLegName name);
 
+/** Every sum Σ_i G_i v_i of one vertex v_i of each contact's set (P or F,
+ * by `set`): the generic route's input and the checks' generators. */
+VPolytope VertexSums(const Stance& stance, Conversion ContactSets::*set);
+
 /** The feet of HyQStance. */
 std::vector<Eigen::Vector3d> HyQFeet();
 

@@ -8,7 +8,6 @@
 #include <rapidcheck/gtest.h>
 
 #include <iostream>
-#include <random>
 
 #include "actpoly/wrench/actuation_polytope.h"
 #include "actpoly/wrench/wrench_polytopes.h"
@@ -21,27 +20,12 @@ namespace {
 
 using testing::IsCorrectHRepresentation;
 using testing::SameFacets;
-
-VPolytope VertexSums(const Stance& stance) {
-  Eigen::MatrixXd points = Eigen::MatrixXd::Zero(6, 1);
-  for (int i = 0; i < stance.num_contacts(); ++i) {
-    const Eigen::MatrixXd mapped = stance.G(i) * stance.contacts()[i].feasible.v_rep->vertices();
-    Eigen::MatrixXd next(6, points.cols() * mapped.cols());
-    for (Eigen::Index a = 0; a < points.cols(); ++a) {
-      for (Eigen::Index c = 0; c < mapped.cols(); ++c) next.col(a * mapped.cols() + c) = points.col(a) + mapped.col(c);
-    }
-    points = next;
-  }
-  return VPolytope(points);
-}
+using testing::VertexSums;
 
 RC_GTEST_PROP(WrenchPolytopesPropertyTest, StructuredFwpIsValidTightCompleteAndMatchesTheGenericHull, ()) {
   const int contacts = *rc::gen::inRange(1, 4);
-  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
-  std::vector<Contact> list;
-  for (int i = 0; i < contacts; ++i) list.push_back(testing::RandomContact(i, rng));
   static const auto dd = MakeBackend("dd");
-  const Stance stance(list, Eigen::Vector3d::Zero(), *dd);
+  const Stance stance = testing::RandomQuadrupedStance(contacts, *rc::gen::arbitrary<std::uint64_t>(), *dd);
   // qhull is the fallback should the walk meet a tie it cannot settle.
   static const auto qhull = MakeBackend("qhull");
   const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *qhull, true);
@@ -52,7 +36,7 @@ RC_GTEST_PROP(WrenchPolytopesPropertyTest, StructuredFwpIsValidTightCompleteAndM
   }
   RC_ASSERT(fwp.status == ConversionStatus::kOk);
   RC_ASSERT(fwp.dimension() == std::min(6, 3 * contacts - (contacts == 2 ? 1 : 0)));
-  const VPolytope sums = VertexSums(stance);
+  const VPolytope sums = VertexSums(stance, &ContactSets::feasible);
   // Four support directions: each costs an LP over the H-rep's rows.
   const ::testing::AssertionResult checks = IsCorrectHRepresentation(sums, fwp, 7, 4);
   if (!checks) std::cerr << checks.message() << "\n";
@@ -78,11 +62,8 @@ RC_GTEST_PROP(WrenchPolytopesPropertyTest, StructuredFwpIsValidTightCompleteAndM
 
 RC_GTEST_PROP(WrenchPolytopesPropertyTest, ZonotopeAwpMatchesTheStructuredSum, ()) {
   const int contacts = *rc::gen::inRange(1, 5);
-  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
-  std::vector<Contact> list;
-  for (int i = 0; i < contacts; ++i) list.push_back(testing::RandomContact(i, rng));
   static const auto dd = MakeBackend("dd");
-  const Stance stance(list, Eigen::Vector3d::Zero(), *dd);
+  const Stance stance = testing::RandomQuadrupedStance(contacts, *rc::gen::arbitrary<std::uint64_t>(), *dd);
   const Conversion zonotope = ComputeAWP(stance, SumMethod::kZonotope, *dd);
   const Conversion structured = ComputeAWP(stance, SumMethod::kStructured, *dd);
   RC_ASSERT(zonotope.status == ConversionStatus::kOk);

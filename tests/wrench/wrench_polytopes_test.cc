@@ -14,20 +14,9 @@ namespace {
 
 using testing::IsCorrectHRepresentation;
 using testing::SameFacets;
+using testing::VertexSums;
 
 // Every sum of one vertex per contact: the generic route's input.
-VPolytope VertexSums(const Stance& stance, Conversion ContactSets::*set) {
-  Eigen::MatrixXd points = Eigen::MatrixXd::Zero(6, 1);
-  for (int i = 0; i < stance.num_contacts(); ++i) {
-    const Eigen::MatrixXd mapped = stance.G(i) * (stance.contacts()[i].*set).v_rep->vertices();
-    Eigen::MatrixXd next(6, points.cols() * mapped.cols());
-    for (Eigen::Index a = 0; a < points.cols(); ++a) {
-      for (Eigen::Index c = 0; c < mapped.cols(); ++c) next.col(a * mapped.cols() + c) = points.col(a) + mapped.col(c);
-    }
-    points = next;
-  }
-  return VPolytope(points);
-}
 
 Contact BoxContact(const std::string& name, const Eigen::Vector3d& p, const Eigen::Vector3d& lower,
                    const Eigen::Vector3d& upper, double mu) {

@@ -92,6 +92,28 @@ Region Outcome(Region::Status status, std::string message = "") {
   return region;
 }
 
+/** The rows G (w0 + M xy) ≤ h (or = h) as rows in (x, y); false when a row
+ * without (x, y) fails (its constant part exceeds tol). */
+bool PlanarRows(const Eigen::MatrixXd& G, const Eigen::VectorXd& h, const AffineWrench& map, double row_floor,
+                double tol, bool equality, Eigen::MatrixXd& rows, Eigen::VectorXd& rhs) {
+  rows.resize(G.rows(), 2);
+  rhs.resize(G.rows());
+  Eigen::Index kept = 0;
+  for (Eigen::Index j = 0; j < G.rows(); ++j) {
+    const Eigen::RowVector2d a = G.row(j) * map.M;
+    const double beta = h[j] - G.row(j).dot(map.w0);
+    if (a.norm() > row_floor) {
+      rows.row(kept) = a;
+      rhs[kept++] = beta;
+    } else if (equality ? std::abs(beta) > tol : beta < -tol) {
+      return false;
+    }
+  }
+  rows.conservativeResize(kept, 2);
+  rhs.conservativeResize(kept);
+  return true;
+}
+
 }  // namespace
 
 Region RegionByPreimage(const HPolytope& wrench_set, const Eigen::Vector3d& p_WO, const RegionQuery& query,
@@ -107,34 +129,12 @@ Region RegionByPreimage(const HPolytope& wrench_set, const Eigen::Vector3d& p_WO
   // (x, y) either hold everywhere or nowhere.
   const double tol = kRelativeIncidenceTolerance * std::max(1.0, map.w0.cwiseAbs().maxCoeff());
   const double row_floor = kRelativeRankTolerance * map.M.cwiseAbs().maxCoeff();
-  std::vector<Eigen::RowVector2d> rows;
-  std::vector<double> rhs;
-  for (int j = 0; j < wrench_set.num_inequalities(); ++j) {
-    const Eigen::RowVector2d a = wrench_set.A().row(j) * map.M;
-    const double beta = wrench_set.b()[j] - wrench_set.A().row(j).dot(map.w0);
-    if (a.norm() > row_floor) {
-      rows.push_back(a);
-      rhs.push_back(beta);
-    } else if (beta < -tol) {
-      return empty;
-    }
+  Eigen::MatrixXd A, C;
+  Eigen::VectorXd b, d;
+  if (!PlanarRows(wrench_set.A(), wrench_set.b(), map, row_floor, tol, false, A, b) ||
+      !PlanarRows(wrench_set.C(), wrench_set.d(), map, row_floor, tol, true, C, d)) {
+    return empty;
   }
-  std::vector<Eigen::RowVector2d> eq_rows;
-  std::vector<double> eq_rhs;
-  for (int j = 0; j < wrench_set.num_equalities(); ++j) {
-    const Eigen::RowVector2d a = wrench_set.C().row(j) * map.M;
-    const double beta = wrench_set.d()[j] - wrench_set.C().row(j).dot(map.w0);
-    if (a.norm() > row_floor) {
-      eq_rows.push_back(a);
-      eq_rhs.push_back(beta);
-    } else if (std::abs(beta) > tol) {
-      return empty;
-    }
-  }
-  Eigen::MatrixXd A(rows.size(), 2), C(eq_rows.size(), 2);
-  Eigen::VectorXd b(rows.size()), d(eq_rows.size());
-  for (size_t j = 0; j < rows.size(); ++j) A.row(j) = rows[j], b[j] = rhs[j];
-  for (size_t j = 0; j < eq_rows.size(); ++j) C.row(j) = eq_rows[j], d[j] = eq_rhs[j];
   const Conversion polygon = backend.ToVRepresentation(HPolytope(A, b, C, d));
   if (polygon.status == ConversionStatus::kEmpty) return empty;
   if (polygon.status == ConversionStatus::kUnbounded) {
