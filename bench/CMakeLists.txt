@@ -8,4 +8,5 @@ add_executable(actpoly_bench
 )
 target_link_libraries(actpoly_bench PRIVATE actpoly::backends actpoly::wrench actpoly_test_cases actpoly_wrench_cases
   benchmark::benchmark)
+target_compile_definitions(actpoly_bench PRIVATE ACTPOLY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
 actpoly_target_warnings(actpoly_bench)

@@ -7,14 +7,21 @@
 
 #include "actpoly/legs/callback_leg.h"
 #include "actpoly/legs/hyq.h"
+#include "actpoly/legs/urdf_leg.h"
 #include "actpoly/wrench/actuation_polytope.h"
 #include "wrench_cases.h"
 
 namespace actpoly {
 namespace {
 
+// HyQ's left front leg: analytic, from the shipped URDF (KDL + NLopt), the
+// 4-DOF variant of the URDF, or through callbacks.
 std::shared_ptr<const LegModel> MakeLeg(const std::string& model) {
   if (model == "hyq") return std::make_shared<HyQLeg>(HyQLegName::kLF, HyQDefaultTorqueLimits());
+  if (model.starts_with("urdf_")) {
+    const std::string file = std::string(ACTPOLY_ROBOTS_DIR) + "/" + model.substr(5) + ".urdf";
+    return std::make_shared<UrdfLeg>(UrdfDescription::FromFile(file), "LF", "trunk", "lf_foot");
+  }
   auto leg = testing::HyQThroughCallbacks(HyQLegName::kLF);
   leg->set_ik_seed(Eigen::Vector3d(0.0, 0.8, -1.6));
   return leg;
@@ -23,7 +30,8 @@ std::shared_ptr<const LegModel> MakeLeg(const std::string& model) {
 void BM_LegJacobian(benchmark::State& state, const std::string& model) {
   const auto leg = MakeLeg(model);
   LegKinematics k = leg->MakeKinematics();
-  const Eigen::Vector3d q(-0.1, 0.8, -1.6);
+  Eigen::VectorXd q = Eigen::VectorXd::Constant(leg->num_joints(), 0.2);  // an ankle at 0.2 rad
+  q.head<3>() << -0.1, 0.8, -1.6;
   for (auto _ : state) {
     leg->Compute(q, k);
     benchmark::DoNotOptimize(k.J_WF.data());
@@ -31,6 +39,8 @@ void BM_LegJacobian(benchmark::State& state, const std::string& model) {
 }
 BENCHMARK_CAPTURE(BM_LegJacobian, hyq, std::string("hyq"));
 BENCHMARK_CAPTURE(BM_LegJacobian, callback, std::string("callback"));
+BENCHMARK_CAPTURE(BM_LegJacobian, urdf_hyq, std::string("urdf_hyq"));
+BENCHMARK_CAPTURE(BM_LegJacobian, urdf_hyq_ankle, std::string("urdf_hyq_ankle"));
 
 void BM_LegIK(benchmark::State& state, const std::string& model) {
   const auto leg = MakeLeg(model);
@@ -45,6 +55,8 @@ void BM_LegIK(benchmark::State& state, const std::string& model) {
 }
 BENCHMARK_CAPTURE(BM_LegIK, hyq, std::string("hyq"));
 BENCHMARK_CAPTURE(BM_LegIK, callback, std::string("callback"));
+BENCHMARK_CAPTURE(BM_LegIK, urdf_hyq, std::string("urdf_hyq"));
+BENCHMARK_CAPTURE(BM_LegIK, urdf_hyq_ankle, std::string("urdf_hyq_ankle"));
 
 // The target: HyQ's Jacobian and its vertex-mapping actuation
 // polytope (the 8 vertices) for one leg, under 0.5 µs.

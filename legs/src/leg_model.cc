@@ -32,6 +32,7 @@ LegKinematics LegModel::MakeKinematics() const {
   LegKinematics out;
   out.J_WF.setZero(3, num_joints());
   out.g.setZero(num_joints());
+  out.workspace = DoMakeWorkspace();
   return out;
 }
 

@@ -4,18 +4,14 @@
 
 #include <random>
 
+#include "leg_checks.h"
+
 namespace actpoly {
 namespace {
 
 constexpr HyQLegName kLegs[] = {HyQLegName::kLF, HyQLegName::kRF, HyQLegName::kLH, HyQLegName::kRH};
 
-Eigen::VectorXd RandomConfiguration(const LegModel& leg, std::mt19937& rng) {
-  Eigen::VectorXd q(leg.num_joints());
-  for (int j = 0; j < leg.num_joints(); ++j) {
-    q[j] = std::uniform_real_distribution<double>(leg.q_min()[j], leg.q_max()[j])(rng);
-  }
-  return q;
-}
+using testing::RandomConfiguration;
 
 TEST(HyQLegTest, StraightLegHangsBelowTheHaaAxis) {
   for (HyQLegName name : kLegs) {
@@ -55,20 +51,8 @@ TEST(HyQLegTest, JacobianMatchesCentralDifferences) {
   std::mt19937 rng(4);
   for (HyQLegName name : kLegs) {
     const HyQLeg leg(name, HyQDefaultTorqueLimits());
-    LegKinematics k = leg.MakeKinematics(), plus = leg.MakeKinematics(), minus = leg.MakeKinematics();
     for (int trial = 0; trial < 50; ++trial) {
-      const Eigen::VectorXd q = RandomConfiguration(leg, rng);
-      leg.Compute(q, k);
-      for (int j = 0; j < 3; ++j) {
-        constexpr double h = 1e-6;
-        Eigen::VectorXd q_plus = q, q_minus = q;
-        q_plus[j] += h;
-        q_minus[j] -= h;
-        leg.Compute(q_plus, plus);
-        leg.Compute(q_minus, minus);
-        const Eigen::Vector3d numeric = (plus.p_WF - minus.p_WF) / (2 * h);
-        EXPECT_LT((numeric - k.J_WF.col(j)).norm(), 1e-8) << ToString(name) << " joint " << j;
-      }
+      EXPECT_LT(testing::JacobianDifferenceError(leg, RandomConfiguration(leg, rng)), 1e-8) << ToString(name);
     }
   }
 }

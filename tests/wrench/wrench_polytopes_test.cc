@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
 #include "actpoly/legs/hyq.h"
+#include "actpoly/legs/urdf_leg.h"
 #include "actpoly/wrench/robot_stance.h"
 #include "cases.h"
 #include "checks.h"
@@ -79,6 +82,34 @@ TEST_F(WrenchPolytopesTest, HyQFourLegFwpMatchesGenericQhull) {
   EXPECT_EQ(structured.h_rep->num_inequalities(), generic.h_rep->num_inequalities());
   EXPECT_EQ(structured.v_rep->num_vertices(), generic.v_rep->num_vertices());
   EXPECT_TRUE(SameFacets(*structured.h_rep, *generic.h_rep, 1e-6));
+}
+
+// The shipped HyQ URDF (KDL) gives the analytic stance's FWP when its leg
+// masses are ignored, and with them each force polytope moves by J⁻ᵀ g(q).
+TEST_F(WrenchPolytopesTest, HyQUrdfStanceMatchesTheAnalyticOne) {
+  const Robot urdf = MakeUrdfRobot(UrdfDescription::FromFile(std::string(ACTPOLY_ROBOTS_DIR) + "/hyq.urdf"), "trunk",
+                                   {{"LF", "lf_foot"}, {"RF", "rf_foot"}, {"LH", "lh_foot"}, {"RH", "rh_foot"}});
+  std::vector<FootContact> feet;
+  for (int i = 0; i < 4; ++i) feet.push_back({urdf.legs()[i]->name(), testing::HyQFeet()[i]});
+  const Stance analytic = testing::HyQStance(4, *dd_);
+  const Stance massless(Contacts(MakeRobotContacts(urdf, feet, FrictionCone{}, false)), Eigen::Vector3d::Zero(), *dd_);
+  const std::vector<RobotContact> heavy = MakeRobotContacts(urdf, feet, FrictionCone{}, true);
+  const Stance with_masses(Contacts(heavy), Eigen::Vector3d::Zero(), *dd_);
+  const Conversion expected = ComputeFWP(analytic, SumMethod::kStructured, *dd_);
+  const Conversion fwp = ComputeFWP(massless, SumMethod::kStructured, *dd_);
+  ASSERT_EQ(fwp.status, ConversionStatus::kOk) << fwp.diagnostics.message;
+  // The URDF leg's IK (NLopt) stops within 1e-10 m of the foot, so rows agree
+  // to ~1e-9 relative; b is of order 10³ N.
+  EXPECT_EQ(fwp.h_rep->num_inequalities(), expected.h_rep->num_inequalities());
+  EXPECT_TRUE(SameFacets(*fwp.h_rep, *expected.h_rep, 1e-6));
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::VectorXd& g = heavy[i].kinematics.g;
+    EXPECT_GT(g.norm(), 1.0) << "the leg's own weight loads its joints";
+    const Eigen::Matrix3d J = heavy[i].kinematics.J_WF;
+    const Eigen::MatrixXd shifted =
+        massless.contacts()[i].actuation.v_rep->vertices().colwise() + J.transpose().lu().solve(g);
+    EXPECT_TRUE(testing::SameColumnSet(with_masses.contacts()[i].actuation.v_rep->vertices(), shifted, 1e-9)) << i;
+  }
 }
 
 TEST_F(WrenchPolytopesTest, HyQAwpIsTheZonotopeOfTheLegGenerators) {

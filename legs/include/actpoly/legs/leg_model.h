@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 
 namespace actpoly {
@@ -18,6 +19,9 @@ struct LegKinematics {
   Eigen::Vector3d p_WF = Eigen::Vector3d::Zero();
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_WF;
   Eigen::VectorXd g;
+  /// The model's own scratch (a URDF leg's KDL solvers, say), or null: made
+  /// by MakeKinematics() so that Compute does not allocate.
+  std::shared_ptr<void> workspace;
 };
 
 /** Why inverse kinematics has no answer. */
@@ -82,6 +86,8 @@ class LegModel {
   LegModel(std::string name, Eigen::VectorXd q_min, Eigen::VectorXd q_max, Eigen::VectorXd tau_min,
            Eigen::VectorXd tau_max);
 
+  /** Scratch for LegKinematics::workspace; none by default. */
+  virtual std::shared_ptr<void> DoMakeWorkspace() const { return nullptr; }
   virtual void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const = 0;
   virtual IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF) const = 0;
 

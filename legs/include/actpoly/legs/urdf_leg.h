@@ -1,0 +1,100 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "actpoly/legs/leg_model.h"
+#include "actpoly/legs/robot.h"
+
+namespace actpoly {
+
+/**
+ * A parsed URDF robot description (urdfdom), from which UrdfLeg reads legs.
+ * Cheap to copy: copies share the parsed model.
+ */
+class UrdfDescription {
+ public:
+  /** @throws std::invalid_argument naming the file when it cannot be read or
+   * is not a valid URDF (with urdfdom's reason). */
+  static UrdfDescription FromFile(const std::string& path);
+  /** The same for URDF text; `source` names it in error messages. */
+  static UrdfDescription FromString(const std::string& xml, const std::string& source = "<urdf string>");
+
+  const std::string& robot_name() const;
+  /** Where it came from (the path, or the source given). */
+  const std::string& source() const;
+  /** The sum of every link's mass (kg). */
+  double total_mass() const;
+
+  struct Model;  ///< urdfdom's model, kept out of this header
+
+ private:
+  explicit UrdfDescription(std::shared_ptr<const Model> model) : model_(std::move(model)) {}
+  std::shared_ptr<const Model> model_;
+  friend class UrdfLeg;
+};
+
+/** How a UrdfLeg computes gravity torques. */
+struct UrdfLegOptions {
+  /** The gravity vector in the base frame (m/s²) for g(q); zero turns the
+   * leg's gravity torques off. */
+  Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
+};
+
+/**
+ * One leg of a URDF robot: the serial chain from `base_link` (the base frame
+ * W) down the kinematic tree to `foot_link`, whose origin is the foot point.
+ *
+ * Kinematics and dynamics by Orocos KDL: foot position by
+ * ChainFkSolverPos_recursive, J_WF from ChainJntToJacSolver (its linear
+ * rows: reference point at the foot, base-frame axes), g(q) by
+ * ChainDynParam::JntToGravity from the links' masses and centres of mass.
+ * Fixed joints are folded into the chain; links hanging off the chain by
+ * fixed joints count towards its masses. Revolute, continuous (limits ±∞) and
+ * prismatic joints, with axes in any direction; joint limits and the
+ * torque limits ±effort come from each joint's <limit>.
+ *
+ * Inverse kinematics solves min ½‖p(q) − p_WF‖² within the joint limits with
+ * NLopt (SLSQP, analytic gradient Jᵀ(p − p_WF)), from the middle of the joint
+ * range and then from further deterministic starts; it reports kNotConverged
+ * with NLopt's status and the residual when none gets within 1e-10 m. For a
+ * redundant leg (n > 3) it returns one of the solutions.
+ */
+class UrdfLeg final : public LegModel {
+ public:
+  /** @throws std::invalid_argument when a link is missing (listing the
+   * links), `foot_link` is not below `base_link` (no serial path down the
+   * tree), the chain has a floating or planar joint, or a moving joint has no
+   * positive effort limit. */
+  UrdfLeg(const UrdfDescription& urdf, std::string name, const std::string& base_link, const std::string& foot_link,
+          const UrdfLegOptions& options = {});
+
+  /** The moving joints from base to foot, in q's order. */
+  const std::vector<std::string>& joint_names() const;
+  /** The mass of the links the leg moves: those after its first moving
+   * joint (kg). */
+  double mass() const;
+
+  struct Chain;  ///< KDL's chain, kept out of this header
+
+ protected:
+  std::shared_ptr<void> DoMakeWorkspace() const final;
+  void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const final;
+  IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF) const final;
+
+ private:
+  UrdfLeg(std::shared_ptr<const Chain> chain, std::string name);
+  std::shared_ptr<const Chain> chain_;
+};
+
+/** A robot whose legs are the chains from `base_link` to each foot link of
+ * `feet` (leg name, foot link), with the URDF's total mass.
+ * @throws std::invalid_argument as UrdfLeg does, or for no feet. */
+Robot MakeUrdfRobot(const UrdfDescription& urdf, const std::string& base_link,
+                    const std::vector<std::pair<std::string, std::string>>& feet, const UrdfLegOptions& options = {});
+
+}  // namespace actpoly

@@ -1,0 +1,342 @@
+#include "actpoly/legs/urdf_leg.h"
+
+#include <nlopt.h>
+
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <console_bridge/console.h>
+#include <fstream>
+#include <kdl/chain.hpp>
+#include <kdl/chaindynparam.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <urdf_parser/urdf_parser.h>
+
+#include "actpoly/geometry/internal/validation.h"
+
+namespace actpoly {
+
+struct UrdfDescription::Model {
+  urdf::ModelInterfaceSharedPtr urdf;
+  std::string source;
+  double total_mass = 0.0;
+};
+
+struct UrdfLeg::Chain {
+  std::uint64_t id = 0;  // never reused: tells a workspace which chain it was made for
+  KDL::Chain kdl;
+  KDL::Vector gravity;
+  std::vector<std::string> joint_names;
+  Eigen::VectorXd q_min, q_max, tau_min, tau_max;
+  double mass = 0.0;
+};
+
+namespace {
+
+// urdfdom reports why it rejects a file through console_bridge, a global
+// logger: collect its errors while one parse runs (parses are serialised).
+class ErrorCollector final : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) final {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors += (errors.empty() ? "" : "; ") + text;
+  }
+  std::string errors;
+};
+
+UrdfDescription::Model Parse(const std::string& xml, const std::string& source) {
+  static std::mutex parse_mutex;
+  ErrorCollector collector;
+  urdf::ModelInterfaceSharedPtr urdf;
+  {
+    const std::lock_guard<std::mutex> lock(parse_mutex);
+    console_bridge::useOutputHandler(&collector);
+    urdf = urdf::parseURDF(xml);
+    console_bridge::restorePreviousOutputHandler();
+  }
+  if (!urdf) {
+    throw std::invalid_argument("urdf '" + source + "' is not a valid URDF" +
+                                (collector.errors.empty() ? std::string() : ": " + collector.errors));
+  }
+  UrdfDescription::Model model{urdf, source, 0.0};
+  for (const auto& [name, link] : urdf->links_) {
+    if (link->inertial) model.total_mass += link->inertial->mass;
+  }
+  return model;
+}
+
+KDL::Frame ToKdl(const urdf::Pose& pose) {
+  return KDL::Frame(KDL::Rotation::Quaternion(pose.rotation.x, pose.rotation.y, pose.rotation.z, pose.rotation.w),
+                    KDL::Vector(pose.position.x, pose.position.y, pose.position.z));
+}
+
+// A link's inertia in its own frame (mass at the centre of mass; the
+// rotational part about the centre, rotated into the link frame).
+KDL::RigidBodyInertia LinkInertia(const urdf::Link& link) {
+  if (!link.inertial) return KDL::RigidBodyInertia::Zero();
+  const urdf::Inertial& in = *link.inertial;
+  const KDL::Frame com = ToKdl(in.origin);
+  const KDL::RotationalInertia about_com(in.ixx, in.iyy, in.izz, in.ixy, in.ixz, in.iyz);
+  const KDL::RigidBodyInertia rotated = com.M * KDL::RigidBodyInertia(0.0, KDL::Vector::Zero(), about_com);
+  return KDL::RigidBodyInertia(in.mass, com.p, rotated.getRotationalInertia());
+}
+
+// The link's inertia plus that of every subtree fixed to it, except `skip`
+// (the next link of the chain).
+KDL::RigidBodyInertia RigidInertia(const urdf::Link& link, const urdf::Link* skip) {
+  KDL::RigidBodyInertia inertia = LinkInertia(link);
+  for (const urdf::JointSharedPtr& joint : link.child_joints) {
+    if (joint->type != urdf::Joint::FIXED) continue;
+    for (const urdf::LinkSharedPtr& child : link.child_links) {
+      if (child->name == joint->child_link_name && child.get() != skip) {
+        inertia = inertia + ToKdl(joint->parent_to_joint_origin_transform) * RigidInertia(*child, nullptr);
+      }
+    }
+  }
+  return inertia;
+}
+
+std::string KnownLinks(const urdf::ModelInterface& urdf) {
+  std::string known;
+  for (const auto& [name, link] : urdf.links_) known += (known.empty() ? "" : ", ") + name;
+  return known;
+}
+
+KDL::Joint ToKdlJoint(const urdf::Joint& joint) {
+  const KDL::Frame origin = ToKdl(joint.parent_to_joint_origin_transform);
+  const KDL::Vector axis(joint.axis.x, joint.axis.y, joint.axis.z);
+  switch (joint.type) {
+    case urdf::Joint::REVOLUTE:
+    case urdf::Joint::CONTINUOUS:
+      return KDL::Joint(joint.name, origin.p, origin.M * axis, KDL::Joint::RotAxis);
+    case urdf::Joint::PRISMATIC:
+      return KDL::Joint(joint.name, origin.p, origin.M * axis, KDL::Joint::TransAxis);
+    case urdf::Joint::FIXED:
+      return KDL::Joint(joint.name, KDL::Joint::None);
+    default:
+      throw std::invalid_argument("joint '" + joint.name +
+                                  "' is floating, planar or of unknown type: a leg needs revolute, continuous, "
+                                  "prismatic or fixed joints");
+  }
+}
+
+std::atomic<std::uint64_t> next_chain_id{1};
+
+std::shared_ptr<const UrdfLeg::Chain> BuildChain(const UrdfDescription::Model& model, const std::string& leg,
+                                                 const std::string& base_link, const std::string& foot_link,
+                                                 const UrdfLegOptions& options) {
+  const urdf::ModelInterface& urdf = *model.urdf;
+  const std::string where = "leg '" + leg + "' of urdf '" + model.source + "': ";
+  for (const std::string* name : {&base_link, &foot_link}) {
+    if (!urdf.getLink(*name)) {
+      throw std::invalid_argument(where + "no link '" + *name + "' (links: " + KnownLinks(urdf) + ")");
+    }
+  }
+  internal::CheckFinite("options.gravity", options.gravity);
+  // The path up from the foot must reach the base: a serial chain down the tree.
+  std::vector<urdf::LinkConstSharedPtr> path;  // foot first
+  for (urdf::LinkConstSharedPtr link = urdf.getLink(foot_link); link->name != base_link;) {
+    path.push_back(link);
+    link = link->getParent();
+    if (!link) {
+      throw std::invalid_argument(where + "link '" + foot_link + "' is not below link '" + base_link +
+                                  "' in the kinematic tree, so there is no serial chain from one to the other");
+    }
+  }
+  if (path.empty()) throw std::invalid_argument(where + "the base and foot links are the same link");
+
+  auto chain = std::make_shared<UrdfLeg::Chain>();
+  chain->id = next_chain_id.fetch_add(1);
+  chain->gravity = KDL::Vector(options.gravity.x(), options.gravity.y(), options.gravity.z());
+  std::vector<double> q_min, q_max, effort;
+  for (auto it = path.rbegin(); it != path.rend(); ++it) {
+    const urdf::Link& link = **it;
+    const urdf::Joint& joint = *link.parent_joint;
+    if (joint.mimic) throw std::invalid_argument(where + "joint '" + joint.name + "' mimics another joint");
+    const urdf::Link* next = std::next(it) == path.rend() ? nullptr : std::next(it)->get();
+    const KDL::RigidBodyInertia inertia = RigidInertia(link, next);
+    chain->kdl.addSegment(
+        KDL::Segment(link.name, ToKdlJoint(joint), ToKdl(joint.parent_to_joint_origin_transform), inertia));
+    if (!chain->joint_names.empty() || joint.type != urdf::Joint::FIXED) chain->mass += inertia.getMass();
+    if (joint.type == urdf::Joint::FIXED) continue;
+    if (!joint.limits || !(joint.limits->effort > 0.0) || !std::isfinite(joint.limits->effort)) {
+      throw std::invalid_argument(where + "joint '" + joint.name + "' needs a positive, finite effort limit (got " +
+                                  (joint.limits ? std::to_string(joint.limits->effort) : std::string("none")) + ")");
+    }
+    const bool unlimited = joint.type == urdf::Joint::CONTINUOUS;
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    q_min.push_back(unlimited ? -kInfinity : joint.limits->lower);
+    q_max.push_back(unlimited ? kInfinity : joint.limits->upper);
+    effort.push_back(joint.limits->effort);
+    chain->joint_names.push_back(joint.name);
+  }
+  if (chain->joint_names.empty()) throw std::invalid_argument(where + "the chain has no moving joint");
+  const auto to_eigen = [](const std::vector<double>& v) { return Eigen::Map<const Eigen::VectorXd>(v.data(), v.size()).eval(); };
+  chain->q_min = to_eigen(q_min);
+  chain->q_max = to_eigen(q_max);
+  chain->tau_max = to_eigen(effort);
+  chain->tau_min = -chain->tau_max;
+  return chain;
+}
+
+// KDL's solvers keep state, so each LegKinematics owns a set.
+struct Workspace {
+  explicit Workspace(const UrdfLeg::Chain& chain)
+      : chain_id(chain.id),
+        q(chain.kdl.getNrOfJoints()),
+        jacobian(chain.kdl.getNrOfJoints()),
+        gravity_torques(chain.kdl.getNrOfJoints()),
+        fk(chain.kdl),
+        jac(chain.kdl),
+        dynamics(chain.kdl, chain.gravity) {}
+  std::uint64_t chain_id;
+  KDL::JntArray q;
+  KDL::Frame foot;
+  KDL::Jacobian jacobian;
+  KDL::JntArray gravity_torques;
+  KDL::ChainFkSolverPos_recursive fk;
+  KDL::ChainJntToJacSolver jac;
+  KDL::ChainDynParam dynamics;
+};
+
+void Evaluate(const UrdfLeg::Chain& chain, Workspace& ws, const double* q, LegKinematics& out, bool with_gravity) {
+  const int n = static_cast<int>(chain.joint_names.size());
+  for (int j = 0; j < n; ++j) ws.q(j) = q[j];
+  const int fk = ws.fk.JntToCart(ws.q, ws.foot);
+  const int jac = ws.jac.JntToJac(ws.q, ws.jacobian);
+  if (fk < 0 || jac < 0) {
+    throw std::logic_error("KDL failed on a chain it was built for (FK status " + std::to_string(fk) +
+                           ", Jacobian status " + std::to_string(jac) + ")");
+  }
+  out.p_WF = Eigen::Vector3d(ws.foot.p.x(), ws.foot.p.y(), ws.foot.p.z());
+  out.J_WF = ws.jacobian.data.topRows<3>();
+  if (!with_gravity) return;
+  const int gravity = ws.dynamics.JntToGravity(ws.q, ws.gravity_torques);
+  if (gravity < 0) throw std::logic_error("KDL's gravity torques failed with status " + std::to_string(gravity));
+  out.g = ws.gravity_torques.data;
+}
+
+struct IkProblem {
+  const UrdfLeg::Chain* chain;
+  Workspace* workspace;
+  LegKinematics* kinematics;
+  Eigen::Vector3d target;
+};
+
+double IkObjective(unsigned n, const double* q, double* gradient, void* data) {
+  IkProblem& problem = *static_cast<IkProblem*>(data);
+  Evaluate(*problem.chain, *problem.workspace, q, *problem.kinematics, false);
+  const Eigen::Vector3d error = problem.kinematics->p_WF - problem.target;
+  if (gradient != nullptr) Eigen::Map<Eigen::VectorXd>(gradient, n) = problem.kinematics->J_WF.transpose() * error;
+  return 0.5 * error.squaredNorm();
+}
+
+std::string NloptStatus(nlopt_result status) {
+  const char* name = nlopt_result_to_string(status);
+  return name != nullptr ? name : std::to_string(static_cast<int>(status));
+}
+
+}  // namespace
+
+UrdfDescription UrdfDescription::FromFile(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw std::invalid_argument("urdf file '" + path + "' cannot be read");
+  std::ostringstream text;
+  text << file.rdbuf();
+  return UrdfDescription(std::make_shared<const Model>(Parse(text.str(), path)));
+}
+
+UrdfDescription UrdfDescription::FromString(const std::string& xml, const std::string& source) {
+  return UrdfDescription(std::make_shared<const Model>(Parse(xml, source)));
+}
+
+const std::string& UrdfDescription::robot_name() const { return model_->urdf->getName(); }
+const std::string& UrdfDescription::source() const { return model_->source; }
+double UrdfDescription::total_mass() const { return model_->total_mass; }
+
+UrdfLeg::UrdfLeg(const UrdfDescription& urdf, std::string name, const std::string& base_link,
+                 const std::string& foot_link, const UrdfLegOptions& options)
+    : UrdfLeg(BuildChain(*urdf.model_, name, base_link, foot_link, options), std::move(name)) {}
+
+UrdfLeg::UrdfLeg(std::shared_ptr<const Chain> chain, std::string name)
+    : LegModel(std::move(name), chain->q_min, chain->q_max, chain->tau_min, chain->tau_max),
+      chain_(std::move(chain)) {}
+
+const std::vector<std::string>& UrdfLeg::joint_names() const { return chain_->joint_names; }
+double UrdfLeg::mass() const { return chain_->mass; }
+
+std::shared_ptr<void> UrdfLeg::DoMakeWorkspace() const { return std::make_shared<Workspace>(*chain_); }
+
+void UrdfLeg::DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const {
+  auto* ws = static_cast<Workspace*>(out.workspace.get());
+  if (ws == nullptr || ws->chain_id != chain_->id) {  // made by another leg: still correct, but allocates
+    out.workspace = DoMakeWorkspace();
+    ws = static_cast<Workspace*>(out.workspace.get());
+  }
+  const Eigen::VectorXd q_copy = q;  // contiguous
+  Evaluate(*chain_, *ws, q_copy.data(), out, true);
+}
+
+IkResult UrdfLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF) const {
+  constexpr double kTolerance = 1e-10;  // m
+  const int n = num_joints();
+  LegKinematics kinematics = MakeKinematics();
+  IkProblem problem{chain_.get(), static_cast<Workspace*>(kinematics.workspace.get()), &kinematics, p_WF};
+  nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n));
+  nlopt_set_lower_bounds(opt, q_min().data());
+  nlopt_set_upper_bounds(opt, q_max().data());
+  nlopt_set_min_objective(opt, IkObjective, &problem);
+  nlopt_set_stopval(opt, 0.5 * kTolerance * kTolerance * 1e-2);
+  nlopt_set_xtol_abs1(opt, 1e-15);
+  nlopt_set_maxeval(opt, 500);
+
+  // Starts: the middle of the joint range, then the points at 1/4 and 3/4
+  // of it (a joint without limits starts at 0, then at ∓π/2).
+  IkResult result;
+  result.residual = std::numeric_limits<double>::infinity();
+  nlopt_result status = NLOPT_FAILURE;
+  int evaluations = 0;
+  for (const double fraction : {0.5, 0.25, 0.75, 0.1, 0.9}) {
+    Eigen::VectorXd q(n);
+    for (int j = 0; j < n; ++j) {
+      q[j] = std::isfinite(q_min()[j]) && std::isfinite(q_max()[j])
+                 ? q_min()[j] + fraction * (q_max()[j] - q_min()[j])
+                 : (fraction - 0.5) * 2.0 * M_PI;
+    }
+    double objective = 0.0;
+    status = nlopt_optimize(opt, q.data(), &objective);
+    evaluations += nlopt_get_numevals(opt);
+    const double residual = std::sqrt(2.0 * objective);
+    if (residual < result.residual) {
+      result.residual = residual;
+      result.q = q;
+    }
+    if (result.residual <= kTolerance) break;
+  }
+  nlopt_destroy(opt);
+  if (result.residual <= kTolerance) {
+    result.status = IkStatus::kOk;
+    return result;
+  }
+  std::ostringstream message;
+  message << "leg " << name() << ": NLopt (SLSQP, " << evaluations << " evaluations, last status "
+          << NloptStatus(status) << ") found no configuration within the joint limits that reaches ("
+          << p_WF.transpose() << ") m; closest residual " << result.residual << " m";
+  result.status = IkStatus::kNotConverged;
+  result.message = message.str();
+  return result;
+}
+
+Robot MakeUrdfRobot(const UrdfDescription& urdf, const std::string& base_link,
+                    const std::vector<std::pair<std::string, std::string>>& feet, const UrdfLegOptions& options) {
+  if (feet.empty()) throw std::invalid_argument("urdf '" + urdf.source() + "': feet must name at least one foot link");
+  std::vector<std::shared_ptr<const LegModel>> legs;
+  for (const auto& [leg, foot] : feet) legs.push_back(std::make_shared<UrdfLeg>(urdf, leg, base_link, foot, options));
+  return Robot(urdf.robot_name(), std::move(legs), urdf.total_mass());
+}
+
+}  // namespace actpoly
