@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <functional>
@@ -49,25 +50,49 @@ const DdOutput<T>& RunCone(const std::vector<T>& M, int m, int D, DdArithmetic<T
 
 // DESIGN.md §4 verification: every ray satisfies every row, its zero set is
 // exactly the rows it makes numerically tight, and it is tight at ≥ D − 1
-// rows (the tight count of an extreme ray).
-std::string VerifyFloating(const ConeProblem& cone, const DdOutput<double>& out) {
+// rows (the tight count of an extreme ray). kD is D at compile time, or 0.
+template <int kD>
+std::string VerifyRays(const ConeProblem& cone, const DdOutput<double>& out) {
+  const int D = kD > 0 ? kD : cone.D;
   const double tol = kRelativeVerificationTolerance;
   for (int r = 0; r < out.num_rays(); ++r) {
-    const double* y = &out.rays[static_cast<std::size_t>(r) * cone.D];
+    const double* y = &out.rays[static_cast<std::size_t>(r) * D];
     const std::uint64_t* zero = &out.zero_sets[static_cast<std::size_t>(r) * out.words];
     int tight = 0;
-    for (int i = 0; i < cone.m; ++i) {
-      const double* row = &cone.rows[static_cast<std::size_t>(i) * cone.D];
-      double value = 0.0;
-      for (int k = 0; k < cone.D; ++k) value += row[k] * y[k];
-      if (value < -tol) return "a ray violates row " + std::to_string(i) + " by " + std::to_string(-value);
-      const bool in_zero_set = (zero[i / 64] >> (i % 64)) & 1;
-      if (in_zero_set != (value <= tol)) return "the zero set of a ray disagrees with row " + std::to_string(i);
-      tight += in_zero_set ? 1 : 0;
+    for (int w = 0; w < out.words; ++w) {
+      // The rows of this word that y makes tight, as a mask, and the worst
+      // violation among them.
+      std::uint64_t mask = 0;
+      double lowest = 0.0;
+      const int end = std::min(cone.m, 64 * (w + 1));
+      for (int i = 64 * w; i < end; ++i) {
+        const double* row = &cone.rows[static_cast<std::size_t>(i) * D];
+        double value = 0.0;
+        for (int k = 0; k < D; ++k) value += row[k] * y[k];
+        lowest = std::min(lowest, value);
+        mask |= static_cast<std::uint64_t>(value <= tol) << (i % 64);
+      }
+      if (lowest < -tol) return "a ray violates a row by " + std::to_string(-lowest);
+      if (mask != zero[w]) {
+        const int i = 64 * w + std::countr_zero(mask ^ zero[w]);
+        return "the zero set of a ray disagrees with row " + std::to_string(i);
+      }
+      tight += std::popcount(mask);
     }
-    if (tight < cone.D - 1) return "a ray is tight at only " + std::to_string(tight) + " rows";
+    if (tight < D - 1) return "a ray is tight at only " + std::to_string(tight) + " rows";
   }
   return {};
+}
+
+std::string VerifyFloating(const ConeProblem& cone, const DdOutput<double>& out) {
+  switch (cone.D) {
+    case 4:
+      return VerifyRays<4>(cone, out);
+    case 7:
+      return VerifyRays<7>(cone, out);
+    default:
+      return VerifyRays<0>(cone, out);
+  }
 }
 
 // The cone rows as sets of the DD's rays (the transpose of its zero sets),
@@ -91,9 +116,11 @@ RowSets RaySetsOfRows(const DdOutput<T>& out, int m) {
   sets.bits.assign(static_cast<std::size_t>(m) * sets.words, 0);
   for (int r = 0; r < out.num_rays(); ++r) {
     const std::uint64_t* zero = &out.zero_sets[static_cast<std::size_t>(r) * out.words];
-    for (int i = 0; i < m; ++i) {
-      if ((zero[i / 64] >> (i % 64)) & 1)
+    for (int w = 0; w < out.words; ++w) {
+      for (std::uint64_t bits = zero[w]; bits != 0; bits &= bits - 1) {  // each row the ray is tight at
+        const int i = 64 * w + std::countr_zero(bits);
         sets.bits[static_cast<std::size_t>(i) * sets.words + r / 64] |= std::uint64_t{1} << (r % 64);
+      }
     }
   }
   return sets;
@@ -118,7 +145,11 @@ std::vector<int> MaximalRows(const RowSets& sets, int m, int first) {
       const std::uint64_t* b = sets.row(j);
       bool subset = true;
       bool equal = true;
-      for (int w = 0; w < W && subset; ++w) {
+      if (W == 1) {  // the common case (≤ 64 rays), kept to one word
+        subset = (a[0] & ~b[0]) == 0;
+        equal = a[0] == b[0];
+      }
+      for (int w = 0; W > 1 && w < W && subset; ++w) {
         subset = (a[w] & ~b[w]) == 0;
         equal &= a[w] == b[w];
       }
@@ -244,6 +275,8 @@ class DdBackend final : public ConversionBackend {
     const double t_zero = exact ? 0.0 : DdArithmetic<double>{}.zero_tol;
     std::vector<Eigen::Index> points;
     std::vector<Eigen::Index> rays;
+    points.reserve(Y.cols());
+    rays.reserve(Y.cols());
     for (Eigen::Index r = 0; r < Y.cols(); ++r) (Y(0, r) > t_zero ? points : rays).push_back(r);
     if (points.empty()) {
       result.status = ConversionStatus::kEmpty;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 /** @file
@@ -101,7 +102,6 @@ class DoubleDescription {
     out_.words = words_;
     out_.rays.clear();
     out_.zero_sets.clear();
-    combined_.resize(D_);
     common_.resize(words_);
     basis_.clear();
     if (!InitialCone(M, out_.message)) return out_;
@@ -212,52 +212,63 @@ class DoubleDescription {
   // Intersects the current cone with the half-space row · y ≥ 0.
   bool AddRow(const T* row, int index, std::string& message) {
     const int R = num_rays();
-    values_.resize(R);
-    signs_.resize(R);
-    positive_.clear();
-    negative_.clear();
+    if (static_cast<int>(values_.size()) < R) {  // grow only: steady state neither allocates nor clears
+      values_.resize(R);
+      signs_.resize(R);
+      positive_.resize(R);
+      negative_.resize(R);
+    }
+    int num_positive = 0;
+    int num_negative = 0;
     for (int r = 0; r < R; ++r) {
       values_[r] = Dot(row, ray(r));
-      signs_[r] = arithmetic_.Sign(values_[r]);
-      if (signs_[r] > 0) positive_.push_back(r);
-      if (signs_[r] < 0) negative_.push_back(r);
+      const int sign = arithmetic_.Sign(values_[r]);
+      signs_[r] = sign;
+      if (sign > 0) positive_[num_positive++] = r;
+      if (sign < 0) negative_[num_negative++] = r;
     }
     const std::uint64_t bit = std::uint64_t{1} << (index % 64);
     const int word = index / 64;
-    if (negative_.empty()) {
+    if (num_negative == 0) {
       for (int r = 0; r < R; ++r) {
         if (signs_[r] == 0) zero_set(r)[word] |= bit;
       }
       return true;
     }
-    // New rays on the hyperplane, one per adjacent (positive, negative) pair.
-    new_rays_.clear();
-    new_zero_sets_.clear();
-    std::vector<T>& combined = combined_;
-    for (const int p : positive_) {
-      for (const int n : negative_) {
-        if (!Adjacent(p, n, R)) continue;
-        // y = v_p · n − v_n · p  has row · y = 0 and lies between p and n.
-        const T& vp = values_[p];
-        const T& vn = values_[n];
-        for (int k = 0; k < D(); ++k) combined[k] = vp * ray(n)[k] - vn * ray(p)[k];
-        if (!arithmetic_.Normalise(combined.data(), D())) {
-          message = "a new ray vanished while adding row " + std::to_string(index);
-          return false;
-        }
-        const std::size_t ray_base = new_rays_.size();
-        new_rays_.resize(ray_base + D());
-        std::copy(combined.begin(), combined.end(), new_rays_.begin() + ray_base);
-        const std::size_t set_base = new_zero_sets_.size();
-        new_zero_sets_.resize(set_base + words_);
-        for (int w = 0; w < words_; ++w) new_zero_sets_[set_base + w] = common_[w] | (w == word ? bit : 0);
+    // The adjacent (positive, negative) pairs, each giving one new ray on the
+    // hyperplane; the new rays go behind the current ones, which the
+    // adjacency test alone reads.
+    pairs_.clear();
+    for (int a = 0; a < num_positive; ++a) {
+      for (int b = 0; b < num_negative; ++b) {
+        if (Adjacent(positive_[a], negative_[b], R)) pairs_.emplace_back(positive_[a], negative_[b]);
       }
     }
-    // Keep the rays with row · y ≥ 0, compacting in place.
+    const int total = R + static_cast<int>(pairs_.size());
+    out_.rays.resize(static_cast<std::size_t>(total) * D());
+    out_.zero_sets.resize(static_cast<std::size_t>(total) * words_);
+    for (int e = 0; e < static_cast<int>(pairs_.size()); ++e) {
+      const auto [p, n] = pairs_[e];
+      // y = v_p · n − v_n · p  has row · y = 0 and lies between p and n.
+      T* y = ray(R + e);
+      const T& vp = values_[p];
+      const T& vn = values_[n];
+      for (int k = 0; k < D(); ++k) y[k] = vp * ray(n)[k] - vn * ray(p)[k];
+      if (!arithmetic_.Normalise(y, D())) {
+        message = "a new ray vanished while adding row " + std::to_string(index);
+        return false;
+      }
+      std::uint64_t* zero = zero_set(R + e);
+      const std::uint64_t* zp = zero_set(p);
+      const std::uint64_t* zn = zero_set(n);
+      for (int w = 0; w < words_; ++w) zero[w] = zp[w] & zn[w];
+      zero[word] |= bit;
+    }
+    // Keep the rays with row · y ≥ 0 (and every new one), compacting in place.
     int kept = 0;
-    for (int r = 0; r < R; ++r) {
-      if (signs_[r] < 0) continue;
-      if (signs_[r] == 0) zero_set(r)[word] |= bit;
+    for (int r = 0; r < total; ++r) {
+      if (r < R && signs_[r] < 0) continue;
+      if (r < R && signs_[r] == 0) zero_set(r)[word] |= bit;
       if (kept != r) {
         std::copy(ray(r), ray(r) + D(), ray(kept));
         std::copy(zero_set(r), zero_set(r) + words_, zero_set(kept));
@@ -266,18 +277,14 @@ class DoubleDescription {
     }
     out_.rays.resize(static_cast<std::size_t>(kept) * D());
     out_.zero_sets.resize(static_cast<std::size_t>(kept) * words_);
-    out_.rays.insert(out_.rays.end(), new_rays_.begin(), new_rays_.end());
-    out_.zero_sets.insert(out_.zero_sets.end(), new_zero_sets_.begin(), new_zero_sets_.end());
     return true;
   }
 
   // The combinatorial test: p and n span a 2-face iff their common zero set
-  // has ≥ D − 2 rows and no third ray's zero set contains it. Leaves the
-  // common zero set in common_.
+  // has ≥ D − 2 rows and no third ray's zero set contains it.
   bool Adjacent(int p, int n, int R) {
     if (words_ == 1) {  // the common case (≤ 64 rows), kept to one word
       const std::uint64_t common = out_.zero_sets[p] & out_.zero_sets[n];
-      common_[0] = common;
       if (std::popcount(common) < D() - 2) return false;
       const std::uint64_t* z = out_.zero_sets.data();
       for (int t = 0; t < R; ++t) {
@@ -318,10 +325,8 @@ class DoubleDescription {
   std::vector<int> signs_;
   std::vector<int> positive_;
   std::vector<int> negative_;
-  std::vector<T> new_rays_;
-  std::vector<std::uint64_t> new_zero_sets_;
+  std::vector<std::pair<int, int>> pairs_;
   std::vector<std::uint64_t> common_;
-  std::vector<T> combined_;
 };
 
 }  // namespace actpoly::internal

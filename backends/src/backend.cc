@@ -3,6 +3,7 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <iomanip>
 #include <sstream>
@@ -22,22 +23,38 @@ using Clock = std::chrono::steady_clock;
 
 double SecondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+// The largest (M x)_i − rhs_i over the columns x of X (or, for rays,
+// scale · (M x)_i), in absolute value when two_sided. Column-oriented loops
+// that the compiler vectorises: this runs on every conversion.
+double WorstRow(const Eigen::MatrixXd& M, const Eigen::VectorXd& rhs, const Eigen::MatrixXd& X, bool rays,
+                double scale, bool two_sided) {
+  if (M.cols() == 0) return 0.0;  // no rows survive in R⁰ (zero rows are dropped)
+  constexpr Eigen::Index kBlock = 32;  // rows per pass, kept on the stack
+  std::array<double, kBlock> value;
+  double worst = 0.0;
+  for (Eigen::Index first = 0; first < M.rows(); first += kBlock) {
+    const Eigen::Index rows = std::min(kBlock, M.rows() - first);
+    for (Eigen::Index j = 0; j < X.cols(); ++j) {
+      // The first column initialises (a zeroing loop would become a memset).
+      for (Eigen::Index k = 0; k < M.cols(); ++k) {
+        const double* column = M.col(k).data() + first;
+        const double x = X(k, j);
+        for (Eigen::Index i = 0; i < rows; ++i) value[i] = (k == 0 ? 0.0 : value[i]) + column[i] * x;
+      }
+      for (Eigen::Index i = 0; i < rows; ++i) {
+        const double v = rays ? scale * value[i] : value[i] - rhs[first + i];
+        worst = std::max(worst, two_sided ? std::abs(v) : v);
+      }
+    }
+  }
+  return worst;
+}
+
 // Largest violation of A x ≤ b, C x = d by the points (A r ≤ 0, C r = 0 by
 // the rays); rays are unit and their violation is scaled to `scale`.
 double MaxViolation(const HPolytope& H, const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays, double scale) {
-  // Lazy products reduced in place: no temporaries.
-  double violation = 0.0;
-  if (H.num_inequalities() > 0) {
-    if (points.cols() > 0) violation = std::max(violation, (H.A().lazyProduct(points).colwise() - H.b()).maxCoeff());
-    if (rays.cols() > 0) violation = std::max(violation, scale * H.A().lazyProduct(rays).maxCoeff());
-  }
-  if (H.num_equalities() > 0) {
-    if (points.cols() > 0) {
-      violation = std::max(violation, (H.C().lazyProduct(points).colwise() - H.d()).cwiseAbs().maxCoeff());
-    }
-    if (rays.cols() > 0) violation = std::max(violation, scale * H.C().lazyProduct(rays).cwiseAbs().maxCoeff());
-  }
-  return violation;
+  return std::max({WorstRow(H.A(), H.b(), points, false, scale, false), WorstRow(H.A(), H.b(), rays, true, scale, false),
+                   WorstRow(H.C(), H.d(), points, false, scale, true), WorstRow(H.C(), H.d(), rays, true, scale, true)});
 }
 
 // Divides each row of A (and b) by its norm; rows of norm ≤ zero are removed
@@ -428,7 +445,7 @@ void ConversionBackend::FillVRepresentation(const HPolytope& P, Conversion& out)
     rays = Ry(Eigen::all, form.ray_columns);
   }
   const std::vector<int>& facet_rows = form.facet_rows;
-  out.v_rep = VPolytope(vertices, rays);
+  out.v_rep = VPolytope(std::move(vertices), std::move(rays));
   Eigen::MatrixXd C(0, dim);
   Eigen::VectorXd d(0);
   if (lower_dimensional) {
