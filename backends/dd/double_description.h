@@ -239,6 +239,7 @@ class DoubleDescription {
     // hyperplane; the new rays go behind the current ones, which the
     // adjacency test alone reads.
     pairs_.clear();
+    if (R > kScanRays) BuildRowRays(R);
     for (int a = 0; a < num_positive; ++a) {
       for (int b = 0; b < num_negative; ++b) {
         if (Adjacent(positive_[a], negative_[b], R)) pairs_.emplace_back(positive_[a], negative_[b]);
@@ -280,35 +281,72 @@ class DoubleDescription {
     return true;
   }
 
+  // Row i's rays as a bitset over the current R rays (the transpose of their
+  // zero sets), at row_rays_[i * ray_words_, (i + 1) * ray_words_).
+  void BuildRowRays(int R) {
+    ray_words_ = (R + 63) / 64;
+    row_rays_.assign(static_cast<std::size_t>(m_) * ray_words_, 0);
+    for (int r = 0; r < R; ++r) {
+      const std::uint64_t* zero = zero_set(r);
+      for (int w = 0; w < words_; ++w) {
+        for (std::uint64_t bits = zero[w]; bits != 0; bits &= bits - 1) {
+          const int i = 64 * w + std::countr_zero(bits);
+          row_rays_[static_cast<std::size_t>(i) * ray_words_ + r / 64] |= std::uint64_t{1} << (r % 64);
+        }
+      }
+    }
+  }
+
   // The combinatorial test: p and n span a 2-face iff their common zero set
-  // has ≥ D − 2 rows and no third ray's zero set contains it.
+  // has ≥ D − 2 rows and no third ray's zero set contains it. With few rays
+  // the rays are scanned; with many, the rays containing the common set are
+  // the intersection of its rows' ray sets (BuildRowRays), |common| · R/64
+  // word operations instead of R · words.
   bool Adjacent(int p, int n, int R) {
-    if (words_ == 1) {  // the common case (≤ 64 rows), kept to one word
-      const std::uint64_t common = out_.zero_sets[p] & out_.zero_sets[n];
-      if (std::popcount(common) < D() - 2) return false;
-      const std::uint64_t* z = out_.zero_sets.data();
+    const std::uint64_t* zp = zero_set(p);
+    const std::uint64_t* zn = zero_set(n);
+    // The prefilter runs on every pair: count first, store only survivors.
+    int count = 0;
+    for (int w = 0; w < words_; ++w) count += std::popcount(zp[w] & zn[w]);
+    if (count < D() - 2) return false;
+    for (int w = 0; w < words_; ++w) common_[w] = zp[w] & zn[w];
+    if (R <= kScanRays) {
+      if (words_ == 1) {  // the common case (≤ 64 rows), kept to one word
+        const std::uint64_t common = common_[0];
+        const std::uint64_t* z = out_.zero_sets.data();
+        for (int t = 0; t < R; ++t) {
+          if ((common & ~z[t]) == 0 && t != p && t != n) return false;
+        }
+        return true;
+      }
       for (int t = 0; t < R; ++t) {
-        if ((common & ~z[t]) == 0 && t != p && t != n) return false;
+        if (t == p || t == n) continue;
+        const std::uint64_t* zt = zero_set(t);
+        bool contains = true;
+        for (int w = 0; w < words_ && contains; ++w) contains = (common_[w] & ~zt[w]) == 0;
+        if (contains) return false;
       }
       return true;
     }
-    const std::uint64_t* zp = zero_set(p);
-    const std::uint64_t* zn = zero_set(n);
-    int count = 0;
+    // Rays tight at every common row, narrowed row by row; adjacent as soon
+    // as only p and n are left.
+    candidates_.assign(ray_words_, ~std::uint64_t{0});
     for (int w = 0; w < words_; ++w) {
-      common_[w] = zp[w] & zn[w];
-      count += std::popcount(common_[w]);
+      for (std::uint64_t bits = common_[w]; bits != 0; bits &= bits - 1) {
+        const std::uint64_t* rays = &row_rays_[static_cast<std::size_t>(64 * w + std::countr_zero(bits)) * ray_words_];
+        std::uint64_t others = 0;
+        for (int v = 0; v < ray_words_; ++v) {
+          candidates_[v] &= rays[v];
+          others |= candidates_[v] & ~(v == p / 64 ? std::uint64_t{1} << (p % 64) : 0) &
+                    ~(v == n / 64 ? std::uint64_t{1} << (n % 64) : 0);
+        }
+        if (others == 0) return true;
+      }
     }
-    if (count < D() - 2) return false;
-    for (int t = 0; t < R; ++t) {
-      if (t == p || t == n) continue;
-      const std::uint64_t* zt = zero_set(t);
-      bool contains = true;
-      for (int w = 0; w < words_ && contains; ++w) contains = (common_[w] & ~zt[w]) == 0;
-      if (contains) return false;
-    }
-    return true;
+    return false;
   }
+
+  static constexpr int kScanRays = 64;  // up to this many rays, scan them
 
   DdArithmetic<T> arithmetic_;
   int D_ = 0;
@@ -327,6 +365,9 @@ class DoubleDescription {
   std::vector<int> negative_;
   std::vector<std::pair<int, int>> pairs_;
   std::vector<std::uint64_t> common_;
+  int ray_words_ = 0;
+  std::vector<std::uint64_t> row_rays_;
+  std::vector<std::uint64_t> candidates_;
 };
 
 }  // namespace actpoly::internal

@@ -81,6 +81,24 @@ TEST(DdBackendTest, TrivialSetsHaveDefinedResults) {
   EXPECT_EQ(everything.h_rep->num_inequalities(), 0);
 }
 
+// With more than 64 rays the adjacency test intersects the rows' ray sets
+// instead of scanning the rays: both directions of a 6-D case with about a
+// thousand facets must agree with qhull and round-trip.
+TEST(DdBackendTest, ManyRaysAgreeWithQhullBothWays) {
+  const VPolytope cloud(testing::SpherePoints(6, 28, 5));
+  const std::unique_ptr<ConversionBackend> dd = MakeBackend("dd");
+  const std::unique_ptr<ConversionBackend> qhull = MakeBackend("qhull");
+  const Conversion h = ToHRepresentation(cloud, *dd);
+  const Conversion reference = ToHRepresentation(cloud, *qhull);
+  ASSERT_EQ(h.status, ConversionStatus::kOk) << h.diagnostics.message;
+  ASSERT_GT(h.h_rep->num_inequalities(), 300);
+  EXPECT_EQ(h.v_rep->num_vertices(), 28);
+  EXPECT_TRUE(testing::SameFacets(*h.h_rep, *reference.h_rep, 1e-9));
+  const Conversion back = ToVRepresentation(*h.h_rep, *dd);
+  ASSERT_EQ(back.status, ConversionStatus::kOk) << back.diagnostics.message;
+  EXPECT_TRUE(testing::SameColumnSet(back.v_rep->vertices(), cloud.vertices(), 1e-9));
+}
+
 TEST(DdBackendTest, IsSafeToCallFromTwoThreadsAtOnce) {
   const HPolytope leg = testing::MakeLegCone(8);
   const VPolytope cloud(testing::SpherePoints(4, 24, 3));
