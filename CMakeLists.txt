@@ -14,6 +14,7 @@ option(ACTPOLY_BUILD_TESTS "Build the test suite" ON)
 option(ACTPOLY_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(ACTPOLY_WITH_CDD "Build the cddlib backends (cdd, cdd_exact)" ON)
 option(ACTPOLY_WITH_QHULL "Build the qhull backend" ON)
+option(ACTPOLY_WITH_CGAL "Build the CGAL backends (cgal, cgal_exact)" ON)
 
 if(ACTPOLY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -41,6 +41,18 @@ if(ACTPOLY_WITH_QHULL)
   list(APPEND registry_backends actpoly::backend_qhull)
 endif()
 
+if(ACTPOLY_WITH_CGAL)
+  # CGAL is header-only; each kernel in its own translation unit (they
+  # compile slowly, and in parallel).
+  find_package(CGAL 5.5 REQUIRED)
+  add_library(actpoly_backend_cgal cgal/cgal_inexact.cc cgal/cgal_exact.cc)
+  add_library(actpoly::backend_cgal ALIAS actpoly_backend_cgal)
+  target_link_libraries(actpoly_backend_cgal PUBLIC actpoly::backend_interface PRIVATE CGAL::CGAL)
+  actpoly_target_warnings(actpoly_backend_cgal)
+  list(APPEND registry_definitions ACTPOLY_HAVE_CGAL)
+  list(APPEND registry_backends actpoly::backend_cgal)
+endif()
+
 # The registry: MakeBackend(name), KnownBackends().
 add_library(actpoly_backends src/registry.cc)
 add_library(actpoly::backends ALIAS actpoly_backends)

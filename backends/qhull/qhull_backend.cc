@@ -7,8 +7,6 @@ extern "C" {
 }
 
 #include "actpoly/backends/internal/factories.h"
-#include "actpoly/geometry/interior.h"
-#include "actpoly/geometry/tolerances.h"
 
 namespace actpoly::internal {
 namespace {
@@ -37,47 +35,7 @@ class QhullBackend final : public ConversionBackend {
   }
 
   CoreResult DoGenerators(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const final {
-    // Polarity about an interior point c (the centre of the largest inscribed
-    // ball): { aᵢᵀx ≤ bᵢ } is bounded with c inside iff the dual points
-    // qᵢ = aᵢ/(bᵢ − aᵢᵀc) have c's origin inside their hull, and every dual
-    // facet nᵀq + offset ≤ 0 is a vertex c − n/offset.
-    CoreResult result;
-    const Eigen::Index k = A.cols();
-    const InscribedBall ball = LargestInscribedBall(HPolytope(A, b));
-    const double tol = kRelativeIncidenceTolerance * DataScale(b);
-    if (ball.status == LpStatus::kOptimal && ball.radius < -tol) {
-      result.status = ConversionStatus::kEmpty;
-      return result;
-    }
-    if (ball.status != LpStatus::kOptimal || ball.radius <= tol) {
-      result.status = ConversionStatus::kUnsupported;
-      result.message = "qhull needs an interior point; the set is lower-dimensional";
-      return result;
-    }
-    const Eigen::VectorXd& centre = ball.centre;
-    const Eigen::VectorXd slack = b - A * centre;
-    const Eigen::MatrixXd dual = (A.array().colwise() / slack.array()).matrix().transpose();
-    if (k == 1) {
-      if (dual.maxCoeff() <= 0.0 || dual.minCoeff() >= 0.0) {
-        result.status = ConversionStatus::kUnsupported;
-        result.message = "the set is unbounded";
-        return result;
-      }
-      result.first = Eigen::RowVector2d(centre(0) + 1.0 / dual.maxCoeff(), centre(0) + 1.0 / dual.minCoeff());
-      return result;
-    }
-    Eigen::MatrixXd normals;
-    Eigen::VectorXd offsets;
-    if (!QhullFacets(dual, normals, offsets, result)) return result;
-    if ((offsets.array() >= 0.0).any()) {
-      result.status = ConversionStatus::kUnsupported;
-      result.message = "the set is unbounded; qhull's halfspace intersection needs a bounded one";
-      return result;
-    }
-    result.first = (-(normals.array().colwise() / offsets.array())).matrix().transpose();
-    result.first.colwise() += centre;
-    result.rays.resize(k, 0);
-    return result;
+    return GeneratorsByPolarity(A, b);
   }
 
  private:

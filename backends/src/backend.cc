@@ -100,6 +100,7 @@ std::string FormatScientific(double value) {
 // k coordinates onto which the span of the d × k basis projects one-to-one:
 // the pivot columns of basisᵀ, best conditioned first.
 std::vector<int> PivotCoordinates(const Eigen::MatrixXd& basis) {
+  if (basis.cols() == 0 || basis.rows() == 0) return {};  // Eigen's QR does not take empty matrices
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(basis.transpose());
   std::vector<int> pivots;
   for (Eigen::Index j = 0; j < basis.cols(); ++j) pivots.push_back(static_cast<int>(qr.colsPermutation().indices()(j)));
@@ -158,6 +159,38 @@ Conversion ConversionBackend::ToHRepresentation(const VPolytope& P) const {
   FillHRepresentation(P, out);
   out.diagnostics.seconds = SecondsSince(start);
   return out;
+}
+
+ConversionBackend::CoreResult ConversionBackend::GeneratorsByPolarity(const Eigen::MatrixXd& A,
+                                                                       const Eigen::VectorXd& b) const {
+  CoreResult result;
+  const InscribedBall ball = LargestInscribedBall(HPolytope(A, b));
+  const double tol = kRelativeIncidenceTolerance * DataScale(b);
+  if (ball.status == LpStatus::kOptimal && ball.radius < -tol) {
+    result.status = ConversionStatus::kEmpty;
+    return result;
+  }
+  if (ball.status != LpStatus::kOptimal || ball.radius <= tol) {
+    result.status = ConversionStatus::kUnsupported;
+    result.message = name_ + " needs an interior point; the set is lower-dimensional";
+    return result;
+  }
+  const Eigen::VectorXd& centre = ball.centre;
+  const Eigen::VectorXd slack = b - A * centre;
+  const Eigen::MatrixXd dual = (A.array().colwise() / slack.array()).matrix().transpose();
+  CoreResult facets = DoFacets(dual, Eigen::MatrixXd(A.cols(), 0));
+  if (facets.status != ConversionStatus::kOk) return facets;
+  const Eigen::VectorXd& beta = facets.second;
+  if ((beta.array() <= 0.0).any()) {
+    result.status = ConversionStatus::kUnsupported;
+    result.message = "the set is unbounded; " + name_ + " handles bounded sets only";
+    return result;
+  }
+  result.first = (facets.first.array().colwise() / beta.array()).matrix().transpose();
+  result.first.colwise() += centre;
+  result.rays.resize(A.cols(), 0);
+  result.message = std::move(facets.message);
+  return result;
 }
 
 void ConversionBackend::FillHRepresentation(const VPolytope& P, Conversion& out) const {

@@ -21,6 +21,10 @@ const std::vector<RegistryEntry>& Registry() {
       {"cdd", [] { return internal::MakeCddBackend(false); }},
       {"cdd_exact", [] { return internal::MakeCddBackend(true); }},
 #endif
+#ifdef ACTPOLY_HAVE_CGAL
+      {"cgal", [] { return internal::MakeCgalBackend(); }},
+      {"cgal_exact", [] { return internal::MakeCgalExactBackend(); }},
+#endif
       {"dd", [] { return internal::MakeDdBackend({}); }},
       {"dd_exact", [] { return internal::MakeDdBackend({.exact_only = true}); }},
 #ifdef ACTPOLY_HAVE_QHULL

@@ -14,45 +14,20 @@
 #include "cases.h"
 #include "checks.h"
 #include "compare.h"
+#include "random_inputs.h"
 
 namespace actpoly {
 namespace {
 
+using testing::GaussianPoints;
+using testing::MaxPoints;
+using testing::MaySkip;
+using testing::Registered;
+
 // The backends the floating-point properties hold for. Floating cddlib is
 // not among them: on these inputs it silently drops facets (seen: 14 of 15
 // on a random 4-D H-rep round trip), which is why it is only a baseline.
-const std::vector<std::string> kFloatingBackends = {"dd", "qhull"};
-
-// dd must always succeed. Another backend may report a numerical failure
-// (qhull's topology errors on near-degenerate 6-D duals, say), which is
-// honest and tagged in the statistics, but whatever it returns as a success
-// must be right.
-bool MaySkip(const std::string& name, const Conversion& result) {
-  if (result.status != ConversionStatus::kNumericalFailure || name == "dd") return false;
-  RC_TAG(name + " reported a numerical failure");
-  return true;
-}
-
-bool Registered(const std::string& name) {
-  const std::vector<std::string> known = KnownBackends();
-  return std::find(known.begin(), known.end(), name) != known.end();
-}
-
-// n Gaussian points in Rᵈ, from a seed the property draws (so that a
-// failure shrinks on d, n and the seed).
-Eigen::MatrixXd GaussianPoints(int d, int n, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> normal;
-  Eigen::MatrixXd V(d, n);
-  for (Eigen::Index j = 0; j < n; ++j) {
-    for (Eigen::Index i = 0; i < d; ++i) V(i, j) = normal(rng);
-  }
-  return V;
-}
-
-// Small points per dimension keep the facet counts (and the LP-based support
-// checks) modest in 6 and 7 dimensions.
-int MaxPoints(int d) { return d <= 4 ? 24 : (d == 5 ? 14 : 11); }
+const std::vector<std::string> kFloatingBackends = {"dd", "qhull", "cgal"};
 
 RC_GTEST_PROP(ConversionPropertyTest, RandomPointCloudsRoundTrip, ()) {
   const int d = *rc::gen::inRange(2, 8);
@@ -128,10 +103,18 @@ RC_GTEST_PROP(ConversionPropertyTest, RandomHRepresentationsRoundTrip, ()) {
 template <typename Input, typename Convert, typename Check>
 void RequireExactAgreement(const Input& input, Convert convert, Check check) {
   std::vector<std::string> names = {"dd", "dd_exact"};
-  if (Registered("cdd_exact")) names.push_back("cdd_exact");
+  for (const char* name : {"cdd_exact", "cgal_exact"}) {
+    if (Registered(name)) names.push_back(name);
+  }
   std::vector<Conversion> results;
   for (const std::string& name : names) {
-    results.push_back(convert(input, *MakeBackend(name)));
+    const std::unique_ptr<ConversionBackend> backend = MakeBackend(name);
+    Conversion result = convert(input, *backend);
+    if (result.status == ConversionStatus::kUnsupported) {  // cgal_exact: bounded sets only, and says so
+      RC_ASSERT(!backend->capabilities().unbounded);
+      continue;
+    }
+    results.push_back(std::move(result));
     RC_ASSERT(results.back().succeeded());
     const ::testing::AssertionResult correct = check(input, results.back());
     RC_LOG() << name << ": " << correct.message() << "\n";

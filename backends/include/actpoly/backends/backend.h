@@ -78,6 +78,15 @@ class ConversionBackend {
    * k (so the set has no lines), or status kEmpty. */
   virtual CoreResult DoGenerators(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const = 0;
 
+  /** DoGenerators for a core that only hulls points: polarity about the
+   * centre c of the largest inscribed ball. { aᵢᵀz ≤ bᵢ } is bounded with c
+   * inside iff the dual points qᵢ = aᵢ/(bᵢ − aᵢᵀc) have the origin inside
+   * their hull, and each dual facet nᵀq ≤ β (β > 0, from DoFacets) is the
+   * vertex c + n/β. kEmpty when the ball has negative radius; kUnsupported
+   * (with the reason) when there is no interior point or the set is
+   * unbounded. */
+  CoreResult GeneratorsByPolarity(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const;
+
  private:
   void FillHRepresentation(const VPolytope& P, Conversion& out) const;
   void FillVRepresentation(const HPolytope& P, Conversion& out) const;

@@ -29,4 +29,10 @@ std::unique_ptr<ConversionBackend> MakeCddBackend(bool exact);
  * polarity about an interior point. Bounded sets only. */
 std::unique_ptr<ConversionBackend> MakeQhullBackend();
 
+/** CGAL 5.5 (Debian libcgal-dev): convex_hull_3 / halfspace_intersection_3 in
+ * R³, the dD Triangulation elsewhere; exact predicates ("cgal") or exact
+ * constructions too ("cgal_exact"). Bounded sets only. */
+std::unique_ptr<ConversionBackend> MakeCgalBackend();
+std::unique_ptr<ConversionBackend> MakeCgalExactBackend();
+
 }  // namespace actpoly::internal
