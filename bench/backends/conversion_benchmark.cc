@@ -112,10 +112,14 @@ int RegisterAll() {
     // floating ones run here.
     if (slow) continue;
     for (const int legs : {3, 4}) {
+      // CGAL's exact predicates fall back to GMP on these near-degenerate
+      // sums: 38–47 s for the 512 sums of 3 legs, so the 4096 of 4 legs are
+      // left out for it.
+      if (legs == 4 && name == "cgal") continue;
       auto* b = benchmark::RegisterBenchmark(("BM_VToH_WrenchSums/" + std::to_string(legs) + "/" + name).c_str(),
                                              VToHWrenchSums, name, legs);
       b->Unit(benchmark::kMillisecond);
-      if (legs == 4) b->Iterations(1);
+      if (legs == 4 || name == "cgal") b->Iterations(1);
     }
   }
   return 0;
