@@ -3,19 +3,34 @@
 #include <exception>
 #include <iostream>
 
+#include "analyze.h"
 #include "demo.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"actpoly: what a legged robot's motors and contacts can do, as exact polytopes"};
   app.require_subcommand(1);
+
   std::string figure = "hyq_demo.png";
-  std::string backend = "dd";
+  std::string demo_backend = "dd";
   CLI::App* demo = app.add_subcommand("demo", "the built-in HyQ stance: a table and the regions figure");
   demo->add_option("-o,--plot", figure, "the figure to write (.png or .svg)");
-  demo->add_option("--backend", backend, "the conversion backend (dd, cdd_exact, qhull, ...)");
+  demo->add_option("--backend", demo_backend, "the conversion backend (dd, cdd_exact, qhull, cgal, ...)");
+
+  actpoly::cli::AnalyzeRequest request;
+  CLI::App* analyze = app.add_subcommand("analyze", "polytopes, queries and regions of a scenario file, as JSON");
+  CLI::App* check = app.add_subcommand("check", "the queries of a scenario file, as a table");
+  for (CLI::App* command : {analyze, check}) {
+    command->add_option("scenario", request.scenario, "the scenario (docs/scenario.md)")->required();
+    command->add_option("--backend", request.backend, "overrides the scenario's backend");
+    command->add_flag("--quiet", request.quiet, "no progress line on stderr");
+  }
+  analyze->add_option("-o,--output", request.result, "RESULT.json to write");
+  analyze->add_option("--plot", request.plot, "the regions figure to write (.png or .svg)");
   CLI11_PARSE(app, argc, argv);
   try {
-    if (demo->parsed()) return actpoly::cli::RunDemo(figure, backend, std::cout);
+    if (demo->parsed()) return actpoly::cli::RunDemo(figure, demo_backend, std::cout);
+    if (analyze->parsed()) return actpoly::cli::RunAnalyze(request, std::cout);
+    if (check->parsed()) return actpoly::cli::RunCheck(request, std::cout);
   } catch (const std::invalid_argument& e) {
     std::cerr << "actpoly: " << e.what() << "\n";
     return 2;

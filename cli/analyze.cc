@@ -1,0 +1,144 @@
+#include "analyze.h"
+
+#include <chrono>
+#include <cstdarg>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+#include "actpoly/backends/backend.h"
+#include "actpoly/plot/region_plot.h"
+#include "actpoly/scenario/analysis.h"
+
+namespace actpoly::cli {
+namespace {
+
+Scenario Load(const AnalyzeRequest& request) {
+  Scenario scenario = LoadScenario(request.scenario);
+  if (request.backend) {
+    (void)MakeBackend(*request.backend);  // throws, listing the known ones
+    scenario.backend = *request.backend;
+  }
+  return scenario;
+}
+
+// A progress line on stderr once a batch has run for a second.
+Progress ProgressLine(bool quiet) {
+  if (quiet) return nullptr;
+  const auto start = std::chrono::steady_clock::now();
+  return [start](std::size_t done, std::size_t total) {
+    if (std::chrono::steady_clock::now() - start < std::chrono::seconds(1)) return;
+    std::fprintf(stderr, "\ractpoly: %zu of %zu queries%s", done, total, done == total ? "\n" : "");
+  };
+}
+
+std::string Row(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string Row(const char* format, ...) {
+  char line[512];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(line, sizeof line, format, args);
+  va_end(args);
+  return line;
+}
+
+void PrintQueries(const Analysis& analysis, std::ostream& out) {
+  if (!analysis.wrench_queries.empty()) {
+    out << "wrench [f; m about o] [N, N m]                              FWP   LP    margin [N]\n";
+    for (const WrenchQueryResult& q : analysis.wrench_queries) {
+      out << Row("(%7.1f %7.1f %7.1f %7.1f %7.1f %7.1f)  %-5s %-5s %10.2f\n", q.wrench[0], q.wrench[1], q.wrench[2],
+                 q.wrench[3], q.wrench[4], q.wrench[5], q.feasible ? "yes" : "no", q.lp_feasible ? "yes" : "no",
+                 q.margin);
+    }
+  }
+  if (!analysis.com_queries.empty()) {
+    out << "CoM [m]                      FWP   LP    margin [N]\n";
+    for (const ComQueryResult& q : analysis.com_queries) {
+      out << Row("(%7.3f %7.3f %7.3f)    %-5s %-5s %10.2f\n", q.com[0], q.com[1], q.com[2],
+                 q.answer.feasible ? "yes" : "no", q.answer.lp_feasible ? "yes" : "no", q.answer.margin);
+    }
+  }
+}
+
+// Both routes must give the same answer: an H-rep membership and the LP.
+bool QueriesAgree(const Analysis& analysis) {
+  bool agree = true;
+  for (const WrenchQueryResult& q : analysis.wrench_queries) agree = agree && q.feasible == q.lp_feasible;
+  for (const ComQueryResult& q : analysis.com_queries) agree = agree && q.answer.feasible == q.answer.lp_feasible;
+  return agree;
+}
+
+void DrawRegions(const Analysis& analysis, const Scenario& scenario, const std::string& path) {
+  if (!analysis.feasible_region) {
+    throw std::invalid_argument(scenario.source + ": --plot needs the regions: set queries.feasible_region");
+  }
+  RegionPlot plot;
+  plot.title = "feasible, support and actuation regions of the CoM (z = " +
+               Row("%.3f", *scenario.queries.region_height) + " m)";
+  const std::pair<const char*, const Region*> regions[] = {{"support region", &*analysis.support_region},
+                                                           {"actuation region", &*analysis.actuation_region},
+                                                           {"feasible region", &*analysis.feasible_region}};
+  const std::array<double, 3> colours[] = {{0.1, 0.45, 0.85}, {0.55, 0.55, 0.55}, {0.1, 0.65, 0.2}};
+  for (int i = 0; i < 3; ++i) {
+    if (regions[i].second->status == Region::Status::kOk) {
+      plot.regions.push_back({regions[i].first, regions[i].second->vertices, colours[i]});
+    }
+  }
+  plot.feet.resize(2, analysis.stance.num_contacts());
+  for (int i = 0; i < analysis.stance.num_contacts(); ++i) {
+    plot.feet.col(i) = analysis.stance.contacts()[i].p_WC.head<2>();
+    plot.foot_names.push_back(analysis.stance.contacts()[i].name);
+  }
+  plot.com = scenario.com.head<2>();
+  plot.com_label = "CoM";
+  DrawRegionPlot(plot, path);
+}
+
+}  // namespace
+
+int RunAnalyze(const AnalyzeRequest& request, std::ostream& out) {
+  const Scenario scenario = Load(request);
+  const Analysis analysis = Analyze(scenario, ProgressLine(request.quiet));
+  const std::string json = AnalysisJson(analysis);  // complete before anything is written
+  if (!request.plot.empty()) DrawRegions(analysis, scenario, request.plot);
+  if (!request.result.empty()) {
+    std::ofstream file(request.result);
+    if (!file || !(file << json) || !file.flush()) {
+      throw std::invalid_argument("cannot write the result file '" + request.result + "'");
+    }
+  }
+  out << scenario.source << ": " << analysis.stance.num_contacts() << " contacts, backend " << analysis.backend << "\n"
+      << Row("AWP %s, %d facets (%.0f us); FWP %s, %d facets (%.0f us); CWC %s, %d facets (%.0f us)\n",
+             std::string(ToString(analysis.awp.status)).c_str(),
+             analysis.awp.succeeded() ? analysis.awp.h_rep->num_inequalities() : 0, analysis.timings_us.at("awp"),
+             std::string(ToString(analysis.fwp.status)).c_str(),
+             analysis.fwp.succeeded() ? analysis.fwp.h_rep->num_inequalities() : 0, analysis.timings_us.at("fwp"),
+             std::string(ToString(analysis.cwc.status)).c_str(),
+             analysis.cwc.succeeded() ? analysis.cwc.h_rep->num_inequalities() : 0, analysis.timings_us.at("cwc"));
+  PrintQueries(analysis, out);
+  if (analysis.feasible_region) {
+    out << Row("regions: feasible %.4f m^2, support %.4f m^2, actuation %.4f m^2\n", analysis.feasible_region->area,
+               analysis.support_region->area, analysis.actuation_region->area);
+  }
+  if (!request.result.empty()) out << "result: " << request.result << "\n";
+  if (!request.plot.empty()) out << "figure: " << request.plot << "\n";
+  if (!QueriesAgree(analysis)) {
+    out << "INTERNAL ERROR: the H-rep and the lifted LP disagree on a query (see FWP vs LP)\n";
+    return 1;
+  }
+  return 0;
+}
+
+int RunCheck(const AnalyzeRequest& request, std::ostream& out) {
+  Scenario scenario = Load(request);
+  scenario.queries.region_height.reset();  // the queries only
+  if (scenario.queries.wrenches.empty() && scenario.queries.com_positions.empty()) {
+    throw std::invalid_argument(scenario.source + ": queries: no wrenches or com_positions to check");
+  }
+  const Analysis analysis = Analyze(scenario, ProgressLine(request.quiet));
+  PrintQueries(analysis, out);
+  return QueriesAgree(analysis) ? 0 : 1;
+}
+
+}  // namespace actpoly::cli

@@ -1,0 +1,8 @@
+# Scenario files (JSON, docs/scenario.md) and the analysis `actpoly analyze` runs.
+find_package(nlohmann_json 3 REQUIRED)
+actpoly_add_module(actpoly_scenario scenario
+  src/analysis.cc
+  src/scenario.cc
+)
+target_link_libraries(actpoly_scenario PUBLIC actpoly::wrench actpoly::legs PRIVATE actpoly::backends
+  nlohmann_json::nlohmann_json)

@@ -1,0 +1,75 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "actpoly/legs/robot.h"
+#include "actpoly/wrench/feasibility.h"
+#include "actpoly/wrench/friction_cone.h"
+#include "actpoly/wrench/stance.h"
+
+namespace actpoly {
+
+/** One contact of a scenario (docs/scenario.md): a robot's leg placed by
+ * its foot position (IK) or its joint angles, or — without a robot — a
+ * contact point with its Jacobian and torque limits given directly. */
+struct ScenarioContact {
+  std::string leg;                                ///< the robot's leg, or a name
+  std::optional<Eigen::Vector3d> position;        ///< foot / contact point, base frame (m)
+  std::optional<Eigen::VectorXd> joint_positions;  ///< q (rad), instead of IK
+  std::optional<Eigen::MatrixXd> jacobian;         ///< 3 × n, without a robot
+  std::optional<Eigen::VectorXd> torque_min, torque_max;  ///< override, or without a robot
+  std::optional<Eigen::VectorXd> gravity_torques;         ///< without a robot (default 0)
+  FrictionCone friction;                                  ///< with the scenario's defaults filled in
+};
+
+/** What a scenario asks. */
+struct ScenarioQueries {
+  std::vector<Wrench> wrenches;                ///< [f; m about the reference point]
+  std::vector<Eigen::Vector3d> com_positions;  ///< static CoM queries (need the mass)
+  std::optional<double> region_height;         ///< feasible/support/actuation regions at this CoM height
+  bool optimise_stance = false;
+};
+
+/** A stance described by a scenario file, with every default filled in. */
+struct Scenario {
+  std::string source;                  ///< the file, for messages
+  std::shared_ptr<const Robot> robot;  ///< null when the contacts give Jacobians
+  std::optional<double> mass;          ///< kg; required by CoM queries and regions
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gravity = kDefaultGravity;
+  Eigen::Vector3d reference_point = Eigen::Vector3d::Zero();  ///< o
+  bool include_leg_gravity = true;
+  std::string backend = "dd";
+  std::vector<ScenarioContact> contacts;
+  ScenarioQueries queries;
+};
+
+/** Parses scenario JSON (docs/scenario.md). A URDF path is read relative to
+ * `directory`.
+ * @throws std::invalid_argument "SOURCE: PATH: what" for malformed JSON,
+ * an unknown or missing key (PATH is its JSON path, e.g. contacts[1].mu), a
+ * wrong type or size, or a value out of range (non-finite, μ ≤ 0, …). */
+Scenario ParseScenario(const std::string& json_text, const std::string& source, const std::string& directory = ".");
+
+/** ParseScenario of a file. @throws std::invalid_argument if it cannot be read. */
+Scenario LoadScenario(const std::string& path);
+
+/** One resolved contact: the joint angles (empty without a robot), the
+ * Jacobian and gravity torques used, and the Contact for a Stance. */
+struct ResolvedContact {
+  Contact contact;
+  Eigen::VectorXd q;
+  Eigen::MatrixXd jacobian;
+};
+
+/** The scenario's contacts: IK (or the given q) and the Jacobians, and each
+ * actuation H-rep τ_min ≤ g − Jᵀ f ≤ τ_max.
+ * @throws std::invalid_argument naming the contact for an unknown leg, an
+ * unreachable foot or joint angles outside the limits. */
+std::vector<ResolvedContact> ResolveContacts(const Scenario& scenario);
+
+}  // namespace actpoly

@@ -1,0 +1,195 @@
+#include "actpoly/scenario/analysis.h"
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "actpoly/backends/backend.h"
+#include "actpoly/wrench/wrench_polytopes.h"
+
+namespace actpoly {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Json = nlohmann::ordered_json;
+
+double MicrosecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+}
+
+WrenchQueryResult Answer(const Analysis& analysis, const Wrench& w) {
+  WrenchQueryResult result;
+  result.wrench = w;
+  if (analysis.fwp.succeeded()) {
+    result.feasible = analysis.fwp.h_rep->Contains(w, 1e-9);
+    result.margin = Margin(*analysis.fwp.h_rep, w, analysis.characteristic_length).margin;
+  } else {
+    result.margin = -std::numeric_limits<double>::infinity();  // an empty FWP holds nothing
+  }
+  const LiftedContainment lifted = ContainsLifted(analysis.stance, w);
+  result.lp_feasible = lifted.feasible;
+  if (lifted.feasible) result.contact_forces = lifted.forces;
+  return result;
+}
+
+Json Rows(const Eigen::MatrixXd& M) {
+  Json rows = Json::array();
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    Json row = Json::array();
+    for (Eigen::Index j = 0; j < M.cols(); ++j) row.push_back(M(i, j));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+template <typename Vector>
+Json List(const Vector& v) {
+  Json list = Json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) list.push_back(v[i]);
+  return list;
+}
+
+// Vertices as a list of points (one row per vertex).
+Json Points(const Eigen::MatrixXd& columns) { return Rows(columns.transpose()); }
+
+Json Polytope(const Conversion& c) {
+  if (!c.succeeded()) return Json{{"status", std::string(ToString(c.status))}, {"message", c.diagnostics.message}};
+  return Json{{"vertices", Points(c.v_rep->vertices())}, {"A", Rows(c.h_rep->A())}, {"b", List(c.h_rep->b())}};
+}
+
+Json WrenchSet(const Conversion& c) {
+  Json set{{"status", std::string(ToString(c.status))}};
+  if (!c.succeeded()) {
+    set["message"] = c.diagnostics.message;
+    return set;
+  }
+  set["A"] = Rows(c.h_rep->A());
+  set["b"] = List(c.h_rep->b());
+  set["C"] = Rows(c.h_rep->C());
+  set["d"] = List(c.h_rep->d());
+  set["dimension"] = c.dimension();
+  set["n_facets"] = c.h_rep->num_inequalities();
+  return set;
+}
+
+Json RegionJson(const Region& r) {
+  static const char* kStatus[] = {"ok", "empty", "unbounded", "failed"};
+  Json region{{"status", kStatus[static_cast<int>(r.status)]}, {"vertices", Points(r.vertices)}, {"area", r.area}};
+  if (!r.message.empty()) region["message"] = r.message;
+  return region;
+}
+
+Json Query(const WrenchQueryResult& q) {
+  Json forces = Json::array();
+  for (const Eigen::Vector3d& f : q.contact_forces) forces.push_back(List(f));
+  // JSON has no infinity: an empty FWP's margin is null.
+  return Json{{"feasible", q.feasible}, {"lp_feasible", q.lp_feasible},
+              {"margin", std::isfinite(q.margin) ? Json(q.margin) : Json(nullptr)}, {"contact_forces", forces}};
+}
+
+}  // namespace
+
+Analysis Analyze(const Scenario& scenario, const Progress& progress) {
+  if (scenario.queries.optimise_stance) {
+    throw std::invalid_argument(scenario.source +
+                                ": queries.optimise_stance: the stance optimiser is not built yet (set it to false)");
+  }
+  const std::unique_ptr<ConversionBackend> backend = MakeBackend(scenario.backend);
+  Clock::time_point start = Clock::now();
+  std::vector<ResolvedContact> resolved = ResolveContacts(scenario);
+  std::vector<Contact> contacts;
+  for (const ResolvedContact& r : resolved) contacts.push_back(r.contact);
+  Analysis analysis{.contacts = std::move(resolved), .stance = Stance(contacts, scenario.reference_point, *backend)};
+  analysis.backend = scenario.backend;
+  analysis.timings_us["stance"] = MicrosecondsSince(start);
+
+  start = Clock::now();
+  analysis.awp = ComputeAWP(analysis.stance, SumMethod::kZonotope, *backend, true);
+  if (analysis.awp.status == ConversionStatus::kUnsupported) {  // not every leg a parallelepiped
+    analysis.awp = ComputeAWP(analysis.stance, SumMethod::kStructured, *backend, true);
+  }
+  analysis.timings_us["awp"] = MicrosecondsSince(start);
+  start = Clock::now();
+  analysis.fwp = ComputeFWP(analysis.stance, SumMethod::kStructured, *backend, true);
+  analysis.timings_us["fwp"] = MicrosecondsSince(start);
+  start = Clock::now();
+  analysis.cwc = ComputeCWC(analysis.stance, *backend);
+  analysis.timings_us["cwc"] = MicrosecondsSince(start);
+
+  start = Clock::now();
+  const std::size_t total = scenario.queries.wrenches.size() + scenario.queries.com_positions.size();
+  std::size_t done = 0;
+  for (const Wrench& w : scenario.queries.wrenches) {
+    analysis.wrench_queries.push_back(Answer(analysis, w));
+    if (progress) progress(++done, total);
+  }
+  for (const Eigen::Vector3d& com : scenario.queries.com_positions) {
+    const Wrench w = RequiredWrench(*scenario.mass, com, scenario.reference_point, scenario.gravity);
+    analysis.com_queries.push_back({com, Answer(analysis, w)});
+    if (progress) progress(++done, total);
+  }
+  analysis.timings_us["queries"] = MicrosecondsSince(start);
+
+  if (scenario.queries.region_height) {
+    start = Clock::now();
+    const RegionQuery query{*scenario.mass, *scenario.queries.region_height, scenario.gravity};
+    const auto region = [&](const Conversion& set) {
+      if (!set.succeeded()) {
+        Region none;
+        none.status = set.status == ConversionStatus::kEmpty ? Region::Status::kEmpty : Region::Status::kFailed;
+        none.message = "the wrench set is " + std::string(ToString(set.status));
+        return none;
+      }
+      return RegionByPreimage(*set.h_rep, scenario.reference_point, query, *backend);
+    };
+    analysis.feasible_region = region(analysis.fwp);
+    analysis.support_region = region(analysis.cwc);
+    analysis.actuation_region = region(analysis.awp);
+    analysis.timings_us["regions"] = MicrosecondsSince(start);
+  }
+  return analysis;
+}
+
+std::string AnalysisJson(const Analysis& analysis) {
+  Json result;
+  Json contacts = Json::array();
+  for (std::size_t i = 0; i < analysis.contacts.size(); ++i) {
+    const ResolvedContact& r = analysis.contacts[i];
+    const ContactSets& sets = analysis.stance.contacts()[i];
+    contacts.push_back(Json{{"leg", r.contact.name},
+                            {"position", List(r.contact.p_WC)},
+                            {"joint_positions", List(r.q)},
+                            {"jacobian", Rows(r.jacobian)},
+                            {"actuation_polytope", Polytope(sets.actuation)},
+                            {"force_polytope", Polytope(sets.feasible)}});
+  }
+  result["contacts"] = std::move(contacts);
+  result["awp"] = WrenchSet(analysis.awp);
+  result["fwp"] = WrenchSet(analysis.fwp);
+  result["cwc"] = WrenchSet(analysis.cwc);
+  Json wrench_queries = Json::array();
+  for (const WrenchQueryResult& q : analysis.wrench_queries) {
+    Json entry{{"wrench", List(q.wrench)}};
+    entry.update(Query(q));
+    wrench_queries.push_back(std::move(entry));
+  }
+  result["wrench_queries"] = std::move(wrench_queries);
+  Json com_queries = Json::array();
+  for (const ComQueryResult& q : analysis.com_queries) {
+    Json entry{{"com", List(q.com)}, {"wrench", List(q.answer.wrench)}};
+    entry.update(Query(q.answer));
+    com_queries.push_back(std::move(entry));
+  }
+  result["com_queries"] = std::move(com_queries);
+  if (analysis.feasible_region) {
+    result["feasible_region"] = RegionJson(*analysis.feasible_region);
+    result["support_region"] = RegionJson(*analysis.support_region);
+    result["actuation_region"] = RegionJson(*analysis.actuation_region);
+  }
+  result["characteristic_length"] = analysis.characteristic_length;
+  result["backend"] = analysis.backend;
+  result["timings_us"] = Json(analysis.timings_us);
+  return result.dump(2) + "\n";
+}
+
+}  // namespace actpoly

@@ -1,0 +1,31 @@
+# cmake -DCOMMAND="a;b;c" -DEXPECT_EXIT=N [-DEXPECT_STDERR=regex]
+#       [-DEXPECT_FILES="f1;f2"] [-DEXPECT_NO_FILE=f] -P run_command.cmake
+# Runs COMMAND and fails unless its exit code is EXPECT_EXIT, its stderr
+# matches EXPECT_STDERR, the EXPECT_FILES exist (nonempty) and
+# EXPECT_NO_FILE does not.
+if(DEFINED EXPECT_NO_FILE)
+  file(REMOVE "${EXPECT_NO_FILE}")
+endif()
+foreach(f IN LISTS EXPECT_FILES)
+  file(REMOVE "${f}")
+endforeach()
+execute_process(COMMAND ${COMMAND} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+if(NOT code EQUAL EXPECT_EXIT)
+  message(FATAL_ERROR "exit code ${code}, expected ${EXPECT_EXIT}")
+endif()
+if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
+  message(FATAL_ERROR "stderr does not match '${EXPECT_STDERR}'")
+endif()
+foreach(f IN LISTS EXPECT_FILES)
+  if(NOT EXISTS "${f}")
+    message(FATAL_ERROR "${f} was not written")
+  endif()
+  file(SIZE "${f}" size)
+  if(size EQUAL 0)
+    message(FATAL_ERROR "${f} is empty")
+  endif()
+endforeach()
+if(DEFINED EXPECT_NO_FILE AND EXISTS "${EXPECT_NO_FILE}")
+  message(FATAL_ERROR "${EXPECT_NO_FILE} was written although the command failed")
+endif()

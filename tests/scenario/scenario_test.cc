@@ -1,0 +1,162 @@
+#include "actpoly/scenario/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "actpoly/backends/backend.h"
+#include "actpoly/legs/hyq.h"
+#include "actpoly/scenario/analysis.h"
+#include "actpoly/wrench/robot_stance.h"
+#include "actpoly/wrench/wrench_polytopes.h"
+#include "compare.h"
+
+namespace actpoly {
+namespace {
+
+std::string Example(const std::string& name) { return std::string(ACTPOLY_SCENARIOS_DIR) + "/" + name; }
+
+// The HyQ example analysed from its file gives the FWP of the same stance
+// built through the C++ API.
+TEST(ScenarioTest, HyQExampleMatchesTheStanceBuiltInCode) {
+  const Scenario scenario = LoadScenario(Example("hyq_stance.json"));
+  ASSERT_TRUE(scenario.robot);
+  ASSERT_EQ(scenario.contacts.size(), 4u);
+  EXPECT_EQ(scenario.contacts[3].friction.mu, 0.5);
+  EXPECT_EQ(scenario.contacts[0].friction.mu, 0.8);
+  const Analysis analysis = Analyze(scenario);
+
+  const Robot hyq = MakeHyQ(HyQDefaultTorqueLimits());
+  FrictionCone slippery;
+  slippery.mu = 0.5;
+  const std::vector<FootContact> feet = {{"LF", {0.35, 0.25, -0.55}},
+                                         {"RF", {0.35, -0.25, -0.55}},
+                                         {"LH", {-0.35, 0.25, -0.55}},
+                                         {"RH", {-0.35, -0.25, -0.55}, slippery}};
+  const auto dd = MakeBackend("dd");
+  const Stance stance(Contacts(MakeRobotContacts(hyq, feet, FrictionCone{}, true)), Eigen::Vector3d::Zero(), *dd);
+  const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *dd);
+  ASSERT_EQ(analysis.fwp.status, ConversionStatus::kOk) << analysis.fwp.diagnostics.message;
+  EXPECT_TRUE(testing::SameFacets(*analysis.fwp.h_rep, *fwp.h_rep, 1e-9));
+  ASSERT_EQ(analysis.com_queries.size(), 3u);
+  for (const ComQueryResult& q : analysis.com_queries) {
+    EXPECT_EQ(q.answer.feasible, q.answer.lp_feasible) << q.com.transpose();
+    EXPECT_EQ(q.answer.feasible, fwp.h_rep->Contains(RequiredWrench(85.0, q.com, Eigen::Vector3d::Zero()), 1e-9));
+  }
+  ASSERT_TRUE(analysis.feasible_region);
+  EXPECT_EQ(analysis.feasible_region->status, Region::Status::kOk);
+  EXPECT_LE(analysis.feasible_region->area, analysis.support_region->area + 1e-12);
+}
+
+// RESULT.json carries the numbers: counts match, and the contact forces of
+// a feasible query produce its wrench, Σ G_i f_i = w.
+TEST(ScenarioTest, ResultJsonHoldsTheSetsAndForcesThatRealiseEachWrench) {
+  const Analysis analysis = Analyze(LoadScenario(Example("hyq_stance.json")));
+  const nlohmann::json result = nlohmann::json::parse(AnalysisJson(analysis));
+  ASSERT_EQ(result["contacts"].size(), 4u);
+  EXPECT_EQ(result["fwp"]["n_facets"].get<int>(), analysis.fwp.h_rep->num_inequalities());
+  EXPECT_EQ(result["fwp"]["dimension"].get<int>(), 6);
+  EXPECT_EQ(result["fwp"]["A"].size(), result["fwp"]["b"].size());
+  EXPECT_EQ(result["contacts"][0]["force_polytope"]["vertices"].size(),
+            static_cast<std::size_t>(analysis.stance.contacts()[0].feasible.v_rep->num_vertices()));
+  int feasible = 0;
+  for (const auto& query : result["wrench_queries"]) {
+    if (!query["lp_feasible"].get<bool>()) continue;
+    ++feasible;
+    Wrench sum = Wrench::Zero();
+    for (int i = 0; i < 4; ++i) {
+      const std::vector<double> f = query["contact_forces"][i].get<std::vector<double>>();
+      sum += analysis.stance.G(i) * Eigen::Vector3d(f[0], f[1], f[2]);
+    }
+    const std::vector<double> w = query["wrench"].get<std::vector<double>>();
+    EXPECT_LT((sum - Eigen::Map<const Wrench>(w.data())).norm(), 1e-6);
+  }
+  EXPECT_GT(feasible, 0);
+  EXPECT_TRUE(result["feasible_region"]["area"].get<double>() > 0.0);
+  EXPECT_TRUE(result["timings_us"].contains("fwp"));
+}
+
+TEST(ScenarioTest, ContactsGivenByJacobiansNeedNoRobot) {
+  const Scenario scenario = LoadScenario(Example("jacobians.json"));
+  EXPECT_FALSE(scenario.robot);
+  EXPECT_EQ(*scenario.contacts[0].torque_max, Eigen::Vector3d(60, 60, 60));
+  EXPECT_EQ(*scenario.contacts[2].torque_max, Eigen::Vector3d(40, 80, 80));
+  const Analysis analysis = Analyze(scenario);
+  EXPECT_EQ(analysis.fwp.status, ConversionStatus::kOk) << analysis.fwp.diagnostics.message;
+  ASSERT_EQ(analysis.wrench_queries.size(), 1u);
+  EXPECT_EQ(analysis.wrench_queries[0].feasible, analysis.wrench_queries[0].lp_feasible);
+}
+
+TEST(ScenarioTest, UrdfRobotScenarioGivesNestedRegions) {
+  const Analysis analysis = Analyze(LoadScenario(Example("solo12_urdf.json")));
+  ASSERT_TRUE(analysis.feasible_region);
+  ASSERT_EQ(analysis.feasible_region->status, Region::Status::kOk) << analysis.feasible_region->message;
+  EXPECT_GT(analysis.feasible_region->area, 0.0);
+  EXPECT_LE(analysis.feasible_region->area, analysis.support_region->area + 1e-12);
+  EXPECT_LE(analysis.feasible_region->area, analysis.actuation_region->area + 1e-12);
+}
+
+// Each broken scenario names its JSON path and the value.
+TEST(ScenarioTest, BadScenariosNameThePathAndTheValue) {
+  const std::string hyq = R"("robot": "hyq", "mass": 85, )";
+  const std::string feet = R"("contacts": [{"leg": "LF", "position": [0.35, 0.25, -0.55]}])";
+  const std::pair<std::string, std::string> cases[] = {
+      {"{" + hyq + feet + R"(, "masss": 3})", "test.json: masss: unknown key"},
+      {R"({"robot": "hyq", "contacts": [{"leg": "LF", "position": [0.35, 0.25, -0.55], "mu": -0.5}]})",
+       "test.json: contacts[0].mu: must be > 0, got -0.5"},
+      {R"({"robot": "hyq"})", "test.json: contacts: missing (required)"},
+      {"{" + hyq + feet + R"(, "com": [0, 0]})", "test.json: com: must have 3 entries, got 2"},
+      {R"({"robot": "hyq", "mass": "heavy", )" + feet + "}", "test.json: mass: must be a number, got \"heavy\""},
+      {R"({"robot": "hyq", "mass": -85, )" + feet + "}", "test.json: mass: must be > 0, got -85"},
+      {R"({"robot": "hyq", "contacts": [{"leg": "LF", "position": [0.3, 0.2, -0.5], "joint_positions": [0, 0, 0]}]})",
+       "test.json: contacts[0]: give exactly one of position"},
+      {R"({"contacts": [{"leg": "A", "position": [0, 0, 0]}]})",
+       "test.json: contacts[0].jacobian: missing (required without a robot)"},
+      {R"({"contacts": [{"leg": "A", "position": [0, 0, 0], "jacobian": [[1, 0], [0, 1], [0, 0]], "torque_min": [-1, -1],
+           "torque_max": [1, 1, 1]}]})",
+       "test.json: contacts[0].torque_max: must have 2 entries (the Jacobian's columns)"},
+      {"{" + hyq + feet + R"(, "backend": "lrs"})", "test.json: backend: unknown backend \"lrs\" (known: "},
+      {R"({"robot": "hyq", )" + feet + R"(, "queries": {"com_positions": [[0, 0, 0]]}})",
+       "test.json: mass: missing (required by queries.com_positions)"},
+      {"{" + hyq + feet + R"(, "friction": {"cone_edges": 2}})", "test.json: friction.cone_edges: must be ≥ 3, got 2"},
+      {"{" + hyq + feet + R"(, "friction": {"approximation": "tangent"}})",
+       "test.json: friction.approximation: must be \"inner\" or \"outer\", got \"tangent\""},
+      {R"({"robot": "spot", )" + feet + "}", "test.json: robot: must be \"hyq\" or {\"urdf\": …}, got \"spot\""},
+      {"{" + hyq + feet + R"(, "queries": {"wrenches": [[0, 0, 1]]}})",
+       "test.json: queries.wrenches[0]: must have 6 entries, got 3"},
+      {R"({"robot": "hyq", )", "test.json: not valid JSON"},
+  };
+  for (const auto& [text, expected] : cases) {
+    try {
+      (void)ParseScenario(text, "test.json");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const std::invalid_argument& error) {
+      EXPECT_NE(std::string(error.what()).find(expected), std::string::npos)
+          << "got: " << error.what() << "\nexpected: " << expected;
+    }
+  }
+}
+
+// Errors that only the kinematics or the analysis can find.
+TEST(ScenarioTest, UnreachableFeetUnknownLegsAndTheMissingOptimiserAreErrors) {
+  const auto expect_error = [](const std::string& text, const std::string& expected) {
+    try {
+      (void)Analyze(ParseScenario(text, "test.json"));
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const std::invalid_argument& error) {
+      EXPECT_NE(std::string(error.what()).find(expected), std::string::npos) << error.what();
+    }
+  };
+  expect_error(R"({"robot": "hyq", "contacts": [{"leg": "LF", "position": [0.35, 0.25, -1.5]}]})",
+               "test.json: contacts[0] (leg 'LF'): ");
+  expect_error(R"({"robot": "hyq", "contacts": [{"leg": "XX", "position": [0.35, 0.25, -0.5]}]})",
+               "robot 'hyq' has no such leg (legs: LF, RF, LH, RH)");
+  expect_error(R"({"robot": "hyq", "contacts": [{"leg": "LF", "joint_positions": [0, 0, 0]}]})",
+               "contacts[0] (leg 'LF'): joint_positions");
+  expect_error(R"({"robot": "hyq", "contacts": [{"leg": "LF", "position": [0.35, 0.25, -0.55]}],
+                   "queries": {"optimise_stance": true}})",
+               "queries.optimise_stance: the stance optimiser is not built yet");
+}
+
+}  // namespace
+}  // namespace actpoly
