@@ -31,15 +31,29 @@ function(actpoly_target_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
 endfunction()
 
+include(GNUInstallDirs)
+
+# actpoly_install(target alias): the library goes into the installed,
+# exported package as actpoly::alias (find_package(actpoly)).
+function(actpoly_install target alias)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${alias})
+  install(TARGETS ${target} EXPORT actpolyTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endfunction()
+
 # actpoly_add_module(target alias sources...): one of our libraries, with its
-# public headers under include/ and our warnings.
+# public headers under include/ (installed), our warnings, and installed.
 function(actpoly_add_module target alias)
   add_library(${target} ${ARGN})
   add_library(actpoly::${alias} ALIAS ${target})
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-    $<INSTALL_INTERFACE:include>)
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   actpoly_target_warnings(${target})
+  actpoly_install(${target} ${alias})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
 
 # The DD's zero sets are compared with popcount: use the instruction (every
@@ -59,9 +73,22 @@ add_subdirectory(backends)
 add_subdirectory(legs)
 add_subdirectory(wrench)
 add_subdirectory(plot)
+add_subdirectory(scenario)
 add_subdirectory(cli)
 add_subdirectory(tests/support)
 add_subdirectory(examples)
+
+# The package: libraries, headers, the CLI, the robot descriptions and
+# actpoly-config.cmake for find_package(actpoly).
+include(CMakePackageConfigHelpers)
+set(ACTPOLY_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/actpoly)
+install(EXPORT actpolyTargets NAMESPACE actpoly:: DESTINATION ${ACTPOLY_CMAKE_DIR})
+configure_package_config_file(cmake/actpoly-config.cmake.in ${PROJECT_BINARY_DIR}/actpoly-config.cmake
+  INSTALL_DESTINATION ${ACTPOLY_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/actpoly-config-version.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/actpoly-config.cmake ${PROJECT_BINARY_DIR}/actpoly-config-version.cmake
+  DESTINATION ${ACTPOLY_CMAKE_DIR})
+install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/actpoly/robots)
 
 if(ACTPOLY_BUILD_TESTS)
   add_subdirectory(tests)

@@ -9,3 +9,22 @@ if(ACTPOLY_BUILD_TESTS)
   add_test(NAME Examples.HyQStance COMMAND hyq_stance)
   add_test(NAME Examples.LegConeBackends COMMAND leg_cone_backends)
 endif()
+
+# find_package(actpoly) from an installed tree: install into the build
+# directory, then configure, build and run examples/consumer against it.
+if(ACTPOLY_BUILD_TESTS)
+  set(prefix ${PROJECT_BINARY_DIR}/test-install)
+  add_test(NAME Package.Installs COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${prefix})
+  set_tests_properties(Package.Installs PROPERTIES FIXTURES_SETUP installed)
+  set(consumer_flags "")
+  if(ACTPOLY_SANITIZE)  # the installed static libraries need the sanitizer runtimes
+    set(consumer_flags "-fsanitize=address,undefined")
+  endif()
+  add_test(NAME Package.ConsumerFindsBuildsAndRuns
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+            ${PROJECT_BINARY_DIR}/consumer --build-generator ${CMAKE_GENERATOR}
+            --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
+                            "-DCMAKE_CXX_FLAGS=${consumer_flags}"
+            --test-command consumer)
+  set_tests_properties(Package.ConsumerFindsBuildsAndRuns PROPERTIES FIXTURES_REQUIRED installed)
+endif()
