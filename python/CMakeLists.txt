@@ -1,0 +1,40 @@
+# The Python package `actpoly` for Debian's /usr/bin/python3: the pybind11
+# extension and the pure-Python files, assembled in build/python/actpoly so
+# that PYTHONPATH=build/python imports it; installed into dist-packages.
+set(Python3_EXECUTABLE /usr/bin/python3)
+find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.10 CONFIG REQUIRED)
+
+pybind11_add_module(actpoly_python src/module.cc)
+set_target_properties(actpoly_python PROPERTIES OUTPUT_NAME _actpoly
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/actpoly)
+target_link_libraries(actpoly_python PRIVATE actpoly::scenario actpoly::wrench actpoly::backends actpoly::legs)
+actpoly_target_warnings(actpoly_python)
+
+set(package_files actpoly/__init__.py actpoly/plot.py)
+foreach(f IN LISTS package_files)
+  configure_file(${f} ${CMAKE_CURRENT_BINARY_DIR}/${f} COPYONLY)
+endforeach()
+
+set(ACTPOLY_PYTHON_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages/actpoly)
+install(TARGETS actpoly_python LIBRARY DESTINATION ${ACTPOLY_PYTHON_DIR})
+install(FILES ${package_files} DESTINATION ${ACTPOLY_PYTHON_DIR})
+
+if(ACTPOLY_BUILD_TESTS)
+  set(python_environment "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" "MPLBACKEND=Agg"
+      "ACTPOLY_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(ACTPOLY_SANITIZE)
+    # The interpreter is not instrumented: the sanitizer runtimes must come
+    # first, and CPython's own allocations are not ours to leak-check.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan
+      OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE ubsan
+      OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_environment "LD_PRELOAD=${asan}:${ubsan}" "ASAN_OPTIONS=detect_leaks=0")
+  endif()
+  add_test(NAME Python.Pytest COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  add_test(NAME Python.HyQDemoExample COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/hyq_demo.py
+           ${CMAKE_CURRENT_BINARY_DIR}/hyq_demo_python.png)
+  set_tests_properties(Python.Pytest Python.HyQDemoExample PROPERTIES ENVIRONMENT "${python_environment}")
+endif()

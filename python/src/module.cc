@@ -1,0 +1,276 @@
+// actpoly's Python bindings (the `actpoly._actpoly` extension; the package
+// `actpoly` re-exports it). numpy arrays in and out through pybind11/eigen;
+// std::invalid_argument becomes ValueError with the same message.
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "actpoly/backends/backend.h"
+#include "actpoly/legs/callback_leg.h"
+#include "actpoly/legs/hyq.h"
+#include "actpoly/legs/urdf_leg.h"
+#include "actpoly/scenario/analysis.h"
+#include "actpoly/wrench/feasibility.h"
+#include "actpoly/wrench/feasible_region.h"
+#include "actpoly/wrench/robot_stance.h"
+#include "actpoly/wrench/wrench_polytopes.h"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+
+namespace actpoly {
+namespace {
+
+SumMethod ParseSum(const std::string& name) {
+  for (const SumMethod m : {SumMethod::kStructured, SumMethod::kZonotope, SumMethod::kGeneric}) {
+    if (ToString(m) == name) return m;
+  }
+  throw std::invalid_argument("method \"" + name + "\": expected \"structured\", \"zonotope\" or \"generic\"");
+}
+
+HyQLegName ParseHyQLeg(const std::string& name) {
+  for (const HyQLegName leg : {HyQLegName::kLF, HyQLegName::kRF, HyQLegName::kLH, HyQLegName::kRH}) {
+    if (ToString(leg) == name) return leg;
+  }
+  throw std::invalid_argument("leg \"" + name + "\": expected LF, RF, LH or RH");
+}
+
+std::string RegionStatus(Region::Status status) {
+  switch (status) {
+    case Region::Status::kOk:
+      return "ok";
+    case Region::Status::kEmpty:
+      return "empty";
+    case Region::Status::kUnbounded:
+      return "unbounded";
+    case Region::Status::kFailed:
+      return "failed";
+  }
+  return "failed";
+}
+
+}  // namespace
+}  // namespace actpoly
+
+PYBIND11_MODULE(_actpoly, m) {
+  using namespace actpoly;
+  m.doc() = "actpoly: exact actuation, feasible and contact wrench polytopes of legged robots";
+
+  // Polytopes and conversions.
+  py::class_<HPolytope>(m, "HPolytope", "{x : A x <= b, C x = d}; rows unit-normalised")
+      .def(py::init<Eigen::MatrixXd, Eigen::VectorXd>(), "A"_a, "b"_a)
+      .def(py::init<Eigen::MatrixXd, Eigen::VectorXd, Eigen::MatrixXd, Eigen::VectorXd>(), "A"_a, "b"_a, "C"_a, "d"_a)
+      .def_property_readonly("A", &HPolytope::A)
+      .def_property_readonly("b", &HPolytope::b)
+      .def_property_readonly("C", &HPolytope::C)
+      .def_property_readonly("d", &HPolytope::d)
+      .def_property_readonly("ambient_dimension", &HPolytope::ambient_dimension)
+      .def_property_readonly("num_inequalities", &HPolytope::num_inequalities)
+      .def("contains", [](const HPolytope& P, const Eigen::VectorXd& x, double tol) { return P.Contains(x, tol); },
+           "x"_a, "tol"_a = 1e-9)
+      .def("is_empty", &HPolytope::IsEmpty)
+      .def("is_bounded", &HPolytope::IsBounded);
+  py::class_<VPolytope>(m, "VPolytope", "conv(vertices) + cone(rays); points as columns")
+      .def(py::init<Eigen::MatrixXd>(), "vertices"_a)
+      .def(py::init<Eigen::MatrixXd, Eigen::MatrixXd>(), "vertices"_a, "rays"_a)
+      .def_property_readonly("vertices", &VPolytope::vertices)
+      .def_property_readonly("rays", &VPolytope::rays)
+      .def_property_readonly("ambient_dimension", &VPolytope::ambient_dimension);
+  py::class_<Conversion>(m, "Conversion", "both representations, their incidence, a status and diagnostics")
+      .def_property_readonly("status", [](const Conversion& c) { return std::string(ToString(c.status)); })
+      .def_property_readonly("succeeded", &Conversion::succeeded)
+      .def_readonly("h_rep", &Conversion::h_rep)
+      .def_readonly("v_rep", &Conversion::v_rep)
+      .def_property_readonly("facet_vertices", [](const Conversion& c) { return c.incidence.facet_vertices; })
+      .def_property_readonly("dimension", &Conversion::dimension)
+      .def_property_readonly("backend", [](const Conversion& c) { return c.diagnostics.backend; })
+      .def_property_readonly("exact_fallback", [](const Conversion& c) { return c.diagnostics.exact_fallback; })
+      .def_property_readonly("message", [](const Conversion& c) { return c.diagnostics.message; });
+  m.def("known_backends", &KnownBackends);
+  m.def("to_h_representation",
+        [](const VPolytope& P, const std::string& backend) { return ToHRepresentation(P, *MakeBackend(backend)); },
+        "polytope"_a, "backend"_a = "dd");
+  m.def("to_v_representation",
+        [](const HPolytope& P, const std::string& backend) { return ToVRepresentation(P, *MakeBackend(backend)); },
+        "polytope"_a, "backend"_a = "dd");
+
+  // Legs and robots.
+  py::class_<LegModel, std::shared_ptr<LegModel>>(m, "LegModel")
+      .def_property_readonly("name", &LegModel::name)
+      .def_property_readonly("num_joints", &LegModel::num_joints)
+      .def_property_readonly("q_min", &LegModel::q_min)
+      .def_property_readonly("q_max", &LegModel::q_max)
+      .def_property_readonly("tau_min", &LegModel::tau_min)
+      .def_property_readonly("tau_max", &LegModel::tau_max)
+      .def(
+          "compute",
+          [](const LegModel& leg, const Eigen::VectorXd& q) {
+            LegKinematics k = leg.MakeKinematics();
+            leg.Compute(q, k);
+            return py::make_tuple(Eigen::Vector3d(k.p_WF), Eigen::MatrixXd(k.J_WF), Eigen::VectorXd(k.g));
+          },
+          "q"_a, "(p_WF, J_WF, g) at q")
+      .def(
+          "inverse_kinematics",
+          [](const LegModel& leg, const Eigen::Vector3d& p) {
+            const IkResult ik = leg.InverseKinematics(p);
+            if (!ik.ok()) throw std::invalid_argument(ik.message);
+            return ik.q;
+          },
+          "p_WF"_a, "joint angles within the limits; ValueError saying why there are none");
+  py::class_<HyQLeg, LegModel, std::shared_ptr<HyQLeg>>(m, "HyQLeg")
+      .def(py::init([](const std::string& leg, const Eigen::Vector3d& tau) {
+             return std::make_shared<HyQLeg>(ParseHyQLeg(leg), tau);
+           }),
+           "leg"_a, "tau_limit"_a = HyQDefaultTorqueLimits());
+  py::class_<CallbackLeg, LegModel, std::shared_ptr<CallbackLeg>>(m, "CallbackLeg",
+                                                                  "a leg given by Python functions p(q), J(q), g(q)")
+      .def(py::init([](std::string name, CallbackLeg::Position p, CallbackLeg::Jacobian J, Eigen::VectorXd q_min,
+                       Eigen::VectorXd q_max, Eigen::VectorXd tau_min, Eigen::VectorXd tau_max,
+                       CallbackLeg::Torques g) {
+             return std::make_shared<CallbackLeg>(std::move(name), std::move(p), std::move(J), std::move(q_min),
+                                                  std::move(q_max), std::move(tau_min), std::move(tau_max),
+                                                  std::move(g));
+           }),
+           "name"_a, "foot_position"_a, "foot_jacobian"_a, "q_min"_a, "q_max"_a, "tau_min"_a, "tau_max"_a,
+           "gravity_torques"_a = nullptr);
+  py::class_<Robot, std::shared_ptr<Robot>>(m, "Robot")
+      .def(py::init([](std::string name, const std::vector<std::shared_ptr<LegModel>>& legs, double mass) {
+             return std::make_shared<Robot>(std::move(name),
+                                            std::vector<std::shared_ptr<const LegModel>>(legs.begin(), legs.end()),
+                                            mass);
+           }),
+           "name"_a, "legs"_a, "mass"_a)
+      .def_property_readonly("name", &Robot::name)
+      .def_property_readonly("mass", &Robot::mass)
+      .def_property_readonly("leg_names", [](const Robot& r) {
+        std::vector<std::string> names;
+        for (const auto& leg : r.legs()) names.push_back(leg->name());
+        return names;
+      })
+      .def("leg", [](const Robot& r, const std::string& name) {
+        // The leg shares ownership with the robot's list.
+        for (const auto& leg : r.legs()) {
+          if (leg->name() == name) return std::const_pointer_cast<LegModel>(leg);
+        }
+        (void)r.leg(name);  // throws, listing the legs
+        return std::shared_ptr<LegModel>();
+      });
+  m.def("make_hyq", [](const Eigen::Vector3d& tau) { return std::make_shared<Robot>(MakeHyQ(tau)); },
+        "tau_limit"_a = HyQDefaultTorqueLimits());
+  m.def(
+      "load_urdf_robot",
+      [](const std::string& path, const std::string& base, const std::vector<std::pair<std::string, std::string>>& feet,
+         bool gravity) {
+        UrdfLegOptions options;
+        if (!gravity) options.gravity.setZero();
+        return std::make_shared<Robot>(MakeUrdfRobot(UrdfDescription::FromFile(path), base, feet, options));
+      },
+      "path"_a, "base_link"_a, "feet"_a, "leg_gravity"_a = true, "feet: a list of (leg name, foot link)");
+
+  // Contacts, stances and wrench polytopes.
+  py::class_<FrictionCone>(m, "FrictionCone")
+      .def(py::init([](double mu, int edges, const std::string& approximation, const Eigen::Vector3d& normal,
+                       double f_min, double f_max) {
+             FrictionCone cone{normal, mu, edges, ParseConeApproximation(approximation), f_min, f_max};
+             cone.Validate();
+             return cone;
+           }),
+           "mu"_a = 0.8, "edges"_a = 4, "approximation"_a = "inner", "normal"_a = Eigen::Vector3d::UnitZ(),
+           "f_min"_a = 0.0, "f_max"_a = std::numeric_limits<double>::infinity())
+      .def_readonly("mu", &FrictionCone::mu)
+      .def_readonly("edges", &FrictionCone::edges)
+      .def("to_h_polytope", &FrictionCone::ToHPolytope)
+      .def("edge_rays", [](const FrictionCone& c) { return Eigen::MatrixXd(c.EdgeRays()); });
+  py::class_<Stance>(m, "Stance")
+      .def(py::init([](const std::vector<std::tuple<std::string, Eigen::Vector3d, HPolytope, FrictionCone>>& contacts,
+                       const Eigen::Vector3d& p_WO, const std::string& backend) {
+             std::vector<Contact> list;
+             for (const auto& [name, p, actuation, cone] : contacts) list.push_back({name, p, actuation, cone});
+             return Stance(list, p_WO, *MakeBackend(backend));
+           }),
+           "contacts"_a, "reference_point"_a = Eigen::Vector3d::Zero(), "backend"_a = "dd",
+           "contacts: a list of (name, position, actuation HPolytope, FrictionCone)")
+      .def_property_readonly("num_contacts", &Stance::num_contacts)
+      .def_property_readonly("reference_point", &Stance::p_WO)
+      .def_property_readonly("contact_names", [](const Stance& s) {
+        std::vector<std::string> names;
+        for (const ContactSets& c : s.contacts()) names.push_back(c.name);
+        return names;
+      })
+      .def("position", [](const Stance& s, int i) { return Eigen::Vector3d(s.contacts().at(i).p_WC); })
+      .def("actuation", [](const Stance& s, int i) { return s.contacts().at(i).actuation; })
+      .def("feasible_forces", [](const Stance& s, int i) { return s.contacts().at(i).feasible; })
+      .def("cone_edges", [](const Stance& s, int i) { return Eigen::MatrixXd(s.contacts().at(i).cone_edges); })
+      .def("wrench_map", [](const Stance& s, int i) { return Eigen::MatrixXd(s.G(i)); });
+  m.def(
+      "robot_stance",
+      [](const Robot& robot, const std::vector<std::pair<std::string, Eigen::Vector3d>>& feet,
+         const FrictionCone& friction, bool include_leg_gravity, const Eigen::Vector3d& p_WO,
+         const std::string& backend) {
+        std::vector<FootContact> foot_contacts;
+        for (const auto& [leg, p] : feet) foot_contacts.emplace_back(leg, p);
+        return Stance(Contacts(MakeRobotContacts(robot, foot_contacts, friction, include_leg_gravity)), p_WO,
+                      *MakeBackend(backend));
+      },
+      "robot"_a, "feet"_a, "friction"_a = FrictionCone{}, "include_leg_gravity"_a = true,
+      "reference_point"_a = Eigen::Vector3d::Zero(), "backend"_a = "dd",
+      "the stance of `robot` on `feet` (a list of (leg, foot position)): IK, Jacobians, force sets");
+  m.def("actuation_h_representation", &ActuationHRepresentation, "J"_a, "g"_a, "tau_min"_a, "tau_max"_a);
+  m.def(
+      "compute_awp",
+      [](const Stance& s, const std::string& method, const std::string& backend, bool with_vertices) {
+        return ComputeAWP(s, ParseSum(method), *MakeBackend(backend), with_vertices);
+      },
+      "stance"_a, "method"_a = "zonotope", "backend"_a = "dd", "with_vertices"_a = false);
+  m.def(
+      "compute_fwp",
+      [](const Stance& s, const std::string& method, const std::string& backend, bool with_vertices) {
+        return ComputeFWP(s, ParseSum(method), *MakeBackend(backend), with_vertices);
+      },
+      "stance"_a, "method"_a = "structured", "backend"_a = "dd", "with_vertices"_a = false);
+  m.def(
+      "compute_cwc", [](const Stance& s, const std::string& backend) { return ComputeCWC(s, *MakeBackend(backend)); },
+      "stance"_a, "backend"_a = "dd");
+
+  // Queries and regions.
+  m.def("required_wrench", &RequiredWrench, "mass"_a, "com"_a, "reference_point"_a = Eigen::Vector3d::Zero(),
+        "gravity"_a = kDefaultGravity, "acceleration"_a = Eigen::Vector3d::Zero(),
+        "angular_momentum_rate"_a = Eigen::Vector3d::Zero());
+  m.def(
+      "contains_batch",
+      [](const HPolytope& P, const Eigen::MatrixXd& W, double tol) { return ContainsBatch(P, W, tol); }, "polytope"_a,
+      "wrenches"_a, "tol"_a = 1e-9, "one bool per column of `wrenches` (6 x n)");
+  m.def(
+      "margin",
+      [](const HPolytope& P, const Wrench& w, double L) {
+        const WrenchMargin result = Margin(P, w, L);
+        return py::make_tuple(result.margin, result.closest_facet);
+      },
+      "polytope"_a, "wrench"_a, "characteristic_length"_a = kDefaultCharacteristicLength,
+      "(signed distance to the boundary in [f; m/L], the closest facet's row)");
+  m.def("max_scaling", &MaxScaling, "polytope"_a, "direction"_a, "tol"_a = 1e-9);
+  m.def(
+      "contains_lifted",
+      [](const Stance& s, const Wrench& w) {
+        const LiftedContainment result = ContainsLifted(s, w);
+        return py::make_tuple(result.feasible, result.forces);
+      },
+      "stance"_a, "wrench"_a, "(feasible, contact forces realising the wrench) by the lifted LP, no H-rep");
+  m.def(
+      "region",
+      [](const HPolytope& wrench_set, const Eigen::Vector3d& p_WO, double mass, double height,
+         const Eigen::Vector3d& gravity, const std::string& backend) {
+        const Region r = RegionByPreimage(wrench_set, p_WO, {mass, height, gravity}, *MakeBackend(backend));
+        return py::dict("status"_a = RegionStatus(r.status), "vertices"_a = Eigen::MatrixXd(r.vertices),
+                        "area"_a = r.area, "message"_a = r.message);
+      },
+      "wrench_set"_a, "reference_point"_a, "mass"_a, "height"_a = 0.0, "gravity"_a = kDefaultGravity,
+      "backend"_a = "dd", "the CoM (x, y) region at `height` whose static wrench lies in `wrench_set` (FWP, CWC, AWP)");
+
+  // Scenario files: the RESULT.json document as text (actpoly.analyze_scenario parses it).
+  m.def(
+      "analyze_scenario_json", [](const std::string& path) { return AnalysisJson(Analyze(LoadScenario(path))); },
+      "path"_a);
+}

@@ -1,0 +1,124 @@
+"""pytest suite of the Python bindings (run by scripts/test through ctest)."""
+import os
+
+import numpy as np
+import pytest
+
+import actpoly
+import actpoly.plot
+
+SOURCE = os.environ.get("ACTPOLY_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+FEET = [("LF", [0.35, 0.25, -0.55]), ("RF", [0.35, -0.25, -0.55]), ("LH", [-0.35, 0.25, -0.55]),
+        ("RH", [-0.35, -0.25, -0.55])]
+
+
+def cube(d):
+    return actpoly.HPolytope(np.vstack([np.eye(d), -np.eye(d)]), np.ones(2 * d))
+
+
+def same_rows(P, Q, tol=1e-9):
+    """The rows (a, b) of P and Q are the same set."""
+    rows_p = np.hstack([P.A, P.b[:, None]])
+    rows_q = np.hstack([Q.A, Q.b[:, None]])
+    if rows_p.shape != rows_q.shape:
+        return False
+    return all(np.min(np.abs(rows_q - r).max(axis=1)) < tol for r in rows_p)
+
+
+def test_conversions_take_and_give_numpy_arrays():
+    v = actpoly.to_v_representation(cube(3))
+    assert v.status == "ok"
+    assert isinstance(v.v_rep.vertices, np.ndarray)
+    assert v.v_rep.vertices.shape == (3, 8)
+    h = actpoly.to_h_representation(actpoly.VPolytope(v.v_rep.vertices), "cdd_exact")
+    assert h.h_rep.A.shape == (6, 3)
+    assert same_rows(h.h_rep, cube(3))
+    assert [len(f) for f in h.facet_vertices] == [4] * 6
+    assert "dd" in actpoly.known_backends()
+
+
+def test_bad_input_is_a_value_error_with_the_library_message():
+    with pytest.raises(ValueError, match="mu"):
+        actpoly.FrictionCone(mu=-1.0)
+    with pytest.raises(ValueError, match="unknown backend"):
+        actpoly.to_v_representation(cube(2), "nonesuch")
+    with pytest.raises(ValueError, match="robot 'hyq' has no leg 'XX'"):
+        actpoly.make_hyq().leg("XX")
+    with pytest.raises(ValueError, match="outside the reachable range"):
+        actpoly.HyQLeg("LF").inverse_kinematics(np.array([0.37, 0.2, -1.5]))
+
+
+def test_callback_leg_of_python_functions_matches_the_analytic_hyq_leg():
+    hyq = actpoly.HyQLeg("LH")
+    leg = actpoly.CallbackLeg("LH", lambda q: hyq.compute(q)[0], lambda q: hyq.compute(q)[1], hyq.q_min,
+                              hyq.q_max, hyq.tau_min, hyq.tau_max)
+    rng = np.random.default_rng(3)
+    for _ in range(10):
+        q = rng.uniform(hyq.q_min, hyq.q_max)
+        p, J, g = leg.compute(q)
+        p_ref, J_ref, _ = hyq.compute(q)
+        assert np.allclose(p, p_ref, atol=1e-15) and np.allclose(J, J_ref, atol=1e-15)
+        assert np.all(g == 0)
+
+
+def test_urdf_robot_loads_with_leg_gravity():
+    robot = actpoly.load_urdf_robot(os.path.join(SOURCE, "robots", "hyq.urdf"), "trunk",
+                                    [("LF", "lf_foot"), ("RF", "rf_foot"), ("LH", "lh_foot"), ("RH", "rh_foot")])
+    assert robot.leg_names == ["LF", "RF", "LH", "RH"]
+    assert robot.mass == pytest.approx(85.0)
+    q = robot.leg("LF").inverse_kinematics(np.array([0.35, 0.25, -0.55]))
+    p, _, g = robot.leg("LF").compute(q)
+    assert np.allclose(p, [0.35, 0.25, -0.55], atol=1e-9)
+    assert np.linalg.norm(g) > 1.0
+
+
+def test_three_leg_fwp_matches_the_generic_hull_and_queries_agree():
+    stance = actpoly.robot_stance(actpoly.make_hyq(), FEET[:3])
+    fwp = actpoly.compute_fwp(stance)
+    generic = actpoly.compute_fwp(stance, method="generic", backend="qhull")
+    assert fwp.status == "ok" and fwp.dimension == 6
+    assert same_rows(fwp.h_rep, generic.h_rep, 1e-6)
+    rng = np.random.default_rng(7)
+    W = np.vstack([rng.normal(0, 150, (3, 60)), rng.normal(0, 60, (3, 60))])
+    W[2] += 600.0
+    inside = actpoly.contains_batch(fwp.h_rep, W)
+    assert 0 < sum(inside) < W.shape[1]
+    for j in range(W.shape[1]):
+        margin, _ = actpoly.margin(fwp.h_rep, W[:, j])
+        if abs(margin) < 1e-6:
+            continue  # on the boundary either answer is right
+        feasible, forces = actpoly.contains_lifted(stance, W[:, j])
+        assert feasible == inside[j]
+        if feasible:
+            total = sum(stance.wrench_map(i) @ f for i, f in enumerate(forces))
+            assert np.allclose(total, W[:, j], atol=1e-6)
+
+
+def test_regions_are_nested_and_plots_are_drawn(tmp_path):
+    import matplotlib.pyplot as plt
+
+    stance = actpoly.robot_stance(actpoly.make_hyq(), FEET)
+    sets = {"feasible": actpoly.compute_fwp(stance), "support": actpoly.compute_cwc(stance),
+            "actuation": actpoly.compute_awp(stance)}
+    regions = {name: actpoly.region(s.h_rep, stance.reference_point, 85.0) for name, s in sets.items()}
+    assert all(r["status"] == "ok" for r in regions.values())
+    assert regions["feasible"]["area"] <= regions["support"]["area"] + 1e-12
+    assert regions["feasible"]["area"] <= regions["actuation"]["area"] + 1e-12
+    fig = plt.figure(figsize=(10, 5))
+    actpoly.plot.regions(fig.add_subplot(1, 2, 1), {n + " region": r for n, r in regions.items()},
+                         feet=np.array([p for _, p in FEET])[:, :2], com=(0, 0))
+    actpoly.plot.force_polytope(fig.add_subplot(1, 2, 2, projection="3d"), stance.feasible_forces(0),
+                                stance.cone_edges(0))
+    path = tmp_path / "plots.png"
+    fig.savefig(path)
+    image = plt.imread(path)
+    assert image.shape[:2] == (500, 1000)
+    assert image[..., :3].std() > 0.05  # not blank
+
+
+def test_analyze_scenario_returns_result_json_as_a_dict():
+    result = actpoly.analyze_scenario(os.path.join(SOURCE, "examples", "scenarios", "hyq_stance.json"))
+    assert len(result["contacts"]) == 4
+    assert result["fwp"]["dimension"] == 6 and result["fwp"]["n_facets"] > 1000
+    assert all(q["feasible"] == q["lp_feasible"] for q in result["com_queries"])
+    assert result["feasible_region"]["area"] > 0
