@@ -5,9 +5,17 @@ actpoly_target_warnings(leg_cone_backends)
 add_executable(hyq_stance hyq_stance.cc)
 target_link_libraries(hyq_stance PRIVATE actpoly::wrench actpoly::backends)
 actpoly_target_warnings(hyq_stance)
+foreach(example urdf_robot redundant_leg)
+  add_executable(${example} ${example}.cc)
+  target_link_libraries(${example} PRIVATE actpoly::wrench actpoly::backends actpoly::legs)
+  actpoly_target_warnings(${example})
+endforeach()
+
 if(ACTPOLY_BUILD_TESTS)
   add_test(NAME Examples.HyQStance COMMAND hyq_stance)
   add_test(NAME Examples.LegConeBackends COMMAND leg_cone_backends)
+  add_test(NAME Examples.UrdfRobot COMMAND urdf_robot ${PROJECT_SOURCE_DIR}/robots)
+  add_test(NAME Examples.RedundantLeg COMMAND redundant_leg ${PROJECT_SOURCE_DIR}/robots)
 endif()
 
 # find_package(actpoly) from an installed tree: install into the build
