@@ -50,6 +50,10 @@ if(ACTPOLY_WITH_CGAL)
   find_package(CGAL 5.5 REQUIRED)
   actpoly_add_backend(cgal SOURCES cgal/cgal_inexact.cc cgal/cgal_exact.cc PRIVATE CGAL::CGAL
                       DEFINITION ACTPOLY_HAVE_CGAL)
+  # With the sanitizers GCC 12 reports a "maybe uninitialized" inside CGAL's
+  # Epic_converter (a default-constructed Plane_3 in a std::pair): a false
+  # positive in third-party headers that -Werror must not stop on.
+  target_compile_options(actpoly_backend_cgal PRIVATE -Wno-maybe-uninitialized)
 endif()
 
 # The registry: MakeBackend(name), KnownBackends().

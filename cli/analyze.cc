@@ -6,8 +6,10 @@
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
+#include <vector>
 
 #include "actpoly/backends/backend.h"
+#include "actpoly/plot/force_polytope_plot.h"
 #include "actpoly/plot/region_plot.h"
 #include "actpoly/scenario/analysis.h"
 
@@ -95,6 +97,22 @@ void DrawRegions(const Analysis& analysis, const Scenario& scenario, const std::
   DrawRegionPlot(plot, path);
 }
 
+// PREFIX<leg>.png for each contact with a nonempty feasible force set.
+std::vector<std::string> DrawForces(const Analysis& analysis, const std::string& prefix) {
+  std::vector<std::string> written;
+  for (const ContactSets& c : analysis.stance.contacts()) {
+    if (c.feasible.status != ConversionStatus::kOk) continue;
+    ForcePolytopePlot plot;
+    plot.title = c.name + ": feasible contact forces F = P ∩ C";
+    plot.vertices = c.feasible.v_rep->vertices();
+    plot.facets = c.feasible.incidence.facet_vertices;
+    plot.cone_edges = c.cone_edges;
+    written.push_back(prefix + c.name + ".png");
+    DrawForcePolytopePlot(plot, written.back());
+  }
+  return written;
+}
+
 }  // namespace
 
 int RunAnalyze(const AnalyzeRequest& request, std::ostream& out) {
@@ -102,6 +120,8 @@ int RunAnalyze(const AnalyzeRequest& request, std::ostream& out) {
   const Analysis analysis = Analyze(scenario, ProgressLine(request.quiet));
   const std::string json = AnalysisJson(analysis);  // complete before anything is written
   if (!request.plot.empty()) DrawRegions(analysis, scenario, request.plot);
+  const std::vector<std::string> force_plots =
+      request.force_plots.empty() ? std::vector<std::string>() : DrawForces(analysis, request.force_plots);
   if (!request.result.empty()) {
     std::ofstream file(request.result);
     if (!file || !(file << json) || !file.flush()) {
@@ -123,6 +143,7 @@ int RunAnalyze(const AnalyzeRequest& request, std::ostream& out) {
   }
   if (!request.result.empty()) out << "result: " << request.result << "\n";
   if (!request.plot.empty()) out << "figure: " << request.plot << "\n";
+  for (const std::string& path : force_plots) out << "force polytope figure: " << path << "\n";
   if (!QueriesAgree(analysis)) {
     out << "INTERNAL ERROR: the H-rep and the lifted LP disagree on a query (see FWP vs LP)\n";
     return 1;

@@ -11,6 +11,7 @@ struct AnalyzeRequest {
   std::string scenario;                ///< the scenario file
   std::string result;                  ///< RESULT.json to write (analyze; empty: none)
   std::string plot;                    ///< regions figure (.png/.svg; empty: none)
+  std::string force_plots;             ///< per-leg force polytope figures PREFIX<leg>.png (empty: none)
   std::optional<std::string> backend;  ///< overrides the scenario's
   bool quiet = false;                  ///< no progress line on stderr
 };

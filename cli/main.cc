@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   }
   analyze->add_option("-o,--output", request.result, "RESULT.json to write");
   analyze->add_option("--plot", request.plot, "the regions figure to write (.png or .svg)");
+  analyze->add_option("--plot-forces", request.force_plots, "per-leg force polytope figures, written to PREFIX<leg>.png");
   CLI11_PARSE(app, argc, argv);
   try {
     if (demo->parsed()) return actpoly::cli::RunDemo(figure, demo_backend, std::cout);

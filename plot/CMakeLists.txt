@@ -1,5 +1,6 @@
 # Figures of regions and polytopes, drawn with cairo (PNG and SVG).
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 actpoly_add_module(actpoly_plot plot
+  src/force_polytope_plot.cc
   src/region_plot.cc)
 target_link_libraries(actpoly_plot PUBLIC Eigen3::Eigen PRIVATE PkgConfig::CAIRO)

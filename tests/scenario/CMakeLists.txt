@@ -11,8 +11,8 @@ target_compile_definitions(scenario_test PRIVATE
 set(scenarios ${PROJECT_SOURCE_DIR}/examples/scenarios)
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME Cli.AnalyzeWritesTheResultAndTheFigure
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;analyze;${scenarios}/hyq_stance.json;-o;${out}/hyq_result.json;--plot;${out}/hyq_regions.svg"
-          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/hyq_result.json;${out}/hyq_regions.svg"
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;analyze;${scenarios}/hyq_stance.json;-o;${out}/hyq_result.json;--plot;${out}/hyq_regions.svg;--plot-forces;${out}/hyq_forces_"
+          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/hyq_result.json;${out}/hyq_regions.svg;${out}/hyq_forces_LF.png;${out}/hyq_forces_RH.png"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 add_test(NAME Cli.AnalyzeReadsAUrdfRobot
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;analyze;${scenarios}/solo12_urdf.json;-o;${out}/solo_result.json"
