@@ -1,10 +1,11 @@
 #include "actpoly/plot/force_polytope_plot.h"
 
-#include <cairo.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <iterator>
+
+#include "png_pixels.h"
 
 namespace actpoly {
 namespace {
@@ -26,21 +27,12 @@ ForcePolytopePlot Box() {
 TEST(ForcePolytopePlotTest, PngHasTheRequestedSizeAndShowsThePolytopeAndTheCone) {
   const std::string path = ::testing::TempDir() + "force_polytope_plot_test.png";
   DrawForcePolytopePlot(Box(), path);
-  cairo_surface_t* image = cairo_image_surface_create_from_png(path.c_str());
-  ASSERT_EQ(cairo_surface_status(image), CAIRO_STATUS_SUCCESS);
-  ASSERT_EQ(cairo_image_surface_get_width(image), 900);
-  ASSERT_EQ(cairo_image_surface_get_height(image), 330);
-  const unsigned char* data = cairo_image_surface_get_data(image);
-  const int stride = cairo_image_surface_get_stride(image);
-  int green = 0, blue = 0;
-  for (int y = 0; y < 330; ++y) {
-    for (int x = 0; x < 900; ++x) {
-      const unsigned char* p = data + y * stride + 4 * x;  // B, G, R, A
-      if (p[1] > p[0] + 10 && p[1] > p[2] + 10) ++green;      // facets
-      if (p[0] > p[1] + 40 && p[0] > p[2] + 80) ++blue;       // cone edges
-    }
-  }
-  cairo_surface_destroy(image);
+  const testing::PngPixels facets = testing::ReadPng(path, [](int r, int g, int b) { return g > b + 10 && g > r + 10; });
+  const testing::PngPixels cone = testing::ReadPng(path, [](int r, int g, int b) { return b > g + 40 && b > r + 80; });
+  ASSERT_TRUE(facets.ok);
+  ASSERT_EQ(facets.width, 900);
+  ASSERT_EQ(facets.height, 330);
+  const int green = facets.count, blue = cone.count;
   EXPECT_GT(green, 10000);
   EXPECT_GT(blue, 100);
 }

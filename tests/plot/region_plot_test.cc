@@ -1,11 +1,12 @@
 #include "actpoly/plot/region_plot.h"
 
-#include <cairo.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+
+#include "png_pixels.h"
 
 namespace actpoly {
 namespace {
@@ -28,20 +29,12 @@ RegionPlot Square() {
 TEST(RegionPlotTest, PngHasTheRequestedSizeAndIsNotBlank) {
   const std::string path = ::testing::TempDir() + "region_plot_test.png";
   DrawRegionPlot(Square(), path);
-  cairo_surface_t* image = cairo_image_surface_create_from_png(path.c_str());
-  ASSERT_EQ(cairo_surface_status(image), CAIRO_STATUS_SUCCESS);
-  EXPECT_EQ(cairo_image_surface_get_width(image), 640);
-  EXPECT_EQ(cairo_image_surface_get_height(image), 480);
-  const unsigned char* data = cairo_image_surface_get_data(image);
-  const int stride = cairo_image_surface_get_stride(image);
-  int coloured = 0;
-  for (int y = 0; y < 480; ++y) {
-    for (int x = 0; x < 640; ++x) {
-      const unsigned char* p = data + y * stride + 4 * x;  // B, G, R, A
-      if (p[1] > p[0] + 10 && p[1] > p[2] + 10) ++coloured;  // the green region (translucent)
-    }
-  }
-  cairo_surface_destroy(image);
+  // The green region (translucent).
+  const testing::PngPixels png = testing::ReadPng(path, [](int r, int g, int b) { return g > b + 10 && g > r + 10; });
+  ASSERT_TRUE(png.ok);
+  EXPECT_EQ(png.width, 640);
+  EXPECT_EQ(png.height, 480);
+  const int coloured = png.count;
   EXPECT_GT(coloured, 10000);  // the square covers a good part of the figure
 }
 
