@@ -194,6 +194,9 @@ Scenario ParseScenario(const std::string& json_text, const std::string& source, 
   Scenario scenario;
   scenario.source = source;
   const std::optional<Node> torque_limits = root.Find("torque_limits");
+  if (torque_limits && !torque_limits->IsArray() && !torque_limits->IsObject()) {
+    torque_limits->Fail("must be a list (symmetric limits) or {leg: {\"min\": […], \"max\": […]}}");
+  }
   if (auto robot = root.Find("robot")) scenario.robot = ReadRobot(*robot, torque_limits, directory);
   if (auto mass = root.Find("mass")) scenario.mass = mass->Positive();
   if (auto com = root.Find("com")) scenario.com = com->Vector(3);

@@ -124,6 +124,7 @@ TEST(ScenarioTest, BadScenariosNameThePathAndTheValue) {
       {R"({"robot": "spot", )" + feet + "}", "test.json: robot: must be \"hyq\" or {\"urdf\": …}, got \"spot\""},
       {"{" + hyq + feet + R"(, "queries": {"wrenches": [[0, 0, 1]]}})",
        "test.json: queries.wrenches[0]: must have 6 entries, got 3"},
+      {"{" + hyq + feet + R"(, "torque_limits": 100})", "test.json: torque_limits: must be a list"},
       {R"({"robot": "hyq", )", "test.json: not valid JSON"},
   };
   for (const auto& [text, expected] : cases) {
