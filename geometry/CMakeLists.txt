@@ -2,6 +2,7 @@ actpoly_add_module(actpoly_geometry geometry
   src/affine_hull.cc
   src/convex_set.cc
   src/demand.cc
+  src/dual_simplex.cc
   src/h_polytope.cc
   src/interior.cc
   src/linear_program.cc

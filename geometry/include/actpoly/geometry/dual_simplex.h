@@ -1,0 +1,99 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "actpoly/geometry/linear_program.h"
+
+namespace actpoly {
+
+/**
+ * A bounded dual simplex for sequences of small LPs that share their matrices:
+ *
+ *   max cᵀx  subject to  A x ≤ b,  C x = d,  lower ≤ x ≤ upper,
+ *
+ * A, C and the bounds fixed at construction; c, b and d given per solve. It
+ * is the solver of the per-query hot paths (the lifted containment LP, the
+ * support queries of the feasible-region projection); SolveLinearProgram
+ * stays the general one (free variables, unboundedness).
+ *
+ * It works on the inequality form. A basis is n active constraints B (rows
+ * of A, rows of C, bounds), with vertex x = A_B⁻¹ b_B and multipliers
+ * λ = A_B⁻ᵀ c kept dual feasible: λ ≥ 0, free for rows of C. Each pivot
+ * enters a row violated at x and drops the basic row the ratio test picks,
+ * until x is feasible and so optimal. The bounds give the first basis: for
+ * each variable the bound its objective coefficient pushes against. Dual
+ * feasibility does not depend on b and d, so the last basis is a warm start
+ * for the next solve whenever its multipliers stay ≥ 0 under the new c —
+ * always when c is unchanged, as for a stream of nearby queries.
+ *
+ * Pivot rules: the most violated row (distance, in units of its norm) enters;
+ * the leaving row comes from Harris' two-pass ratio test, preferring large
+ * pivots. After kStallLimit consecutive degenerate pivots both choices switch
+ * to Bland's rule (smallest index) until the dual objective moves again, so
+ * the method cannot cycle. A_B⁻¹ is updated by a rank-one formula and
+ * refactorised every kRefactorPeriod pivots.
+ */
+class DualSimplex {
+ public:
+  /** @throws std::invalid_argument for mismatched sizes, a non-finite entry
+   * of A or C, a NaN bound or lower > upper (each named). */
+  DualSimplex(Eigen::MatrixXd A, Eigen::MatrixXd C, Eigen::VectorXd lower, Eigen::VectorXd upper);
+
+  /**
+   * Solves the LP for this c, b, d, starting from the last basis when it is
+   * still dual feasible, else from the bounds. When some variable lacks the
+   * finite bound its objective pushes against (an upper bound when c_j > 0,
+   * a lower one when c_j < 0, either when c_j = 0) there is no first basis:
+   * that solve goes to SolveLinearProgram, which can also report kUnbounded.
+   * @param tol feasibility tolerance relative to max(1, ‖b‖∞, ‖d‖∞) and
+   *   optimality tolerance relative to max(1, ‖c‖∞).
+   * @throws std::invalid_argument for wrong sizes or a non-finite entry.
+   */
+  [[nodiscard]] LinearProgramResult Maximise(const Eigen::Ref<const Eigen::VectorXd>& c,
+                                             const Eigen::Ref<const Eigen::VectorXd>& b,
+                                             const Eigen::Ref<const Eigen::VectorXd>& d, double tol);
+
+  int num_variables() const { return static_cast<int>(A_.cols()); }
+  int iterations() const { return iterations_; }        ///< pivots of the last solve
+  bool warm_started() const { return warm_started_; }  ///< the last solve began at the previous basis
+
+  static constexpr int kStallLimit = 20;
+  static constexpr int kRefactorPeriod = 32;
+
+ private:
+  enum class Kind { kInequality, kEquality, kUpper, kLower };
+  Kind KindOf(int constraint) const;
+  double Rhs(int constraint, double sign) const;
+  bool HasColdBasis(const Eigen::Ref<const Eigen::VectorXd>& c) const;
+  void ColdBasis(const Eigen::Ref<const Eigen::VectorXd>& c);
+  LinearProgramResult SolveWithoutBasis(const Eigen::Ref<const Eigen::VectorXd>& c, double tol);
+  bool Refactor();
+  void Pivot(int leaving, int entering, double sign, double theta);
+
+  Eigen::MatrixXd A_, C_;
+  Eigen::VectorXd lower_, upper_;
+  Eigen::VectorXd inv_norm_A_, inv_norm_C_;
+
+  // The basis: constraint indices (inequalities 0…m−1, equalities m…m+p−1,
+  // upper bounds m+p…m+p+n−1, lower bounds after them), the orientation of
+  // each basic row (−1 for an equality entered from below), its right-hand
+  // side, A_B⁻¹ and the multipliers.
+  std::vector<int> basis_;
+  std::vector<double> sign_;
+  std::vector<char> in_basis_;
+  Eigen::VectorXd b_, d_;
+  Eigen::VectorXd rhs_B_;
+  Eigen::MatrixXd B_inv_;
+  Eigen::VectorXd lambda_;
+  int pivots_since_refactor_ = 0;
+
+  // Scratch, sized once.
+  Eigen::VectorXd x_, residual_, alpha_, row_;
+  Eigen::MatrixXd A_B_;
+
+  int iterations_ = 0;
+  bool warm_started_ = false;
+};
+
+}  // namespace actpoly
