@@ -7,6 +7,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <numbers>
 #include <random>
 
 #include "actpoly/legs/hyq.h"
@@ -144,16 +145,38 @@ void BM_ContainsBatch(benchmark::State& state) {
 }
 BENCHMARK(BM_ContainsBatch)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
-void BM_ContainsLP(benchmark::State& state, const std::string& solver) {
+// A planner's stream: the CoM circling 5 cm about the centre while it
+// accelerates (1 m/s² sideways, 0.3 m/s² up and down), 64 steps per lap.
+Eigen::MatrixXd NearbyWrenches(int n) {
+  Eigen::MatrixXd W(6, n);
+  for (int j = 0; j < n; ++j) {
+    const double angle = 2.0 * std::numbers::pi * j / n;
+    const Eigen::Vector3d com(0.05 * std::cos(angle), 0.05 * std::sin(angle), 0.0);
+    const Eigen::Vector3d acceleration(std::cos(angle), std::sin(angle), 0.3 * std::sin(2.0 * angle));
+    W.col(j) = RequiredWrench(kHyQMass, com, Eigen::Vector3d::Zero(), kDefaultGravity, acceleration);
+  }
+  return W;
+}
+
+// The lifted LP on a stream of wrenches (`random`: QueryWrenches; `nearby`:
+// NearbyWrenches): `ours` keeps one LiftedLp (each solve warm-started from
+// the last basis), `ours_cold` sets it up per query (ContainsLifted), `glpk`
+// builds and solves GLPK's problem per query.
+void BM_ContainsLP(benchmark::State& state, const std::string& solver, const std::string& stream) {
   const Stance& stance = Fixture("hyq");
   const LiftedSystem system = MakeLiftedSystem(stance);
-  const Eigen::MatrixXd W = QueryWrenches(64);
+  const Eigen::MatrixXd W = stream == "random" ? QueryWrenches(64) : NearbyWrenches(64);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(system.A.cols());
+  LiftedLp lifted(stance);
   int j = 0, feasible = 0;
+  double pivots = 0.0;
   for (auto _ : state) {
     const Wrench w = W.col(j);
     bool inside;
     if (solver == "ours") {
+      inside = lifted.Contains(w).feasible;
+      pivots += lifted.last_iterations();
+    } else if (solver == "ours_cold") {
       inside = ContainsLifted(stance, w).feasible;
     } else {
       inside = testing::SolveWithGlpk(zero, system.A, system.b, system.G, w).status == LpStatus::kOptimal;
@@ -161,10 +184,17 @@ void BM_ContainsLP(benchmark::State& state, const std::string& solver) {
     feasible += inside;
     j = (j + 1) & 63;
   }
-  state.counters["feasible_fraction"] = static_cast<double>(feasible) / static_cast<double>(state.iterations());
+  const double n = static_cast<double>(state.iterations());
+  state.counters["feasible_fraction"] = static_cast<double>(feasible) / n;
+  if (solver == "ours") state.counters["pivots"] = pivots / n;
+  state.counters["rows"] = static_cast<double>(system.A.rows());
 }
-BENCHMARK_CAPTURE(BM_ContainsLP, ours, std::string("ours"));
-BENCHMARK_CAPTURE(BM_ContainsLP, glpk, std::string("glpk"));
+BENCHMARK_CAPTURE(BM_ContainsLP, ours/random, std::string("ours"), std::string("random"));
+BENCHMARK_CAPTURE(BM_ContainsLP, ours_cold/random, std::string("ours_cold"), std::string("random"));
+BENCHMARK_CAPTURE(BM_ContainsLP, glpk/random, std::string("glpk"), std::string("random"));
+BENCHMARK_CAPTURE(BM_ContainsLP, ours/nearby, std::string("ours"), std::string("nearby"));
+BENCHMARK_CAPTURE(BM_ContainsLP, ours_cold/nearby, std::string("ours_cold"), std::string("nearby"));
+BENCHMARK_CAPTURE(BM_ContainsLP, glpk/nearby, std::string("glpk"), std::string("nearby"));
 
 void BM_Margin(benchmark::State& state) {
   const HPolytope& fwp = Fwp();

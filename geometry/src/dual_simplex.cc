@@ -45,29 +45,30 @@ DualSimplex::DualSimplex(Eigen::MatrixXd A, Eigen::MatrixXd C, Eigen::VectorXd l
   internal::CheckFinite("C", C_);
   internal::CheckOrdered("lower", lower_, "upper", upper_);
   inv_norm_A_ = InverseRowNorms(A_);
+  row_start_.push_back(0);
+  for (Eigen::Index i = 0; i < A_.rows(); ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (A_(i, j) == 0.0) continue;
+      column_.push_back(static_cast<int>(j));
+      value_.push_back(A_(i, j));
+    }
+    row_start_.push_back(static_cast<int>(column_.size()));
+  }
   inv_norm_C_ = InverseRowNorms(C_);
   const Eigen::Index constraints = A_.rows() + C_.rows() + 2 * n;
   in_basis_.assign(static_cast<std::size_t>(constraints), 0);
+  dependent_.assign(static_cast<std::size_t>(C_.rows()), 0);
   b_.resize(A_.rows());
   d_.resize(C_.rows());
   rhs_B_.resize(n);
   B_inv_.resize(n, n);
   lambda_.resize(n);
   x_.resize(n);
-  residual_.resize(A_.rows());
+  equality_residual_.resize(C_.rows());
   alpha_.resize(n);
+  ratio_.resize(n);
   row_.resize(n);
   A_B_.resize(n, n);
-}
-
-DualSimplex::Kind DualSimplex::KindOf(int constraint) const {
-  const int m = static_cast<int>(A_.rows());
-  const int p = static_cast<int>(C_.rows());
-  const int n = static_cast<int>(A_.cols());
-  if (constraint < m) return Kind::kInequality;
-  if (constraint < m + p) return Kind::kEquality;
-  if (constraint < m + p + n) return Kind::kUpper;
-  return Kind::kLower;
 }
 
 // The right-hand side of a constraint in its orientation `sign`.
@@ -144,9 +145,7 @@ void DualSimplex::Pivot(int leaving, int entering, double sign, double theta) {
   lambda_[leaving] = theta;
   const double pivot = alpha_[leaving];
   row_ = B_inv_.col(leaving) / pivot;
-  for (Eigen::Index j = 0; j < B_inv_.cols(); ++j) {
-    if (j != leaving && alpha_[j] != 0.0) B_inv_.col(j) -= alpha_[j] * row_;
-  }
+  B_inv_.noalias() -= row_ * alpha_.transpose();
   B_inv_.col(leaving) = row_;
   in_basis_[basis_[leaving]] = 0;
   in_basis_[entering] = 1;
@@ -197,8 +196,7 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
   internal::CheckTolerance("tol", tol);
   b_ = b;
   d_ = d;
-  const double feasibility_tol =
-      tol * std::max({1.0, MaxAbs(b), MaxAbs(d), MaxAbs(lower_), MaxAbs(upper_)});
+  const double feasibility_tol = tol * std::max({1.0, MaxAbs(b), MaxAbs(d)});
   const double optimality_tol = tol * std::max(1.0, MaxAbs(c));
 
   // Warm start when the previous basis is dual feasible for this c.
@@ -212,6 +210,7 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
       lambda_[k] = std::max(lambda_[k], 0.0);
     }
   }
+  std::fill(dependent_.begin(), dependent_.end(), 0);
   if (!warm_started_) {
     if (!HasColdBasis(c)) return SolveWithoutBasis(c, tol);
     ColdBasis(c);
@@ -231,11 +230,20 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
     x_.noalias() = B_inv_ * rhs_B_;
     const bool bland = degenerate_in_a_row >= kStallLimit;
 
-    // The entering row: the most violated (Bland: the first violated).
-    // Constraints are visited in index order, which Bland's rule needs.
+    // The entering row. Equalities first, violated or not, so that every
+    // vertex from then on satisfies C x = d exactly, not only within tol.
+    // Then the most violated row (Bland: the first violated, in index order).
     int entering = -1;
     double entering_sign = 1.0;
     double worst = feasibility_tol;
+    equality_residual_.noalias() = C_ * x_;
+    for (int e = 0; e < p && entering < 0; ++e) {
+      if (in_basis_[m + e] || dependent_[e]) continue;
+      const double excess = equality_residual_[e] - d_[e];
+      entering = m + e;
+      entering_sign = excess >= 0.0 ? 1.0 : -1.0;
+      worst = std::abs(excess) * inv_norm_C_[e];
+    }
     auto consider = [&](int constraint, double violation, double sign) {
       if (violation > worst && !in_basis_[constraint] && !(bland && entering >= 0)) {
         entering = constraint;
@@ -243,14 +251,19 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
         worst = violation;
       }
     };
-    residual_.noalias() = A_ * x_;
-    for (int i = 0; i < m; ++i) consider(i, (residual_[i] - b_[i]) * inv_norm_A_[i], 1.0);
-    for (int e = 0; e < p; ++e) {
-      const double excess = (C_.row(e).dot(x_) - d_[e]) * inv_norm_C_[e];
-      consider(m + e, std::abs(excess), excess > 0.0 ? 1.0 : -1.0);
+    if (entering < 0) {
+      for (int i = 0; i < m; ++i) {
+        double a_x = 0.0;
+        for (int e = row_start_[i]; e < row_start_[i + 1]; ++e) a_x += value_[e] * x_[column_[e]];
+        consider(i, (a_x - b_[i]) * inv_norm_A_[i], 1.0);
+      }
+      for (int e = 0; e < p; ++e) {
+        const double excess = (equality_residual_[e] - d_[e]) * inv_norm_C_[e];
+        consider(m + e, std::abs(excess), excess > 0.0 ? 1.0 : -1.0);
+      }
+      for (int j = 0; j < n; ++j) consider(m + p + j, x_[j] - upper_[j], 1.0);
+      for (int j = 0; j < n; ++j) consider(m + p + n + j, lower_[j] - x_[j], 1.0);
     }
-    for (int j = 0; j < n; ++j) consider(m + p + j, x_[j] - upper_[j], 1.0);
-    for (int j = 0; j < n; ++j) consider(m + p + n + j, lower_[j] - x_[j], 1.0);
     if (entering < 0) {
       result.status = LpStatus::kOptimal;
       result.x = x_;
@@ -260,7 +273,12 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
 
     // α = A_B⁻ᵀ a_r: how the entering row is made of the basic ones.
     switch (KindOf(entering)) {
-      case Kind::kInequality: alpha_.noalias() = B_inv_.transpose() * A_.row(entering).transpose(); break;
+      case Kind::kInequality:
+        alpha_.setZero();
+        for (int e = row_start_[entering]; e < row_start_[entering + 1]; ++e) {
+          alpha_ += value_[e] * B_inv_.row(column_[e]).transpose();
+        }
+        break;
       case Kind::kEquality:
         alpha_.noalias() = entering_sign * (B_inv_.transpose() * C_.row(entering - m).transpose());
         break;
@@ -271,21 +289,41 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
     // Harris' ratio test over the sign-constrained basic rows; equalities,
     // once basic, stay (their multipliers are free).
     const double pivot_floor = kRelativePivotTolerance * std::max(1.0, alpha_.cwiseAbs().maxCoeff());
-    double bound = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < n; ++k) {
-      if (alpha_[k] > pivot_floor && KindOf(basis_[k]) != Kind::kEquality) {
-        bound = std::min(bound, ((bland ? 0.0 : optimality_tol) + lambda_[k]) / alpha_[k]);
+    // ratio_[k] = λ_k / α_k for the candidates, +∞ for the others.
+    auto ratio_bound = [&] {
+      double bound = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < n; ++k) {
+        ratio_[k] = std::numeric_limits<double>::infinity();
+        if (alpha_[k] > pivot_floor && KindOf(basis_[k]) != Kind::kEquality) {
+          const double inverse = 1.0 / alpha_[k];
+          ratio_[k] = lambda_[k] * inverse;
+          bound = std::min(bound, ratio_[k] + (bland ? 0.0 : optimality_tol * inverse));
+        }
+      }
+      return bound;
+    };
+    double bound = ratio_bound();
+    if (bound == std::numeric_limits<double>::infinity() && KindOf(entering) == Kind::kEquality &&
+        worst <= feasibility_tol) {
+      // A satisfied equality may enter from either side; when neither works
+      // it depends on the basic equalities and stays out.
+      entering_sign = -entering_sign;
+      alpha_ = -alpha_;
+      bound = ratio_bound();
+      if (bound == std::numeric_limits<double>::infinity()) {
+        dependent_[entering - m] = 1;
+        continue;
       }
     }
     if (bound == std::numeric_limits<double>::infinity()) {
-      result.status = LpStatus::kInfeasible;  // the violated row is a nonnegative combination of the basic ones
+      // The violated row is a combination of the basic ones, nonnegative on
+      // the inequalities: no x satisfies them all.
+      result.status = LpStatus::kInfeasible;
       return result;
     }
     int leaving = -1;
     for (int k = 0; k < n; ++k) {
-      if (alpha_[k] <= pivot_floor || KindOf(basis_[k]) == Kind::kEquality) continue;
-      const double ratio = lambda_[k] / alpha_[k];
-      if (ratio > bound * (1.0 + 1e-12) + 1e-300) continue;
+      if (ratio_[k] > bound * (1.0 + 1e-12) + 1e-300) continue;
       const bool better = leaving < 0 || (bland ? basis_[k] < basis_[leaving] : alpha_[k] > alpha_[leaving]);
       if (better) leaving = k;
     }

@@ -17,7 +17,7 @@ double MicrosecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
 }
 
-WrenchQueryResult Answer(const Analysis& analysis, const Wrench& w) {
+WrenchQueryResult Answer(const Analysis& analysis, LiftedLp& lifted_lp, const Wrench& w) {
   WrenchQueryResult result;
   result.wrench = w;
   if (analysis.fwp.succeeded()) {
@@ -26,7 +26,7 @@ WrenchQueryResult Answer(const Analysis& analysis, const Wrench& w) {
   } else {
     result.margin = -std::numeric_limits<double>::infinity();  // an empty FWP holds nothing
   }
-  const LiftedContainment lifted = ContainsLifted(analysis.stance, w);
+  const LiftedContainment lifted = lifted_lp.Contains(w);
   result.lp_feasible = lifted.feasible;
   if (lifted.feasible) result.contact_forces = lifted.forces;
   return result;
@@ -119,13 +119,14 @@ Analysis Analyze(const Scenario& scenario, const Progress& progress) {
   start = Clock::now();
   const std::size_t total = scenario.queries.wrenches.size() + scenario.queries.com_positions.size();
   std::size_t done = 0;
+  LiftedLp lifted_lp(analysis.stance);  // warm-started from query to query
   for (const Wrench& w : scenario.queries.wrenches) {
-    analysis.wrench_queries.push_back(Answer(analysis, w));
+    analysis.wrench_queries.push_back(Answer(analysis, lifted_lp, w));
     if (progress) progress(++done, total);
   }
   for (const Eigen::Vector3d& com : scenario.queries.com_positions) {
     const Wrench w = RequiredWrench(*scenario.mass, com, scenario.reference_point, scenario.gravity);
-    analysis.com_queries.push_back({com, Answer(analysis, w)});
+    analysis.com_queries.push_back({com, Answer(analysis, lifted_lp, w)});
     if (progress) progress(++done, total);
   }
   analysis.timings_us["queries"] = MicrosecondsSince(start);

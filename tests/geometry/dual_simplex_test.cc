@@ -43,6 +43,20 @@ TEST(DualSimplexTest, SatisfiesEqualitiesFromEitherSide) {
             LpStatus::kInfeasible);
 }
 
+TEST(DualSimplexTest, DependentEqualitiesAreKeptOrRefused) {
+  // x + y = d twice and 2x + 2y = 2d: one independent equality.
+  Eigen::MatrixXd C(3, 2);
+  C << 1, 1, 1, 1, 2, 2;
+  DualSimplex lp(Eigen::MatrixXd(0, 2), C, Eigen::Vector2d(-5, -5), Eigen::Vector2d(5, 5));
+  const LinearProgramResult result =
+      lp.Maximise(Eigen::Vector2d(1, 0), Eigen::VectorXd(0), Eigen::Vector3d(3, 3, 6), 1e-9);
+  ASSERT_EQ(result.status, LpStatus::kOptimal);
+  EXPECT_TRUE(result.x.isApprox(Eigen::Vector2d(5, -2), 1e-9));
+  // Inconsistent copies: no point satisfies both.
+  EXPECT_EQ(lp.Maximise(Eigen::Vector2d(1, 0), Eigen::VectorXd(0), Eigen::Vector3d(3, 3, 7), 1e-9).status,
+            LpStatus::kInfeasible);
+}
+
 TEST(DualSimplexTest, ReportsInfeasibleRows) {
   Eigen::MatrixXd A(2, 1);
   A << 1, -1;  // x ≤ 0 and x ≥ 1

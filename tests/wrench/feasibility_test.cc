@@ -107,6 +107,7 @@ TEST_F(HyQContainmentTest, HRepLiftedLpAndGlpkAgreeOnThousandsOfWrenches) {
   const LiftedSystem system = MakeLiftedSystem(*stance_);
   std::mt19937 rng(11);
   std::normal_distribution<double> normal;
+  LiftedLp warm(*stance_);  // one LP for the whole stream, warm-started
   int inside = 0, outside = 0;
   for (int trial = 0; trial < 2000; ++trial) {
     Wrench w;
@@ -118,6 +119,11 @@ TEST_F(HyQContainmentTest, HRepLiftedLpAndGlpkAgreeOnThousandsOfWrenches) {
     const LiftedContainment lifted = ContainsLifted(*stance_, w);
     ASSERT_NE(lifted.status, LpStatus::kIterationLimit);
     EXPECT_EQ(lifted.feasible, by_h) << "trial " << trial << ", margin " << m.margin;
+    const LiftedContainment streamed = warm.Contains(w);
+    EXPECT_EQ(streamed.feasible, by_h) << "trial " << trial << ", margin " << m.margin;
+    if (streamed.feasible && lifted.feasible) {
+      EXPECT_NEAR(streamed.slack, lifted.slack, 1e-6) << trial;
+    }
     const LinearProgramResult glpk = testing::SolveWithGlpk(Eigen::VectorXd::Zero(system.A.cols()), system.A,
                                                             system.b, system.G, w);
     EXPECT_EQ(glpk.status == LpStatus::kOptimal, by_h) << "trial " << trial << ", margin " << m.margin;

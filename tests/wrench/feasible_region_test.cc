@@ -18,7 +18,9 @@ RegionQuery HyQQuery() { return RegionQuery{kHyQMass, kHeight, kDefaultGravity};
 // Every vertex of X is within tol of a vertex of Y and the counts agree.
 ::testing::AssertionResult SamePolygon(const Region& X, const Region& Y, double tol) {
   if (X.vertices.cols() != Y.vertices.cols()) {
-    return ::testing::AssertionFailure() << X.vertices.cols() << " vs " << Y.vertices.cols() << " vertices";
+    return ::testing::AssertionFailure() << X.vertices.cols() << " vs " << Y.vertices.cols() << " vertices:\n"
+                                         << X.vertices << "\nvs\n"
+                                         << Y.vertices;
   }
   for (Eigen::Index i = 0; i < X.vertices.cols(); ++i) {
     double best = INFINITY;

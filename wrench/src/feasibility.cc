@@ -27,6 +27,28 @@ bool IsRowOf(const Eigen::Ref<const Eigen::RowVector3d>& a, double b, const HPol
   return false;
 }
 
+// The bounding box of a converted set, padded by a relative 1e-9 against the
+// rounding of its vertices; ±∞ when it is unbounded or failed. An
+// empty set gets the box {0}: its rows then make the LP infeasible anyway.
+void BoundingBox(const Conversion& set, Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (set.status == ConversionStatus::kEmpty) {
+    lower.setZero();
+    upper.setZero();
+    return;
+  }
+  if (set.status != ConversionStatus::kOk || !set.v_rep || set.v_rep->rays().cols() > 0 ||
+      set.v_rep->num_vertices() == 0) {
+    lower.setConstant(-kInf);
+    upper.setConstant(kInf);
+    return;
+  }
+  const Eigen::MatrixXd& V = set.v_rep->vertices();
+  const double pad = 1e-9 * std::max(1.0, V.cwiseAbs().maxCoeff());
+  lower = V.rowwise().minCoeff().array() - pad;
+  upper = V.rowwise().maxCoeff().array() + pad;
+}
+
 }  // namespace
 
 Wrench RequiredWrench(double mass, const Eigen::Vector3d& p_WCoM, const Eigen::Vector3d& p_WO,
@@ -159,7 +181,10 @@ LiftedSystem MakeLiftedSystem(const Stance& stance, ContactLimits limits) {
     const ContactSets& c = stance.contacts()[i];
     const HPolytope& actuation = *c.actuation.h_rep;
     switch (limits) {
-      case ContactLimits::kFrictionAndActuation: sets.push_back(Intersection(actuation, c.cone)); break;
+      case ContactLimits::kFrictionAndActuation:
+        // F's irredundant H-rep when the stance has it: fewer rows per solve.
+        sets.push_back(c.feasible.status == ConversionStatus::kOk ? *c.feasible.h_rep : Intersection(actuation, c.cone));
+        break;
       case ContactLimits::kFrictionOnly: sets.push_back(c.cone); break;
       case ContactLimits::kActuationOnly: sets.push_back(actuation); break;
     }
@@ -169,9 +194,19 @@ LiftedSystem MakeLiftedSystem(const Stance& stance, ContactLimits limits) {
   system.A = Eigen::MatrixXd::Zero(rows, 3 * L);
   system.b = Eigen::VectorXd::Zero(rows);
   system.G = Eigen::MatrixXd::Zero(6, 3 * L);
+  system.lower.resize(3 * L);
+  system.upper.resize(3 * L);
   Eigen::Index row = 0;
   for (int i = 0; i < L; ++i) {
     const HPolytope& S = sets[i];
+    const ContactSets& c = stance.contacts()[i];
+    if (limits == ContactLimits::kFrictionOnly) {
+      system.lower.segment<3>(3 * i).setConstant(-std::numeric_limits<double>::infinity());
+      system.upper.segment<3>(3 * i).setConstant(std::numeric_limits<double>::infinity());
+    } else {
+      BoundingBox(limits == ContactLimits::kActuationOnly ? c.actuation : c.feasible,
+                  system.lower.segment<3>(3 * i), system.upper.segment<3>(3 * i));
+    }
     system.first_row.push_back(static_cast<int>(row));
     system.A.block(row, 3 * i, S.num_inequalities(), 3) = S.A();
     system.b.segment(row, S.num_inequalities()) = S.b();
@@ -188,31 +223,62 @@ LiftedSystem MakeLiftedSystem(const Stance& stance, ContactLimits limits) {
   return system;
 }
 
-LiftedContainment ContainsLifted(const Stance& stance, const Wrench& w, double tol, double slack_cap) {
+namespace {
+
+// The (f, t) form of the lifted system: rows A f + t·1 ≤ b, G f = w.
+Eigen::MatrixXd WithSlackColumn(const Eigen::MatrixXd& A) {
+  Eigen::MatrixXd A_t(A.rows(), A.cols() + 1);
+  A_t << A, Eigen::VectorXd::Ones(A.rows());
+  return A_t;
+}
+
+Eigen::MatrixXd WithZeroColumn(const Eigen::MatrixXd& G) {
+  Eigen::MatrixXd G_t = Eigen::MatrixXd::Zero(G.rows(), G.cols() + 1);
+  G_t.leftCols(G.cols()) = G;
+  return G_t;
+}
+
+Eigen::VectorXd Appended(const Eigen::VectorXd& v, double last) {
+  Eigen::VectorXd out(v.size() + 1);
+  out << v, last;
+  return out;
+}
+
+double CheckedSlackCap(double slack_cap) {
+  if (!(slack_cap > 0.0) || !std::isfinite(slack_cap)) {
+    throw std::invalid_argument("slack_cap must be finite and > 0, got " + std::to_string(slack_cap));
+  }
+  return slack_cap;
+}
+
+}  // namespace
+
+LiftedLp::LiftedLp(const Stance& stance, double slack_cap) : LiftedLp(MakeLiftedSystem(stance), slack_cap) {}
+
+LiftedLp::LiftedLp(const LiftedSystem& system, double slack_cap)
+    : num_contacts_(static_cast<int>(system.G.cols() / 3)),
+      b_(system.b),
+      c_(Eigen::VectorXd::Unit(system.A.cols() + 1, system.A.cols())),
+      b_scale_(std::max(1.0, system.b.size() > 0 ? system.b.cwiseAbs().maxCoeff() : 0.0)),
+      lp_(WithSlackColumn(system.A), WithZeroColumn(system.G),
+          Appended(system.lower, -std::numeric_limits<double>::infinity()),
+          Appended(system.upper, CheckedSlackCap(slack_cap))) {}
+
+LiftedContainment LiftedLp::Contains(const Wrench& w, double tol) {
   internal::CheckFinite("w", w);
   internal::CheckTolerance("tol", tol);
-  const LiftedSystem system = MakeLiftedSystem(stance);
-  const Eigen::Index n = system.A.cols();
-  const Eigen::Index m = system.A.rows();
-  // Variables (f, t): rows A f + t·1 ≤ b, t ≤ cap; G f = w; maximise t.
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m + 1, n + 1);
-  A.topLeftCorner(m, n) = system.A;
-  A.topRightCorner(m, 1).setOnes();
-  A(m, n) = 1.0;
-  Eigen::VectorXd b(m + 1);
-  b << system.b, slack_cap;
-  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(6, n + 1);
-  C.leftCols(n) = system.G;
-  Eigen::VectorXd c = Eigen::VectorXd::Zero(n + 1);
-  c[n] = 1.0;
-  const LinearProgramResult lp = SolveLinearProgram(c, A, b, C, w, tol);
+  const LinearProgramResult lp = lp_.Maximise(c_, b_, w, tol);
   LiftedContainment result;
   result.status = lp.status;
   if (lp.status != LpStatus::kOptimal) return result;
-  result.slack = lp.x[n];
-  result.feasible = result.slack >= -tol * std::max(1.0, system.b.cwiseAbs().maxCoeff());
-  for (int i = 0; i < stance.num_contacts(); ++i) result.forces.push_back(lp.x.segment<3>(3 * i));
+  result.slack = lp.x[3 * num_contacts_];
+  result.feasible = result.slack >= -tol * b_scale_;
+  for (int i = 0; i < num_contacts_; ++i) result.forces.push_back(lp.x.segment<3>(3 * i));
   return result;
+}
+
+LiftedContainment ContainsLifted(const Stance& stance, const Wrench& w, double tol, double slack_cap) {
+  return LiftedLp(stance, slack_cap).Contains(w, tol);
 }
 
 }  // namespace actpoly

@@ -1,8 +1,10 @@
 #include "actpoly/wrench/feasible_region.h"
 
 #include <Eigen/Geometry>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <list>
 #include <numbers>
 #include <sstream>
@@ -38,6 +40,25 @@ AffineWrench RequiredWrenchMap(const Eigen::Vector3d& p_WO, const RegionQuery& q
   map.M.block<3, 1>(3, 0) = Eigen::Vector3d::UnitX().cross(force);
   map.M.block<3, 1>(3, 1) = Eigen::Vector3d::UnitY().cross(force);
   return map;
+}
+
+// One side (−1 lower, +1 upper) of the box of CoM positions (x, y) that the
+// bounded contact forces allow: (x, y) = K (G f − w0) with K = M⁺, over the
+// box of f, padded by a relative 1e-9; ±∞ when a force is unbounded or M
+// has rank < 2 (then the forces do not fix the CoM).
+Eigen::Vector2d CoMBox(const LiftedSystem& system, const AffineWrench& map, double side) {
+  const Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix<double, 6, 2>> M_decomposition(map.M);
+  if (!system.lower.allFinite() || !system.upper.allFinite() || M_decomposition.rank() < 2) {
+    return Eigen::Vector2d::Constant(side * std::numeric_limits<double>::infinity());
+  }
+  const Eigen::Matrix<double, 2, 6> K = M_decomposition.pseudoInverse();
+  const Eigen::MatrixXd KG = K * system.G;
+  const Eigen::VectorXd centre = 0.5 * (system.lower + system.upper);
+  const Eigen::VectorXd half_width = 0.5 * (system.upper - system.lower);
+  const Eigen::Vector2d mid = KG * centre - K * map.w0;
+  const Eigen::Vector2d radius = KG.cwiseAbs() * half_width;
+  const double pad = 1e-9 * std::max(1.0, mid.cwiseAbs().maxCoeff() + radius.maxCoeff());
+  return mid + side * (radius + Eigen::Vector2d::Constant(pad));
 }
 
 /** Counter-clockwise order about the centroid, repeated and collinear points
@@ -152,15 +173,20 @@ Region RegionByProjection(const Stance& stance, ContactLimits limits, const Regi
   const LiftedSystem system = MakeLiftedSystem(stance, limits);
   const AffineWrench map = RequiredWrenchMap(stance.p_WO(), query);
   const Eigen::Index n = system.A.cols();
-  // Variables (f, x, y): A f ≤ b; G f − M (x, y) = w0.
+  // Variables (f, x, y): A f ≤ b; G f − M (x, y) = w0; f in its box and
+  // (x, y) in the box K(G f − w0) takes over it, K = M⁺.
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(system.A.rows(), n + 2);
   A.leftCols(n) = system.A;
   Eigen::MatrixXd C(6, n + 2);
   C << system.G, -map.M;
+  Eigen::VectorXd lower(n + 2), upper(n + 2);
+  lower << system.lower, CoMBox(system, map, -1.0);
+  upper << system.upper, CoMBox(system, map, 1.0);
+  DualSimplex lp_solver(A, C, lower, upper);
   Eigen::VectorXd c = Eigen::VectorXd::Zero(n + 2);
   auto support = [&](const Eigen::Vector2d& direction, Eigen::Vector2d& point) -> LpStatus {
     c.tail<2>() = direction;
-    const LinearProgramResult lp = SolveLinearProgram(c, A, system.b, C, map.w0, kRelativeLpTolerance);
+    const LinearProgramResult lp = lp_solver.Maximise(c, system.b, map.w0, kRelativeLpTolerance);
     if (lp.status == LpStatus::kOptimal) point = lp.x.tail<2>();
     return lp.status;
   };

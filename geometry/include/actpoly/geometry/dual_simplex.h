@@ -27,7 +27,8 @@ namespace actpoly {
  * for the next solve whenever its multipliers stay ≥ 0 under the new c —
  * always when c is unchanged, as for a stream of nearby queries.
  *
- * Pivot rules: the most violated row (distance, in units of its norm) enters;
+ * Pivot rules: rows of C enter first, so vertices satisfy C x = d exactly;
+ * then the most violated row (distance, in units of its norm) enters;
  * the leaving row comes from Harris' two-pass ratio test, preferring large
  * pivots. After kStallLimit consecutive degenerate pivots both choices switch
  * to Bland's rule (smallest index) until the dual objective moves again, so
@@ -63,7 +64,12 @@ class DualSimplex {
 
  private:
   enum class Kind { kInequality, kEquality, kUpper, kLower };
-  Kind KindOf(int constraint) const;
+  Kind KindOf(int constraint) const {
+    const auto i = static_cast<Eigen::Index>(constraint);
+    if (i < A_.rows()) return Kind::kInequality;
+    if (i < A_.rows() + C_.rows()) return Kind::kEquality;
+    return i < A_.rows() + C_.rows() + A_.cols() ? Kind::kUpper : Kind::kLower;
+  }
   double Rhs(int constraint, double sign) const;
   bool HasColdBasis(const Eigen::Ref<const Eigen::VectorXd>& c) const;
   void ColdBasis(const Eigen::Ref<const Eigen::VectorXd>& c);
@@ -74,6 +80,10 @@ class DualSimplex {
   Eigen::MatrixXd A_, C_;
   Eigen::VectorXd lower_, upper_;
   Eigen::VectorXd inv_norm_A_, inv_norm_C_;
+  // A's nonzeros by row (the lifted systems are block-sparse): row i's are
+  // column_/value_[row_start_[i] … row_start_[i+1]).
+  std::vector<int> row_start_, column_;
+  std::vector<double> value_;
 
   // The basis: constraint indices (inequalities 0…m−1, equalities m…m+p−1,
   // upper bounds m+p…m+p+n−1, lower bounds after them), the orientation of
@@ -82,6 +92,7 @@ class DualSimplex {
   std::vector<int> basis_;
   std::vector<double> sign_;
   std::vector<char> in_basis_;
+  std::vector<char> dependent_;  // rows of C that depend on the basic ones (this solve)
   Eigen::VectorXd b_, d_;
   Eigen::VectorXd rhs_B_;
   Eigen::MatrixXd B_inv_;
@@ -89,7 +100,7 @@ class DualSimplex {
   int pivots_since_refactor_ = 0;
 
   // Scratch, sized once.
-  Eigen::VectorXd x_, residual_, alpha_, row_;
+  Eigen::VectorXd x_, equality_residual_, alpha_, ratio_, row_;
   Eigen::MatrixXd A_B_;
 
   int iterations_ = 0;

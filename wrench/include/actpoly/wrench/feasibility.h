@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "actpoly/geometry/dual_simplex.h"
 #include "actpoly/geometry/h_polytope.h"
 #include "actpoly/geometry/linear_program.h"
 #include "actpoly/wrench/stance.h"
@@ -66,6 +67,22 @@ struct BindingLimits {
  */
 std::vector<BindingLimits> BindingLimitsOnFacet(const Stance& stance, const Eigen::Ref<const Wrench>& a);
 
+/** The rows of P_i ∩ C_i of every contact (the LP's constraints), stacked
+ * block-diagonally: A (m × 3L), b (m), and the wrench map [G_1 … G_L];
+ * lower ≤ f ≤ upper the bounding box of each contact's set (padded by a
+ * relative 1e-9; ±∞ where the set is unbounded, e.g. friction only). */
+struct LiftedSystem {
+  Eigen::MatrixXd A;
+  Eigen::VectorXd b;
+  Eigen::MatrixXd G;
+  Eigen::VectorXd lower, upper;
+  std::vector<int> first_row;  ///< contact i's rows start here
+};
+
+/** The lifted system of `stance` with actuation rows, friction rows or both. */
+enum class ContactLimits { kFrictionAndActuation, kFrictionOnly, kActuationOnly };
+LiftedSystem MakeLiftedSystem(const Stance& stance, ContactLimits limits = ContactLimits::kFrictionAndActuation);
+
 /** The lifted LP "∃ f_i ∈ F_i with Σ G_i f_i = w" (DESIGN.md §4). */
 struct LiftedContainment {
   LpStatus status = LpStatus::kInfeasible;  ///< kOptimal: feasible
@@ -77,23 +94,35 @@ struct LiftedContainment {
   double slack = 0.0;  ///< the smallest slack (N) of the returned forces' limits
 };
 
-/** Decides w ∈ FWP without any H-rep of the sum, by the small dense simplex
- * of geometry/: variables f_1…f_L and a slack t; rows A_i f_i + t ≤ b_i
- * (A_i the unit rows of P_i ∩ C_i), t ≤ slack_cap; Σ G_i f_i = w; maximise t.
- * Feasible iff t* ≥ −tol. */
-LiftedContainment ContainsLifted(const Stance& stance, const Wrench& w, double tol = 1e-9, double slack_cap = 1.0);
+/**
+ * The lifted LP of a stance, set up once and solved for a stream of wrenches
+ * (DESIGN.md §4): variables f_1…f_L and a slack t; rows A_i f_i + t ≤ b_i
+ * (A_i the unit rows of P_i ∩ C_i); f_i within the bounding box of F_i;
+ * t ≤ slack_cap; Σ G_i f_i = w; maximise t. w is feasible iff t* ≥ −tol.
+ * Solved by geometry's DualSimplex: each solve starts from the previous
+ * optimal basis, which stays dual feasible because only w changes.
+ */
+class LiftedLp {
+ public:
+  /** @throws std::invalid_argument for slack_cap ≤ 0 or non-finite. */
+  explicit LiftedLp(const Stance& stance, double slack_cap = 1.0);
 
-/** The rows of P_i ∩ C_i of every contact (the LP's constraints), stacked
- * block-diagonally: A (m × 3L), b (m), and the wrench map [G_1 … G_L]. */
-struct LiftedSystem {
-  Eigen::MatrixXd A;
-  Eigen::VectorXd b;
-  Eigen::MatrixXd G;
-  std::vector<int> first_row;  ///< contact i's rows start here
+  /** Whether w ∈ FWP, with contact forces realising it.
+   * @throws std::invalid_argument for a non-finite w or tol. */
+  LiftedContainment Contains(const Wrench& w, double tol = 1e-9);
+
+  int last_iterations() const { return lp_.iterations(); }  ///< pivots of the last solve
+
+ private:
+  LiftedLp(const LiftedSystem& system, double slack_cap);
+
+  int num_contacts_;
+  Eigen::VectorXd b_, c_;
+  double b_scale_;
+  DualSimplex lp_;
 };
 
-/** The lifted system of `stance` with actuation rows, friction rows or both. */
-enum class ContactLimits { kFrictionAndActuation, kFrictionOnly, kActuationOnly };
-LiftedSystem MakeLiftedSystem(const Stance& stance, ContactLimits limits = ContactLimits::kFrictionAndActuation);
+/** LiftedLp(stance, slack_cap).Contains(w, tol): one query, a cold start. */
+LiftedContainment ContainsLifted(const Stance& stance, const Wrench& w, double tol = 1e-9, double slack_cap = 1.0);
 
 }  // namespace actpoly
