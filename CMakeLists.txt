@@ -26,6 +26,7 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
+find_package(NLopt REQUIRED)  # the URDF legs' IK and the stance optimiser
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 
 # Warnings as errors on our own targets only (dependencies are included as

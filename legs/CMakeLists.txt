@@ -1,7 +1,6 @@
 # Leg models: kinematics, Jacobians and gravity torques of one leg.
 find_package(orocos_kdl REQUIRED)
 find_package(urdfdom REQUIRED)
-find_package(NLopt REQUIRED)
 
 actpoly_add_module(actpoly_legs legs
   src/callback_leg.cc

@@ -6,7 +6,8 @@ actpoly_add_module(actpoly_wrench wrench
   src/friction_cone.cc
   src/minkowski_sum.cc
   src/robot_stance.cc
+  src/stance_optimiser.cc
   src/stance.cc
   src/wrench_polytopes.cc
 )
-target_link_libraries(actpoly_wrench PUBLIC actpoly::backend_interface actpoly::legs)
+target_link_libraries(actpoly_wrench PUBLIC actpoly::backend_interface actpoly::legs PRIVATE NLopt::nlopt)

@@ -23,10 +23,12 @@ namespace actpoly {
 namespace {
 
 SumMethod ParseSum(const std::string& name) {
-  for (const SumMethod m : {SumMethod::kStructured, SumMethod::kZonotope, SumMethod::kGeneric}) {
+  for (const SumMethod m :
+       {SumMethod::kStructured, SumMethod::kStructuredStrict, SumMethod::kZonotope, SumMethod::kGeneric}) {
     if (ToString(m) == name) return m;
   }
-  throw std::invalid_argument("method \"" + name + "\": expected \"structured\", \"zonotope\" or \"generic\"");
+  throw std::invalid_argument("method \"" + name +
+                              "\": expected \"structured\", \"structured_strict\", \"zonotope\" or \"generic\"");
 }
 
 HyQLegName ParseHyQLeg(const std::string& name) {

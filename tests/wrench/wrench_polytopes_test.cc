@@ -199,6 +199,34 @@ TEST_F(WrenchPolytopesTest, LegThatCannotPushEmptiesTheFwpWithItsName) {
   EXPECT_TRUE(fwp.h_rep->IsEmpty());
 }
 
+// A stance whose walk meets a tie it cannot settle (found by the stance
+// optimiser's sweep: HyQ on feet symmetric about y = 0, body moved by
+// (−0.1, 0, 0.05) m). kStructured would hand it to the generic hull, which
+// takes minutes with dd's exact fallback; kStructuredStrict answers at once,
+// and still agrees with kStructured wherever the walk succeeds.
+TEST_F(WrenchPolytopesTest, TheStrictStructuredSumNeverRunsTheGenericHull) {
+  const Robot hyq = MakeHyQ(Eigen::Vector3d(60, 90, 90));
+  auto stance_at = [&](const Eigen::Vector3d& shift) {
+    std::vector<FootContact> feet = {{"LF", {0.33, 0.22, -0.55}}, {"RF", {0.33, -0.22, -0.55}},
+                                     {"LH", {-0.28, 0.22, -0.55}}, {"RH", {-0.28, -0.22, -0.55}}};
+    for (FootContact& foot : feet) foot.p_WF -= shift;
+    return Stance(Contacts(MakeRobotContacts(hyq, feet, FrictionCone{}, true)), Eigen::Vector3d::Zero(), *dd_);
+  };
+  const Conversion tie = ComputeFWP(stance_at({-0.1, 0.0, 0.05}), SumMethod::kStructuredStrict, *dd_);
+  if (tie.status == ConversionStatus::kNumericalFailure) {
+    EXPECT_EQ(tie.diagnostics.message.find("generic"), std::string::npos) << tie.diagnostics.message;
+  } else {
+    EXPECT_EQ(tie.status, ConversionStatus::kOk);  // the walk has learnt to settle it
+  }
+  const Stance ordinary = stance_at({0.02, 0.01, 0.0});
+  const Conversion strict = ComputeFWP(ordinary, SumMethod::kStructuredStrict, *dd_);
+  const Conversion structured = ComputeFWP(ordinary, SumMethod::kStructured, *dd_);
+  ASSERT_EQ(strict.status, ConversionStatus::kOk);
+  ASSERT_EQ(structured.status, ConversionStatus::kOk);
+  EXPECT_EQ(strict.h_rep->num_inequalities(), structured.h_rep->num_inequalities());
+  EXPECT_EQ(ToString(SumMethod::kStructuredStrict), "structured_strict");
+}
+
 TEST_F(WrenchPolytopesTest, UnboundedActuationNeedsTheGenericSum) {
   Eigen::MatrixXd J(3, 2);
   J << 0.3, 0.1, 0.0, 0.0, -0.2, 0.25;

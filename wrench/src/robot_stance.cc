@@ -4,16 +4,20 @@
 
 namespace actpoly {
 
-std::vector<RobotContact> MakeRobotContacts(const Robot& robot, const std::vector<FootContact>& feet,
-                                            const FrictionCone& friction, bool include_leg_gravity) {
+std::optional<std::vector<RobotContact>> MaybeRobotContacts(const Robot& robot, const std::vector<FootContact>& feet,
+                                                            const FrictionCone& friction, bool include_leg_gravity,
+                                                            std::string* why) {
   std::vector<RobotContact> contacts;
   for (const FootContact& foot : feet) {
     for (const RobotContact& c : contacts) {
       if (c.contact.name == foot.leg) throw std::invalid_argument("leg '" + foot.leg + "' is in the stance twice");
     }
     const LegModel& leg = robot.leg(foot.leg);
-    const IkResult ik = leg.InverseKinematics(foot.p_WF);
-    if (!ik.ok()) throw std::invalid_argument(ik.message);
+    IkResult ik = leg.InverseKinematics(foot.p_WF);
+    if (!ik.ok()) {
+      if (why != nullptr) *why = std::move(ik.message);
+      return std::nullopt;
+    }
     LegKinematics kinematics = leg.MakeKinematics();
     leg.Compute(ik.q, kinematics);
     const Eigen::VectorXd g = include_leg_gravity ? kinematics.g : Eigen::VectorXd::Zero(leg.num_joints());
@@ -23,6 +27,15 @@ std::vector<RobotContact> MakeRobotContacts(const Robot& robot, const std::vecto
     contacts.push_back(RobotContact{std::move(contact), ik.q, std::move(kinematics)});
   }
   return contacts;
+}
+
+std::vector<RobotContact> MakeRobotContacts(const Robot& robot, const std::vector<FootContact>& feet,
+                                            const FrictionCone& friction, bool include_leg_gravity) {
+  std::string why;
+  std::optional<std::vector<RobotContact>> contacts =
+      MaybeRobotContacts(robot, feet, friction, include_leg_gravity, &why);
+  if (!contacts) throw std::invalid_argument(why);
+  return std::move(*contacts);
 }
 
 std::vector<Contact> Contacts(const std::vector<RobotContact>& robot_contacts) {

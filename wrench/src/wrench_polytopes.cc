@@ -67,7 +67,7 @@ Conversion Sum(const Stance& stance, ContactSet set, SumMethod method, const Con
     summands.push_back({stance.G(i), s.v_rep->vertices(), s.incidence.facet_vertices});
   }
   Conversion result = internal::StructuredMinkowskiSum(summands, with_vertices);
-  if (result.status != ConversionStatus::kNumericalFailure) return result;
+  if (result.status != ConversionStatus::kNumericalFailure || method == SumMethod::kStructuredStrict) return result;
   // A near-degenerate tie the walk's tolerances cannot settle: the generic
   // hull (verified, exact fallback when needed) still gives the right set.
   const std::string why = result.diagnostics.message;
@@ -116,6 +116,7 @@ bool AddParallelepiped(const Conversion& P, const Eigen::Matrix<double, 6, 3>& G
 std::string_view ToString(SumMethod method) {
   switch (method) {
     case SumMethod::kStructured: return "structured";
+    case SumMethod::kStructuredStrict: return "structured_strict";
     case SumMethod::kZonotope: return "zonotope";
     case SumMethod::kGeneric: return "generic";
   }

@@ -40,6 +40,13 @@ struct RobotContact {
 std::vector<RobotContact> MakeRobotContacts(const Robot& robot, const std::vector<FootContact>& feet,
                                             const FrictionCone& friction, bool include_leg_gravity);
 
+/** MakeRobotContacts, with a foot out of reach (or reachable only outside
+ * the joint limits) an expected outcome: std::nullopt, and the IK's message
+ * in *why when why is not null. Unknown and repeated legs still throw. */
+std::optional<std::vector<RobotContact>> MaybeRobotContacts(const Robot& robot, const std::vector<FootContact>& feet,
+                                                            const FrictionCone& friction, bool include_leg_gravity,
+                                                            std::string* why = nullptr);
+
 /** The contacts of MakeRobotContacts, for a Stance. */
 std::vector<Contact> Contacts(const std::vector<RobotContact>& robot_contacts);
 

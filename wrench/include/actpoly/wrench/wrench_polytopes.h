@@ -12,6 +12,10 @@ enum class SumMethod {
   /** The facet-to-facet walk over the contacts' faces (DESIGN.md §4):
    * exact combinatorics, output-sensitive. */
   kStructured,
+  /** The walk alone, for callers on a time budget: where kStructured meets
+   * a tie its tolerances cannot settle and falls back to the generic hull
+   * (seconds), this returns kNumericalFailure at once. */
+  kStructuredStrict,
   /** AWP only: every P_i a parallelepiped (n = 3, J invertible), so the AWP
    * is a zonotope with a closed-form H-rep. */
   kZonotope,
@@ -20,7 +24,7 @@ enum class SumMethod {
   kGeneric,
 };
 
-/** "structured", "zonotope", "generic". */
+/** "structured", "structured_strict", "zonotope", "generic". */
 std::string_view ToString(SumMethod method);
 
 /**
