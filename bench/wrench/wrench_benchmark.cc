@@ -1,6 +1,6 @@
 // Wrench polytopes and feasibility queries (issues 5 and 6), with the
 // generic routes and GLPK as baselines in the same run.
-//   build/bench/actpoly_bench --benchmark_filter='BM_AWP|BM_FWP|BM_CWC|BM_Contains|BM_Margin|BM_FeasibleRegion'
+//   build/bench/actpoly_bench --benchmark_filter='BM_AWP|BM_FWP|BM_CWC|BM_Contains|BM_Margin|BM_FeasibleRegion|BM_Stance'
 // Fixtures: `hyq` (HyQ, feet near (±0.3, ±0.2, −0.5) m, slightly uneven),
 // `hyq_symmetric` (the demo's rectangular stance, many degenerate facets)
 // and `random` (a random quadruped).
@@ -14,6 +14,7 @@
 #include "actpoly/wrench/feasibility.h"
 #include "actpoly/wrench/feasible_region.h"
 #include "actpoly/wrench/robot_stance.h"
+#include "actpoly/wrench/stance_optimiser.h"
 #include "actpoly/wrench/wrench_polytopes.h"
 #include "glpk_lp.h"
 #include "wrench_cases.h"
@@ -226,6 +227,29 @@ void BM_FeasibleRegion(benchmark::State& state, const std::string& route) {
 }
 BENCHMARK_CAPTURE(BM_FeasibleRegion, preimage, std::string("preimage"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FeasibleRegion, projection, std::string("projection"))->Unit(benchmark::kMillisecond);
+
+// The stance optimiser from the HyQ fixture's feet, the CoM 12 cm forward
+// and 8 cm left of the base origin:
+// each evaluation is one IK + FWP + margin, so BM_FWP/structured/hyq in the
+// same run is its unit cost.
+void BM_StanceOptimise(benchmark::State& state) {
+  StandingRobot standing{MakeHyQ(HyQDefaultTorqueLimits()), {}, FrictionCone{}};
+  const char* names[] = {"LF", "RF", "LH", "RH"};
+  for (int i = 0; i < 4; ++i) standing.feet.push_back({names[i], testing::HyQFeet()[i]});
+  standing.mass = kHyQMass;
+  standing.p_WCoM = Eigen::Vector3d(0.12, 0.08, 0.0);
+  StanceOptimum optimum;
+  for (auto _ : state) {
+    optimum = OptimiseStance(standing, Dd());
+    benchmark::DoNotOptimize(optimum);
+  }
+  state.counters["evaluations"] = optimum.evaluations;
+  state.counters["margin_gain_N"] = optimum.margin_gain();
+  state.counters["s_per_evaluation"] =
+      benchmark::Counter(static_cast<double>(optimum.evaluations) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_StanceOptimise)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 }  // namespace actpoly

@@ -49,6 +49,10 @@ struct Objective {
   double characteristic_length;
   int evaluations = 0;
   int rejected = 0;
+  // The best candidate seen: what is returned, whatever point the
+  // optimiser's last trust region sits on.
+  Eigen::Vector3d best_shift = Eigen::Vector3d::Zero();
+  double best_margin = -std::numeric_limits<double>::infinity();
 };
 
 double NegativeInfinityAsRejected(double margin) { return std::isfinite(margin) ? margin : kRejectedMargin; }
@@ -59,6 +63,10 @@ double Evaluate(unsigned n, const double* x, double* /*gradient: derivative-free
   const double margin = StaticMargin(objective.standing, shift, objective.backend, objective.characteristic_length);
   ++objective.evaluations;
   if (!std::isfinite(margin)) ++objective.rejected;
+  if (margin > objective.best_margin) {
+    objective.best_margin = margin;
+    objective.best_shift = shift;
+  }
   return NegativeInfinityAsRejected(margin);
 }
 
@@ -107,11 +115,11 @@ StanceOptimum OptimiseStance(const StandingRobot& standing, const ConversionBack
   nlopt_set_maxeval(opt, options.max_evaluations);
   nlopt_set_initial_step1(opt, options.initial_step);
   std::vector<double> x(n, 0.0);
-  double best = 0.0;
-  const nlopt_result status = nlopt_optimize(opt, x.data(), &best);
+  double last = 0.0;
+  const nlopt_result status = nlopt_optimize(opt, x.data(), &last);
   nlopt_destroy(opt);
 
-  const Eigen::Vector3d shift(x[0], x[1], n > 2 ? x[2] : 0.0);
+  const Eigen::Vector3d shift = objective.best_shift;
   result.p_WCoM = standing.p_WCoM + shift;
   result.margin = StaticMargin(standing, shift, backend, options.characteristic_length, &result.q);
   result.evaluations = objective.evaluations;
