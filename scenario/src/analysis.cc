@@ -90,10 +90,6 @@ Json Query(const WrenchQueryResult& q) {
 }  // namespace
 
 Analysis Analyze(const Scenario& scenario, const Progress& progress) {
-  if (scenario.queries.optimise_stance) {
-    throw std::invalid_argument(scenario.source +
-                                ": queries.optimise_stance: the stance optimiser is not built yet (set it to false)");
-  }
   const std::unique_ptr<ConversionBackend> backend = MakeBackend(scenario.backend);
   Clock::time_point start = Clock::now();
   std::vector<ResolvedContact> resolved = ResolveContacts(scenario);
@@ -148,6 +144,25 @@ Analysis Analyze(const Scenario& scenario, const Progress& progress) {
     analysis.actuation_region = region(analysis.awp);
     analysis.timings_us["regions"] = MicrosecondsSince(start);
   }
+
+  if (scenario.queries.optimise_stance) {
+    start = Clock::now();
+    StandingRobot standing{*scenario.robot, {}, FrictionCone{}, scenario.include_leg_gravity};
+    for (const ScenarioContact& c : scenario.contacts) {
+      FootContact foot(c.leg, *c.position, c.friction);
+      foot.tau_min = c.torque_min;
+      foot.tau_max = c.torque_max;
+      standing.feet.push_back(std::move(foot));
+    }
+    standing.mass = *scenario.mass;
+    standing.p_WCoM = scenario.com;
+    standing.p_WO = scenario.reference_point;
+    standing.gravity = scenario.gravity;
+    StanceOptimiserOptions options;
+    options.characteristic_length = analysis.characteristic_length;
+    analysis.stance_optimum = OptimiseStance(standing, *backend, options);
+    analysis.timings_us["optimise_stance"] = MicrosecondsSince(start);
+  }
   return analysis;
 }
 
@@ -189,6 +204,21 @@ std::string AnalysisJson(const Analysis& analysis) {
   }
   result["characteristic_length"] = analysis.characteristic_length;
   result["backend"] = analysis.backend;
+  if (analysis.stance_optimum) {
+    const StanceOptimum& o = *analysis.stance_optimum;
+    Json q = Json::array();
+    for (const Eigen::VectorXd& angles : o.q) q.push_back(List(angles));
+    const auto finite = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
+    result["stance_optimisation"] = Json{{"com", List(o.p_WCoM)},
+                                         {"margin", finite(o.margin)},
+                                         {"initial_margin", finite(o.initial_margin)},
+                                         {"margin_gain", finite(o.margin_gain())},
+                                         {"joint_positions", q},
+                                         {"evaluations", o.evaluations},
+                                         {"rejected", o.rejected},
+                                         {"nlopt_status", o.nlopt_status},
+                                         {"converged", o.converged}};
+  }
   result["timings_us"] = Json(analysis.timings_us);
   return result.dump(2) + "\n";
 }

@@ -304,7 +304,21 @@ Scenario ParseScenario(const std::string& json_text, const std::string& source, 
       }
       if (scenario.queries.region_height) root.Require("mass", "required by queries.feasible_region");
     }
-    if (auto optimise = queries->Find("optimise_stance")) scenario.queries.optimise_stance = optimise->Bool();
+    if (auto optimise = queries->Find("optimise_stance")) {
+      scenario.queries.optimise_stance = optimise->Bool();
+      if (scenario.queries.optimise_stance) {
+        // The optimiser moves the body over feet fixed in the world, placing
+        // them by IK at every candidate.
+        if (!scenario.robot) optimise->Fail("needs a robot (the feet are placed by inverse kinematics)");
+        root.Require("mass", "required by queries.optimise_stance");
+        for (std::size_t i = 0; i < scenario.contacts.size(); ++i) {
+          if (!scenario.contacts[i].position || scenario.contacts[i].joint_positions) {
+            optimise->Fail("needs every contact placed by \"position\"; contacts[" + std::to_string(i) +
+                           "] gives joint_positions");
+          }
+        }
+      }
+    }
   }
   return scenario;
 }

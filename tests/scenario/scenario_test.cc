@@ -8,6 +8,7 @@
 #include "actpoly/legs/hyq.h"
 #include "actpoly/scenario/analysis.h"
 #include "actpoly/wrench/robot_stance.h"
+#include "actpoly/wrench/stance_optimiser.h"
 #include "actpoly/wrench/wrench_polytopes.h"
 #include "compare.h"
 
@@ -126,6 +127,13 @@ TEST(ScenarioTest, BadScenariosNameThePathAndTheValue) {
        "test.json: queries.wrenches[0]: must have 6 entries, got 3"},
       {"{" + hyq + feet + R"(, "torque_limits": 100})", "test.json: torque_limits: must be a list"},
       {R"({"robot": "hyq", )", "test.json: not valid JSON"},
+      {R"({"robot": "hyq", )" + feet + R"(, "queries": {"optimise_stance": true}})",
+       "test.json: mass: missing (required by queries.optimise_stance)"},
+      {R"({"mass": 85, "contacts": [{"leg": "A", "position": [0, 0, 0], "jacobian": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
+           "torque_min": [-1, -1, -1], "torque_max": [1, 1, 1]}], "queries": {"optimise_stance": true}})",
+       "test.json: queries.optimise_stance: needs a robot"},
+      {"{" + hyq + R"("contacts": [{"leg": "LF", "joint_positions": [0, 0.5, -1]}], "queries": {"optimise_stance": true}})",
+       "test.json: queries.optimise_stance: needs every contact placed by \"position\"; contacts[0]"},
   };
   for (const auto& [text, expected] : cases) {
     try {
@@ -139,7 +147,7 @@ TEST(ScenarioTest, BadScenariosNameThePathAndTheValue) {
 }
 
 // Errors that only the kinematics or the analysis can find.
-TEST(ScenarioTest, UnreachableFeetUnknownLegsAndTheMissingOptimiserAreErrors) {
+TEST(ScenarioTest, UnreachableFeetAndUnknownLegsAreErrors) {
   const auto expect_error = [](const std::string& text, const std::string& expected) {
     try {
       (void)Analyze(ParseScenario(text, "test.json"));
@@ -154,9 +162,34 @@ TEST(ScenarioTest, UnreachableFeetUnknownLegsAndTheMissingOptimiserAreErrors) {
                "robot 'hyq' has no such leg (legs: LF, RF, LH, RH)");
   expect_error(R"({"robot": "hyq", "contacts": [{"leg": "LF", "joint_positions": [0, 0, 0]}]})",
                "contacts[0] (leg 'LF'): joint_positions");
-  expect_error(R"({"robot": "hyq", "contacts": [{"leg": "LF", "position": [0.35, 0.25, -0.55]}],
-                   "queries": {"optimise_stance": true}})",
-               "queries.optimise_stance: the stance optimiser is not built yet");
+}
+
+// queries.optimise_stance: the optimum in RESULT.json, no worse than the
+// start, its margin the one a fresh StaticMargin computes there.
+TEST(ScenarioTest, OptimiseStanceReportsTheOptimumAndItsMargin) {
+  const std::string text = R"({"robot": "hyq", "mass": 85, "com": [0.1, 0.06, 0], "torque_limits": [50, 100, 100],
+    "contacts": [{"leg": "LF", "position": [0.32, 0.21, -0.5]}, {"leg": "RF", "position": [0.3, -0.2, -0.52]},
+                 {"leg": "LH", "position": [-0.31, 0.2, -0.49]}, {"leg": "RH", "position": [-0.3, -0.22, -0.51]}],
+    "queries": {"optimise_stance": true}})";
+  const Scenario scenario = ParseScenario(text, "test.json");
+  const Analysis analysis = Analyze(scenario);
+  ASSERT_TRUE(analysis.stance_optimum);
+  const StanceOptimum& optimum = *analysis.stance_optimum;
+  EXPECT_GE(optimum.margin, optimum.initial_margin);
+  EXPECT_GT(optimum.evaluations, 1);
+  const nlohmann::json result = nlohmann::json::parse(AnalysisJson(analysis));
+  const nlohmann::json& reported = result["stance_optimisation"];
+  EXPECT_NEAR(reported["margin"].get<double>(), optimum.margin, 1e-9);
+  EXPECT_EQ(reported["com"].size(), 3u);
+  EXPECT_EQ(reported["joint_positions"].size(), 4u);
+  EXPECT_TRUE(result["timings_us"].contains("optimise_stance"));
+
+  StandingRobot standing{*scenario.robot, {}, FrictionCone{}};
+  for (const ScenarioContact& c : scenario.contacts) standing.feet.push_back({c.leg, *c.position});
+  standing.mass = 85.0;
+  standing.p_WCoM = scenario.com;
+  const auto dd = MakeBackend("dd");
+  EXPECT_NEAR(StaticMargin(standing, optimum.p_WCoM - scenario.com, *dd), optimum.margin, 1e-9);
 }
 
 }  // namespace

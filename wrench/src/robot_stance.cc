@@ -1,6 +1,7 @@
 #include "actpoly/wrench/robot_stance.h"
 
 #include <stdexcept>
+#include <string>
 
 namespace actpoly {
 
@@ -21,8 +22,13 @@ std::optional<std::vector<RobotContact>> MaybeRobotContacts(const Robot& robot, 
     LegKinematics kinematics = leg.MakeKinematics();
     leg.Compute(ik.q, kinematics);
     const Eigen::VectorXd g = include_leg_gravity ? kinematics.g : Eigen::VectorXd::Zero(leg.num_joints());
-    Contact contact{foot.leg, kinematics.p_WF,
-                    ActuationHRepresentation(kinematics.J_WF, g, leg.tau_min(), leg.tau_max()),
+    const Eigen::VectorXd tau_min = foot.tau_min.value_or(leg.tau_min());
+    const Eigen::VectorXd tau_max = foot.tau_max.value_or(leg.tau_max());
+    if (tau_min.size() != leg.num_joints() || tau_max.size() != leg.num_joints()) {
+      throw std::invalid_argument("leg '" + foot.leg + "': torque limits must have " +
+                                  std::to_string(leg.num_joints()) + " entries");
+    }
+    Contact contact{foot.leg, kinematics.p_WF, ActuationHRepresentation(kinematics.J_WF, g, tau_min, tau_max),
                     foot.friction.value_or(friction)};
     contacts.push_back(RobotContact{std::move(contact), ik.q, std::move(kinematics)});
   }

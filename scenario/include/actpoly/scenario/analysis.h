@@ -8,6 +8,7 @@
 
 #include "actpoly/scenario/scenario.h"
 #include "actpoly/wrench/feasible_region.h"
+#include "actpoly/wrench/stance_optimiser.h"
 
 namespace actpoly {
 
@@ -35,6 +36,7 @@ struct Analysis {
   std::vector<WrenchQueryResult> wrench_queries{};
   std::vector<ComQueryResult> com_queries{};
   std::optional<Region> feasible_region{}, support_region{}, actuation_region{};
+  std::optional<StanceOptimum> stance_optimum{};  ///< when queries.optimise_stance
   double characteristic_length = kDefaultCharacteristicLength;
   std::string backend{};
   std::map<std::string, double> timings_us{};  ///< per stage
@@ -46,9 +48,10 @@ using Progress = std::function<void(std::size_t done, std::size_t total)>;
 /**
  * The scenario's contacts, polytopes (AWP by the zonotope formula when every
  * leg's polytope is a parallelepiped, else by the structured sum; FWP by the
- * structured sum; CWC), queries and regions.
- * @throws std::invalid_argument for what ResolveContacts rejects, or for
- * queries.optimise_stance (the optimiser is not built yet).
+ * structured sum; CWC), queries, regions and, when asked, the stance
+ * optimiser (OptimiseStance from the scenario's CoM, feet and reference
+ * point, with the default options and the analysis' characteristic length).
+ * @throws std::invalid_argument for what ResolveContacts rejects.
  */
 Analysis Analyze(const Scenario& scenario, const Progress& progress = nullptr);
 
