@@ -122,3 +122,48 @@ def test_analyze_scenario_returns_result_json_as_a_dict():
     assert result["fwp"]["dimension"] == 6 and result["fwp"]["n_facets"] > 1000
     assert all(q["feasible"] == q["lp_feasible"] for q in result["com_queries"])
     assert result["feasible_region"]["area"] > 0
+
+
+def test_vertex_methods_agree_with_the_exact_h_rep():
+    J = np.array([[0.0, -0.35, -0.3], [0.3, 0.0, 0.0], [0.05, 0.1, 0.2]])
+    g, tau = np.array([1.0, -2.0, 0.5]), np.array([50.0, 100.0, 100.0])
+    exact = actpoly.actuation_polytope(J, g, -tau, tau)
+    assert exact.status == "ok" and exact.v_rep.vertices.shape == (3, 8)
+    for method in ("vertex_mapping", "pseudo_inverse", "chiacchio"):
+        V = actpoly.actuation_vertices(J, g, -tau, tau, method)
+        assert V.shape == (3, 8), method
+        for v in V.T:
+            assert np.min(np.abs(exact.v_rep.vertices - v[:, None]).max(axis=0)) < 1e-9, method
+    with pytest.raises(ValueError, match="vertex_mapping"):
+        actpoly.actuation_vertices(np.eye(3)[:, :2], np.zeros(2), -np.ones(2), np.ones(2), "vertex_mapping")
+
+
+def test_warm_lifted_lp_and_projection_regions_agree_with_the_h_rep_routes():
+    stance = actpoly.robot_stance(actpoly.make_hyq(), FEET)
+    fwp = actpoly.compute_fwp(stance)
+    lp = actpoly.LiftedLp(stance)
+    for com in ([0, 0, 0], [0.1, 0.05, 0], [0.3, 0.0, 0], [-0.2, 0.1, 0]):
+        w = actpoly.required_wrench(85.0, com)
+        feasible, forces, slack = lp.contains(w)
+        assert feasible == actpoly.contains_batch(fwp.h_rep, w[:, None])[0]
+        assert feasible == actpoly.contains_lifted(stance, w)[0]
+    by_projection = actpoly.region_by_projection(stance, mass=85.0)
+    by_preimage = actpoly.region(fwp.h_rep, stance.reference_point, 85.0)
+    assert by_projection["status"] == by_preimage["status"] == "ok"
+    assert by_projection["vertices"].shape == by_preimage["vertices"].shape
+    assert abs(by_projection["area"] - by_preimage["area"]) < 1e-6 * by_preimage["area"]
+    with pytest.raises(ValueError, match="limits"):
+        actpoly.region_by_projection(stance, limits="torque", mass=85.0)
+
+
+def test_stance_optimiser_improves_the_margin_and_reports_it():
+    hyq = actpoly.make_hyq()
+    feet = [("LF", [0.32, 0.21, -0.5]), ("RF", [0.3, -0.2, -0.52]), ("LH", [-0.31, 0.2, -0.49]),
+            ("RH", [-0.3, -0.22, -0.51])]
+    start = np.array([0.12, 0.08, 0.0])
+    result = actpoly.optimise_stance(hyq, feet, 85.0, start, max_evaluations=15, tolerance=1e-3)
+    assert result["margin"] >= result["initial_margin"]
+    assert result["evaluations"] <= 15 and len(result["joint_positions"]) == 4
+    again = actpoly.static_margin(hyq, feet, 85.0, start, shift=result["com"] - start)
+    assert abs(again - result["margin"]) < 1e-9
+    assert actpoly.static_margin(hyq, feet, 85.0, start, shift=[0, 0, 0.6]) == -np.inf
