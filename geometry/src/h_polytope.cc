@@ -1,5 +1,6 @@
 #include "actpoly/geometry/h_polytope.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -73,7 +74,15 @@ HPolytope HPolytope::MakeEmpty(int ambient_dimension) {
 }
 
 bool HPolytope::DoContains(const Eigen::Ref<const Eigen::VectorXd>& x, double tol) const {
-  if (A_.rows() > 0 && (A_ * x - b_).maxCoeff() > tol) return false;
+  // Rows in blocks on the stack: no allocation, and a point outside stops at
+  // the first block with a violated row.
+  constexpr Eigen::Index kBlock = 64;
+  Eigen::Matrix<double, kBlock, 1> slack;
+  for (Eigen::Index start = 0; start < A_.rows(); start += kBlock) {
+    const Eigen::Index n = std::min(kBlock, A_.rows() - start);
+    slack.head(n).noalias() = A_.middleRows(start, n) * x;
+    if ((slack.head(n) - b_.segment(start, n)).maxCoeff() > tol) return false;
+  }
   if (C_.rows() > 0 && (C_ * x - d_).cwiseAbs().maxCoeff() > tol) return false;
   return true;
 }
