@@ -167,3 +167,17 @@ def test_stance_optimiser_improves_the_margin_and_reports_it():
     again = actpoly.static_margin(hyq, feet, 85.0, start, shift=result["com"] - start)
     assert abs(again - result["margin"]) < 1e-9
     assert actpoly.static_margin(hyq, feet, 85.0, start, shift=[0, 0, 0.6]) == -np.inf
+
+
+def test_scenarios_load_edit_and_save(tmp_path):
+    scenario = actpoly.load_scenario(os.path.join(SOURCE, "examples", "scenarios", "hyq_stance.json"))
+    assert scenario["robot"] == "hyq" and len(scenario["contacts"]) == 4
+    assert scenario["contacts"][0]["torque_max"] == [50.0, 100.0, 100.0]
+    scenario["contacts"][0]["mu"] = 0.3
+    path = tmp_path / "edited.json"
+    actpoly.save_scenario(scenario, str(path))
+    assert actpoly.load_scenario(str(path))["contacts"][0]["mu"] == 0.3
+    scenario["contacts"][0]["mu"] = -1.0
+    with pytest.raises(ValueError, match=r"contacts\[0\]\.mu"):
+        actpoly.save_scenario(scenario, str(tmp_path / "bad.json"))
+    assert not (tmp_path / "bad.json").exists()

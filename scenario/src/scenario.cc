@@ -158,14 +158,16 @@ FrictionCone ReadFriction(const Node& node, FrictionCone cone) {
   return cone;
 }
 
+// The robot, and in *spec its JSON for ScenarioJson.
 std::shared_ptr<const Robot> ReadRobot(const Node& node, const std::optional<Node>& torque_limits,
-                                       const std::string& directory) {
+                                       const std::string& directory, std::string* spec) {
   if (!node.IsObject()) {
     const std::string name = node.String();
     if (name != "hyq") node.Fail("must be \"hyq\" or {\"urdf\": …}, got \"" + name + "\"");
     Eigen::Vector3d tau = HyQDefaultTorqueLimits();
     if (torque_limits && torque_limits->IsArray()) tau = torque_limits->Vector(3);
     if ((tau.array() <= 0.0).any()) torque_limits->Fail("must be positive");
+    *spec = Json(name).dump();
     return std::make_shared<const Robot>(MakeHyQ(tau));
   }
   node.ExpectObject({"urdf", "base", "feet"});
@@ -175,6 +177,9 @@ std::shared_ptr<const Robot> ReadRobot(const Node& node, const std::optional<Nod
   for (const auto& [leg, foot] : feet_node.json().items()) feet.emplace_back(leg, feet_node[leg].String());
   std::filesystem::path file = node["urdf"].String();
   if (file.is_relative()) file = std::filesystem::path(directory) / file;
+  Json urdf = node.json();
+  urdf["urdf"] = std::filesystem::absolute(file).lexically_normal().string();
+  *spec = urdf.dump();
   return std::make_shared<const Robot>(
       MakeUrdfRobot(UrdfDescription::FromFile(file.string()), node["base"].String(), feet));
 }
@@ -197,7 +202,9 @@ Scenario ParseScenario(const std::string& json_text, const std::string& source, 
   if (torque_limits && !torque_limits->IsArray() && !torque_limits->IsObject()) {
     torque_limits->Fail("must be a list (symmetric limits) or {leg: {\"min\": […], \"max\": […]}}");
   }
-  if (auto robot = root.Find("robot")) scenario.robot = ReadRobot(*robot, torque_limits, directory);
+  if (auto robot = root.Find("robot")) {
+    scenario.robot = ReadRobot(*robot, torque_limits, directory, &scenario.robot_json);
+  }
   if (auto mass = root.Find("mass")) scenario.mass = mass->Positive();
   if (auto com = root.Find("com")) scenario.com = com->Vector(3);
   if (auto gravity = root.Find("gravity")) scenario.gravity = gravity->Vector(3);
@@ -321,6 +328,76 @@ Scenario ParseScenario(const std::string& json_text, const std::string& source, 
     }
   }
   return scenario;
+}
+
+namespace {
+
+Json ToJson(const Eigen::Ref<const Eigen::MatrixXd>& M, bool as_rows) {
+  if (!as_rows) return Json(std::vector<double>(M.data(), M.data() + M.size()));
+  Json rows = Json::array();
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    const Eigen::RowVectorXd row = M.row(i);
+    rows.push_back(std::vector<double>(row.data(), row.data() + row.size()));
+  }
+  return rows;
+}
+
+Json Vector(const Eigen::Ref<const Eigen::VectorXd>& v) { return ToJson(v, false); }
+
+}  // namespace
+
+std::string ScenarioJson(const Scenario& scenario) {
+  Json out;
+  if (scenario.robot) out["robot"] = Json::parse(scenario.robot_json);
+  if (scenario.mass) out["mass"] = *scenario.mass;
+  out["com"] = Vector(scenario.com);
+  out["gravity"] = Vector(scenario.gravity);
+  out["reference_point"] = Vector(scenario.reference_point);
+  out["include_leg_gravity"] = scenario.include_leg_gravity;
+  out["backend"] = scenario.backend;
+  Json contacts = Json::array();
+  for (const ScenarioContact& c : scenario.contacts) {
+    Json contact{{"leg", c.leg}};
+    if (c.position) contact["position"] = Vector(*c.position);
+    if (c.joint_positions) contact["joint_positions"] = Vector(*c.joint_positions);
+    if (c.jacobian) contact["jacobian"] = ToJson(*c.jacobian, true);
+    if (c.gravity_torques) contact["gravity_torques"] = Vector(*c.gravity_torques);
+    Eigen::VectorXd tau_min, tau_max;
+    if (scenario.robot) {
+      const LegModel& leg = scenario.robot->leg(c.leg);
+      tau_min = c.torque_min.value_or(leg.tau_min());
+      tau_max = c.torque_max.value_or(leg.tau_max());
+    } else {
+      tau_min = *c.torque_min;
+      tau_max = *c.torque_max;
+    }
+    contact["torque_min"] = Vector(tau_min);
+    contact["torque_max"] = Vector(tau_max);
+    contact["normal"] = Vector(c.friction.normal);
+    contact["mu"] = c.friction.mu;
+    contact["cone_edges"] = c.friction.edges;
+    contact["approximation"] = std::string(ToString(c.friction.approximation));
+    contact["f_min"] = c.friction.f_min;
+    if (std::isfinite(c.friction.f_max)) contact["f_max"] = c.friction.f_max;
+    contacts.push_back(std::move(contact));
+  }
+  out["contacts"] = std::move(contacts);
+  Json queries{{"optimise_stance", scenario.queries.optimise_stance}};
+  Json wrenches = Json::array(), coms = Json::array();
+  for (const Wrench& w : scenario.queries.wrenches) wrenches.push_back(Vector(w));
+  for (const Eigen::Vector3d& com : scenario.queries.com_positions) coms.push_back(Vector(com));
+  queries["wrenches"] = std::move(wrenches);
+  queries["com_positions"] = std::move(coms);
+  if (scenario.queries.region_height) queries["feasible_region"] = Json{{"height", *scenario.queries.region_height}};
+  out["queries"] = std::move(queries);
+  return out.dump(2) + "\n";
+}
+
+void SaveScenario(const std::string& json_text, const std::string& path) {
+  (void)ParseScenario(json_text, path, std::filesystem::path(path).parent_path().string());
+  std::ofstream file(path);
+  file << json_text;
+  if (!file) throw std::invalid_argument("scenario file '" + path + "' cannot be written");
 }
 
 Scenario LoadScenario(const std::string& path) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "actpoly/backends/backend.h"
@@ -190,6 +192,41 @@ TEST(ScenarioTest, OptimiseStanceReportsTheOptimumAndItsMargin) {
   standing.p_WCoM = scenario.com;
   const auto dd = MakeBackend("dd");
   EXPECT_NEAR(StaticMargin(standing, optimum.p_WCoM - scenario.com, *dd), optimum.margin, 1e-9);
+}
+
+}  // namespace
+}  // namespace actpoly
+
+namespace actpoly {
+namespace {
+
+// ScenarioJson writes a file that reads back to the same stance: the same
+// text again, and the same actuation polytope for every contact.
+TEST(ScenarioTest, SavedScenariosReadBackToTheSameStance) {
+  for (const char* name : {"hyq_stance.json", "solo12_urdf.json", "jacobians.json"}) {
+    const Scenario original = LoadScenario(Example(name));
+    const std::string saved = ScenarioJson(original);
+    const Scenario again = ParseScenario(saved, "saved.json", "/nonexistent");  // URDF paths are absolute
+    EXPECT_EQ(ScenarioJson(again), saved) << name;
+    const std::vector<ResolvedContact> a = ResolveContacts(original), b = ResolveContacts(again);
+    ASSERT_EQ(a.size(), b.size()) << name;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_TRUE(testing::SameFacets(a[i].contact.actuation, b[i].contact.actuation, 1e-12)) << name << " " << i;
+      EXPECT_EQ(a[i].contact.friction.mu, b[i].contact.friction.mu);
+    }
+    EXPECT_EQ(again.queries.com_positions.size(), original.queries.com_positions.size());
+    EXPECT_EQ(again.queries.region_height.has_value(), original.queries.region_height.has_value());
+  }
+}
+
+TEST(ScenarioTest, SaveScenarioWritesOnlyValidScenarios) {
+  const std::string path = ::testing::TempDir() + "/actpoly_saved_scenario.json";
+  std::remove(path.c_str());
+  EXPECT_THROW(SaveScenario(R"({"robot": "hyq", "contacts": []})", path), std::invalid_argument);
+  EXPECT_FALSE(std::ifstream(path).good());
+  SaveScenario(ScenarioJson(LoadScenario(Example("hyq_stance.json"))), path);
+  EXPECT_EQ(LoadScenario(path).contacts.size(), 4u);
+  std::remove(path.c_str());
 }
 
 }  // namespace

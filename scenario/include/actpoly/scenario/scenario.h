@@ -38,6 +38,9 @@ struct ScenarioQueries {
 struct Scenario {
   std::string source;                  ///< the file, for messages
   std::shared_ptr<const Robot> robot;  ///< null when the contacts give Jacobians
+  /** The "robot" value as JSON text ("\"hyq\"", or the URDF object with
+   * its path made absolute), for ScenarioJson; empty without a robot. */
+  std::string robot_json;
   std::optional<double> mass;          ///< kg; required by CoM queries and regions
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   Eigen::Vector3d gravity = kDefaultGravity;
@@ -57,6 +60,20 @@ Scenario ParseScenario(const std::string& json_text, const std::string& source, 
 
 /** ParseScenario of a file. @throws std::invalid_argument if it cannot be read. */
 Scenario LoadScenario(const std::string& path);
+
+/**
+ * The scenario as a scenario file with every default written out: what
+ * ParseScenario reads back to the same stance and queries. Torque limits are
+ * written per contact (the robot's own when not overridden), so a top-level
+ * torque_limits list is not needed; a URDF path is absolute.
+ */
+std::string ScenarioJson(const Scenario& scenario);
+
+/** Validates `json_text` as ParseScenario does (relative URDF paths against
+ * the file's folder), then writes it to `path`.
+ * @throws std::invalid_argument for an invalid scenario (nothing is written)
+ *   or a file that cannot be written. */
+void SaveScenario(const std::string& json_text, const std::string& path);
 
 /** One resolved contact: the joint angles (empty without a robot), the
  * Jacobian and gravity torques used, and the Contact for a Stance. */
