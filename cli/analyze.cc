@@ -61,6 +61,12 @@ void PrintQueries(const Analysis& analysis, std::ostream& out) {
                  q.answer.feasible ? "yes" : "no", q.answer.lp_feasible ? "yes" : "no", q.answer.margin);
     }
   }
+  if (analysis.stance_optimum) {
+    const StanceOptimum& o = *analysis.stance_optimum;
+    out << Row("best CoM (%.3f %.3f %.3f) m: margin %.2f N (from %.2f N at the start), %d evaluations, NLopt %s\n",
+               o.p_WCoM[0], o.p_WCoM[1], o.p_WCoM[2], o.margin, o.initial_margin, o.evaluations,
+               o.nlopt_status.c_str());
+  }
 }
 
 // Both routes must give the same answer: an H-rep membership and the LP.
@@ -154,8 +160,9 @@ int RunAnalyze(const AnalyzeRequest& request, std::ostream& out) {
 int RunCheck(const AnalyzeRequest& request, std::ostream& out) {
   Scenario scenario = Load(request);
   scenario.queries.region_height.reset();  // the queries only
-  if (scenario.queries.wrenches.empty() && scenario.queries.com_positions.empty()) {
-    throw std::invalid_argument(scenario.source + ": queries: no wrenches or com_positions to check");
+  if (scenario.queries.wrenches.empty() && scenario.queries.com_positions.empty() &&
+      !scenario.queries.optimise_stance) {
+    throw std::invalid_argument(scenario.source + ": queries: no wrenches, com_positions or optimise_stance to check");
   }
   const Analysis analysis = Analyze(scenario, ProgressLine(request.quiet));
   PrintQueries(analysis, out);

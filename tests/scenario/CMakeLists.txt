@@ -19,6 +19,9 @@ add_test(NAME Cli.AnalyzeReadsAUrdfRobot
           -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/solo_result.json" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 add_test(NAME Cli.CheckPrintsTheQueryTable COMMAND actpoly check ${scenarios}/jacobians.json --quiet)
 set_tests_properties(Cli.CheckPrintsTheQueryTable PROPERTIES PASS_REGULAR_EXPRESSION "CoM \\[m\\] +FWP +LP")
+add_test(NAME Cli.CheckRunsTheStanceOptimiser COMMAND actpoly check ${scenarios}/hyq_optimise.json --quiet)
+set_tests_properties(Cli.CheckRunsTheStanceOptimiser PROPERTIES
+  PASS_REGULAR_EXPRESSION "best CoM \\([-0-9. ]+\\) m: margin [-0-9.]+ N \\(from [-0-9.]+ N at the start\\), [0-9]+ evaluations")
 add_test(NAME Cli.BadScenarioIsExitCodeTwoAndWritesNothing
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;analyze;${CMAKE_CURRENT_SOURCE_DIR}/data/bad_mu.json;-o;${out}/bad_result.json"
           -DEXPECT_EXIT=2 "-DEXPECT_STDERR=bad_mu.json: contacts\\[0\\].mu: must be > 0, got -0.5"
