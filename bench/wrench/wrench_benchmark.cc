@@ -10,6 +10,7 @@
 #include <numbers>
 #include <random>
 
+#include "actpoly/geometry/containment_index.h"
 #include "actpoly/legs/hyq.h"
 #include "actpoly/wrench/feasibility.h"
 #include "actpoly/wrench/feasible_region.h"
@@ -122,29 +123,45 @@ Eigen::MatrixXd QueryWrenches(int n) {
   return W;
 }
 
-void BM_ContainsHRep(benchmark::State& state) {
+// H-rep membership: `plain` is HPolytope::Contains (every row), `indexed` a
+// ContainmentIndex with the standing wrench as its reference point (one
+// bound per cluster of rows, then the rows of the clusters it cannot clear).
+const ContainmentIndex& FwpIndex() {
+  static const ContainmentIndex index(Fwp(),
+                                      RequiredWrench(kHyQMass, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()));
+  return index;
+}
+
+void BM_ContainsHRep(benchmark::State& state, bool indexed) {
   const HPolytope& fwp = Fwp();
+  const ContainmentIndex& index = FwpIndex();
   const Eigen::MatrixXd W = QueryWrenches(64);
-  int j = 0;
+  int j = 0, inside = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(fwp.Contains(W.col(j), 1e-9));
+    const bool in = indexed ? index.Contains(W.col(j), 1e-9) : fwp.Contains(W.col(j), 1e-9);
+    inside += in;
     j = (j + 1) & 63;
   }
   state.counters["facets"] = fwp.num_inequalities();
+  state.counters["inside_fraction"] = static_cast<double>(inside) / static_cast<double>(state.iterations());
+  if (indexed) state.counters["clusters"] = index.num_clusters();
 }
-BENCHMARK(BM_ContainsHRep);
+BENCHMARK_CAPTURE(BM_ContainsHRep, plain, false);
+BENCHMARK_CAPTURE(BM_ContainsHRep, indexed, true);
 
-void BM_ContainsBatch(benchmark::State& state) {
+void BM_ContainsBatch(benchmark::State& state, bool indexed) {
   const HPolytope& fwp = Fwp();
+  const ContainmentIndex& index = FwpIndex();
   const Eigen::MatrixXd W = QueryWrenches(static_cast<int>(state.range(0)));
   for (auto _ : state) {
-    std::vector<bool> inside = ContainsBatch(fwp, W, 1e-9);
+    std::vector<bool> inside = indexed ? index.ContainsBatch(W, 1e-9) : ContainsBatch(fwp, W, 1e-9);
     benchmark::DoNotOptimize(inside);
   }
   state.counters["wrenches_per_s"] = benchmark::Counter(static_cast<double>(state.iterations() * W.cols()),
                                                         benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_ContainsBatch)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ContainsBatch, plain, false)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ContainsBatch, indexed, true)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 // A planner's stream: the CoM circling 5 cm about the centre while it
 // accelerates (1 m/s² sideways, 0.3 m/s² up and down), 64 steps per lap.

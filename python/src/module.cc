@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include "actpoly/backends/backend.h"
+#include "actpoly/geometry/containment_index.h"
 #include "actpoly/legs/callback_leg.h"
 #include "actpoly/legs/hyq.h"
 #include "actpoly/legs/urdf_leg.h"
@@ -303,6 +304,12 @@ PYBIND11_MODULE(_actpoly, m) {
       "polytope"_a, "wrench"_a, "characteristic_length"_a = kDefaultCharacteristicLength,
       "(signed distance to the boundary in [f; m/L], the closest facet's row)");
   m.def("max_scaling", &MaxScaling, "polytope"_a, "direction"_a, "tol"_a = 1e-9);
+  py::class_<ContainmentIndex>(m, "ContainmentIndex",
+                               "an H-rep prepared for many membership queries (rows clustered by direction)")
+      .def(py::init<const HPolytope&, const Eigen::VectorXd&, int>(), "polytope"_a, "reference"_a, "clusters"_a = 0)
+      .def("contains", &ContainmentIndex::Contains, "x"_a, "tol"_a = 1e-9)
+      .def("contains_batch", &ContainmentIndex::ContainsBatch, "X"_a, "tol"_a = 1e-9)
+      .def_property_readonly("num_clusters", &ContainmentIndex::num_clusters);
   m.def(
       "contains_lifted",
       [](const Stance& s, const Wrench& w) {

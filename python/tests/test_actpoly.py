@@ -83,6 +83,8 @@ def test_three_leg_fwp_matches_the_generic_hull_and_queries_agree():
     W[2] += 600.0
     inside = actpoly.contains_batch(fwp.h_rep, W)
     assert 0 < sum(inside) < W.shape[1]
+    index = actpoly.ContainmentIndex(fwp.h_rep, np.array([0, 0, 600.0, 0, 0, 0]))
+    assert index.contains_batch(W) == inside
     for j in range(W.shape[1]):
         margin, _ = actpoly.margin(fwp.h_rep, W[:, j])
         if abs(margin) < 1e-6:

@@ -1,6 +1,7 @@
 actpoly_add_test(geometry_test
   SOURCES
     affine_hull_test.cc
+    containment_index_test.cc
     dual_simplex_test.cc
     h_polytope_test.cc
     linear_program_test.cc

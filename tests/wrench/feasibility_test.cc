@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "actpoly/geometry/containment_index.h"
 #include "actpoly/wrench/wrench_polytopes.h"
 #include "glpk_lp.h"
 #include "wrench_cases.h"
@@ -108,6 +109,7 @@ TEST_F(HyQContainmentTest, HRepLiftedLpAndGlpkAgreeOnThousandsOfWrenches) {
   std::mt19937 rng(11);
   std::normal_distribution<double> normal;
   LiftedLp warm(*stance_);  // one LP for the whole stream, warm-started
+  const ContainmentIndex index(*fwp_, standing);
   int inside = 0, outside = 0;
   for (int trial = 0; trial < 2000; ++trial) {
     Wrench w;
@@ -116,6 +118,7 @@ TEST_F(HyQContainmentTest, HRepLiftedLpAndGlpkAgreeOnThousandsOfWrenches) {
     const WrenchMargin m = Margin(*fwp_, w);
     if (std::abs(m.margin) < 1e-6) continue;
     const bool by_h = m.margin > 0;
+    EXPECT_EQ(index.Contains(w, 1e-9), fwp_->Contains(w, 1e-9)) << "trial " << trial;
     const LiftedContainment lifted = ContainsLifted(*stance_, w);
     ASSERT_NE(lifted.status, LpStatus::kIterationLimit);
     EXPECT_EQ(lifted.feasible, by_h) << "trial " << trial << ", margin " << m.margin;
