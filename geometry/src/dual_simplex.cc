@@ -236,7 +236,10 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
     int entering = -1;
     double entering_sign = 1.0;
     double worst = feasibility_tol;
-    equality_residual_.noalias() = C_ * x_;
+    // Basic equalities hold at x by construction; the others are checked.
+    bool equality_outside_basis = false;
+    for (int e = 0; e < p; ++e) equality_outside_basis = equality_outside_basis || !in_basis_[m + e];
+    if (equality_outside_basis) equality_residual_.noalias() = C_ * x_;
     for (int e = 0; e < p && entering < 0; ++e) {
       if (in_basis_[m + e] || dependent_[e]) continue;
       const double excess = equality_residual_[e] - d_[e];
@@ -257,7 +260,7 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
         for (int e = row_start_[i]; e < row_start_[i + 1]; ++e) a_x += value_[e] * x_[column_[e]];
         consider(i, (a_x - b_[i]) * inv_norm_A_[i], 1.0);
       }
-      for (int e = 0; e < p; ++e) {
+      for (int e = 0; e < p && equality_outside_basis; ++e) {
         const double excess = (equality_residual_[e] - d_[e]) * inv_norm_C_[e];
         consider(m + e, std::abs(excess), excess > 0.0 ? 1.0 : -1.0);
       }
