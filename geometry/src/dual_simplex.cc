@@ -222,7 +222,8 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
   int degenerate_in_a_row = 0;
   for (iterations_ = 0; iterations_ < max_iterations; ++iterations_) {
     if (pivots_since_refactor_ >= kRefactorPeriod) {
-      if (!Refactor()) {
+      if (!Refactor()) {  // rounding made A_B singular: start over from the bounds
+        if (!HasColdBasis(c)) return SolveWithoutBasis(c, tol);
         ColdBasis(c);
         for (int k = 0; k < n; ++k) rhs_B_[k] = Rhs(basis_[k], sign_[k]);
       }

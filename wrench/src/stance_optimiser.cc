@@ -98,7 +98,9 @@ double StaticMargin(const StandingRobot& standing, const Eigen::Vector3d& shift,
 StanceOptimum OptimiseStance(const StandingRobot& standing, const ConversionBackend& backend,
                              const StanceOptimiserOptions& options) {
   CheckOptions(options);
-  // The start: argument errors surface here, and its feet must be reachable.
+  // The start: its feet must be reachable, and every argument error throws
+  // here — candidates differ only in the shift, so no exception can cross
+  // NLopt's C frames from Evaluate.
   (void)MakeRobotContacts(standing.robot, standing.feet, standing.friction, standing.include_leg_gravity);
   StanceOptimum result;
   result.initial_margin = StaticMargin(standing, Eigen::Vector3d::Zero(), backend, options.characteristic_length);
