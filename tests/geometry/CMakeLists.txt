@@ -7,4 +7,4 @@ actpoly_add_test(geometry_test
     linear_program_test.cc
     operations_test.cc
     v_polytope_test.cc
-  LIBS actpoly::geometry)
+  LIBS actpoly::geometry actpoly_test_cases)

@@ -9,6 +9,7 @@
 
 #include "actpoly/geometry/linear_program.h"
 #include "actpoly/geometry/tolerances.h"
+#include "cases.h"
 
 namespace actpoly {
 namespace {
@@ -75,10 +76,7 @@ TEST(DualSimplexTest, DegenerateCrossPolytopeDoesNotCycle) {
   // Every vertex of the 6-D cross-polytope lies on 32 of its 64 facets; the
   // first basis (the box corner) is dual degenerate in every coordinate.
   const int d = 6;
-  Eigen::MatrixXd A(1 << d, d);
-  for (int s = 0; s < (1 << d); ++s) {
-    for (int i = 0; i < d; ++i) A(s, i) = ((s >> i) & 1) ? 1.0 : -1.0;
-  }
+  const Eigen::MatrixXd A = testing::CrossPolytopeRows(d);
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(1 << d);
   DualSimplex lp(A, Eigen::MatrixXd(0, d), Eigen::VectorXd::Constant(d, -2), Eigen::VectorXd::Constant(d, 2));
   std::mt19937_64 rng(11);

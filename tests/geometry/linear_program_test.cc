@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "actpoly/geometry/tolerances.h"
+#include "cases.h"
 
 namespace actpoly {
 namespace {
@@ -101,10 +102,7 @@ namespace {
 // vertex of the 6-D cross-polytope lies on 32 of its 64 facets.
 TEST(LinearProgramTest, DegenerateCrossPolytopeSupportIsExactRegression) {
   const int d = 6;
-  Eigen::MatrixXd A(1 << d, d);
-  for (int s = 0; s < (1 << d); ++s) {
-    for (int i = 0; i < d; ++i) A(s, i) = ((s >> i) & 1) ? 1.0 : -1.0;
-  }
+  const Eigen::MatrixXd A = testing::CrossPolytopeRows(d);
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(1 << d);
   std::mt19937_64 rng(11);
   std::normal_distribution<double> normal;

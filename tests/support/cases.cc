@@ -65,6 +65,14 @@ int CountFacets3(const HPolytope& P, const Eigen::MatrixXd& V, double tol) {
 
 }  // namespace
 
+Eigen::MatrixXd CrossPolytopeRows(int d) {
+  Eigen::MatrixXd A(1 << d, d);
+  for (int s = 0; s < (1 << d); ++s) {
+    for (int i = 0; i < d; ++i) A(s, i) = ((s >> i) & 1) ? 1.0 : -1.0;
+  }
+  return A;
+}
+
 HPolytope MakeLegCone(int edges, double scale) {
   Eigen::Matrix3d J;
   J << 0.30, -0.05, 0.12,  //

@@ -23,6 +23,11 @@ namespace actpoly::testing {
  * vertex (edges + 0 rows meet there). */
 HPolytope MakeLegCone(int edges, double scale = 1.0);
 
+/** The 2ᵈ rows of the cross-polytope { x : ±x₁ ± … ± x_d ≤ 1 } in R^d, every
+ * sign pattern once (not normalised; b = 1). Each vertex ±e_i lies on 2ᵈ⁻¹
+ * of them: a maximally degenerate LP. */
+Eigen::MatrixXd CrossPolytopeRows(int d);
+
 /** All vertices of a bounded { A x ≤ b } in R³ by brute force: every triple of
  * rows, solved and kept when feasible, duplicates merged. An oracle that
  * shares no code with the backends. */
