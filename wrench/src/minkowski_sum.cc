@@ -37,12 +37,121 @@ struct FaceKey {
 };
 
 struct FaceKeyHash {
-  size_t operator()(const FaceKey& key) const {
-    std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-    for (Mask m : key.masks) h = (h ^ m) * 0x100000001b3ULL + (h >> 29);
-    return static_cast<size_t>(h);
+  std::uint64_t operator()(const FaceKey& key) const {
+    std::uint64_t h = 0;
+    for (Mask m : key.masks) h = (h ^ m) * 0x9e3779b97f4a7c15ULL, h ^= h >> 31;
+    return h;
   }
 };
+
+struct MaskHash {
+  std::uint64_t operator()(Mask m) const { return (m ^ (m >> 29)) * 0x9e3779b97f4a7c15ULL; }
+};
+
+/**
+ * Numbers distinct keys 0, 1, 2, … in the order they are first inserted:
+ * an open-addressing table of key numbers (linear probing, at most half
+ * full) over a vector of the keys, so that an insert allocates only when
+ * the table grows.
+ */
+template <typename Key, typename Hash>
+class InternTable {
+ public:
+  /** The key's number, and whether it is new. */
+  std::pair<int, bool> Insert(const Key& key) {
+    if (2 * (keys_.size() + 1) > slots_.size()) Grow();
+    const std::uint64_t h = Hash{}(key);
+    const size_t mask = slots_.size() - 1;
+    size_t s = static_cast<size_t>(h >> shift_);
+    for (; slots_[s].id >= 0; s = (s + 1) & mask) {
+      if (slots_[s].hash == h && keys_[slots_[s].id] == key) return {slots_[s].id, false};
+    }
+    slots_[s] = {h, static_cast<int>(keys_.size())};
+    keys_.push_back(key);
+    return {slots_[s].id, true};
+  }
+
+  /** The key's number, or −1. */
+  int Find(const Key& key) const {
+    if (slots_.empty()) return -1;
+    const std::uint64_t h = Hash{}(key);
+    const size_t mask = slots_.size() - 1;
+    for (size_t s = static_cast<size_t>(h >> shift_); slots_[s].id >= 0; s = (s + 1) & mask) {
+      if (slots_[s].hash == h && keys_[slots_[s].id] == key) return slots_[s].id;
+    }
+    return -1;
+  }
+
+  const Key& key(int id) const { return keys_[id]; }
+  int size() const { return static_cast<int>(keys_.size()); }
+
+  /** Forgets every key and keeps the memory, in time proportional to the
+   * number of keys: each key's slot is found from its home slot by its
+   * number (slots freed before it may lie on the way). */
+  void Clear() {
+    const size_t mask = slots_.size() - 1;
+    for (size_t id = 0; id < keys_.size(); ++id) {
+      size_t s = static_cast<size_t>(Hash{}(keys_[id]) >> shift_);
+      while (slots_[s].id != static_cast<int>(id)) s = (s + 1) & mask;
+      slots_[s].id = -1;
+    }
+    keys_.clear();
+  }
+
+ private:
+  struct Slot {
+    std::uint64_t hash = 0;
+    int id = -1;
+  };
+
+  void Grow() {
+    const size_t size = std::max<size_t>(64, 2 * slots_.size());
+    shift_ = 64 - std::countr_zero(size);
+    std::vector<Slot> old = std::move(slots_);
+    slots_.assign(size, Slot{});
+    for (const Slot& slot : old) {
+      if (slot.id < 0) continue;
+      size_t s = static_cast<size_t>(slot.hash >> shift_);
+      while (slots_[s].id >= 0) s = (s + 1) & (size - 1);
+      slots_[s] = slot;
+    }
+  }
+
+  std::vector<Key> keys_;
+  std::vector<Slot> slots_;
+  int shift_ = 64;
+};
+
+/** What a walk collects: its facets (face, normal, support value) and, per
+ * facet, the ridges already crossed into it from a facet walked before it
+ * (a list threaded through `crossed`). */
+struct WalkTables {
+  struct Crossing {
+    FaceKey ridge;
+    int next;
+  };
+  InternTable<FaceKey, FaceKeyHash> faces;
+  std::vector<Vec6> normals;
+  std::vector<double> values;
+  std::vector<int> first_crossing;
+  std::vector<Crossing> crossings;
+};
+
+/** The tables of this thread's walks, one per nesting depth (a walk's
+ * sub-walks are one deeper), cleared and reused from sum to sum: a sum has
+ * thousands of facets and tens of thousands of ridges, and fresh memory for
+ * them each time costs more than the walk (page faults). */
+WalkTables& TablesAt(int depth) {
+  ACTPOLY_DEMAND(depth >= 0 && depth < 8);
+  thread_local std::array<WalkTables, 8> pool;
+  WalkTables& tables = pool[depth];
+  tables.faces.Clear();
+  tables.normals.clear();
+  tables.values.clear();
+  tables.first_crossing.clear();
+  tables.crossings.clear();
+  return tables;
+}
 
 /** One vertex of the sum: a vertex index per summand. */
 using VertexKey = std::array<std::uint8_t, kMaxSummands>;
@@ -90,8 +199,11 @@ class FacetWalk {
   /** `global` numbers each summand's points as the top walk does (empty:
    * this is the top walk). */
   explicit FacetWalk(const std::vector<PointSummand>& summands, std::shared_ptr<FaceMemo> memo = nullptr,
-                     std::vector<std::vector<int>> global = {})
-      : memo_(memo ? std::move(memo) : std::make_shared<FaceMemo>()), global_(std::move(global)) {
+                     std::vector<std::vector<int>> global = {}, int depth = 0)
+      : tables_(TablesAt(depth)),
+        depth_(depth),
+        memo_(memo ? std::move(memo) : std::make_shared<FaceMemo>()),
+        global_(std::move(global)) {
     L_ = static_cast<int>(summands.size());
     if (global_.empty()) {
       for (const PointSummand& summand : summands) {
@@ -121,12 +233,13 @@ class FacetWalk {
       const double extent = W_[i].colwise().norm().maxCoeff();
       tol_.push_back(kRelativeIncidenceTolerance * std::max(extent, 1e-300));
     }
+    leg_face_ids_.resize(L_);
     leg_faces_.resize(L_);
     for (int i = 0; i < L_; ++i) adjacent_.push_back(Adjacency(leg_facets_[i], static_cast<int>(W_[i].cols())));
   }
 
   int dimension() const { return k_; }
-  int num_facets() const { return static_cast<int>(faces_.size()); }
+  int num_facets() const { return static_cast<int>(tables_.faces.size()); }
   const std::string& message() const { return message_; }
   /** The linear hull's basis (d × k), its complement (d × (d − k)) and the
    * offset: the sum lies in offset + span(basis). */
@@ -135,37 +248,39 @@ class FacetWalk {
   const Eigen::VectorXd& offset() const { return offset_; }
   /** Facet f: its face, unit normal in the ambient space and support value
    * (relative to the offset). */
-  const FaceKey& face(int f) const { return faces_[f]; }
-  Eigen::VectorXd AmbientNormal(int f) const { return basis_ * normals_[f].head(k_); }
-  double value(int f) const { return values_[f]; }
+  const FaceKey& face(int f) const { return tables_.faces.key(f); }
+  Eigen::VectorXd AmbientNormal(int f) const { return basis_ * tables_.normals[f].head(k_); }
+  double value(int f) const { return tables_.values[f]; }
 
   /** Finds every facet; false (with message()) on a numerical failure. */
   bool Walk() {
     if (k_ == 0) return true;
     Vec6 u = StartDirection();
     if (k_ == 1) {
-      AddFacet(u);
-      AddFacet(-u);
+      AddFacet(u, Support(u));
+      AddFacet(-u, Support(-u));
       return true;
     }
-    if (!LiftToFacet(u)) return Fail("could not reach a first facet");
-    AddFacet(u);
+    if (!LiftToFacet(u) || AddFacet(u, Support(u)) < 0) return Fail("could not reach a first facet");
+    // Facets are walked in the order they are found. Each ridge joins two
+    // facets and is crossed once, from the first of them to be walked.
     std::vector<Ridge> ridges;
-    while (!queue_.empty()) {
-      const int f = queue_.front();
-      queue_.pop_front();
-      const Vec6 normal = normals_[f];
-      const FaceKey face = faces_[f];
+    for (int f = 0; f < num_facets(); ++f) {
+      const Vec6 normal = tables_.normals[f];
+      const FaceKey face = tables_.faces.key(f);
       ridges.clear();
-      if (!Ridges(face, normal, ridges)) return false;
+      if (!RidgesToCross(f, face, normal, ridges)) return false;
       for (const Ridge& ridge : ridges) {
-        // Each ridge joins two facets: the second to reach it learns nothing.
-        if (!seen_ridges_.insert(ridge.face).second) continue;
         Vec6 next = Rotate(normal, ridge.normal, ridge.face);
         if (next.isZero()) return Fail("a ridge has no neighbouring facet");
-        if (index_.contains(Support(next))) continue;
-        if (!SnapToFacet(next)) return Fail("a rotation did not land on a facet");
-        AddFacet(next);
+        const FaceKey neighbour = Support(next);
+        int g = tables_.faces.Find(neighbour);
+        if (g < 0) g = AddFacet(next, neighbour);
+        if (g < 0) return Fail("a rotation did not land on a facet");
+        if (g > f) {
+          tables_.crossings.push_back({ridge.face, tables_.first_crossing[g]});
+          tables_.first_crossing[g] = static_cast<int>(tables_.crossings.size()) - 1;
+        }
       }
     }
     return true;
@@ -175,7 +290,7 @@ class FacetWalk {
    * faces are independent (the facet is a product), else the vertices of
    * the walk over those faces. */
   bool FacetVertexKeys(int f, std::vector<VertexKey>& keys) {
-    const FaceKey& S = faces_[f];
+    const FaceKey& S = tables_.faces.key(f);
     if (FaceDimensionSum(S) == k_ - 1) {
       keys = MemberKeys(S);
       return true;
@@ -260,8 +375,9 @@ class FacetWalk {
   }
 
   LegFace& Face(int i, Mask m) {
-    auto [it, inserted] = leg_faces_[i].try_emplace(m);
-    LegFace& face = it->second;
+    const auto [id, inserted] = leg_face_ids_[i].Insert(m);
+    if (inserted) leg_faces_[i].emplace_back();
+    LegFace& face = leg_faces_[i][id];
     if (inserted) {
       face.span[0] = std::countr_zero(m);
       SpanCounter span(k_, kRelativeRankTolerance);
@@ -285,7 +401,7 @@ class FacetWalk {
         if (sub == m || sub == 0 || Face(i, sub).dim != dim - 1) continue;
         if (std::find(facets.begin(), facets.end(), sub) == facets.end()) facets.push_back(sub);
       }
-      LegFace& face = Face(i, m);  // the map may have grown: look it up again
+      LegFace& face = Face(i, m);
       face.facets = std::move(facets);
       face.facets_known = true;
     }
@@ -372,19 +488,18 @@ class FacetWalk {
     return (best_b * u - best_a * r).normalized();
   }
 
-  /** Replaces u by the exact normal of its support face; false when that face
-   * is not a facet. */
-  bool SnapToFacet(Vec6& u) {
+  /** Replaces u by the exact normal of its support face S: the part of u
+   * orthogonal to S's directions, normalised; false when S is not a facet. */
+  bool SnapToFacet(Vec6& u, const FaceKey& S) {
     SpanCounter span(k_, kRelativeRankTolerance);
-    AddDirections(Support(u), span);
-    if (span.rank() != k_ - 1) return false;
-    span.CompleteBasis();
-    const Vec6 n = Vector(span, k_ - 1, k_);
-    u = n.dot(u) < 0.0 ? Vec6(-n) : n;
+    AddDirections(S, span);
+    if (span.rank() != k_ - 1 || !span.Add(u)) return false;
+    u = Vector(span, k_ - 1, k_);
     return true;
   }
 
-  /** Rotates a generic direction about its support face until it is a facet. */
+  /** Rotates a generic direction about its support face until that face
+   * spans a hyperplane. */
   bool LiftToFacet(Vec6& u) {
     for (int step = 0; step < k_; ++step) {
       const FaceKey S = Support(u);
@@ -400,12 +515,27 @@ class FacetWalk {
       if (next.isZero()) return false;
       u = next;
     }
-    return SnapToFacet(u);
+    return true;
   }
 
-  /** The ridges of the facet (S, u). */
-  bool Ridges(const FaceKey& S, const Vec6& u, std::vector<Ridge>& ridges) {
-    if (FaceDimensionSum(S) != k_ - 1) return DegenerateRidges(S, u, ridges);
+  /** Whether ridge R was crossed into facet f. */
+  bool Crossed(int f, const FaceKey& R) const {
+    for (int c = tables_.first_crossing[f]; c >= 0; c = tables_.crossings[c].next) {
+      if (tables_.crossings[c].ridge == R) return true;
+    }
+    return false;
+  }
+
+  /** The ridges of facet f = (S, u) not crossed into it. */
+  bool RidgesToCross(int f, const FaceKey& S, const Vec6& u, std::vector<Ridge>& ridges) {
+    if (FaceDimensionSum(S) != k_ - 1) {
+      std::vector<Ridge> all;
+      if (!DegenerateRidges(S, u, all)) return false;
+      for (Ridge& ridge : all) {
+        if (!Crossed(f, ridge.face)) ridges.push_back(std::move(ridge));
+      }
+      return true;
+    }
     // Independent directions: the facet is a product, its directions D the
     // direct sum of the faces' D_i, and its facets replace one S_i by a facet
     // T of S_i. The ridge normal lies in D, ⊥ every D_j (j ≠ i) and ⊥ D(T):
@@ -419,14 +549,23 @@ class FacetWalk {
       block[i] = column;
       for (int t = 1; t <= face.dim; ++t) M.col(column++) = W_[i].col(face.span[t]) - W_[i].col(face.span[0]);
     }
-    const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> E =
-        M * (M.transpose() * M).ldlt().solve(Eigen::MatrixXd::Identity(k_ - 1, k_ - 1));
+    using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> E(6, k_ - 1);
+    bool have_E = false;  // only a ridge not yet crossed needs it
     for (int i = 0; i < L_; ++i) {
       const int dim = Face(i, S.masks[i]).dim;
       if (dim == 0) continue;
       const std::vector<Mask>& facets = FaceFacets(i, S.masks[i]);
-      const auto Ei = E.middleCols(block[i], dim);
       for (Mask T : facets) {
+        Ridge ridge{S, Vec6::Zero()};
+        ridge.face.masks[i] = T;
+        if (Crossed(f, ridge.face)) continue;
+        if (!have_E) {
+          const Small gram = M.transpose() * M;
+          E = M * gram.ldlt().solve(Small::Identity(k_ - 1, k_ - 1));
+          have_E = true;
+        }
+        const auto Ei = E.middleCols(block[i], dim);
         const LegFace& sub = Face(i, T);
         Eigen::Vector3d c = Eigen::Vector3d::Zero();
         auto coordinates = [&](int s) -> Eigen::Vector3d {
@@ -448,8 +587,7 @@ class FacetWalk {
         r /= length;
         const int inside = std::countr_zero(S.masks[i] & ~T), on = std::countr_zero(T);
         if (r.dot(W_[i].col(inside) - W_[i].col(on)) > 0.0) r = -r;
-        Ridge ridge{S, r};
-        ridge.face.masks[i] = T;
+        ridge.normal = r;
         ridges.push_back(std::move(ridge));
       }
     }
@@ -527,7 +665,7 @@ class FacetWalk {
     for (int i = 0; i < L_; ++i) {
       for (int local : members[i]) global[i].push_back(global_[i][local]);
     }
-    return FacetWalk(summands, memo_, std::move(global));
+    return FacetWalk(summands, memo_, std::move(global), depth_ + 1);
   }
 
   FaceKey ToGlobal(const FaceKey& S) const {
@@ -657,16 +795,29 @@ class FacetWalk {
     return keys;
   }
 
-  void AddFacet(const Vec6& u) {
+  /** Snaps u to the facet of its support face S and returns that facet's
+   * number (new or known), keyed by the support face of the snapped normal;
+   * −1 when S or that face does not span a hyperplane. */
+  int AddFacet(Vec6 u, const FaceKey& S) {
+    if (!SnapToFacet(u, S)) return -1;
     double value = 0.0;
     const FaceKey face = Support(u, &value);
-    if (!index_.try_emplace(face, static_cast<int>(faces_.size())).second) return;
-    faces_.push_back(face);
-    normals_.push_back(u);
-    values_.push_back(value);
-    queue_.push_back(static_cast<int>(faces_.size()) - 1);
+    if (!(face == S)) {
+      SpanCounter span(k_, kRelativeRankTolerance);
+      AddDirections(face, span);
+      if (span.rank() != k_ - 1) return -1;
+    }
+    const auto [f, inserted] = tables_.faces.Insert(face);
+    if (inserted) {
+      tables_.normals.push_back(u);
+      tables_.values.push_back(value);
+      tables_.first_crossing.push_back(-1);
+    }
+    return f;
   }
 
+  WalkTables& tables_;
+  int depth_;
   int L_ = 0, k_ = 0;
   std::vector<Points6> W_;
   std::vector<double> tol_;
@@ -674,13 +825,10 @@ class FacetWalk {
   std::vector<std::vector<Mask>> adjacent_;
   Eigen::MatrixXd basis_, complement_, facet_basis_;
   Eigen::VectorXd offset_;
-  std::vector<std::unordered_map<Mask, LegFace>> leg_faces_;
-  std::vector<FaceKey> faces_;
-  std::vector<Vec6> normals_;
-  std::vector<double> values_;
-  std::unordered_map<FaceKey, int, FaceKeyHash> index_;
-  std::unordered_set<FaceKey, FaceKeyHash> seen_ridges_;
-  std::deque<int> queue_;
+  /** Each summand's faces met so far, numbered; a deque keeps references to
+   * them valid while more are added. */
+  std::vector<InternTable<Mask, MaskHash>> leg_face_ids_;
+  std::vector<std::deque<LegFace>> leg_faces_;
   std::string message_;
   std::shared_ptr<FaceMemo> memo_;
   std::vector<std::vector<int>> global_;
