@@ -10,17 +10,20 @@ namespace actpoly {
 /**
  * An H-rep prepared for many membership queries, x ∈ P, with the answers of
  * HPolytope::Contains. The rows are grouped by direction into clusters K
- * (k-means on the unit normals, deterministic); each cluster keeps its mean
- * direction ā_K, its radius ε_K = max_{j∈K} ‖a_j − ā_K‖ and
- * β_K = max_{j∈K} (a_jᵀc − b_j) for a reference point c. Since
+ * (k-means on the unit normals, deterministic), and each cluster's rows
+ * again into about √|K| sub-clusters. Every group G (cluster or
+ * sub-cluster) keeps its mean direction ā_G, its radius
+ * ε_G = max_{j∈G} ‖a_j − ā_G‖ and β_G = max_{j∈G} (a_jᵀc − b_j) for a
+ * reference point c. Since
  *
- *   a_jᵀx − b_j ≤ ā_Kᵀ(x − c) + ε_K ‖x − c‖ + β_K   for every j ∈ K,
+ *   a_jᵀx − b_j ≤ ā_Gᵀ(x − c) + ε_G ‖x − c‖ + β_G   for every j ∈ G,
  *
- * a query evaluates one bound per cluster and reads the rows only of the
- * clusters whose bound does not clear the tolerance — the one with the
- * largest bound first, so a point outside usually stops at once. Any c gives
- * the same answers; a c deep inside P (for an FWP, the static wrench of the
- * nominal stance) gives fast ones. Building costs about 10 k-means passes
+ * a query evaluates one bound per cluster, the sub-cluster bounds only of the
+ * clusters whose bound does not clear the tolerance (the one with the largest
+ * bound first, so a point outside usually stops at once), and the rows only
+ * of the sub-clusters whose bound does not clear it either. Any c gives the
+ * same answers; a c deep inside P (for an FWP, the static wrench of the
+ * nominal stance) gives fast ones. Building costs about 20 k-means passes
  * over the rows.
  */
 class ContainmentIndex {
@@ -39,18 +42,20 @@ class ContainmentIndex {
   [[nodiscard]] std::vector<bool> ContainsBatch(const Eigen::Ref<const Eigen::MatrixXd>& X, double tol) const;
 
   int ambient_dimension() const { return static_cast<int>(reference_.size()); }
-  int num_clusters() const { return static_cast<int>(centres_.rows()); }
+  int num_clusters() const { return static_cast<int>(clusters_.radius.size()); }
 
  private:
+  /** The bounds of a level's groups: ā_G, ε_G, β_G, one row each. */
+  struct Groups {
+    Eigen::MatrixXd centres;
+    Eigen::VectorXd radius, offset;
+    std::vector<int> first;  // group G's members (sub-clusters or rows) are first[G] … first[G+1] − 1
+  };
   bool ContainsChecked(const Eigen::Ref<const Eigen::VectorXd>& x, double tol) const;
 
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  RowMajor A_;                  // the inequalities, cluster by cluster
+  Eigen::MatrixXd A_;  // the inequalities, sub-cluster by sub-cluster
   Eigen::VectorXd b_;
-  std::vector<int> first_row_;  // cluster K's rows are first_row_[K] … first_row_[K+1) − 1
-  RowMajor centres_;            // ā_K
-  Eigen::VectorXd radius_;      // ε_K
-  Eigen::VectorXd offset_;      // β_K
+  Groups clusters_, subclusters_;
   Eigen::MatrixXd C_;
   Eigen::VectorXd d_;
   Eigen::VectorXd reference_;
