@@ -1,6 +1,5 @@
 #include "actpoly/wrench/internal/minkowski_sum.h"
 
-#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <algorithm>
@@ -33,7 +32,14 @@ using Points6 = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 /** A face of the sum: one vertex set per summand. */
 struct FaceKey {
   std::array<Mask, kMaxSummands> masks{};
-  bool operator==(const FaceKey& other) const = default;
+  // Keys usually differ in their first mask: a loop that can stop there
+  // beats a call to memcmp.
+  bool operator==(const FaceKey& other) const {
+    for (int i = 0; i < kMaxSummands; ++i) {
+      if (masks[i] != other.masks[i]) return false;
+    }
+    return true;
+  }
 };
 
 struct FaceKeyHash {
@@ -163,6 +169,47 @@ struct VertexKeyHash {
     return static_cast<size_t>(h);
   }
 };
+
+/** At most six vectors of R⁶, one per column. */
+using Columns6 = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
+
+/** The dual basis E = M (MᵀM)⁻¹ of M's columns in their span (Mᵀ E = I), by
+ * a Cholesky factorisation of MᵀM written out for these sizes (Eigen's
+ * general solvers cost ten times more here); false when MᵀM is not
+ * numerically positive definite. */
+bool DualBasis(const Columns6& M, Columns6& E) {
+  const int n = static_cast<int>(M.cols());
+  double L[6][6];
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b <= a; ++b) {
+      double sum = M.col(a).dot(M.col(b));
+      for (int c = 0; c < b; ++c) sum -= L[a][c] * L[b][c];
+      if (a == b) {
+        if (!(sum > 0.0)) return false;
+        L[a][a] = std::sqrt(sum);
+      } else {
+        L[a][b] = sum / L[b][b];
+      }
+    }
+  }
+  E.resize(6, n);
+  for (int row = 0; row < 6; ++row) {
+    // E's row is the solution x of L Lᵀ x = M's row.
+    double x[6];
+    for (int a = 0; a < n; ++a) {
+      double sum = M(row, a);
+      for (int c = 0; c < a; ++c) sum -= L[a][c] * x[c];
+      x[a] = sum / L[a][a];
+    }
+    for (int a = n - 1; a >= 0; --a) {
+      double sum = x[a];
+      for (int c = a + 1; c < n; ++c) sum -= L[c][a] * x[c];
+      x[a] = sum / L[a][a];
+    }
+    for (int a = 0; a < n; ++a) E(row, a) = x[a];
+  }
+  return true;
+}
 
 /** An orthogonal Q whose first `rank` columns span the columns of D. */
 struct SpanBasis {
@@ -393,19 +440,16 @@ class FacetWalk {
   /** The facets of face m of summand i: its intersections with the summand's
    * facets that have one dimension less. */
   const std::vector<Mask>& FaceFacets(int i, Mask m) {
-    if (!Face(i, m).facets_known) {
-      const int dim = Face(i, m).dim;
-      std::vector<Mask> facets;
+    LegFace& face = Face(i, m);  // a deque element: it stays put as faces are added
+    if (!face.facets_known) {
       for (Mask facet : leg_facets_[i]) {
         const Mask sub = m & facet;
-        if (sub == m || sub == 0 || Face(i, sub).dim != dim - 1) continue;
-        if (std::find(facets.begin(), facets.end(), sub) == facets.end()) facets.push_back(sub);
+        if (sub == m || sub == 0 || Face(i, sub).dim != face.dim - 1) continue;
+        if (std::find(face.facets.begin(), face.facets.end(), sub) == face.facets.end()) face.facets.push_back(sub);
       }
-      LegFace& face = Face(i, m);
-      face.facets = std::move(facets);
       face.facets_known = true;
     }
-    return Face(i, m).facets;
+    return face.facets;
   }
 
   int FaceDimensionSum(const FaceKey& S) {
@@ -424,9 +468,8 @@ class FacetWalk {
       best = std::max(best, h[j]);
     }
     Mask m = 0;
-    for (Eigen::Index j = 0; j < W.cols(); ++j) {
-      if (h[j] >= best - tol_[i]) m |= Mask{1} << j;
-    }
+    const double floor = best - tol_[i];
+    for (Eigen::Index j = 0; j < W.cols(); ++j) m |= static_cast<Mask>(h[j] >= floor) << j;
     *value = best;
     return m;
   }
@@ -469,7 +512,7 @@ class FacetWalk {
    * S_i in the edge graph can tie first: the face they join S_i in is
    * connected. */
   Vec6 Rotate(const Vec6& u, const Vec6& r, const FaceKey& S) const {
-    double best_a = 0.0, best_b = 0.0, best_ratio = -INFINITY;
+    double best_a = 0.0, best_b = 0.0;  // best_a = 0: no candidate yet
     for (int i = 0; i < L_; ++i) {
       const Points6& W = W_[i];
       const int on = std::countr_zero(S.masks[i]);
@@ -480,22 +523,12 @@ class FacetWalk {
         const int j = std::countr_zero(candidates);
         const double a = W.col(j).dot(u) - top_u, b = W.col(j).dot(r) - top_r;
         if (a >= 0.0) continue;  // on S within tolerance: cannot be the first tie
-        const double ratio = b / -a;
-        if (ratio > best_ratio) best_ratio = ratio, best_a = a, best_b = b;
+        // b/(−a) > best_b/(−best_a), without dividing (both −a > 0).
+        if (best_a == 0.0 || b * -best_a > best_b * -a) best_a = a, best_b = b;
       }
     }
-    if (!std::isfinite(best_ratio)) return Vec6::Zero();
+    if (best_a == 0.0) return Vec6::Zero();
     return (best_b * u - best_a * r).normalized();
-  }
-
-  /** Replaces u by the exact normal of its support face S: the part of u
-   * orthogonal to S's directions, normalised; false when S is not a facet. */
-  bool SnapToFacet(Vec6& u, const FaceKey& S) {
-    SpanCounter span(k_, kRelativeRankTolerance);
-    AddDirections(S, span);
-    if (span.rank() != k_ - 1 || !span.Add(u)) return false;
-    u = Vector(span, k_ - 1, k_);
-    return true;
   }
 
   /** Rotates a generic direction about its support face until that face
@@ -528,7 +561,10 @@ class FacetWalk {
 
   /** The ridges of facet f = (S, u) not crossed into it. */
   bool RidgesToCross(int f, const FaceKey& S, const Vec6& u, std::vector<Ridge>& ridges) {
-    if (FaceDimensionSum(S) != k_ - 1) {
+    std::array<const LegFace*, kMaxSummands> faces{};  // deque elements: they stay put
+    int dims = 0;
+    for (int i = 0; i < L_; ++i) faces[i] = &Face(i, S.masks[i]), dims += faces[i]->dim;
+    if (dims != k_ - 1) {
       std::vector<Ridge> all;
       if (!DegenerateRidges(S, u, all)) return false;
       for (Ridge& ridge : all) {
@@ -541,30 +577,27 @@ class FacetWalk {
     // T of S_i. The ridge normal lies in D, ⊥ every D_j (j ≠ i) and ⊥ D(T):
     // in the dual basis E of D's spanning vectors (Eᵀ d_m = δ), it is E_i c
     // with c ⊥ the coordinates (E_iᵀ t) of T's directions.
-    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> M(6, k_ - 1);
+    Columns6 M(6, k_ - 1);
     std::array<int, kMaxSummands> block{};
     int column = 0;
     for (int i = 0; i < L_; ++i) {
-      const LegFace& face = Face(i, S.masks[i]);
       block[i] = column;
-      for (int t = 1; t <= face.dim; ++t) M.col(column++) = W_[i].col(face.span[t]) - W_[i].col(face.span[0]);
+      for (int t = 1; t <= faces[i]->dim; ++t) {
+        M.col(column++) = W_[i].col(faces[i]->span[t]) - W_[i].col(faces[i]->span[0]);
+      }
     }
-    using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
-    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> E(6, k_ - 1);
+    Columns6 E;
     bool have_E = false;  // only a ridge not yet crossed needs it
     for (int i = 0; i < L_; ++i) {
-      const int dim = Face(i, S.masks[i]).dim;
+      const int dim = faces[i]->dim;
       if (dim == 0) continue;
       const std::vector<Mask>& facets = FaceFacets(i, S.masks[i]);
       for (Mask T : facets) {
         Ridge ridge{S, Vec6::Zero()};
         ridge.face.masks[i] = T;
         if (Crossed(f, ridge.face)) continue;
-        if (!have_E) {
-          const Small gram = M.transpose() * M;
-          E = M * gram.ldlt().solve(Small::Identity(k_ - 1, k_ - 1));
-          have_E = true;
-        }
+        if (!have_E && !DualBasis(M, E)) return Fail("a product facet's directions are dependent");
+        have_E = true;
         const auto Ei = E.middleCols(block[i], dim);
         const LegFace& sub = Face(i, T);
         Eigen::Vector3d c = Eigen::Vector3d::Zero();
@@ -795,17 +828,42 @@ class FacetWalk {
     return keys;
   }
 
-  /** Snaps u to the facet of its support face S and returns that facet's
-   * number (new or known), keyed by the support face of the snapped normal;
-   * −1 when S or that face does not span a hyperplane. */
+  /** Snaps u to the facet of its support face S — the part of u orthogonal
+   * to S's directions, normalised — and returns that facet's number (new or
+   * known), keyed by the support face of the snapped normal; −1 when S or
+   * that face does not span a hyperplane. */
   int AddFacet(Vec6 u, const FaceKey& S) {
-    if (!SnapToFacet(u, S)) return -1;
+    SpanCounter span(k_, kRelativeRankTolerance);
+    AddDirections(S, span);
+    if (span.rank() != k_ - 1) return -1;
+    for (int q = 0; q < k_ - 1; ++q) {
+      const Vec6 e = Vector(span, q, k_);
+      u -= u.dot(e) * e;
+    }
+    const double length = u.norm();
+    if (!(length > 0.0)) return -1;
+    u /= length;
     double value = 0.0;
     const FaceKey face = Support(u, &value);
     if (!(face == S)) {
-      SpanCounter span(k_, kRelativeRankTolerance);
-      AddDirections(face, span);
-      if (span.rank() != k_ - 1) return -1;
+      // Usually S and a few more vertices: then those must add no direction.
+      bool grown = true;
+      for (int i = 0; i < L_; ++i) grown = grown && (face.masks[i] & S.masks[i]) == S.masks[i];
+      if (grown) {
+        // The grown summand faces' directions contain S_i's: adding them to
+        // S's span gives the rank of the new face's directions.
+        for (int i = 0; i < L_; ++i) {
+          if (face.masks[i] == S.masks[i]) continue;
+          const LegFace& leg = Face(i, face.masks[i]);
+          for (int t = 1; t <= leg.dim; ++t) {
+            if (span.Add(Vec6(W_[i].col(leg.span[t]) - W_[i].col(leg.span[0])))) return -1;
+          }
+        }
+      } else {
+        SpanCounter other(k_, kRelativeRankTolerance);
+        AddDirections(face, other);
+        if (other.rank() != k_ - 1) return -1;
+      }
     }
     const auto [f, inserted] = tables_.faces.Insert(face);
     if (inserted) {

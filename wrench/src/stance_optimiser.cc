@@ -107,9 +107,9 @@ StanceOptimum OptimiseStance(const StandingRobot& standing, const ConversionBack
 
   const unsigned n = options.optimise_height ? 3 : 2;
   Objective objective{standing, backend, options.characteristic_length};
-  nlopt_opt opt = nlopt_create(NLOPT_LN_COBYLA, n);
   std::vector<double> lower = {-options.search_radius, -options.search_radius, -options.height_radius};
   std::vector<double> upper = {options.search_radius, options.search_radius, options.height_radius};
+  nlopt_opt opt = nlopt_create(NLOPT_LN_COBYLA, n);
   nlopt_set_lower_bounds(opt, lower.data());
   nlopt_set_upper_bounds(opt, upper.data());
   nlopt_set_max_objective(opt, &Evaluate, &objective);
@@ -120,6 +120,26 @@ StanceOptimum OptimiseStance(const StandingRobot& standing, const ConversionBack
   double last = 0.0;
   const nlopt_result status = nlopt_optimize(opt, x.data(), &last);
   nlopt_destroy(opt);
+
+  // COBYLA stops once its steps are shorter than the tolerance, which can be
+  // just past a kink of the margin or the edge of a plateau, where the
+  // margin still falls steeply. A compass search finishes: from the best
+  // point, a step of h = 4, 2, 1 tolerances along ± each coordinate, taken
+  // whenever it gains, until none does at the tolerance itself.
+  for (double h = 4.0 * options.tolerance; h >= options.tolerance && objective.evaluations < options.max_evaluations;
+       h *= 0.5) {
+    for (bool moved = true; moved && objective.evaluations < options.max_evaluations;) {
+      moved = false;
+      for (unsigned c = 0; c < 2 * n && objective.evaluations < options.max_evaluations; ++c) {
+        Eigen::Vector3d probe = objective.best_shift;
+        probe[c / 2] += c % 2 ? -h : h;
+        if (probe[c / 2] < lower[c / 2] || probe[c / 2] > upper[c / 2]) continue;
+        const double best = objective.best_margin;
+        Evaluate(n, probe.data(), nullptr, &objective);
+        moved = moved || objective.best_margin > best;
+      }
+    }
+  }
 
   const Eigen::Vector3d shift = objective.best_shift;
   result.p_WCoM = standing.p_WCoM + shift;

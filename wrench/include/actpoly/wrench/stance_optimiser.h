@@ -69,9 +69,12 @@ double StaticMargin(const StandingRobot& standing, const Eigen::Vector3d& shift,
  * the box the options set about the start, by NLopt's COBYLA (LN_COBYLA):
  * derivative-free, because the margin is a minimum over facets and not
  * smooth, and its linear models suit such a function (on the HyQ tests it
- * needs a fifth of Subplex's evaluations, each an FWP). The margin can be
- * flat along directions no facet depends on; the optimum is then one point
- * of that plateau. The optimum's margin is recomputed before it is returned.
+ * needs a fifth of Subplex's evaluations, each an FWP), then a compass
+ * search with steps of 4, 2 and 1 tolerances, because COBYLA can stop just
+ * past a kink or a plateau's edge where the margin still falls steeply. The
+ * margin can be flat along directions no facet depends on; the optimum is
+ * then one point of that plateau. The optimum's margin is recomputed before
+ * it is returned.
  * @throws std::invalid_argument for bad options or a standing robot whose
  *   start StaticMargin rejects or whose feet are out of reach at the start.
  */

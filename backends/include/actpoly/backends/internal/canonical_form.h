@@ -82,8 +82,10 @@ class SpanCounter {
   int dimension_;
   double tol_;
   int rank_ = 0;
-  std::array<double, kInline * kInline> inline_basis_{};
-  std::array<double, kInline> inline_work_{};
+  // Left uninitialised: every entry is written before it is read, and
+  // zeroing them would cost more than many a whole use of the counter.
+  std::array<double, kInline * kInline> inline_basis_;
+  std::array<double, kInline> inline_work_;
   std::vector<double> heap_;
   double* basis_;
   double* work_;
