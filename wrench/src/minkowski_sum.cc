@@ -130,7 +130,7 @@ class InternTable {
 
 /** What a walk collects: its facets (face, normal, support value) and, per
  * facet, the ridges already crossed into it from a facet walked before it
- * (a list threaded through `crossed`). */
+ * (a list threaded through `crossings`). */
 struct WalkTables {
   struct Crossing {
     FaceKey ridge;
