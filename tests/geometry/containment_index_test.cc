@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <stdexcept>
 
@@ -37,7 +38,9 @@ TEST(ContainmentIndexTest, AnswersAsContainsForAnyReferencePoint) {
             for (int j = 0; j < m; ++j) {
               if (rate[j] > 0) s = std::min(s, P.b()[j] / rate[j]);
             }
-            x *= s * (1.0 + (q % 10 == 0 ? 1e-9 : -1e-9));
+            // Near the boundary at every scale the float bounds round at.
+            const double offset = std::pow(10.0, -3.0 - 2.0 * (q / 5 % 4));
+            x *= s * (1.0 + (q % 10 == 0 ? offset : -offset));
           }
           const bool expected = P.Contains(x, 1e-10);
           ASSERT_EQ(index.Contains(x, 1e-10), expected) << "trial " << trial << " q " << q;
@@ -48,6 +51,27 @@ TEST(ContainmentIndexTest, AnswersAsContainsForAnyReferencePoint) {
   }
   EXPECT_GT(inside, 5000);
   EXPECT_GT(outside, 5000);
+}
+
+// Points far beyond the float range of the bounds: the same answers as
+// Contains.
+TEST(ContainmentIndexTest, FarPointsAgree) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd A(40, 4);
+  for (Eigen::Index i = 0; i < A.size(); ++i) A(i) = normal(rng);
+  const HPolytope P(A, Eigen::VectorXd::Ones(40));
+  const ContainmentIndex index(P, Eigen::VectorXd::Zero(4));
+  int inside = 0;
+  for (const double scale : {0.1, 1.0, 1e20, 1e35, 1e40}) {
+    for (int q = 0; q < 50; ++q) {
+      Eigen::VectorXd x(4);
+      for (int i = 0; i < 4; ++i) x[i] = scale * normal(rng);
+      ASSERT_EQ(index.Contains(x, 1e-9), P.Contains(x, 1e-9)) << "scale " << scale << " q " << q;
+      inside += P.Contains(x, 1e-9);
+    }
+  }
+  EXPECT_GT(inside, 10);
 }
 
 TEST(ContainmentIndexTest, BatchEqualitiesAndEmptyRowsAgree) {

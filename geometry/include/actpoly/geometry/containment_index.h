@@ -9,26 +9,33 @@ namespace actpoly {
 
 /**
  * An H-rep prepared for many membership queries, x ∈ P, with the answers of
- * HPolytope::Contains. The rows are grouped by direction into clusters K
- * (k-means on the unit normals, deterministic), and each cluster's rows
- * again into about √|K| sub-clusters. Every group G (cluster or
- * sub-cluster) keeps its mean direction ā_G, its radius
- * ε_G = max_{j∈G} ‖a_j − ā_G‖ and β_G = max_{j∈G} (a_jᵀc − b_j) for a
- * reference point c. Since
+ * HPolytope::Contains. Queries are made in whitened coordinates
+ * y = T(x − c) about a reference point c (T from the second moment of P's
+ * polar points when c is strictly inside, so that P is about equally wide in
+ * y in every direction; T = I otherwise), where each row reads
+ * a_jᵀx − b_j = n_j(û_jᵀy + β_j) with ‖û_j‖ = 1. The rows are grouped by
+ * direction into about √m clusters (k-means on the û_j, deterministic), and
+ * each cluster's rows again into about √|K| sub-clusters. Every group G keeps
+ * its mean direction ā_G, its radius ε_G = max_{j∈G} ‖û_j − ā_G‖ and
+ * β_G = max_{j∈G} β_j, so that
  *
- *   a_jᵀx − b_j ≤ ā_Gᵀ(x − c) + ε_G ‖x − c‖ + β_G   for every j ∈ G,
+ *   û_jᵀy + β_j ≤ ā_Gᵀy + ε_G ‖y‖ + β_G   for every j ∈ G.
  *
- * a query evaluates one bound per cluster, the sub-cluster bounds only of the
+ * A query evaluates every cluster's bound, the sub-cluster bounds only of the
  * clusters whose bound does not clear the tolerance (the one with the largest
- * bound first, so a point outside usually stops at once), and the rows only
- * of the sub-clusters whose bound does not clear it either. Any c gives the
- * same answers; a c deep inside P (for an FWP, the static wrench of the
- * nominal stance) gives fast ones. Building costs about 20 k-means passes
- * over the rows.
+ * bound first, so a point outside usually stops at once), and the rows, in
+ * double, only of the sub-clusters whose bound does not clear it either. The
+ * bounds are evaluated in float, eight at a time, with their rounding
+ * accounted for; groups are padded with members that never bind so that every
+ * evaluation is whole vector registers (AVX2 where the machine has it,
+ * chosen at load time, SSE2 otherwise: the same operations lane by lane). Any
+ * c gives the same answers; a c deep inside P (for an FWP, the static wrench
+ * of the nominal stance) gives fast ones. Building costs about 20 k-means
+ * passes over the rows.
  */
 class ContainmentIndex {
  public:
-  /** @param clusters the number of clusters; 0 chooses about 2√m.
+  /** @param clusters the number of clusters; 0 chooses about √m.
    * @throws std::invalid_argument if reference is not in P's space or not
    *   finite, or clusters < 0. */
   ContainmentIndex(const HPolytope& P, const Eigen::Ref<const Eigen::VectorXd>& reference, int clusters = 0);
@@ -42,24 +49,27 @@ class ContainmentIndex {
   [[nodiscard]] std::vector<bool> ContainsBatch(const Eigen::Ref<const Eigen::MatrixXd>& X, double tol) const;
 
   int ambient_dimension() const { return static_cast<int>(reference_.size()); }
-  int num_clusters() const { return static_cast<int>(clusters_.radius.size()); }
+  int num_clusters() const { return num_clusters_; }
 
  private:
-  /** The bounds of a level's groups: ā_G, ε_G, β_G, one row each. */
+  /** A level's groups, one row (ā_Gᵀ, ε_G, β_G) each, in float: G's bound
+   * is the row's product with (y, ‖y‖, 1). */
   struct Groups {
-    Eigen::MatrixXd centres;
-    Eigen::VectorXd radius, offset;
+    Eigen::MatrixXf bounds;
     std::vector<int> first;  // group G's members (sub-clusters or rows) are first[G] … first[G+1] − 1
   };
   bool ContainsChecked(const Eigen::Ref<const Eigen::VectorXd>& x, double tol) const;
 
-  Eigen::MatrixXd A_;  // the inequalities, sub-cluster by sub-cluster
-  Eigen::VectorXd b_;
+  Eigen::MatrixXd rows_;  // (A, −b), sub-cluster by sub-cluster, padded: a row's product with (x, 1) is a_jᵀx − b_j
   Groups clusters_, subclusters_;
   Eigen::MatrixXd C_;
   Eigen::VectorXd d_;
   Eigen::VectorXd reference_;
-  double scale_;                // max(1, ‖b‖∞, ‖c‖∞): the size of the rounding guard
+  Eigen::MatrixXd whiten_;  // (T, −Tc), padded with zero rows: y = (T, −Tc)(x, 1)
+  double whiten_scale_;     // max |T_ik|
+  int num_clusters_;        // the rest of clusters_ is padding
+  double widest_;           // max n_j
+  double scale_;            // max(1, max |β_j|, max |T_ik| ‖c‖∞): the size of the rounding guards
 };
 
 }  // namespace actpoly
