@@ -28,7 +28,6 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 /** Summand points in those coordinates, one column each. */
 using Points6 = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
-
 /** A face of the sum: one vertex set per summand. */
 struct FaceKey {
   std::array<Mask, kMaxSummands> masks{};
@@ -239,14 +238,22 @@ struct PointSummand {
  */
 class FacetWalk {
  public:
-  /** Facets of faces already walked, as face keys in the top walk's vertex
-   * numbers: a face shared by several facets is walked once. */
-  using FaceMemo = std::unordered_map<FaceKey, std::vector<FaceKey>, FaceKeyHash>;
+  /** A facet of a face, as its face key in the top walk's vertex numbers and
+   * its outward normal within the face in the top walk's ambient
+   * coordinates: both intrinsic to the face, whichever walk meets it. */
+  struct KnownRidge {
+    FaceKey face;
+    Vec6 normal;
+  };
+  /** Facets of faces already walked: a face shared by several facets is
+   * walked once. */
+  using FaceMemo = std::unordered_map<FaceKey, std::vector<KnownRidge>, FaceKeyHash>;
 
-  /** `global` numbers each summand's points as the top walk does (empty:
-   * this is the top walk). */
+  /** `global` numbers each summand's points as the top walk does, and
+   * `to_top` maps the summands' ambient coordinates to the top walk's (both
+   * empty: this is the top walk). */
   explicit FacetWalk(const std::vector<PointSummand>& summands, std::shared_ptr<FaceMemo> memo = nullptr,
-                     std::vector<std::vector<int>> global = {}, int depth = 0)
+                     std::vector<std::vector<int>> global = {}, const Eigen::MatrixXd& to_top = {}, int depth = 0)
       : tables_(TablesAt(depth)),
         depth_(depth),
         memo_(memo ? std::move(memo) : std::make_shared<FaceMemo>()),
@@ -274,6 +281,7 @@ class FacetWalk {
     k_ = hull.rank;
     basis_ = hull.Q.leftCols(k_);
     complement_ = hull.Q.rightCols(d - k_);
+    to_top_ = to_top.size() == 0 ? basis_ : Eigen::MatrixXd(to_top * basis_);
     for (int i = 0; i < L_; ++i) {
       W_.push_back(Points6::Zero(6, centred[i].cols()));
       W_[i].topRows(k_) = basis_.transpose() * centred[i];
@@ -663,17 +671,17 @@ class FacetWalk {
     if (k_ <= 3) return LowDimensionalRidges(S, ridges);
     const FaceKey global = ToGlobal(S);
     if (const auto known = memo_->find(global); known != memo_->end()) {
-      for (const FaceKey& ridge_face : known->second) {
-        Ridge ridge{ToLocal(ridge_face), Vec6::Zero()};
-        if (!RidgeNormal(S, ridge.face, ridge.normal)) return Fail("a known ridge has no normal");
-        ridges.push_back(std::move(ridge));
+      for (const KnownRidge& ridge : known->second) {
+        Vec6 r = Vec6::Zero();
+        r.head(k_) = to_top_.transpose() * ridge.normal.head(to_top_.rows());
+        ridges.push_back({ToLocal(ridge.face), r.normalized()});
       }
       return true;
     }
     std::vector<std::vector<int>> members;
     FacetWalk sub = SubWalk(S, members);
     if (!sub.Walk()) return Fail("in a degenerate facet: " + sub.message());
-    std::vector<FaceKey> known;
+    std::vector<KnownRidge> known;
     for (int f = 0; f < sub.num_facets(); ++f) {
       Vec6 r = facet_basis_ * sub.AmbientNormal(f);
       r -= r.dot(u) * u;
@@ -684,7 +692,9 @@ class FacetWalk {
           ridge.face.masks[i] |= Mask{1} << members[i][std::countr_zero(m)];
         }
       }
-      known.push_back(ToGlobal(ridge.face));
+      Vec6 top = Vec6::Zero();
+      top.head(to_top_.rows()) = to_top_ * r.head(k_);
+      known.push_back({ToGlobal(ridge.face), top});
       ridges.push_back(std::move(ridge));
     }
     memo_->emplace(global, std::move(known));
@@ -698,7 +708,7 @@ class FacetWalk {
     for (int i = 0; i < L_; ++i) {
       for (int local : members[i]) global[i].push_back(global_[i][local]);
     }
-    return FacetWalk(summands, memo_, std::move(global), depth_ + 1);
+    return FacetWalk(summands, memo_, std::move(global), to_top_ * facet_basis_.topRows(k_), depth_ + 1);
   }
 
   FaceKey ToGlobal(const FaceKey& S) const {
@@ -717,31 +727,6 @@ class FacetWalk {
       }
     }
     return key;
-  }
-
-  /** The unit normal r of ridge R within facet S: in D(S), orthogonal to
-   * D(R), pointing away from the members of S off R. */
-  bool RidgeNormal(const FaceKey& S, const FaceKey& R, Vec6& r) {
-    SpanCounter span(k_, kRelativeRankTolerance);
-    AddDirections(R, span);
-    const int ridge_rank = span.rank();
-    for (int i = 0; i < L_ && span.rank() == ridge_rank; ++i) {
-      const LegFace& face = Face(i, S.masks[i]);
-      for (int t = 1; t <= face.dim && span.rank() == ridge_rank; ++t) {
-        const Vec6 d = W_[i].col(face.span[t]) - W_[i].col(face.span[0]);
-        span.Add(d);
-      }
-    }
-    if (span.rank() != ridge_rank + 1) return false;
-    r = Vector(span, ridge_rank, k_);
-    for (int i = 0; i < L_; ++i) {
-      const Mask off = S.masks[i] & ~R.masks[i];
-      if (!off) continue;
-      const int on = std::countr_zero(R.masks[i]);
-      if (r.dot(W_[i].col(std::countr_zero(off)) - W_[i].col(on)) > 0.0) r = -r;
-      return true;
-    }
-    return false;
   }
 
   /** The ridges of a facet of dimension k − 1 ≤ 2 without a sub-walk: a
@@ -764,7 +749,8 @@ class FacetWalk {
           const auto w = W_[i].col(std::countr_zero(m));
           points.emplace_back(w.dot(e1), w.dot(e2));
         }
-        for (const Eigen::Vector2d& n : ConvexHullEdgeNormals(points, tol_[i])) normals.push_back(n.x() * e1 + n.y() * e2);
+        for (const Eigen::Vector2d& n : ConvexHullEdgeNormals(points, tol_[i]))
+          normals.push_back(n.x() * e1 + n.y() * e2);
       }
     }
     for (const Vec6& r : normals) {
@@ -786,8 +772,9 @@ class FacetWalk {
    * (a segment has two opposite ones), by Andrew's monotone chain; points
    * within tol of an edge are on it. */
   static std::vector<Eigen::Vector2d> ConvexHullEdgeNormals(std::vector<Eigen::Vector2d> points, double tol) {
-    std::sort(points.begin(), points.end(),
-              [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+    std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+    });
     auto turn = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
       const Eigen::Vector2d oa = a - o, ob = b - o;
       return (oa.x() * ob.y() - oa.y() * ob.x()) / std::max(oa.norm(), 1e-300);  // distance of b from line oa
@@ -882,6 +869,7 @@ class FacetWalk {
   std::vector<std::vector<Mask>> leg_facets_;
   std::vector<std::vector<Mask>> adjacent_;
   Eigen::MatrixXd basis_, complement_, facet_basis_;
+  Eigen::MatrixXd to_top_;  // this walk's coordinates to the top walk's ambient ones
   Eigen::VectorXd offset_;
   /** Each summand's faces met so far, numbered; a deque keeps references to
    * them valid while more are added. */
