@@ -267,21 +267,33 @@ class FacetWalk {
     }
     const Eigen::Index d = summands.front().points.rows();
     offset_ = Eigen::VectorXd::Zero(d);
-    Eigen::MatrixXd directions(d, 0);
     std::vector<Eigen::MatrixXd> centred(L_);
+    Eigen::Index columns = 0;
     for (int i = 0; i < L_; ++i) {
       const Eigen::VectorXd centroid = summands[i].points.rowwise().mean();
       offset_ += centroid;
       centred[i] = summands[i].points.colwise() - centroid;
-      directions.conservativeResize(d, directions.cols() + centred[i].cols());
-      directions.rightCols(centred[i].cols()) = centred[i];
+      columns += centred[i].cols();
       leg_facets_.push_back(summands[i].facets);
     }
-    const SpanBasis hull = Span(directions, static_cast<int>(d));
-    k_ = hull.rank;
-    basis_ = hull.Q.leftCols(k_);
-    complement_ = hull.Q.rightCols(d - k_);
-    to_top_ = to_top.size() == 0 ? basis_ : Eigen::MatrixXd(to_top * basis_);
+    if (to_top.size() == 0) {
+      Eigen::MatrixXd directions(d, columns);
+      for (int i = 0, first = 0; i < L_; first += static_cast<int>(centred[i].cols()), ++i) {
+        directions.middleCols(first, centred[i].cols()) = centred[i];
+      }
+      const SpanBasis hull = Span(directions, static_cast<int>(d));
+      k_ = hull.rank;
+      basis_ = hull.Q.leftCols(k_);
+      complement_ = hull.Q.rightCols(d - k_);
+      to_top_ = basis_;
+    } else {
+      // A sub-walk's summands are given in their facet's own coordinates,
+      // which they span.
+      k_ = static_cast<int>(d);
+      basis_ = Eigen::MatrixXd::Identity(d, d);
+      complement_.resize(d, 0);
+      to_top_ = to_top;
+    }
     for (int i = 0; i < L_; ++i) {
       W_.push_back(Points6::Zero(6, centred[i].cols()));
       W_[i].topRows(k_) = basis_.transpose() * centred[i];
