@@ -27,6 +27,10 @@ using Mask = std::uint64_t;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 /** Summand points in those coordinates, one column each. */
 using Points6 = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+/** A walk's bases and points, at most 6 × 6 and stored inline: the walk and
+ * its sub-walks make products of them by the hundred thousand. */
+using Basis6 = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+using Point6 = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
 
 /** A face of the sum: one vertex set per summand. */
 struct FaceKey {
@@ -253,7 +257,7 @@ class FacetWalk {
    * `to_top` maps the summands' ambient coordinates to the top walk's (both
    * empty: this is the top walk). */
   explicit FacetWalk(const std::vector<PointSummand>& summands, std::shared_ptr<FaceMemo> memo = nullptr,
-                     std::vector<std::vector<int>> global = {}, const Eigen::MatrixXd& to_top = {}, int depth = 0)
+                     std::vector<std::vector<int>> global = {}, const Basis6& to_top = {}, int depth = 0)
       : tables_(TablesAt(depth)),
         depth_(depth),
         memo_(memo ? std::move(memo) : std::make_shared<FaceMemo>()),
@@ -266,11 +270,11 @@ class FacetWalk {
       }
     }
     const Eigen::Index d = summands.front().points.rows();
-    offset_ = Eigen::VectorXd::Zero(d);
+    offset_ = Point6::Zero(d);
     std::vector<Eigen::MatrixXd> centred(L_);
     Eigen::Index columns = 0;
     for (int i = 0; i < L_; ++i) {
-      const Eigen::VectorXd centroid = summands[i].points.rowwise().mean();
+      const Point6 centroid = summands[i].points.rowwise().mean();
       offset_ += centroid;
       centred[i] = summands[i].points.colwise() - centroid;
       columns += centred[i].cols();
@@ -290,7 +294,7 @@ class FacetWalk {
       // A sub-walk's summands are given in their facet's own coordinates,
       // which they span.
       k_ = static_cast<int>(d);
-      basis_ = Eigen::MatrixXd::Identity(d, d);
+      basis_ = Basis6::Identity(d, d);
       complement_.resize(d, 0);
       to_top_ = to_top;
     }
@@ -310,13 +314,13 @@ class FacetWalk {
   const std::string& message() const { return message_; }
   /** The linear hull's basis (d × k), its complement (d × (d − k)) and the
    * offset: the sum lies in offset + span(basis). */
-  const Eigen::MatrixXd& basis() const { return basis_; }
-  const Eigen::MatrixXd& complement() const { return complement_; }
-  const Eigen::VectorXd& offset() const { return offset_; }
+  const Basis6& basis() const { return basis_; }
+  const Basis6& complement() const { return complement_; }
+  const Point6& offset() const { return offset_; }
   /** Facet f: its face, unit normal in the ambient space and support value
    * (relative to the offset). */
   const FaceKey& face(int f) const { return tables_.faces.key(f); }
-  Eigen::VectorXd AmbientNormal(int f) const { return basis_ * tables_.normals[f].head(k_); }
+  Point6 AmbientNormal(int f) const { return basis_ * tables_.normals[f].head(k_); }
   double value(int f) const { return tables_.values[f]; }
 
   /** Finds every facet; false (with message()) on a numerical failure. */
@@ -585,9 +589,9 @@ class FacetWalk {
     int dims = 0;
     for (int i = 0; i < L_; ++i) faces[i] = &Face(i, S.masks[i]), dims += faces[i]->dim;
     if (dims != k_ - 1) {
-      std::vector<Ridge> all;
-      if (!DegenerateRidges(S, u, all)) return false;
-      for (Ridge& ridge : all) {
+      degenerate_.clear();
+      if (!DegenerateRidges(S, u, degenerate_)) return false;
+      for (Ridge& ridge : degenerate_) {
         if (!Crossed(f, ridge.face)) ridges.push_back(std::move(ridge));
       }
       return true;
@@ -653,7 +657,7 @@ class FacetWalk {
     SpanCounter span(k_, kRelativeRankTolerance);
     AddDirections(S, span);
     ACTPOLY_DEMAND(span.rank() == k_ - 1);
-    Eigen::MatrixXd B(6, k_ - 1);
+    Basis6 B(6, k_ - 1);
     for (int q = 0; q < k_ - 1; ++q) B.col(q) = Vector(span, q, k_);
     facet_basis_ = B;
     members.assign(L_, {});
@@ -749,20 +753,24 @@ class FacetWalk {
     SpanCounter span(k_, kRelativeRankTolerance);
     AddDirections(S, span);
     ACTPOLY_DEMAND(span.rank() == k_ - 1);
-    std::vector<Vec6> normals;
+    // Scratch kept by the thread: this runs for tens of thousands of facets
+    // and calls nothing that comes back here.
+    thread_local std::vector<Vec6> normals;
+    thread_local std::vector<Eigen::Vector2d> points, edge_normals;
+    normals.clear();
     if (k_ == 2) {
       normals = {Vector(span, 0, k_), -Vector(span, 0, k_)};
     } else {
       const Vec6 e1 = Vector(span, 0, k_), e2 = Vector(span, 1, k_);
       for (int i = 0; i < L_; ++i) {
         if (std::popcount(S.masks[i]) < 2) continue;
-        std::vector<Eigen::Vector2d> points;
+        points.clear();
         for (Mask m = S.masks[i]; m; m &= m - 1) {
           const auto w = W_[i].col(std::countr_zero(m));
           points.emplace_back(w.dot(e1), w.dot(e2));
         }
-        for (const Eigen::Vector2d& n : ConvexHullEdgeNormals(points, tol_[i]))
-          normals.push_back(n.x() * e1 + n.y() * e2);
+        ConvexHullEdgeNormals(points, tol_[i], edge_normals);
+        for (const Eigen::Vector2d& n : edge_normals) normals.push_back(n.x() * e1 + n.y() * e2);
       }
     }
     for (const Vec6& r : normals) {
@@ -781,9 +789,10 @@ class FacetWalk {
   }
 
   /** The outward unit normals of the edges of the convex hull of `points`
-   * (a segment has two opposite ones), by Andrew's monotone chain; points
-   * within tol of an edge are on it. */
-  static std::vector<Eigen::Vector2d> ConvexHullEdgeNormals(std::vector<Eigen::Vector2d> points, double tol) {
+   * (a segment has two opposite ones) to `normals`, by Andrew's monotone
+   * chain; points within tol of an edge are on it. Sorts `points`. */
+  static void ConvexHullEdgeNormals(std::vector<Eigen::Vector2d>& points, double tol,
+                                    std::vector<Eigen::Vector2d>& normals) {
     std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
       return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
     });
@@ -791,7 +800,8 @@ class FacetWalk {
       const Eigen::Vector2d oa = a - o, ob = b - o;
       return (oa.x() * ob.y() - oa.y() * ob.x()) / std::max(oa.norm(), 1e-300);  // distance of b from line oa
     };
-    std::vector<Eigen::Vector2d> hull(2 * points.size());
+    thread_local std::vector<Eigen::Vector2d> hull;
+    hull.resize(2 * points.size());
     size_t h = 0;
     for (size_t i = 0; i < points.size(); ++i) {
       while (h >= 2 && turn(hull[h - 2], hull[h - 1], points[i]) <= tol) --h;
@@ -802,12 +812,11 @@ class FacetWalk {
       hull[h++] = points[i];
     }
     hull.resize(h > 1 ? h - 1 : h);  // the last point repeats the first
-    std::vector<Eigen::Vector2d> normals;
+    normals.clear();
     for (size_t i = 0; i < hull.size() && hull.size() >= 2; ++i) {
       const Eigen::Vector2d edge = hull[(i + 1) % hull.size()] - hull[i];
       if (edge.norm() > tol) normals.emplace_back(Eigen::Vector2d(edge.y(), -edge.x()).normalized());
     }
-    return normals;
   }
 
   /** Every sum of one member of each S_i. */
@@ -880,13 +889,14 @@ class FacetWalk {
   std::vector<double> tol_;
   std::vector<std::vector<Mask>> leg_facets_;
   std::vector<std::vector<Mask>> adjacent_;
-  Eigen::MatrixXd basis_, complement_, facet_basis_;
-  Eigen::MatrixXd to_top_;  // this walk's coordinates to the top walk's ambient ones
-  Eigen::VectorXd offset_;
+  Basis6 basis_, complement_, facet_basis_;
+  Basis6 to_top_;  // this walk's coordinates to the top walk's ambient ones
+  Point6 offset_;
   /** Each summand's faces met so far, numbered; a deque keeps references to
    * them valid while more are added. */
   std::vector<InternTable<Mask, MaskHash>> leg_face_ids_;
   std::vector<std::deque<LegFace>> leg_faces_;
+  std::vector<Ridge> degenerate_;  // RidgesToCross's scratch: a degenerate facet's ridges
   std::string message_;
   std::shared_ptr<FaceMemo> memo_;
   std::vector<std::vector<int>> global_;
