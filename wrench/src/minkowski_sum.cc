@@ -25,8 +25,8 @@ using Mask = std::uint64_t;
 /** A vector of a walk's linear hull (k ≤ 6), zero-padded to 6 entries so
  * that every product is fixed-size. */
 using Vec6 = Eigen::Matrix<double, 6, 1>;
-/** Summand points in those coordinates, one column each. */
-using Points6 = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+/** Summand points in those coordinates, one column each, stored inline. */
+using Points6 = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxSummandVertices>;
 /** A walk's bases and points, at most 6 × 6 and stored inline: the walk and
  * its sub-walks make products of them by the hundred thousand. */
 using Basis6 = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
@@ -131,9 +131,32 @@ class InternTable {
   int shift_ = 64;
 };
 
+/** A summand of a walk: its points (columns, in the walk's ambient space)
+ * and its facets as sets of those points. */
+struct PointSummand {
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, kMaxSummandVertices> points;
+  std::vector<Mask> facets;
+};
+
+/** What is known about a face of one summand: its dimension, points
+ * whose differences span it (span[0] and span[1..dim]), and its facets. */
+struct LegFace {
+  int dim = 0;
+  std::array<int, 4> span{};
+  bool facets_known = false;
+  std::vector<Mask> facets;
+};
+
+/** A facet of a facet, with its outward normal r inside the facet. */
+struct Ridge {
+  FaceKey face;
+  Vec6 normal;
+};
+
 /** What a walk collects: its facets (face, normal, support value) and, per
  * facet, the ridges already crossed into it from a facet walked before it
- * (a list threaded through `crossings`). */
+ * (a list threaded through `crossings`); and its summands' state and its
+ * scratch, which keep their memory from walk to walk. */
 struct WalkTables {
   struct Crossing {
     FaceKey ridge;
@@ -144,6 +167,18 @@ struct WalkTables {
   std::vector<double> values;
   std::vector<int> first_crossing;
   std::vector<Crossing> crossings;
+  // Per summand (every walk has the top walk's number of summands).
+  std::vector<Points6> W;
+  std::vector<double> tol;
+  std::vector<std::vector<Mask>> leg_facets, adjacent;
+  std::vector<InternTable<Mask, MaskHash>> leg_face_ids;
+  std::vector<std::deque<LegFace>> leg_faces;  // a deque: references stay valid as faces are added
+  std::vector<std::vector<int>> global;
+  // Scratch: the ridges to cross from a facet, a degenerate facet's ridges,
+  // and a sub-walk's summands, their members and their global numbers.
+  std::vector<Ridge> ridges, degenerate;
+  std::vector<PointSummand> sub_summands;
+  std::vector<std::vector<int>> sub_members, sub_global;
 };
 
 /** The tables of this thread's walks, one per nesting depth (a walk's
@@ -227,13 +262,6 @@ SpanBasis Span(const Eigen::MatrixXd& D, int ambient) {
   return {static_cast<int>(qr.rank()), qr.householderQ()};
 }
 
-/** A summand of a walk: its points (columns, in the walk's ambient space)
- * and its facets as sets of those points. */
-struct PointSummand {
-  Eigen::MatrixXd points;
-  std::vector<Mask> facets;
-};
-
 /**
  * The facet-to-facet walk over Σ_i Q_i, the Q_i given by their points in an
  * ambient Rᵈ (d ≤ 6). Works in the k-dimensional linear hull of the sum's
@@ -254,36 +282,39 @@ class FacetWalk {
   using FaceMemo = std::unordered_map<FaceKey, std::vector<KnownRidge>, FaceKeyHash>;
 
   /** `global` numbers each summand's points as the top walk does, and
-   * `to_top` maps the summands' ambient coordinates to the top walk's (both
-   * empty: this is the top walk). */
+   * `to_top` maps the summands' ambient coordinates to the top walk's (null
+   * and empty: this is the top walk). */
   explicit FacetWalk(const std::vector<PointSummand>& summands, std::shared_ptr<FaceMemo> memo = nullptr,
-                     std::vector<std::vector<int>> global = {}, const Basis6& to_top = {}, int depth = 0)
-      : tables_(TablesAt(depth)),
-        depth_(depth),
-        memo_(memo ? std::move(memo) : std::make_shared<FaceMemo>()),
-        global_(std::move(global)) {
+                     const std::vector<std::vector<int>>* global = nullptr, const Basis6& to_top = {}, int depth = 0)
+      : tables_(TablesAt(depth)), depth_(depth), memo_(memo ? std::move(memo) : std::make_shared<FaceMemo>()) {
     L_ = static_cast<int>(summands.size());
-    if (global_.empty()) {
-      for (const PointSummand& summand : summands) {
-        global_.emplace_back(summand.points.cols());
-        std::iota(global_.back().begin(), global_.back().end(), 0);
-      }
-    }
+    for (auto* state : {&leg_facets_, &adjacent_}) state->resize(L_);
+    W_.resize(L_);
+    tol_.resize(L_);
+    leg_face_ids_.resize(L_);
+    leg_faces_.resize(L_);
+    global_.resize(L_);
     const Eigen::Index d = summands.front().points.rows();
     offset_ = Point6::Zero(d);
-    std::vector<Eigen::MatrixXd> centred(L_);
+    std::array<Point6, kMaxSummands> centroids;
     Eigen::Index columns = 0;
     for (int i = 0; i < L_; ++i) {
-      const Point6 centroid = summands[i].points.rowwise().mean();
-      offset_ += centroid;
-      centred[i] = summands[i].points.colwise() - centroid;
-      columns += centred[i].cols();
-      leg_facets_.push_back(summands[i].facets);
+      const Eigen::Index n = summands[i].points.cols();
+      if (global) {
+        global_[i] = (*global)[i];
+      } else {
+        global_[i].resize(n);
+        std::iota(global_[i].begin(), global_[i].end(), 0);
+      }
+      centroids[i] = summands[i].points.rowwise().mean();
+      offset_ += centroids[i];
+      columns += n;
+      leg_facets_[i] = summands[i].facets;
     }
     if (to_top.size() == 0) {
       Eigen::MatrixXd directions(d, columns);
-      for (int i = 0, first = 0; i < L_; first += static_cast<int>(centred[i].cols()), ++i) {
-        directions.middleCols(first, centred[i].cols()) = centred[i];
+      for (int i = 0, first = 0; i < L_; first += static_cast<int>(summands[i].points.cols()), ++i) {
+        directions.middleCols(first, summands[i].points.cols()) = summands[i].points.colwise() - centroids[i];
       }
       const SpanBasis hull = Span(directions, static_cast<int>(d));
       k_ = hull.rank;
@@ -299,14 +330,14 @@ class FacetWalk {
       to_top_ = to_top;
     }
     for (int i = 0; i < L_; ++i) {
-      W_.push_back(Points6::Zero(6, centred[i].cols()));
-      W_[i].topRows(k_) = basis_.transpose() * centred[i];
+      const int n = static_cast<int>(summands[i].points.cols());
+      W_[i].setZero(6, n);
+      W_[i].topRows(k_) = basis_.transpose() * (summands[i].points.colwise() - centroids[i]);
       const double extent = W_[i].colwise().norm().maxCoeff();
-      tol_.push_back(kRelativeIncidenceTolerance * std::max(extent, 1e-300));
+      tol_[i] = kRelativeIncidenceTolerance * std::max(extent, 1e-300);
+      leg_face_ids_[i].Clear();
+      Adjacency(leg_facets_[i], n, adjacent_[i]);
     }
-    leg_face_ids_.resize(L_);
-    leg_faces_.resize(L_);
-    for (int i = 0; i < L_; ++i) adjacent_.push_back(Adjacency(leg_facets_[i], static_cast<int>(W_[i].cols())));
   }
 
   int dimension() const { return k_; }
@@ -335,7 +366,7 @@ class FacetWalk {
     if (!LiftToFacet(u) || AddFacet(u, Support(u)) < 0) return Fail("could not reach a first facet");
     // Facets are walked in the order they are found. Each ridge joins two
     // facets and is crossed once, from the first of them to be walked.
-    std::vector<Ridge> ridges;
+    std::vector<Ridge>& ridges = tables_.ridges;
     for (int f = 0; f < num_facets(); ++f) {
       const Vec6 normal = tables_.normals[f];
       const FaceKey face = tables_.faces.key(f);
@@ -366,8 +397,8 @@ class FacetWalk {
       keys = MemberKeys(S);
       return true;
     }
-    std::vector<std::vector<int>> members;
-    FacetWalk sub = SubWalk(S, members);
+    const std::vector<std::vector<int>>& members = tables_.sub_members;
+    FacetWalk sub = SubWalk(S);
     if (!sub.Walk()) return Fail(sub.message());
     std::vector<VertexKey> sub_keys;
     if (!sub.AllVertexKeys(sub_keys)) return Fail(sub.message());
@@ -399,26 +430,11 @@ class FacetWalk {
   }
 
  private:
-  /** A facet of a facet, with its outward normal r inside the facet. */
-  struct Ridge {
-    FaceKey face;
-    Vec6 normal;
-  };
-
-  /** What is known about a face of one summand: its dimension, points
-   * whose differences span it (span[0] and span[1..dim]), and its facets. */
-  struct LegFace {
-    int dim = 0;
-    std::array<int, 4> span{};
-    bool facets_known = false;
-    std::vector<Mask> facets;
-  };
-
-  /** Vertex v's neighbours in the summand's edge graph: w is one iff the
-   * facets containing both meet in exactly {v, w}. */
-  static std::vector<Mask> Adjacency(const std::vector<Mask>& facets, int n) {
+  /** adjacent[v] = vertex v's neighbours in the summand's edge graph: w is
+   * one iff the facets containing both meet in exactly {v, w}. */
+  static void Adjacency(const std::vector<Mask>& facets, int n, std::vector<Mask>& adjacent) {
     const Mask all = n == 64 ? ~Mask{0} : (Mask{1} << n) - 1;
-    std::vector<Mask> adjacent(n, 0);
+    adjacent.assign(n, 0);
     for (int v = 0; v < n; ++v) {
       for (int w = v + 1; w < n; ++w) {
         const Mask pair = (Mask{1} << v) | (Mask{1} << w);
@@ -429,7 +445,6 @@ class FacetWalk {
         if (common == pair) adjacent[v] |= Mask{1} << w, adjacent[w] |= Mask{1} << v;
       }
     }
-    return adjacent;
   }
 
   bool Fail(const std::string& why) {
@@ -447,9 +462,13 @@ class FacetWalk {
 
   LegFace& Face(int i, Mask m) {
     const auto [id, inserted] = leg_face_ids_[i].Insert(m);
-    if (inserted) leg_faces_[i].emplace_back();
+    if (inserted && static_cast<size_t>(id) == leg_faces_[i].size()) leg_faces_[i].emplace_back();
     LegFace& face = leg_faces_[i][id];
     if (inserted) {
+      // A new face, in a slot an earlier walk may have used.
+      face.dim = 0;
+      face.facets_known = false;
+      face.facets.clear();
       face.span[0] = std::countr_zero(m);
       SpanCounter span(k_, kRelativeRankTolerance);
       for (Mask rest = m & (m - 1); rest && face.dim < 3; rest &= rest - 1) {
@@ -589,9 +608,10 @@ class FacetWalk {
     int dims = 0;
     for (int i = 0; i < L_; ++i) faces[i] = &Face(i, S.masks[i]), dims += faces[i]->dim;
     if (dims != k_ - 1) {
-      degenerate_.clear();
-      if (!DegenerateRidges(S, u, degenerate_)) return false;
-      for (Ridge& ridge : degenerate_) {
+      std::vector<Ridge>& all = tables_.degenerate;
+      all.clear();
+      if (!DegenerateRidges(S, u, all)) return false;
+      for (Ridge& ridge : all) {
         if (!Crossed(f, ridge.face)) ridges.push_back(std::move(ridge));
       }
       return true;
@@ -652,17 +672,22 @@ class FacetWalk {
   }
 
   /** The faces S_i of a facet as the summands of a walk in the facet's own
-   * (k − 1)-dimensional coordinates; members[i] lists S_i's points. */
-  std::vector<PointSummand> FaceSummands(const FaceKey& S, std::vector<std::vector<int>>& members) {
+   * (k − 1)-dimensional coordinates, to tables_.sub_summands, with
+   * tables_.sub_members[i] listing S_i's points. */
+  void FaceSummands(const FaceKey& S) {
     SpanCounter span(k_, kRelativeRankTolerance);
     AddDirections(S, span);
     ACTPOLY_DEMAND(span.rank() == k_ - 1);
     Basis6 B(6, k_ - 1);
     for (int q = 0; q < k_ - 1; ++q) B.col(q) = Vector(span, q, k_);
     facet_basis_ = B;
-    members.assign(L_, {});
-    std::vector<PointSummand> summands(L_);
+    std::vector<std::vector<int>>& members = tables_.sub_members;
+    std::vector<PointSummand>& summands = tables_.sub_summands;
+    members.resize(L_);
+    summands.resize(L_);
     for (int i = 0; i < L_; ++i) {
+      members[i].clear();
+      summands[i].facets.clear();
       std::array<int, kMaxSummandVertices> position{};
       for (Mask m = S.masks[i]; m; m &= m - 1) {
         position[std::countr_zero(m)] = static_cast<int>(members[i].size());
@@ -678,7 +703,6 @@ class FacetWalk {
         summands[i].facets.push_back(local);
       }
     }
-    return summands;
   }
 
   /** Ridges of a facet whose summand faces are not independent: the facets
@@ -694,8 +718,8 @@ class FacetWalk {
       }
       return true;
     }
-    std::vector<std::vector<int>> members;
-    FacetWalk sub = SubWalk(S, members);
+    const std::vector<std::vector<int>>& members = tables_.sub_members;
+    FacetWalk sub = SubWalk(S);
     if (!sub.Walk()) return Fail("in a degenerate facet: " + sub.message());
     std::vector<KnownRidge> known;
     for (int f = 0; f < sub.num_facets(); ++f) {
@@ -717,14 +741,17 @@ class FacetWalk {
     return true;
   }
 
-  /** The walk over the faces S_i of facet S, sharing the memo. */
-  FacetWalk SubWalk(const FaceKey& S, std::vector<std::vector<int>>& members) {
-    std::vector<PointSummand> summands = FaceSummands(S, members);
-    std::vector<std::vector<int>> global(L_);
+  /** The walk over the faces S_i of facet S, sharing the memo; its
+   * summands' members are in tables_.sub_members. */
+  FacetWalk SubWalk(const FaceKey& S) {
+    FaceSummands(S);
+    std::vector<std::vector<int>>& global = tables_.sub_global;
+    global.resize(L_);
     for (int i = 0; i < L_; ++i) {
-      for (int local : members[i]) global[i].push_back(global_[i][local]);
+      global[i].clear();
+      for (int local : tables_.sub_members[i]) global[i].push_back(global_[i][local]);
     }
-    return FacetWalk(summands, memo_, std::move(global), to_top_ * facet_basis_.topRows(k_), depth_ + 1);
+    return FacetWalk(tables_.sub_summands, memo_, &global, to_top_ * facet_basis_.topRows(k_), depth_ + 1);
   }
 
   FaceKey ToGlobal(const FaceKey& S) const {
@@ -885,21 +912,20 @@ class FacetWalk {
   WalkTables& tables_;
   int depth_;
   int L_ = 0, k_ = 0;
-  std::vector<Points6> W_;
-  std::vector<double> tol_;
-  std::vector<std::vector<Mask>> leg_facets_;
-  std::vector<std::vector<Mask>> adjacent_;
+  // The summands' state, in the tables of this depth (see WalkTables).
+  std::vector<Points6>& W_ = tables_.W;
+  std::vector<double>& tol_ = tables_.tol;
+  std::vector<std::vector<Mask>>& leg_facets_ = tables_.leg_facets;
+  std::vector<std::vector<Mask>>& adjacent_ = tables_.adjacent;
+  /** Each summand's faces met so far, numbered. */
+  std::vector<InternTable<Mask, MaskHash>>& leg_face_ids_ = tables_.leg_face_ids;
+  std::vector<std::deque<LegFace>>& leg_faces_ = tables_.leg_faces;
+  std::vector<std::vector<int>>& global_ = tables_.global;
   Basis6 basis_, complement_, facet_basis_;
   Basis6 to_top_;  // this walk's coordinates to the top walk's ambient ones
   Point6 offset_;
-  /** Each summand's faces met so far, numbered; a deque keeps references to
-   * them valid while more are added. */
-  std::vector<InternTable<Mask, MaskHash>> leg_face_ids_;
-  std::vector<std::deque<LegFace>> leg_faces_;
-  std::vector<Ridge> degenerate_;  // RidgesToCross's scratch: a degenerate facet's ridges
   std::string message_;
   std::shared_ptr<FaceMemo> memo_;
-  std::vector<std::vector<int>> global_;
 };
 
 }  // namespace
