@@ -17,6 +17,7 @@ namespace {
 constexpr int kKMeansPasses = 10;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kFloatRange = 1e30;  // ‖y‖ up to which the group bounds are evaluated in float
+
 // Unit cluster centres of the unit rows of A by k-means on directions:
 // farthest-point seeding from row 0, then assign-to-the-nearest (largest
 // dot product) and re-centre passes. Returns each row's cluster.
@@ -46,7 +47,8 @@ std::vector<int> ClusterRows(const Eigen::MatrixXd& A, int clusters) {
 
 // The kernels below are compiled for AVX2 as well as for the baseline on
 // x86-64, and the loader picks one for the machine; elsewhere for the
-// baseline only.
+// baseline only. The AVX2 clone enables no FMA: both clones perform the same
+// IEEE operations lane by lane and give the same bits.
 #if defined(__x86_64__) && defined(__GNUC__)
 #define ACTPOLY_CLONES __attribute__((target_clones("avx2", "default")))
 #else
