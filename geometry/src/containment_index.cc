@@ -194,7 +194,10 @@ ContainmentIndex::ContainmentIndex(const HPolytope& P, const Eigen::Ref<const Ei
   whiten_scale_ = lower.cwiseAbs().maxCoeff();
   // The rows in y: aⱼᵀx − bⱼ = nⱼ(ûⱼᵀy + βⱼ) with ûⱼ = L⁻¹aⱼ/nⱼ, nⱼ = ‖L⁻¹aⱼ‖
   // (> 0: an H-rep has no zero rows) and βⱼ = −(bⱼ − aⱼᵀc)/nⱼ.
-  Eigen::MatrixXd units = lower.triangularView<Eigen::Lower>().solve(P.A().transpose()).transpose();
+  // (Eigen's triangular solve reads a null pointer for no right-hand side.)
+  Eigen::MatrixXd units =
+      m > 0 ? Eigen::MatrixXd(lower.triangularView<Eigen::Lower>().solve(P.A().transpose()).transpose())
+            : Eigen::MatrixXd(0, dimension);
   const Eigen::VectorXd lengths = units.rowwise().norm();
   units = lengths.cwiseInverse().asDiagonal() * units;
   const Eigen::VectorXd offsets = -room.cwiseQuotient(lengths);
