@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "actpoly/geometry/internal/clones.h"
 #include "actpoly/geometry/internal/validation.h"
 
 namespace actpoly {
@@ -44,16 +45,6 @@ std::vector<int> ClusterRows(const Eigen::MatrixXd& A, int clusters) {
   }
   return label;
 }
-
-// The kernels below are compiled for AVX2 as well as for the baseline on
-// x86-64, and the loader picks one for the machine; elsewhere for the
-// baseline only. The AVX2 clone enables no FMA: both clones perform the same
-// IEEE operations lane by lane and give the same bits.
-#if defined(__x86_64__) && defined(__GNUC__)
-#define ACTPOLY_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define ACTPOLY_CLONES
-#endif
 
 // 32 bytes of Scalar: GCC and Clang lower arithmetic on this type to the
 // widest registers the function it is inlined into is compiled for (two SSE2

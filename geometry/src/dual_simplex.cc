@@ -1,12 +1,14 @@
 #include "actpoly/geometry/dual_simplex.h"
 
-#include <Eigen/LU>
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "actpoly/geometry/internal/clones.h"
 #include "actpoly/geometry/internal/validation.h"
 
 namespace actpoly {
@@ -15,6 +17,7 @@ namespace {
 // Pivots smaller than this fraction of the largest candidate entry are not
 // taken: they would make A_B nearly singular.
 constexpr double kRelativePivotTolerance = 1e-9;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 Eigen::VectorXd InverseRowNorms(const Eigen::MatrixXd& M) {
   Eigen::VectorXd inverse(M.rows());
@@ -33,10 +36,91 @@ double MaxAbs(const Eigen::Ref<const Eigen::VectorXd>& v) {
   return largest;
 }
 
+// condition ? a : b by bit masks, without a branch. GCC compiles such a
+// ternary on doubles to a branch (it does not evaluate a floating-point
+// operation the source makes conditional: it might trap), and in the ratio
+// test below the condition is unpredictable.
+double Select(bool condition, double a, double b) {
+  const std::uint64_t mask = std::uint64_t{0} - static_cast<std::uint64_t>(condition);
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & mask) | (std::bit_cast<std::uint64_t>(b) & ~mask));
+}
+
+// y ← y − a·x over n entries: the column operation of every update below.
+ACTPOLY_CLONES void SubtractMultiple(double* y, const double* x, double a, Eigen::Index n) {
+  for (Eigen::Index k = 0; k < n; ++k) y[k] -= a * x[k];
+}
+
+// W⁻¹ by Gauss–Jordan elimination on columns, which are contiguous: at step
+// k the column with the largest |W(k, j)|, j ≥ k, is swapped into place and
+// scaled so that W(k, k) = 1, and its multiples clear row k in the other
+// columns; the same column operations take I to W⁻¹. W is overwritten.
+// False when W is singular (a zero pivot) or the inverse is not finite.
+bool InvertByColumns(Eigen::MatrixXd& W, Eigen::MatrixXd& inverse) {
+  const Eigen::Index n = W.rows();
+  inverse.setIdentity(n, n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Eigen::Index best = k;
+    for (Eigen::Index j = k + 1; j < n; ++j) {
+      if (std::abs(W(k, j)) > std::abs(W(k, best))) best = j;
+    }
+    if (!(std::abs(W(k, best)) > 0.0)) return false;
+    if (best != k) {
+      W.col(k).swap(W.col(best));
+      inverse.col(k).swap(inverse.col(best));
+    }
+    // Rows above k of W's column k are zero already: W's columns are
+    // updated from row k on.
+    const double scale = 1.0 / W(k, k);
+    double* w_k = W.col(k).data();
+    double* inverse_k = inverse.col(k).data();
+    for (Eigen::Index i = k; i < n; ++i) w_k[i] *= scale;
+    for (Eigen::Index i = 0; i < n; ++i) inverse_k[i] *= scale;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double factor = W(k, j);
+      if (j == k || factor == 0.0) continue;
+      SubtractMultiple(W.col(j).data() + k, w_k + k, factor, n - k);
+      SubtractMultiple(inverse.col(j).data(), inverse_k, factor, n);
+    }
+  }
+  return inverse.allFinite();
+}
+
 }  // namespace
 
+DualSimplex::SparseRows::SparseRows(const Eigen::MatrixXd& M)
+    : rows(static_cast<int>(M.rows())),
+      width(M.rows() > 0 ? static_cast<int>((M.array() != 0.0).rowwise().count().maxCoeff()) : 0),
+      column(static_cast<std::size_t>(rows) * static_cast<std::size_t>(width), 0),
+      value(column.size(), 0.0) {
+  for (int i = 0; i < rows; ++i) {
+    std::size_t entry = static_cast<std::size_t>(i) * static_cast<std::size_t>(width);
+    for (Eigen::Index j = 0; j < M.cols(); ++j) {
+      if (M(i, j) == 0.0) continue;
+      column[entry] = static_cast<int>(j);
+      value[entry++] = M(i, j);
+    }
+  }
+}
+
+double DualSimplex::SparseRows::Dot(int i, const Eigen::VectorXd& v) const {
+  double dot = 0.0;
+  for (int e = i * width; e < (i + 1) * width; ++e) dot += value[e] * v[column[e]];
+  return dot;
+}
+
+void DualSimplex::SparseRows::Product(const Eigen::VectorXd& v, double* out) const {
+  for (int i = 0; i < rows; ++i) out[i] = Dot(i, v);
+}
+
 DualSimplex::DualSimplex(Eigen::MatrixXd A, Eigen::MatrixXd C, Eigen::VectorXd lower, Eigen::VectorXd upper)
-    : A_(std::move(A)), C_(std::move(C)), lower_(std::move(lower)), upper_(std::move(upper)) {
+    : A_(std::move(A)),
+      C_(std::move(C)),
+      lower_(std::move(lower)),
+      upper_(std::move(upper)),
+      inv_norm_A_(InverseRowNorms(A_)),
+      inv_norm_C_(InverseRowNorms(C_)),
+      sparse_A_(A_),
+      sparse_C_(C_) {
   const Eigen::Index n = A_.cols();
   internal::CheckSize("C", C_.rows(), C_.cols(), -1, n);
   internal::CheckSize("lower", lower_.rows(), lower_.cols(), n, 1);
@@ -44,31 +128,27 @@ DualSimplex::DualSimplex(Eigen::MatrixXd A, Eigen::MatrixXd C, Eigen::VectorXd l
   internal::CheckFinite("A", A_);
   internal::CheckFinite("C", C_);
   internal::CheckOrdered("lower", lower_, "upper", upper_);
-  inv_norm_A_ = InverseRowNorms(A_);
-  row_start_.push_back(0);
-  for (Eigen::Index i = 0; i < A_.rows(); ++i) {
-    for (Eigen::Index j = 0; j < n; ++j) {
-      if (A_(i, j) == 0.0) continue;
-      column_.push_back(static_cast<int>(j));
-      value_.push_back(A_(i, j));
-    }
-    row_start_.push_back(static_cast<int>(column_.size()));
-  }
-  inv_norm_C_ = InverseRowNorms(C_);
   const Eigen::Index constraints = A_.rows() + C_.rows() + 2 * n;
-  in_basis_.assign(static_cast<std::size_t>(constraints), 0);
+  violation_offset_.assign(static_cast<std::size_t>(constraints), 0.0);
+  violation_.resize(constraints);
   dependent_.assign(static_cast<std::size_t>(C_.rows()), 0);
   b_.resize(A_.rows());
   d_.resize(C_.rows());
   rhs_B_.resize(n);
-  B_inv_.resize(n, n);
+  B_inv_T_.resize(n, n);
   lambda_.resize(n);
   x_.resize(n);
   equality_residual_.resize(C_.rows());
   alpha_.resize(n);
   ratio_.resize(n);
+  relaxed_ratio_.resize(n);
   row_.resize(n);
-  A_B_.resize(n, n);
+  A_B_T_.resize(n, n);
+}
+
+// x = A_B⁻¹ b_B: x_j is column j of A_B⁻ᵀ dotted with b_B.
+void DualSimplex::ComputeVertex() {
+  for (Eigen::Index j = 0; j < x_.size(); ++j) x_[j] = B_inv_T_.col(j).dot(rhs_B_);
 }
 
 // The right-hand side of a constraint in its orientation `sign`.
@@ -77,10 +157,14 @@ double DualSimplex::Rhs(int constraint, double sign) const {
   const int p = static_cast<int>(C_.rows());
   const int n = static_cast<int>(A_.cols());
   switch (KindOf(constraint)) {
-    case Kind::kInequality: return b_[constraint];
-    case Kind::kEquality: return sign * d_[constraint - m];
-    case Kind::kUpper: return upper_[constraint - m - p];
-    case Kind::kLower: return -lower_[constraint - m - p - n];
+    case Kind::kInequality:
+      return b_[constraint];
+    case Kind::kEquality:
+      return sign * d_[constraint - m];
+    case Kind::kUpper:
+      return upper_[constraint - m - p];
+    case Kind::kLower:
+      return -lower_[constraint - m - p - n];
   }
   return 0.0;
 }
@@ -103,55 +187,71 @@ void DualSimplex::ColdBasis(const Eigen::Ref<const Eigen::VectorXd>& c) {
   const int n = static_cast<int>(A_.cols());
   basis_.assign(static_cast<std::size_t>(n), -1);
   sign_.assign(static_cast<std::size_t>(n), 1.0);
-  std::fill(in_basis_.begin(), in_basis_.end(), 0);
-  B_inv_.setZero();
+  lambda_floor_.assign(static_cast<std::size_t>(n), 0.0);
+  std::fill(violation_offset_.begin(), violation_offset_.end(), 0.0);
+  B_inv_T_.setZero();
   for (int j = 0; j < n; ++j) {
     const bool use_upper = c[j] > 0.0 || (c[j] == 0.0 && std::isfinite(upper_[j]));
     basis_[j] = use_upper ? m + p + j : m + p + n + j;
-    in_basis_[basis_[j]] = 1;
-    B_inv_(j, j) = use_upper ? 1.0 : -1.0;
+    violation_offset_[basis_[j]] = -kInfinity;
+    B_inv_T_(j, j) = use_upper ? 1.0 : -1.0;
     lambda_[j] = std::abs(c[j]);
   }
   pivots_since_refactor_ = 0;
 }
 
-// A_B⁻¹ from scratch; false when A_B has become singular.
+// A_B⁻ᵀ from scratch (the inverse of A_Bᵀ, whose columns are the basic
+// rows); false when A_B has become singular.
 bool DualSimplex::Refactor() {
   const int m = static_cast<int>(A_.rows());
   const int p = static_cast<int>(C_.rows());
   const int n = static_cast<int>(A_.cols());
-  A_B_.setZero();
+  A_B_T_.setZero();
   for (int k = 0; k < n; ++k) {
     const int r = basis_[k];
     switch (KindOf(r)) {
-      case Kind::kInequality: A_B_.row(k) = A_.row(r); break;
-      case Kind::kEquality: A_B_.row(k) = sign_[k] * C_.row(r - m); break;
-      case Kind::kUpper: A_B_(k, r - m - p) = 1.0; break;
-      case Kind::kLower: A_B_(k, r - m - p - n) = -1.0; break;
+      case Kind::kInequality:
+        A_B_T_.col(k) = A_.row(r).transpose();
+        break;
+      case Kind::kEquality:
+        A_B_T_.col(k) = sign_[k] * C_.row(r - m).transpose();
+        break;
+      case Kind::kUpper:
+        A_B_T_(r - m - p, k) = 1.0;
+        break;
+      case Kind::kLower:
+        A_B_T_(r - m - p - n, k) = -1.0;
+        break;
     }
   }
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A_B_);
-  if (!(std::abs(lu.determinant()) > 0.0)) return false;
-  B_inv_ = lu.inverse();
+  if (!InvertByColumns(A_B_T_, B_inv_T_)) return false;
   pivots_since_refactor_ = 0;
-  return B_inv_.allFinite();
+  return true;
 }
 
 // Row `entering` (oriented by `sign`, multiplier θ) replaces basic row
-// `leaving`: λ ← λ − θα, λ_leaving ← θ, and A_B⁻¹ by Sherman–Morrison (the
-// columns of A_B⁻¹ are indexed like the basis).
-void DualSimplex::Pivot(int leaving, int entering, double sign, double theta) {
+// `leaving`: λ ← λ − θα, λ_leaving ← θ; A_B⁻¹ by Sherman–Morrison, its
+// column `leaving` (row `leaving` of A_B⁻ᵀ) divided by the pivot α_leaving
+// and that column's multiple α_k subtracted from each other column k; and
+// x ← x + (b_r − a_rᵀx)·(new column `leaving`), which keeps the other basic
+// rows tight and makes row r so (a_x = a_rᵀx, oriented like b_r).
+void DualSimplex::Pivot(int leaving, int entering, double sign, double theta, double a_x) {
   lambda_ -= theta * alpha_;
   lambda_[leaving] = theta;
   const double pivot = alpha_[leaving];
-  row_ = B_inv_.col(leaving) / pivot;
-  B_inv_.noalias() -= row_ * alpha_.transpose();
-  B_inv_.col(leaving) = row_;
-  in_basis_[basis_[leaving]] = 0;
-  in_basis_[entering] = 1;
+  row_ = B_inv_T_.row(leaving).transpose() / pivot;
+  const Eigen::Index n = row_.size();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (row_[j] != 0.0) SubtractMultiple(B_inv_T_.col(j).data(), alpha_.data(), row_[j], n);
+  }
+  B_inv_T_.row(leaving) = row_.transpose();
+  rhs_B_[leaving] = Rhs(entering, sign);
+  x_ += (rhs_B_[leaving] - a_x) * row_;
+  violation_offset_[basis_[leaving]] = 0.0;
+  violation_offset_[entering] = -kInfinity;
   basis_[leaving] = entering;
   sign_[leaving] = sign;
-  rhs_B_[leaving] = Rhs(entering, sign);
+  lambda_floor_[leaving] = KindOf(entering) == Kind::kEquality ? -kInfinity : 0.0;
   ++pivots_since_refactor_;
 }
 
@@ -202,10 +302,13 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
   // Warm start when the previous basis is dual feasible for this c.
   warm_started_ = false;
   if (!basis_.empty()) {
-    lambda_.noalias() = B_inv_.transpose() * c;
+    lambda_.setZero();
+    for (int j = 0; j < n; ++j) {
+      if (c[j] != 0.0) lambda_ += c[j] * B_inv_T_.col(j);
+    }
     warm_started_ = true;
     for (int k = 0; k < n && warm_started_; ++k) {
-      if (KindOf(basis_[k]) == Kind::kEquality) continue;
+      if (lambda_floor_[k] < 0.0) continue;
       if (lambda_[k] < -optimality_tol) warm_started_ = false;
       lambda_[k] = std::max(lambda_[k], 0.0);
     }
@@ -216,6 +319,7 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
     ColdBasis(c);
   }
   for (int k = 0; k < n; ++k) rhs_B_[k] = Rhs(basis_[k], sign_[k]);
+  ComputeVertex();
 
   LinearProgramResult result;
   const int max_iterations = 50 * (m + p + n) + 100;
@@ -227,8 +331,8 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
         ColdBasis(c);
         for (int k = 0; k < n; ++k) rhs_B_[k] = Rhs(basis_[k], sign_[k]);
       }
+      ComputeVertex();
     }
-    x_.noalias() = B_inv_ * rhs_B_;
     const bool bland = degenerate_in_a_row >= kStallLimit;
 
     // The entering row. Equalities first, violated or not, so that every
@@ -237,36 +341,37 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
     int entering = -1;
     double entering_sign = 1.0;
     double worst = feasibility_tol;
-    // Basic equalities hold at x by construction; the others are checked.
-    bool equality_outside_basis = false;
-    for (int e = 0; e < p; ++e) equality_outside_basis = equality_outside_basis || !in_basis_[m + e];
-    if (equality_outside_basis) equality_residual_.noalias() = C_ * x_;
+    sparse_C_.Product(x_, equality_residual_.data());
+    equality_residual_ -= d_;
     for (int e = 0; e < p && entering < 0; ++e) {
-      if (in_basis_[m + e] || dependent_[e]) continue;
-      const double excess = equality_residual_[e] - d_[e];
+      if (IsBasic(m + e) || dependent_[e]) continue;
       entering = m + e;
-      entering_sign = excess >= 0.0 ? 1.0 : -1.0;
-      worst = std::abs(excess) * inv_norm_C_[e];
+      entering_sign = equality_residual_[e] >= 0.0 ? 1.0 : -1.0;
+      worst = std::abs(equality_residual_[e]) * inv_norm_C_[e];
     }
-    auto consider = [&](int constraint, double violation, double sign) {
-      if (violation > worst && !in_basis_[constraint] && !(bland && entering >= 0)) {
-        entering = constraint;
-        entering_sign = sign;
-        worst = violation;
-      }
-    };
     if (entering < 0) {
-      for (int i = 0; i < m; ++i) {
-        double a_x = 0.0;
-        for (int e = row_start_[i]; e < row_start_[i + 1]; ++e) a_x += value_[e] * x_[column_[e]];
-        consider(i, (a_x - b_[i]) * inv_norm_A_[i], 1.0);
+      // Every constraint's violation, in units of its norm (−∞ for the
+      // basic ones), and the largest — computed without branches, since
+      // which row wins is unpredictable.
+      double* violation = violation_.data();
+      const double* offset = violation_offset_.data();
+      for (int i = 0; i < m; ++i) violation[i] = (sparse_A_.Dot(i, x_) - b_[i]) * inv_norm_A_[i] + offset[i];
+      for (int e = 0; e < p; ++e) violation[m + e] = std::abs(equality_residual_[e]) * inv_norm_C_[e] + offset[m + e];
+      for (int j = 0; j < n; ++j) violation[m + p + j] = x_[j] - upper_[j] + offset[m + p + j];
+      for (int j = 0; j < n; ++j) violation[m + p + n + j] = lower_[j] - x_[j] + offset[m + p + n + j];
+      const int constraints = m + p + 2 * n;
+      double largest = worst;
+      if (bland) {
+        for (int i = 0; i < constraints && largest == worst; ++i) largest = violation[i] > worst ? violation[i] : worst;
+      } else {
+        for (int i = 0; i < constraints; ++i) largest = std::max(largest, violation[i]);
       }
-      for (int e = 0; e < p && equality_outside_basis; ++e) {
-        const double excess = (equality_residual_[e] - d_[e]) * inv_norm_C_[e];
-        consider(m + e, std::abs(excess), excess > 0.0 ? 1.0 : -1.0);
+      for (int i = 0; i < constraints && largest > worst && entering < 0; ++i) {
+        if (violation[i] == largest) entering = i;
       }
-      for (int j = 0; j < n; ++j) consider(m + p + j, x_[j] - upper_[j], 1.0);
-      for (int j = 0; j < n; ++j) consider(m + p + n + j, lower_[j] - x_[j], 1.0);
+      if (entering >= 0 && KindOf(entering) == Kind::kEquality)
+        entering_sign = equality_residual_[entering - m] > 0.0 ? 1.0 : -1.0;
+      worst = largest;
     }
     if (entering < 0) {
       result.status = LpStatus::kOptimal;
@@ -278,65 +383,90 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
     // α = A_B⁻ᵀ a_r: how the entering row is made of the basic ones.
     switch (KindOf(entering)) {
       case Kind::kInequality:
+      case Kind::kEquality: {
+        const SparseRows& rows = entering < m ? sparse_A_ : sparse_C_;
+        const int i = entering < m ? entering : entering - m;
         alpha_.setZero();
-        for (int e = row_start_[entering]; e < row_start_[entering + 1]; ++e) {
-          alpha_ += value_[e] * B_inv_.row(column_[e]).transpose();
+        for (int t = 0; t < rows.width; ++t) {
+          const int entry = i * rows.width + t;
+          SubtractMultiple(alpha_.data(), B_inv_T_.col(rows.column[entry]).data(), -entering_sign * rows.value[entry],
+                           n);
         }
         break;
-      case Kind::kEquality:
-        alpha_.noalias() = entering_sign * (B_inv_.transpose() * C_.row(entering - m).transpose());
+      }
+      case Kind::kUpper:
+        alpha_ = B_inv_T_.col(entering - m - p);
         break;
-      case Kind::kUpper: alpha_ = B_inv_.row(entering - m - p).transpose(); break;
-      case Kind::kLower: alpha_ = -B_inv_.row(entering - m - p - n).transpose(); break;
+      case Kind::kLower:
+        alpha_ = -B_inv_T_.col(entering - m - p - n);
+        break;
     }
 
     // Harris' ratio test over the sign-constrained basic rows; equalities,
     // once basic, stay (their multipliers are free).
     const double pivot_floor = kRelativePivotTolerance * std::max(1.0, alpha_.cwiseAbs().maxCoeff());
     // ratio_[k] = λ_k / α_k for the candidates, +∞ for the others.
+    const double harris_slack = bland ? 0.0 : optimality_tol;
+    // ratio_[k] = λ_k / α_k for the candidates, +∞ for the others, by
+    // selects the compiler vectorises; the bound is the least Harris ratio
+    // (λ_k + slack) / α_k.
     auto ratio_bound = [&] {
-      double bound = std::numeric_limits<double>::infinity();
       for (int k = 0; k < n; ++k) {
-        ratio_[k] = std::numeric_limits<double>::infinity();
-        if (alpha_[k] > pivot_floor && KindOf(basis_[k]) != Kind::kEquality) {
-          const double inverse = 1.0 / alpha_[k];
-          ratio_[k] = lambda_[k] * inverse;
-          bound = std::min(bound, ratio_[k] + (bland ? 0.0 : optimality_tol * inverse));
-        }
+        const bool candidate = (alpha_[k] > pivot_floor) & (lambda_floor_[k] == 0.0);
+        const double inverse = 1.0 / alpha_[k];
+        ratio_[k] = Select(candidate, lambda_[k] * inverse, kInfinity);
+        relaxed_ratio_[k] = Select(candidate, (lambda_[k] + harris_slack) * inverse, kInfinity);
       }
+      double bound = kInfinity;
+      for (int k = 0; k < n; ++k) bound = std::min(bound, relaxed_ratio_[k]);
       return bound;
     };
     double bound = ratio_bound();
-    if (bound == std::numeric_limits<double>::infinity() && KindOf(entering) == Kind::kEquality &&
-        worst <= feasibility_tol) {
+    if (bound == kInfinity && KindOf(entering) == Kind::kEquality && worst <= feasibility_tol) {
       // A satisfied equality may enter from either side; when neither works
       // it depends on the basic equalities and stays out.
       entering_sign = -entering_sign;
       alpha_ = -alpha_;
       bound = ratio_bound();
-      if (bound == std::numeric_limits<double>::infinity()) {
+      if (bound == kInfinity) {
         dependent_[entering - m] = 1;
         continue;
       }
     }
-    if (bound == std::numeric_limits<double>::infinity()) {
+    if (bound == kInfinity) {
       // The violated row is a combination of the basic ones, nonnegative on
       // the inequalities: no x satisfies them all.
       result.status = LpStatus::kInfeasible;
       return result;
     }
-    int leaving = -1;
+    int leaving = -1, leaving_row = std::numeric_limits<int>::max();
+    double leaving_alpha = -kInfinity;
+    const double ratio_limit = bound * (1.0 + 1e-12) + 1e-300;
     for (int k = 0; k < n; ++k) {
-      if (ratio_[k] > bound * (1.0 + 1e-12) + 1e-300) continue;
-      const bool better = leaving < 0 || (bland ? basis_[k] < basis_[leaving] : alpha_[k] > alpha_[leaving]);
-      if (better) leaving = k;
+      const bool better = (ratio_[k] <= ratio_limit) & (bland ? basis_[k] < leaving_row : alpha_[k] > leaving_alpha);
+      leaving = better ? k : leaving;
+      leaving_row = better ? basis_[k] : leaving_row;
+      leaving_alpha = Select(better, alpha_[k], leaving_alpha);
     }
     const double theta = lambda_[leaving] / alpha_[leaving];
     degenerate_in_a_row = theta > 1e-6 * optimality_tol ? 0 : degenerate_in_a_row + 1;
-    Pivot(leaving, entering, entering_sign, theta);
-    for (int k = 0; k < n; ++k) {
-      if (KindOf(basis_[k]) != Kind::kEquality) lambda_[k] = std::max(lambda_[k], 0.0);
+    double a_x;  // a_rᵀx in the entering row's orientation
+    switch (KindOf(entering)) {
+      case Kind::kInequality:
+        a_x = sparse_A_.Dot(entering, x_);
+        break;
+      case Kind::kEquality:
+        a_x = entering_sign * sparse_C_.Dot(entering - m, x_);
+        break;
+      case Kind::kUpper:
+        a_x = x_[entering - m - p];
+        break;
+      case Kind::kLower:
+        a_x = -x_[entering - m - p - n];
+        break;
     }
+    Pivot(leaving, entering, entering_sign, theta, a_x);
+    for (int k = 0; k < n; ++k) lambda_[k] = std::max(lambda_[k], lambda_floor_[k]);
   }
   result.status = LpStatus::kIterationLimit;
   basis_.clear();

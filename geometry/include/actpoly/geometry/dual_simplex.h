@@ -32,8 +32,11 @@ namespace actpoly {
  * the leaving row comes from Harris' two-pass ratio test, preferring large
  * pivots. After kStallLimit consecutive degenerate pivots both choices switch
  * to Bland's rule (smallest index) until the dual objective moves again, so
- * the method cannot cycle. A_B⁻¹ is updated by a rank-one formula and
- * refactorised every kRefactorPeriod pivots.
+ * the method cannot cycle. A_B⁻ᵀ is updated by a rank-one formula and
+ * refactorised every kRefactorPeriod pivots; x follows each pivot along the
+ * new column of A_B⁻¹ (x ← x + (b_r − a_rᵀx) A_B⁻¹e_leaving) and is
+ * recomputed from A_B⁻¹ b_B at the start of a solve and at each
+ * refactorisation.
  */
 class DualSimplex {
  public:
@@ -56,7 +59,7 @@ class DualSimplex {
                                              const Eigen::Ref<const Eigen::VectorXd>& d, double tol);
 
   int num_variables() const { return static_cast<int>(A_.cols()); }
-  int iterations() const { return iterations_; }        ///< pivots of the last solve
+  int iterations() const { return iterations_; }       ///< pivots of the last solve
   bool warm_started() const { return warm_started_; }  ///< the last solve began at the previous basis
 
   static constexpr int kStallLimit = 20;
@@ -71,37 +74,52 @@ class DualSimplex {
     return i < A_.rows() + C_.rows() + A_.cols() ? Kind::kUpper : Kind::kLower;
   }
   double Rhs(int constraint, double sign) const;
+  bool IsBasic(int constraint) const { return violation_offset_[static_cast<std::size_t>(constraint)] < 0.0; }
   bool HasColdBasis(const Eigen::Ref<const Eigen::VectorXd>& c) const;
   void ColdBasis(const Eigen::Ref<const Eigen::VectorXd>& c);
   LinearProgramResult SolveWithoutBasis(const Eigen::Ref<const Eigen::VectorXd>& c, double tol);
   bool Refactor();
-  void Pivot(int leaving, int entering, double sign, double theta);
+  void Pivot(int leaving, int entering, double sign, double theta, double a_x);
+  void ComputeVertex();
 
   Eigen::MatrixXd A_, C_;
   Eigen::VectorXd lower_, upper_;
   Eigen::VectorXd inv_norm_A_, inv_norm_C_;
-  // A's nonzeros by row (the lifted systems are block-sparse): row i's are
-  // column_/value_[row_start_[i] … row_start_[i+1]).
-  std::vector<int> row_start_, column_;
-  std::vector<double> value_;
+  // A sparse matrix by rows, every row padded with zeros to the same width
+  // (a loop per row then has one trip count: a varying one is mispredicted):
+  // row i's nonzeros are value[i·width + t] in column[i·width + t], t <
+  // width. The lifted systems are block-sparse: 4 of 13 entries per row of
+  // A, 8 per row of C.
+  struct SparseRows {
+    explicit SparseRows(const Eigen::MatrixXd& M);
+    double Dot(int i, const Eigen::VectorXd& v) const;          // row i · v
+    void Product(const Eigen::VectorXd& v, double* out) const;  // out ← M v
+    int rows, width;
+    std::vector<int> column;
+    std::vector<double> value;
+  };
+  SparseRows sparse_A_, sparse_C_;
 
   // The basis: constraint indices (inequalities 0…m−1, equalities m…m+p−1,
   // upper bounds m+p…m+p+n−1, lower bounds after them), the orientation of
   // each basic row (−1 for an equality entered from below), its right-hand
-  // side, A_B⁻¹ and the multipliers.
+  // side, A_B⁻ᵀ (stored transposed, so that column j — row j of A_B⁻¹ — is
+  // contiguous: α and λ are sums of these columns), the multipliers and the
+  // vertex.
   std::vector<int> basis_;
   std::vector<double> sign_;
-  std::vector<char> in_basis_;
-  std::vector<char> dependent_;  // rows of C that depend on the basic ones (this solve)
+  std::vector<double> lambda_floor_;      // per basic row: 0, or −∞ for an equality (its multiplier is free)
+  std::vector<double> violation_offset_;  // per constraint: −∞ when basic, else 0 (added to its violation)
+  std::vector<char> dependent_;           // rows of C that depend on the basic ones (this solve)
   Eigen::VectorXd b_, d_;
   Eigen::VectorXd rhs_B_;
-  Eigen::MatrixXd B_inv_;
-  Eigen::VectorXd lambda_;
+  Eigen::MatrixXd B_inv_T_;
+  Eigen::VectorXd lambda_, x_;
   int pivots_since_refactor_ = 0;
 
   // Scratch, sized once.
-  Eigen::VectorXd x_, equality_residual_, alpha_, ratio_, row_;
-  Eigen::MatrixXd A_B_;
+  Eigen::VectorXd equality_residual_, violation_, alpha_, ratio_, relaxed_ratio_, row_;
+  Eigen::MatrixXd A_B_T_;
 
   int iterations_ = 0;
   bool warm_started_ = false;
