@@ -45,9 +45,40 @@ double Select(bool condition, double a, double b) {
   return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & mask) | (std::bit_cast<std::uint64_t>(b) & ~mask));
 }
 
-// y ← y − a·x over n entries: the column operation of every update below.
-ACTPOLY_CLONES void SubtractMultiple(double* y, const double* x, double a, Eigen::Index n) {
-  for (Eigen::Index k = 0; k < n; ++k) y[k] -= a * x[k];
+// The column operations of the updates below, on n × n column-major
+// matrices, one call each so that their short loops run inside the clone.
+
+// M ← M − u vᵀ, skipping the columns whose v_j is zero.
+ACTPOLY_CLONES void SubtractOuterProduct(double* M, const double* u, const double* v, Eigen::Index n) {
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (v[j] == 0.0) continue;
+    double* column = M + j * n;
+    for (Eigen::Index k = 0; k < n; ++k) column[k] -= v[j] * u[k];
+  }
+}
+
+// out ← scale · Σ_t coefficient_t · M.col(column_t), t < count.
+ACTPOLY_CLONES void CombineColumns(const double* M, Eigen::Index n, const int* column, const double* coefficient,
+                                   int count, double scale, double* out) {
+  for (Eigen::Index k = 0; k < n; ++k) out[k] = 0.0;
+  for (int t = 0; t < count; ++t) {
+    const double factor = scale * coefficient[t];
+    const double* source = M + column[t] * n;
+    for (Eigen::Index k = 0; k < n; ++k) out[k] += factor * source[k];
+  }
+}
+
+// One Gauss–Jordan step: every column j ≠ k of W (from row k on; the rows
+// above are zero in column k) and of `inverse` loses W(k, j) times column k.
+ACTPOLY_CLONES void EliminateRow(double* W, double* inverse, Eigen::Index n, Eigen::Index k) {
+  const double* w_k = W + k * n;
+  const double* inverse_k = inverse + k * n;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double factor = W[j * n + k];
+    if (j == k || factor == 0.0) continue;
+    for (Eigen::Index i = k; i < n; ++i) W[j * n + i] -= factor * w_k[i];
+    for (Eigen::Index i = 0; i < n; ++i) inverse[j * n + i] -= factor * inverse_k[i];
+  }
 }
 
 // W⁻¹ by Gauss–Jordan elimination on columns, which are contiguous: at step
@@ -68,19 +99,10 @@ bool InvertByColumns(Eigen::MatrixXd& W, Eigen::MatrixXd& inverse) {
       W.col(k).swap(W.col(best));
       inverse.col(k).swap(inverse.col(best));
     }
-    // Rows above k of W's column k are zero already: W's columns are
-    // updated from row k on.
     const double scale = 1.0 / W(k, k);
-    double* w_k = W.col(k).data();
-    double* inverse_k = inverse.col(k).data();
-    for (Eigen::Index i = k; i < n; ++i) w_k[i] *= scale;
-    for (Eigen::Index i = 0; i < n; ++i) inverse_k[i] *= scale;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const double factor = W(k, j);
-      if (j == k || factor == 0.0) continue;
-      SubtractMultiple(W.col(j).data() + k, w_k + k, factor, n - k);
-      SubtractMultiple(inverse.col(j).data(), inverse_k, factor, n);
-    }
+    W.col(k).tail(n - k) *= scale;
+    inverse.col(k) *= scale;
+    EliminateRow(W.data(), inverse.data(), n, k);
   }
   return inverse.allFinite();
 }
@@ -100,12 +122,6 @@ DualSimplex::SparseRows::SparseRows(const Eigen::MatrixXd& M)
       value[entry++] = M(i, j);
     }
   }
-}
-
-double DualSimplex::SparseRows::Dot(int i, const Eigen::VectorXd& v) const {
-  double dot = 0.0;
-  for (int e = i * width; e < (i + 1) * width; ++e) dot += value[e] * v[column[e]];
-  return dot;
 }
 
 void DualSimplex::SparseRows::Product(const Eigen::VectorXd& v, double* out) const {
@@ -240,10 +256,7 @@ void DualSimplex::Pivot(int leaving, int entering, double sign, double theta, do
   lambda_[leaving] = theta;
   const double pivot = alpha_[leaving];
   row_ = B_inv_T_.row(leaving).transpose() / pivot;
-  const Eigen::Index n = row_.size();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    if (row_[j] != 0.0) SubtractMultiple(B_inv_T_.col(j).data(), alpha_.data(), row_[j], n);
-  }
+  SubtractOuterProduct(B_inv_T_.data(), alpha_.data(), row_.data(), row_.size());
   B_inv_T_.row(leaving) = row_.transpose();
   rhs_B_[leaving] = Rhs(entering, sign);
   x_ += (rhs_B_[leaving] - a_x) * row_;
@@ -386,12 +399,9 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
       case Kind::kEquality: {
         const SparseRows& rows = entering < m ? sparse_A_ : sparse_C_;
         const int i = entering < m ? entering : entering - m;
-        alpha_.setZero();
-        for (int t = 0; t < rows.width; ++t) {
-          const int entry = i * rows.width + t;
-          SubtractMultiple(alpha_.data(), B_inv_T_.col(rows.column[entry]).data(), -entering_sign * rows.value[entry],
-                           n);
-        }
+        const auto first = static_cast<std::size_t>(i) * static_cast<std::size_t>(rows.width);
+        CombineColumns(B_inv_T_.data(), n, &rows.column[first], &rows.value[first], rows.width, entering_sign,
+                       alpha_.data());
         break;
       }
       case Kind::kUpper:

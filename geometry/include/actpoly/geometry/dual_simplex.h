@@ -92,7 +92,11 @@ class DualSimplex {
   // A, 8 per row of C.
   struct SparseRows {
     explicit SparseRows(const Eigen::MatrixXd& M);
-    double Dot(int i, const Eigen::VectorXd& v) const;          // row i · v
+    double Dot(int i, const Eigen::VectorXd& v) const {  // row i · v
+      double dot = 0.0;
+      for (int e = i * width; e < (i + 1) * width; ++e) dot += value[e] * v[column[e]];
+      return dot;
+    }
     void Product(const Eigen::VectorXd& v, double* out) const;  // out ← M v
     int rows, width;
     std::vector<int> column;
