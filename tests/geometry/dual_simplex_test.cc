@@ -151,6 +151,59 @@ TEST(DualSimplexTest, AgreesWithTheGeneralSimplexOnRandomProblems) {
   EXPECT_LT(optimal, solves);
 }
 
+// One LP, block-sparse like the lifted containment systems (13 variables,
+// rows of 4 and of 8 nonzeros), over a long stream of right-hand sides with
+// the objective fixed: every solve starts from the last basis, so the
+// rank-one updates, the vertex followed along the pivots and the
+// refactorisations every kRefactorPeriod pivots accumulate over hundreds of
+// pivots. Each optimum must still match the general simplex and satisfy
+// every row.
+TEST(DualSimplexTest, StaysAccurateOverALongWarmStream) {
+  std::mt19937_64 rng(20261216);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> uniform(0.5, 2.0);
+  const int legs = 4, n = 3 * legs + 1, m = 8 * legs, p = 6;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, n), C = Eigen::MatrixXd::Zero(p, n);
+  for (int i = 0; i < m; ++i) {
+    A.block<1, 3>(i, 3 * (i / 8)) = Eigen::RowVector3d(normal(rng), normal(rng), normal(rng));
+    A(i, n - 1) = 1.0;
+  }
+  for (int leg = 0; leg < legs; ++leg) {
+    C.block<3, 3>(0, 3 * leg).setIdentity();
+    const Eigen::Vector3d r(normal(rng), normal(rng), normal(rng));
+    C.block<3, 3>(3, 3 * leg) << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  }
+  Eigen::VectorXd lower = Eigen::VectorXd::Constant(n, -5.0), upper = Eigen::VectorXd::Constant(n, 5.0);
+  upper[n - 1] = 1.0;
+  DualSimplex lp(A, C, lower, upper);
+  Eigen::MatrixXd A_all(m + 2 * n, n);
+  A_all << A, Eigen::MatrixXd::Identity(n, n), -Eigen::MatrixXd::Identity(n, n);
+  Eigen::VectorXd b_all(m + 2 * n);
+  const Eigen::VectorXd c = Eigen::VectorXd::Unit(n, n - 1);
+  int pivots = 0, optimal = 0;
+  for (int solve = 0; solve < 300; ++solve) {
+    Eigen::VectorXd b(m);
+    for (int i = 0; i < m; ++i) b[i] = uniform(rng);
+    Eigen::VectorXd inside(n);
+    for (int j = 0; j < n; ++j) inside[j] = 0.5 * normal(rng);
+    const Eigen::VectorXd d = C * inside;
+    b_all << b, upper, -lower;
+    const LinearProgramResult reference = SolveLinearProgram(c, A_all, b_all, C, d, kRelativeLpTolerance);
+    const LinearProgramResult result = lp.Maximise(c, b, d, kRelativeLpTolerance);
+    pivots += lp.iterations();
+    ASSERT_EQ(result.status, reference.status) << "solve " << solve;
+    if (result.status != LpStatus::kOptimal) continue;
+    ++optimal;
+    EXPECT_NEAR(result.value, reference.value, 1e-7) << "solve " << solve;
+    EXPECT_LE((A * result.x - b).maxCoeff(), 1e-8) << "solve " << solve;
+    EXPECT_LE((C * result.x - d).cwiseAbs().maxCoeff(), 1e-8) << "solve " << solve;
+    EXPECT_LE((result.x - upper).maxCoeff(), 1e-8) << "solve " << solve;
+    EXPECT_LE((lower - result.x).maxCoeff(), 1e-8) << "solve " << solve;
+  }
+  EXPECT_GT(pivots, 10 * DualSimplex::kRefactorPeriod);
+  EXPECT_GT(optimal, 200);
+}
+
 TEST(DualSimplexTest, RejectsBadInput) {
   const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(2, 2);
   EXPECT_THROW(DualSimplex(A, Eigen::MatrixXd(0, 3), Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones()),
