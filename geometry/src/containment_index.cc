@@ -193,6 +193,7 @@ ContainmentIndex::ContainmentIndex(const HPolytope& P, const Eigen::Ref<const Ei
   units = lengths.cwiseInverse().asDiagonal() * units;
   const Eigen::VectorXd offsets = -room.cwiseQuotient(lengths);
   widest_ = m > 0 ? lengths.maxCoeff() : 1.0;
+  inner_radius_ = m > 0 ? (-offsets).minCoeff() : kInfinity;
   scale_ = std::max({1.0, m > 0 ? offsets.cwiseAbs().maxCoeff() : 0.0,
                      whiten_scale_ * (dimension > 0 ? reference_.cwiseAbs().maxCoeff() : 0.0)});
 
@@ -310,13 +311,16 @@ bool ContainmentIndex::ContainsChecked(const Eigen::Ref<const Eigen::VectorXd>& 
   if (!(distance <= kFloatRange)) {
     return Exceeding(rows_, 0, static_cast<int>(rows_.rows()), point.data(), tol, found.data(), slack.data()) == 0;
   }
+  // Inside the ball ‖y‖ < ρ = min −β_j every row is negative: û_jᵀy + β_j ≤
+  // ‖y‖ − ρ (with y's rounding).
+  const double whitening_rounding = 1e-10 * (distance + scale_ + x.cwiseAbs().maxCoeff() * whiten_scale_);
+  if (distance + whitening_rounding < inner_radius_) return true;
   query.resize(n + 2);
   query << y.head(n).cast<float>(), static_cast<float>(distance), 1.0f;
   // A group is skipped when its float bound is below tol/max nⱼ by more than
   // the rounding of y and the rows' whitening (double), and of the bound in
   // float: its n + 2 terms are at most 4‖y‖ + max |β_G| in all, each rounded
   // once in y's conversion and n + 2 times in the sum; this is four times that.
-  const double whitening_rounding = 1e-10 * (distance + scale_ + x.cwiseAbs().maxCoeff() * whiten_scale_);
   const double float_rounding = 2.0 * (n + 5) * std::numeric_limits<float>::epsilon() * (4.0 * distance + scale_);
   const float clear = RoundedDown(tol / widest_ - whitening_rounding - float_rounding);
   int* pending = found.data();

@@ -21,7 +21,8 @@ namespace actpoly {
  *
  *   û_jᵀy + β_j ≤ ā_Gᵀy + ε_G ‖y‖ + β_G   for every j ∈ G.
  *
- * A query evaluates every cluster's bound, the sub-cluster bounds only of the
+ * A query inside the ball ‖y‖ < min_j −β_j (inside every row) stops at once.
+ * Any other evaluates every cluster's bound, the sub-cluster bounds only of the
  * clusters whose bound does not clear the tolerance (the one with the largest
  * bound first, so a point outside usually stops at once), and the rows, in
  * double, only of the sub-clusters whose bound does not clear it either. The
@@ -69,6 +70,7 @@ class ContainmentIndex {
   double whiten_scale_;     // max |T_ik|
   int num_clusters_;        // the rest of clusters_ is padding
   double widest_;           // max n_j
+  double inner_radius_;     // min −β_j: the ball ‖y‖ < it is inside every row (empty when c is not inside)
   double scale_;            // max(1, max |β_j|, max |T_ik| ‖c‖∞): the size of the rounding guards
 };
 
