@@ -1,14 +1,13 @@
 #include "actpoly/geometry/dual_simplex.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "actpoly/geometry/internal/clones.h"
+#include "actpoly/geometry/internal/select.h"
 #include "actpoly/geometry/internal/validation.h"
 
 namespace actpoly {
@@ -34,15 +33,6 @@ double MaxAbs(const Eigen::Ref<const Eigen::VectorXd>& v) {
     if (std::isfinite(v[i])) largest = std::max(largest, std::abs(v[i]));
   }
   return largest;
-}
-
-// condition ? a : b by bit masks, without a branch. GCC compiles such a
-// ternary on doubles to a branch (it does not evaluate a floating-point
-// operation the source makes conditional: it might trap), and in the ratio
-// test below the condition is unpredictable.
-double Select(bool condition, double a, double b) {
-  const std::uint64_t mask = std::uint64_t{0} - static_cast<std::uint64_t>(condition);
-  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & mask) | (std::bit_cast<std::uint64_t>(b) & ~mask));
 }
 
 // The column operations of the updates below, on n × n column-major
@@ -424,8 +414,8 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
       for (int k = 0; k < n; ++k) {
         const bool candidate = (alpha_[k] > pivot_floor) & (lambda_floor_[k] == 0.0);
         const double inverse = 1.0 / alpha_[k];
-        ratio_[k] = Select(candidate, lambda_[k] * inverse, kInfinity);
-        relaxed_ratio_[k] = Select(candidate, (lambda_[k] + harris_slack) * inverse, kInfinity);
+        ratio_[k] = internal::Select(candidate, lambda_[k] * inverse, kInfinity);
+        relaxed_ratio_[k] = internal::Select(candidate, (lambda_[k] + harris_slack) * inverse, kInfinity);
       }
       double bound = kInfinity;
       for (int k = 0; k < n; ++k) bound = std::min(bound, relaxed_ratio_[k]);
@@ -456,7 +446,7 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
       const bool better = (ratio_[k] <= ratio_limit) & (bland ? basis_[k] < leaving_row : alpha_[k] > leaving_alpha);
       leaving = better ? k : leaving;
       leaving_row = better ? basis_[k] : leaving_row;
-      leaving_alpha = Select(better, alpha_[k], leaving_alpha);
+      leaving_alpha = internal::Select(better, alpha_[k], leaving_alpha);
     }
     const double theta = lambda_[leaving] / alpha_[leaving];
     degenerate_in_a_row = theta > 1e-6 * optimality_tol ? 0 : degenerate_in_a_row + 1;

@@ -16,6 +16,7 @@
 
 #include "actpoly/backends/internal/canonical_form.h"
 #include "actpoly/geometry/demand.h"
+#include "actpoly/geometry/internal/select.h"
 #include "actpoly/geometry/tolerances.h"
 
 namespace actpoly::internal {
@@ -35,13 +36,12 @@ using Point6 = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
 /** A face of the sum: one vertex set per summand. */
 struct FaceKey {
   std::array<Mask, kMaxSummands> masks{};
-  // Keys usually differ in their first mask: a loop that can stop there
-  // beats a call to memcmp.
+  // Without a branch per mask: compared keys are mostly equal (a hash
+  // match), and an early exit is then mispredicted.
   bool operator==(const FaceKey& other) const {
-    for (int i = 0; i < kMaxSummands; ++i) {
-      if (masks[i] != other.masks[i]) return false;
-    }
-    return true;
+    Mask difference = 0;
+    for (int i = 0; i < kMaxSummands; ++i) difference |= masks[i] ^ other.masks[i];
+    return difference == 0;
   }
 };
 
@@ -565,9 +565,12 @@ class FacetWalk {
       for (candidates &= ~S.masks[i]; candidates; candidates &= candidates - 1) {
         const int j = std::countr_zero(candidates);
         const double a = W.col(j).dot(u) - top_u, b = W.col(j).dot(r) - top_r;
-        if (a >= 0.0) continue;  // on S within tolerance: cannot be the first tie
-        // b/(−a) > best_b/(−best_a), without dividing (both −a > 0).
-        if (best_a == 0.0 || b * -best_a > best_b * -a) best_a = a, best_b = b;
+        // A vertex with a ≥ 0 is on S within tolerance and cannot be the
+        // first tie; else b/(−a) > best_b/(−best_a), without dividing (both
+        // −a > 0). Selects, not branches: which vertex wins is unpredictable.
+        const bool better = (a < 0.0) & ((best_a == 0.0) | (b * -best_a > best_b * -a));
+        best_a = internal::Select(better, a, best_a);
+        best_b = internal::Select(better, b, best_b);
       }
     }
     if (best_a == 0.0) return Vec6::Zero();
@@ -766,7 +769,7 @@ class FacetWalk {
     FaceKey key;
     for (int i = 0; i < L_; ++i) {
       for (size_t local = 0; local < global_[i].size(); ++local) {
-        if ((global.masks[i] >> global_[i][local]) & 1) key.masks[i] |= Mask{1} << local;
+        key.masks[i] |= ((global.masks[i] >> global_[i][local]) & 1) << local;
       }
     }
     return key;
