@@ -373,11 +373,18 @@ class FacetWalk {
       ridges.clear();
       if (!RidgesToCross(f, face, normal, ridges)) return false;
       for (const Ridge& ridge : ridges) {
-        Vec6 next = Rotate(normal, ridge.normal, ridge.face);
+        FaceKey reached;
+        Vec6 next = Rotate(normal, ridge.normal, ridge.face, &reached);
         if (next.isZero()) return Fail("a ridge has no neighbouring facet");
-        const FaceKey neighbour = Support(next);
-        int g = tables_.faces.Find(neighbour);
-        if (g < 0) g = AddFacet(next, neighbour);
+        // A known facet whose face is `reached` is the neighbour: it contains
+        // the ridge and a vertex off this facet, and a ridge lies on two
+        // facets. Otherwise the support query decides.
+        int g = tables_.faces.Find(reached);
+        if (g < 0 || g == f) {
+          const FaceKey neighbour = Support(next);
+          g = tables_.faces.Find(neighbour);
+          if (g < 0) g = AddFacet(next, neighbour);
+        }
         if (g < 0) return Fail("a rotation did not land on a facet");
         if (g > f) {
           tables_.crossings.push_back({ridge.face, tables_.first_crossing[g]});
@@ -547,14 +554,34 @@ class FacetWalk {
     return v;
   }
 
+  /** The smallest face of summand i containing the vertices m: the
+   * intersection of the summand's facets that contain them. */
+  Mask Closure(int i, Mask m) const {
+    const int n = static_cast<int>(W_[i].cols());
+    Mask face = n == 64 ? ~Mask{0} : (Mask{1} << n) - 1;
+    for (Mask facet : leg_facets_[i]) {
+      const Mask skip = Mask{0} - static_cast<Mask>((facet & m) != m);  // all ones: the facet misses a vertex
+      face &= facet | skip;
+    }
+    return face;
+  }
+
   /** Rotates u towards r (r ⊥ u, r ⊥ face S of u) until a new vertex of some
    * summand becomes tight; zero if none does (every vertex is on S). The
    * tie of vertex j is at angle θ with cos θ a + sin θ b = 0, a = u·(w_j − x)
    * < 0 and b = r·(w_j − x); θ ∈ (0, π) falls as b/(−a) grows, so the first
    * tie maximises b/(−a), and then u' ∝ b u − a r. Only the neighbours of
    * S_i in the edge graph can tie first: the face they join S_i in is
-   * connected. */
-  Vec6 Rotate(const Vec6& u, const Vec6& r, const FaceKey& S) const {
+   * connected. With `reached`, also the face S plus the candidates tight at
+   * the new direction: the neighbour's face when none of its new vertices is
+   * two edges away from S. */
+  Vec6 Rotate(const Vec6& u, const Vec6& r, const FaceKey& S, FaceKey* reached = nullptr) const {
+    struct Candidate {
+      double a, b;
+      int leg, vertex;
+    };
+    std::array<Candidate, kMaxSummands * kMaxSummandVertices> seen;
+    int count = 0;
     double best_a = 0.0, best_b = 0.0;  // best_a = 0: no candidate yet
     for (int i = 0; i < L_; ++i) {
       const Points6& W = W_[i];
@@ -571,10 +598,26 @@ class FacetWalk {
         const bool better = (a < 0.0) & ((best_a == 0.0) | (b * -best_a > best_b * -a));
         best_a = internal::Select(better, a, best_a);
         best_b = internal::Select(better, b, best_b);
+        seen[count++] = {a, b, i, j};
       }
     }
     if (best_a == 0.0) return Vec6::Zero();
-    return (best_b * u - best_a * r).normalized();
+    const Vec6 next = best_b * u - best_a * r;
+    const double length = next.norm();
+    if (reached) {
+      // Candidate j's value at the new direction, relative to S_i's, is
+      // (best_b a − best_a b) / length; it is on the face within tolerance.
+      *reached = S;
+      for (int c = 0; c < count; ++c) {
+        const Candidate& x = seen[c];
+        const bool tight = best_b * x.a - best_a * x.b >= -tol_[x.leg] * length;
+        reached->masks[x.leg] |= static_cast<Mask>(tight) << x.vertex;
+      }
+      for (int i = 0; i < L_; ++i) {
+        if (reached->masks[i] != S.masks[i]) reached->masks[i] = Closure(i, reached->masks[i]);
+      }
+    }
+    return next / length;
   }
 
   /** Rotates a generic direction about its support face until that face
