@@ -33,14 +33,7 @@ const ConversionBackend& Dd() {
 const Stance& Fixture(const std::string& name) {
   static const Stance hyq = testing::HyQStance(4, Dd());
   static const Stance random = testing::RandomQuadrupedStance(4, 20261214, Dd());
-  static const Stance symmetric = [] {
-    const Robot robot = MakeHyQ(HyQDefaultTorqueLimits());
-    const std::vector<FootContact> feet = {{"LF", {0.35, 0.25, -0.55}, std::nullopt},
-                                           {"RF", {0.35, -0.25, -0.55}, std::nullopt},
-                                           {"LH", {-0.35, 0.25, -0.55}, std::nullopt},
-                                           {"RH", {-0.35, -0.25, -0.55}, std::nullopt}};
-    return Stance(Contacts(MakeRobotContacts(robot, feet, FrictionCone{}, true)), Eigen::Vector3d::Zero(), Dd());
-  }();
+  static const Stance symmetric = testing::HyQSymmetricStance(Dd());
   return name == "hyq" ? hyq : name == "random" ? random : symmetric;
 }
 

@@ -5,6 +5,14 @@
 #include "actpoly/wrench/robot_stance.h"
 
 namespace actpoly::testing {
+namespace {
+
+const Robot& DefaultHyQ() {
+  static const Robot hyq = MakeHyQ(HyQDefaultTorqueLimits());
+  return hyq;
+}
+
+}  // namespace
 
 Contact RandomContact(int index, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0), entry(-0.4, 0.4);
@@ -68,11 +76,18 @@ std::vector<Eigen::Vector3d> HyQFeet() {
 }
 
 Stance HyQStance(int legs, const ConversionBackend& backend, const FrictionCone& friction) {
-  static const Robot hyq = MakeHyQ(HyQDefaultTorqueLimits());
   const char* names[] = {"LF", "RF", "LH", "RH"};
   std::vector<FootContact> feet;
   for (int i = 0; i < legs; ++i) feet.push_back({names[i], HyQFeet()[i], std::nullopt});
-  return Stance(Contacts(MakeRobotContacts(hyq, feet, friction, true)), Eigen::Vector3d::Zero(), backend);
+  return Stance(Contacts(MakeRobotContacts(DefaultHyQ(), feet, friction, true)), Eigen::Vector3d::Zero(), backend);
+}
+
+Stance HyQSymmetricStance(const ConversionBackend& backend) {
+  const std::vector<FootContact> feet = {{"LF", {0.35, 0.25, -0.55}, std::nullopt},
+                                         {"RF", {0.35, -0.25, -0.55}, std::nullopt},
+                                         {"LH", {-0.35, 0.25, -0.55}, std::nullopt},
+                                         {"RH", {-0.35, -0.25, -0.55}, std::nullopt}};
+  return Stance(Contacts(MakeRobotContacts(DefaultHyQ(), feet, FrictionCone{}, true)), Eigen::Vector3d::Zero(), backend);
 }
 
 }  // namespace actpoly::testing

@@ -17,6 +17,11 @@ namespace actpoly::testing {
  * base origin: the fixture of issue 5. */
 Stance HyQStance(int legs, const ConversionBackend& backend, const FrictionCone& friction = FrictionCone{});
 
+/** HyQ on the demo's rectangular stance, feet at (±0.35, ±0.25, −0.55) m
+ * with leg masses: mirror-symmetric, so many facets of its FWP have
+ * dependent summand faces (parallel edges and faces of mirrored legs). */
+Stance HyQSymmetricStance(const ConversionBackend& backend);
+
 /** A random contact `index` of a quadruped (the sign pattern of its foot
  * follows the index): a foot near (±0.3, ±0.2, −0.5) m, a random 3×3 Jacobian
  * with entries of order 0.3 m, torque limits of 30–150 N·m, a leg weight

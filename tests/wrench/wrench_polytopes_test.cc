@@ -84,6 +84,20 @@ TEST_F(WrenchPolytopesTest, HyQFourLegFwpMatchesGenericQhull) {
   EXPECT_TRUE(SameFacets(*structured.h_rep, *generic.h_rep, 1e-6));
 }
 
+// The rectangular stance: a third of its facets have dependent summand
+// faces, most of which split into classes of independent directions.
+TEST_F(WrenchPolytopesTest, SymmetricHyQFwpMatchesGenericQhull) {
+  const auto qhull = MakeBackend("qhull");
+  const Stance stance = testing::HyQSymmetricStance(*dd_);
+  const Conversion structured = ComputeFWP(stance, SumMethod::kStructuredStrict, *dd_, true);
+  ASSERT_EQ(structured.status, ConversionStatus::kOk) << structured.diagnostics.message;
+  const Conversion generic = ComputeFWP(stance, SumMethod::kGeneric, *qhull);
+  ASSERT_EQ(generic.status, ConversionStatus::kOk) << generic.diagnostics.message;
+  EXPECT_EQ(structured.h_rep->num_inequalities(), generic.h_rep->num_inequalities());
+  EXPECT_EQ(structured.v_rep->num_vertices(), generic.v_rep->num_vertices());
+  EXPECT_TRUE(SameFacets(*structured.h_rep, *generic.h_rep, 1e-6));
+}
+
 // The shipped HyQ URDF (KDL) gives the analytic stance's FWP when its leg
 // masses are ignored, and with them each force polytope moves by J⁻ᵀ g(q).
 TEST_F(WrenchPolytopesTest, HyQUrdfStanceMatchesTheAnalyticOne) {

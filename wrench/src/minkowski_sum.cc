@@ -174,8 +174,10 @@ struct WalkTables {
   std::vector<InternTable<Mask, MaskHash>> leg_face_ids;
   std::vector<std::deque<LegFace>> leg_faces;  // a deque: references stay valid as faces are added
   std::vector<std::vector<int>> global;
-  // Scratch: the ridges to cross from a facet, a degenerate facet's ridges,
-  // and a sub-walk's summands, their members and their global numbers.
+  // Scratch: the summand vertices' heights along a facet's normal, the
+  // ridges to cross from the facet, a degenerate facet's ridges, and a
+  // sub-walk's summands, their members and their global numbers.
+  std::array<std::array<double, kMaxSummandVertices>, kMaxSummands> height;
   std::vector<Ridge> ridges, degenerate;
   std::vector<PointSummand> sub_summands;
   std::vector<std::vector<int>> sub_members, sub_global;
@@ -372,6 +374,7 @@ class FacetWalk {
       const FaceKey face = tables_.faces.key(f);
       ridges.clear();
       if (!RidgesToCross(f, face, normal, ridges)) return false;
+      Heights(normal);
       for (const Ridge& ridge : ridges) {
         FaceKey reached;
         Vec6 next = Rotate(normal, ridge.normal, ridge.face, &reached);
@@ -405,7 +408,7 @@ class FacetWalk {
       return true;
     }
     const std::vector<std::vector<int>>& members = tables_.sub_members;
-    FacetWalk sub = SubWalk(S);
+    FacetWalk sub = SubWalk(S, (1u << L_) - 1, FaceBasis(S));
     if (!sub.Walk()) return Fail(sub.message());
     std::vector<VertexKey> sub_keys;
     if (!sub.AllVertexKeys(sub_keys)) return Fail(sub.message());
@@ -554,6 +557,14 @@ class FacetWalk {
     return v;
   }
 
+  /** Every summand vertex's height along u, to tables_.height: shared by
+   * the rotations about a facet's ridges. */
+  void Heights(const Vec6& u) {
+    for (int i = 0; i < L_; ++i) {
+      for (Eigen::Index j = 0; j < W_[i].cols(); ++j) tables_.height[i][j] = W_[i].col(j).dot(u);
+    }
+  }
+
   /** The smallest face of summand i containing the vertices m: the
    * intersection of the summand's facets that contain them. */
   Mask Closure(int i, Mask m) const {
@@ -574,7 +585,8 @@ class FacetWalk {
    * S_i in the edge graph can tie first: the face they join S_i in is
    * connected. With `reached`, also the face S plus the candidates tight at
    * the new direction: the neighbour's face when none of its new vertices is
-   * two edges away from S. */
+   * two edges away from S. The vertices' heights along u are in
+   * tables_.height (Heights(u)). */
   Vec6 Rotate(const Vec6& u, const Vec6& r, const FaceKey& S, FaceKey* reached = nullptr) const {
     struct Candidate {
       double a, b;
@@ -585,13 +597,14 @@ class FacetWalk {
     double best_a = 0.0, best_b = 0.0;  // best_a = 0: no candidate yet
     for (int i = 0; i < L_; ++i) {
       const Points6& W = W_[i];
+      const double* height = tables_.height[i].data();
       const int on = std::countr_zero(S.masks[i]);
-      const double top_u = W.col(on).dot(u), top_r = W.col(on).dot(r);
+      const double top_u = height[on], top_r = W.col(on).dot(r);
       Mask candidates = 0;
       for (Mask m = S.masks[i]; m; m &= m - 1) candidates |= adjacent_[i][std::countr_zero(m)];
       for (candidates &= ~S.masks[i]; candidates; candidates &= candidates - 1) {
         const int j = std::countr_zero(candidates);
-        const double a = W.col(j).dot(u) - top_u, b = W.col(j).dot(r) - top_r;
+        const double a = height[j] - top_u, b = W.col(j).dot(r) - top_r;
         // A vertex with a ≥ 0 is on S within tolerance and cannot be the
         // first tie; else b/(−a) > best_b/(−best_a), without dividing (both
         // −a > 0). Selects, not branches: which vertex wins is unpredictable.
@@ -632,6 +645,7 @@ class FacetWalk {
       const int free = span.rank();
       span.CompleteBasis();
       const Vec6 r = Vector(span, free, k_);
+      Heights(u);
       Vec6 next = Rotate(u, r, S);
       if (next.isZero()) next = Rotate(u, -r, S);
       if (next.isZero()) return false;
@@ -688,62 +702,82 @@ class FacetWalk {
         if (Crossed(f, ridge.face)) continue;
         if (!have_E && !DualBasis(M, E)) return Fail("a product facet's directions are dependent");
         have_E = true;
-        const auto Ei = E.middleCols(block[i], dim);
-        const LegFace& sub = Face(i, T);
-        Eigen::Vector3d c = Eigen::Vector3d::Zero();
-        auto coordinates = [&](int s) -> Eigen::Vector3d {
-          Eigen::Vector3d tau = Eigen::Vector3d::Zero();
-          tau.head(dim) = Ei.transpose() * (W_[i].col(sub.span[s]) - W_[i].col(sub.span[0]));
-          return tau;
-        };
-        if (dim == 1) {
-          c[0] = 1.0;
-        } else if (dim == 2) {
-          const Eigen::Vector3d tau = coordinates(1);
-          c << tau[1], -tau[0], 0.0;
-        } else {
-          c = coordinates(1).cross(coordinates(2));
+        if (!FaceRidgeNormal(i, S.masks[i], T, E.middleCols(block[i], dim), ridge.normal)) {
+          return Fail("a ridge of a product facet has no normal");
         }
-        Vec6 r = Ei * c.head(dim);
-        const double length = r.norm();
-        if (!(length > 0.0)) return Fail("a ridge of a product facet has no normal");
-        r /= length;
-        const int inside = std::countr_zero(S.masks[i] & ~T), on = std::countr_zero(T);
-        if (r.dot(W_[i].col(inside) - W_[i].col(on)) > 0.0) r = -r;
-        ridge.normal = r;
         ridges.push_back(std::move(ridge));
       }
     }
     return true;
   }
 
-  /** The faces S_i of a facet as the summands of a walk in the facet's own
-   * (k − 1)-dimensional coordinates, to tables_.sub_summands, with
-   * tables_.sub_members[i] listing S_i's points. */
-  void FaceSummands(const FaceKey& S) {
+  /** The outward unit normal r, within a product facet, of its ridge that
+   * replaces summand i's face F (dimension d) by F's facet T; Ei holds the d
+   * columns of the dual basis that belong to F's spanning directions. */
+  template <typename Dual>
+  bool FaceRidgeNormal(int i, Mask F, Mask T, const Dual& Ei, Vec6& r) {
+    const int dim = static_cast<int>(Ei.cols());
+    const LegFace& sub = Face(i, T);
+    auto coordinates = [&](int s) -> Eigen::Vector3d {
+      Eigen::Vector3d tau = Eigen::Vector3d::Zero();
+      tau.head(dim) = Ei.transpose() * (W_[i].col(sub.span[s]) - W_[i].col(sub.span[0]));
+      return tau;
+    };
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    if (dim == 1) {
+      c[0] = 1.0;
+    } else if (dim == 2) {
+      const Eigen::Vector3d tau = coordinates(1);
+      c << tau[1], -tau[0], 0.0;
+    } else {
+      c = coordinates(1).cross(coordinates(2));
+    }
+    r = Ei * c.head(dim);
+    const double length = r.norm();
+    if (!(length > 0.0)) return false;
+    r /= length;
+    const int inside = std::countr_zero(F & ~T), on = std::countr_zero(T);
+    if (r.dot(W_[i].col(inside) - W_[i].col(on)) > 0.0) r = -r;
+    return true;
+  }
+
+  /** The orthonormal basis (padded to 6 rows) of the span of face S's
+   * directions. */
+  Basis6 FaceBasis(const FaceKey& S) {
     SpanCounter span(k_, kRelativeRankTolerance);
     AddDirections(S, span);
-    ACTPOLY_DEMAND(span.rank() == k_ - 1);
-    Basis6 B(6, k_ - 1);
-    for (int q = 0; q < k_ - 1; ++q) B.col(q) = Vector(span, q, k_);
+    Basis6 B(6, span.rank());
+    for (int q = 0; q < span.rank(); ++q) B.col(q) = Vector(span, q, k_);
+    return B;
+  }
+
+  /** The faces S_i of a face as the summands of a walk in the coordinates
+   * of the orthonormal columns B, which span the directions of the faces of
+   * the summands in `legs` (a set of summand numbers); every other summand
+   * is one point of its face. To tables_.sub_summands, with
+   * tables_.sub_members[i] listing the points kept. */
+  void FaceSummands(const FaceKey& S, unsigned legs, const Basis6& B) {
     facet_basis_ = B;
     std::vector<std::vector<int>>& members = tables_.sub_members;
     std::vector<PointSummand>& summands = tables_.sub_summands;
     members.resize(L_);
     summands.resize(L_);
     for (int i = 0; i < L_; ++i) {
+      const bool kept = (legs >> i) & 1;
+      const Mask face = kept ? S.masks[i] : S.masks[i] & (~S.masks[i] + 1);  // else its first point
       members[i].clear();
       summands[i].facets.clear();
       std::array<int, kMaxSummandVertices> position{};
-      for (Mask m = S.masks[i]; m; m &= m - 1) {
+      for (Mask m = face; m; m &= m - 1) {
         position[std::countr_zero(m)] = static_cast<int>(members[i].size());
         members[i].push_back(std::countr_zero(m));
       }
-      summands[i].points.resize(k_ - 1, static_cast<Eigen::Index>(members[i].size()));
+      summands[i].points.resize(B.cols(), static_cast<Eigen::Index>(members[i].size()));
       for (size_t c = 0; c < members[i].size(); ++c) {
         summands[i].points.col(static_cast<Eigen::Index>(c)) = B.transpose() * W_[i].col(members[i][c]);
       }
-      for (Mask T : FaceFacets(i, S.masks[i])) {
+      if (!kept) continue;
+      for (Mask T : FaceFacets(i, face)) {
         Mask local = 0;
         for (Mask m = T; m; m &= m - 1) local |= Mask{1} << position[std::countr_zero(m)];
         summands[i].facets.push_back(local);
@@ -751,8 +785,90 @@ class FacetWalk {
     }
   }
 
-  /** Ridges of a facet whose summand faces are not independent: the facets
-   * of the walk over those faces. */
+  /** The walk over face S's summand faces (those of `legs`, the others as
+   * points) in the coordinates B, sharing the memo; its summands' members
+   * are in tables_.sub_members. */
+  FacetWalk SubWalk(const FaceKey& S, unsigned legs, const Basis6& B) {
+    FaceSummands(S, legs, B);
+    std::vector<std::vector<int>>& global = tables_.sub_global;
+    global.resize(L_);
+    for (int i = 0; i < L_; ++i) {
+      global[i].clear();
+      for (int local : tables_.sub_members[i]) global[i].push_back(global_[i][local]);
+    }
+    return FacetWalk(tables_.sub_summands, memo_, &global, to_top_ * facet_basis_.topRows(k_), depth_ + 1);
+  }
+
+  /** The summands of facet S in classes whose faces' direction spaces form
+   * a direct sum (S is then the product of the classes' sums): summands i
+   * and j share a class when a circuit of S's spanning directions — a
+   * direction off a greedy basis with the basis directions it needs —
+   * contains directions of both. A class of one summand is its face, of
+   * several a lower-dimensional sum. Returns the classes as sets of
+   * summands and, in M (columns grouped by class, class c from block[c]),
+   * the basis; fewer than two classes when there is no split. */
+  int Classes(const FaceKey& S, std::array<unsigned, kMaxSummands>& classes, Columns6& M,
+              std::array<int, kMaxSummands + 1>& block) {
+    SpanCounter span(k_, kRelativeRankTolerance);
+    Columns6 B(6, 0);
+    std::array<int, 6> owner{};
+    std::array<int, kMaxSummands> root;
+    std::iota(root.begin(), root.end(), 0);
+    auto find = [&](int x) {
+      while (root[x] != x) x = root[x] = root[root[x]];
+      return x;
+    };
+    std::array<std::pair<Vec6, int>, 3 * kMaxSummands> off;
+    int count = 0;
+    unsigned present = 0;
+    for (int i = 0; i < L_; ++i) {
+      const LegFace& face = Face(i, S.masks[i]);
+      if (face.dim > 0) present |= 1u << i;
+      for (int t = 1; t <= face.dim; ++t) {
+        const Vec6 d = W_[i].col(face.span[t]) - W_[i].col(face.span[0]);
+        if (span.Add(d)) {
+          if (B.cols() == 6) return 0;
+          B.conservativeResize(6, B.cols() + 1);
+          B.col(B.cols() - 1) = d;
+          owner[B.cols() - 1] = i;
+        } else {
+          off[count++] = {d, i};
+        }
+      }
+    }
+    Columns6 E;
+    if (B.cols() != k_ - 1 || !DualBasis(B, E)) return 0;
+    for (int c = 0; c < count; ++c) {
+      const auto& [d, i] = off[c];
+      for (Eigen::Index q = 0; q < B.cols(); ++q) {
+        // The coefficient of basis direction q in d; merging on a tiny one
+        // is safe (a coarser split is still a direct sum), missing one not.
+        if (std::abs(E.col(q).dot(d)) * B.col(q).norm() > kRelativeRankTolerance * d.norm()) {
+          root[find(owner[q])] = find(i);
+        }
+      }
+    }
+    int n = 0;
+    M.resize(6, B.cols());
+    block[0] = 0;
+    for (int i = 0; i < L_; ++i) {
+      if (!((present >> i) & 1) || find(i) != i) continue;
+      classes[n] = 0;
+      int column = block[n];
+      for (int j = 0; j < L_; ++j) {
+        if (((present >> j) & 1) && find(j) == i) classes[n] |= 1u << j;
+      }
+      for (Eigen::Index q = 0; q < B.cols(); ++q) {
+        if ((classes[n] >> owner[q]) & 1) M.col(column++) = B.col(q);
+      }
+      block[++n] = column;
+    }
+    return n;
+  }
+
+  /** Ridges of a facet whose summand faces are not independent: from its
+   * classes when it splits (SplitRidges), else the facets of the walk over
+   * all its faces. */
   bool DegenerateRidges(const FaceKey& S, const Vec6& u, std::vector<Ridge>& ridges) {
     if (k_ <= 3) return LowDimensionalRidges(S, ridges);
     const FaceKey global = ToGlobal(S);
@@ -764,40 +880,94 @@ class FacetWalk {
       }
       return true;
     }
-    const std::vector<std::vector<int>>& members = tables_.sub_members;
-    FacetWalk sub = SubWalk(S);
-    if (!sub.Walk()) return Fail("in a degenerate facet: " + sub.message());
+    const size_t first = ridges.size();
+    if (!SplitRidges(S, ridges)) {
+      ridges.resize(first);
+      const Basis6 Q = FaceBasis(S);
+      ACTPOLY_DEMAND(Q.cols() == k_ - 1);
+      auto in_facet = [&](const Vec6& v) { return Vec6(v - v.dot(u) * u); };
+      if (!WalkRidges(S, (1u << L_) - 1, Q, in_facet, ridges)) return false;
+    }
     std::vector<KnownRidge> known;
-    for (int f = 0; f < sub.num_facets(); ++f) {
-      Vec6 r = facet_basis_ * sub.AmbientNormal(f);
-      r -= r.dot(u) * u;
-      r.normalize();
-      Ridge ridge{FaceKey{}, r};
-      for (int i = 0; i < L_; ++i) {
-        for (Mask m = sub.face(f).masks[i]; m; m &= m - 1) {
-          ridge.face.masks[i] |= Mask{1} << members[i][std::countr_zero(m)];
-        }
-      }
+    for (size_t q = first; q < ridges.size(); ++q) {
       Vec6 top = Vec6::Zero();
-      top.head(to_top_.rows()) = to_top_ * r.head(k_);
-      known.push_back({ToGlobal(ridge.face), top});
-      ridges.push_back(std::move(ridge));
+      top.head(to_top_.rows()) = to_top_ * ridges[q].normal.head(k_);
+      known.push_back({ToGlobal(ridges[q].face), top});
     }
     memo_->emplace(global, std::move(known));
     return true;
   }
 
-  /** The walk over the faces S_i of facet S, sharing the memo; its
-   * summands' members are in tables_.sub_members. */
-  FacetWalk SubWalk(const FaceKey& S) {
-    FaceSummands(S);
-    std::vector<std::vector<int>>& global = tables_.sub_global;
-    global.resize(L_);
-    for (int i = 0; i < L_; ++i) {
-      global[i].clear();
-      for (int local : tables_.sub_members[i]) global[i].push_back(global_[i][local]);
+  /** The ridges of facet S as the product of its classes' sums (Classes):
+   * a class of one face gives that face's facets, a class of several the
+   * facets of the walk over them in their own span Q — with normal n in Q's
+   * coordinates, the functional x ↦ n·Qᵀx on the class and zero on the
+   * others, E_c M_cᵀ Q n in the dual basis. False when S does not split, or
+   * when a ridge so found is not the face of S its normal picks out (a split
+   * too ill-conditioned to map normals through): S is then walked whole. */
+  bool SplitRidges(const FaceKey& S, std::vector<Ridge>& ridges) {
+    std::array<unsigned, kMaxSummands> classes{};
+    std::array<int, kMaxSummands + 1> block{};
+    Columns6 M, E;
+    const int n = Classes(S, classes, M, block);
+    if (n < 2 || !DualBasis(M, E)) return false;
+    const size_t first = ridges.size();
+    for (int c = 0; c < n; ++c) {
+      const auto Mc = M.middleCols(block[c], block[c + 1] - block[c]);
+      const auto Ec = E.middleCols(block[c], block[c + 1] - block[c]);
+      const int only = std::countr_zero(classes[c]);
+      if (std::popcount(classes[c]) == 1 && Mc.cols() == Face(only, S.masks[only]).dim) {
+        for (Mask T : FaceFacets(only, S.masks[only])) {
+          Ridge ridge{S, Vec6::Zero()};
+          ridge.face.masks[only] = T;
+          if (!FaceRidgeNormal(only, S.masks[only], T, Ec, ridge.normal)) return false;
+          ridges.push_back(std::move(ridge));
+        }
+        continue;
+      }
+      SpanCounter span(k_, kRelativeRankTolerance);
+      for (Eigen::Index q = 0; q < Mc.cols(); ++q) span.Add(Vec6(Mc.col(q)));
+      Basis6 Q(6, span.rank());
+      for (int q = 0; q < span.rank(); ++q) Q.col(q) = Vector(span, q, k_);
+      auto on_class = [&](const Vec6& v) { return Vec6(Ec * (Mc.transpose() * v)); };
+      if (!WalkRidges(S, classes[c], Q, on_class, ridges)) return false;
     }
-    return FacetWalk(tables_.sub_summands, memo_, &global, to_top_ * facet_basis_.topRows(k_), depth_ + 1);
+    for (size_t q = first; q < ridges.size(); ++q) {
+      for (int i = 0; i < L_; ++i) {
+        double best = -INFINITY;
+        for (Mask m = S.masks[i]; m; m &= m - 1) best = std::max(best, W_[i].col(std::countr_zero(m)).dot(ridges[q].normal));
+        Mask picked = 0;
+        for (Mask m = S.masks[i]; m; m &= m - 1) {
+          const int j = std::countr_zero(m);
+          picked |= static_cast<Mask>(W_[i].col(j).dot(ridges[q].normal) >= best - tol_[i]) << j;
+        }
+        if (picked != ridges[q].face.masks[i]) return false;
+      }
+    }
+    return true;
+  }
+
+  /** The facets of the walk over face S's summand faces of `legs` in the
+   * coordinates Q, as ridges of S: their faces in this walk's numbers, their
+   * normals normal(Q n), normalised. */
+  template <typename NormalMap>
+  bool WalkRidges(const FaceKey& S, unsigned legs, const Basis6& Q, const NormalMap& normal,
+                  std::vector<Ridge>& ridges) {
+    FacetWalk sub = SubWalk(S, legs, Q);
+    if (!sub.Walk()) return Fail("in a degenerate facet: " + sub.message());
+    const std::vector<std::vector<int>>& members = tables_.sub_members;
+    for (int f = 0; f < sub.num_facets(); ++f) {
+      Ridge ridge{S, normal(Vec6(Q * sub.AmbientNormal(f))).normalized()};
+      for (int i = 0; i < L_; ++i) {
+        if (!((legs >> i) & 1)) continue;
+        ridge.face.masks[i] = 0;
+        for (Mask m = sub.face(f).masks[i]; m; m &= m - 1) {
+          ridge.face.masks[i] |= Mask{1} << members[i][std::countr_zero(m)];
+        }
+      }
+      ridges.push_back(std::move(ridge));
+    }
+    return true;
   }
 
   FaceKey ToGlobal(const FaceKey& S) const {
