@@ -92,6 +92,11 @@ TEST(ScenarioTest, ContactsGivenByJacobiansNeedNoRobot) {
 
 TEST(ScenarioTest, UrdfRobotScenarioGivesNestedRegions) {
   const Analysis analysis = Analyze(LoadScenario(Example("solo12_urdf.json")));
+  // A mirror-symmetric stance: its FWP is the walk's, not the generic hull's
+  // after a failed walk (which takes minutes with dd).
+  EXPECT_EQ(analysis.fwp.status, ConversionStatus::kOk);
+  EXPECT_EQ(analysis.fwp.diagnostics.message.find("structured walk failed"), std::string::npos)
+      << analysis.fwp.diagnostics.message;
   ASSERT_TRUE(analysis.feasible_region);
   ASSERT_EQ(analysis.feasible_region->status, Region::Status::kOk) << analysis.feasible_region->message;
   EXPECT_GT(analysis.feasible_region->area, 0.0);
