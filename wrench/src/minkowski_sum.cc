@@ -871,12 +871,20 @@ class FacetWalk {
    * all its faces. */
   bool DegenerateRidges(const FaceKey& S, const Vec6& u, std::vector<Ridge>& ridges) {
     if (k_ <= 3) return LowDimensionalRidges(S, ridges);
-    const FaceKey global = ToGlobal(S);
+    // Keyed without the summands whose face is one point: the face is then a
+    // translate of every face with the same others, and so are its ridges,
+    // which keep those points.
+    FaceKey points, global = ToGlobal(S);
+    for (int i = 0; i < L_; ++i) {
+      if (std::has_single_bit(S.masks[i])) points.masks[i] = S.masks[i], global.masks[i] = 0;
+    }
     if (const auto known = memo_->find(global); known != memo_->end()) {
       for (const KnownRidge& ridge : known->second) {
         Vec6 r = Vec6::Zero();
         r.head(k_) = to_top_.transpose() * ridge.normal.head(to_top_.rows());
-        ridges.push_back({ToLocal(ridge.face), r.normalized()});
+        FaceKey face = ToLocal(ridge.face);
+        for (int i = 0; i < L_; ++i) face.masks[i] |= points.masks[i];
+        ridges.push_back({face, r.normalized()});
       }
       return true;
     }
@@ -892,7 +900,9 @@ class FacetWalk {
     for (size_t q = first; q < ridges.size(); ++q) {
       Vec6 top = Vec6::Zero();
       top.head(to_top_.rows()) = to_top_ * ridges[q].normal.head(k_);
-      known.push_back({ToGlobal(ridges[q].face), top});
+      FaceKey face = ToGlobal(ridges[q].face);
+      for (int i = 0; i < L_; ++i) face.masks[i] = points.masks[i] ? 0 : face.masks[i];
+      known.push_back({face, top});
     }
     memo_->emplace(global, std::move(known));
     return true;
