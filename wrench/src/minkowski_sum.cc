@@ -131,6 +131,72 @@ class InternTable {
   int shift_ = 64;
 };
 
+/**
+ * A walk's facets by their face with one summand's vertex set left out
+ * (each facet under each summand): an open-addressing multimap (linear
+ * probing, at most half full) from the hash of (face without summand j, j)
+ * to facet numbers.
+ */
+class LeaveOneOutIndex {
+ public:
+  static std::uint64_t Hash(FaceKey key, int j) {
+    key.masks[j] = 0;
+    return FaceKeyHash{}(key) ^ (static_cast<std::uint64_t>(j + 1) * 0xc2b2ae3d27d4eb4fULL);
+  }
+
+  void Insert(const FaceKey& key, int id, int summands) {
+    for (int j = 0; j < summands; ++j) {
+      if (2 * (used_.size() + 1) > slots_.size()) Grow();
+      const std::uint64_t h = Hash(key, j);
+      size_t s = static_cast<size_t>(h >> shift_);
+      while (slots_[s].id >= 0) s = (s + 1) & (slots_.size() - 1);
+      slots_[s] = {h, id};
+      used_.push_back(s);
+    }
+  }
+
+  /** Calls visit(id) for each facet inserted with the hash of (key
+   * without summand j, j), and others that share the hash; stops when visit
+   * returns true. */
+  template <typename Visit>
+  void ForEach(std::uint64_t h, const Visit& visit) const {
+    if (slots_.empty()) return;
+    for (size_t s = static_cast<size_t>(h >> shift_); slots_[s].id >= 0; s = (s + 1) & (slots_.size() - 1)) {
+      if (slots_[s].hash == h && visit(slots_[s].id)) return;
+    }
+  }
+
+  void Clear() {
+    for (size_t s : used_) slots_[s].id = -1;
+    used_.clear();
+  }
+
+ private:
+  struct Slot {
+    std::uint64_t hash = 0;
+    int id = -1;
+  };
+
+  void Grow() {
+    const size_t size = std::max<size_t>(256, 2 * slots_.size());
+    shift_ = 64 - std::countr_zero(size);
+    std::vector<Slot> old = std::move(slots_);
+    slots_.assign(size, Slot{});
+    used_.clear();
+    for (const Slot& slot : old) {
+      if (slot.id < 0) continue;
+      size_t s = static_cast<size_t>(slot.hash >> shift_);
+      while (slots_[s].id >= 0) s = (s + 1) & (size - 1);
+      slots_[s] = slot;
+      used_.push_back(s);
+    }
+  }
+
+  std::vector<Slot> slots_;
+  std::vector<size_t> used_;
+  int shift_ = 64;
+};
+
 /** A summand of a walk: its points (columns, in the walk's ambient space)
  * and its facets as sets of those points. */
 struct PointSummand {
@@ -163,6 +229,7 @@ struct WalkTables {
     int next;
   };
   InternTable<FaceKey, FaceKeyHash> faces;
+  LeaveOneOutIndex faces_but_one;
   std::vector<Vec6> normals;
   std::vector<double> values;
   std::vector<int> first_crossing;
@@ -192,6 +259,7 @@ WalkTables& TablesAt(int depth) {
   thread_local std::array<WalkTables, 8> pool;
   WalkTables& tables = pool[depth];
   tables.faces.Clear();
+  tables.faces_but_one.Clear();
   tables.normals.clear();
   tables.values.clear();
   tables.first_crossing.clear();
@@ -374,19 +442,25 @@ class FacetWalk {
       const FaceKey face = tables_.faces.key(f);
       ridges.clear();
       if (!RidgesToCross(f, face, normal, ridges)) return false;
-      Heights(normal);
+      bool have_heights = false;
       for (const Ridge& ridge : ridges) {
-        FaceKey reached;
-        Vec6 next = Rotate(normal, ridge.normal, ridge.face, &reached);
-        if (next.isZero()) return Fail("a ridge has no neighbouring facet");
-        // A known facet whose face is `reached` is the neighbour: it contains
-        // the ridge and a vertex off this facet, and a ridge lies on two
-        // facets. Otherwise the support query decides.
-        int g = tables_.faces.Find(reached);
-        if (g < 0 || g == f) {
-          const FaceKey neighbour = Support(next);
-          g = tables_.faces.Find(neighbour);
-          if (g < 0) g = AddFacet(next, neighbour);
+        // A ridge lies on two facets: a known facet other than this one whose
+        // face contains the ridge's is the neighbour. Found without rotating
+        // when its face differs from the ridge's in one summand; else the
+        // rotation's tight candidates usually give its face; else the support
+        // query decides.
+        int g = KnownNeighbour(ridge.face, f);
+        if (g < 0) {
+          if (!have_heights) Heights(normal), have_heights = true;
+          FaceKey reached;
+          const Vec6 next = Rotate(normal, ridge.normal, ridge.face, &reached);
+          if (next.isZero()) return Fail("a ridge has no neighbouring facet");
+          g = tables_.faces.Find(reached);
+          if (g < 0 || g == f) {
+            const FaceKey neighbour = Support(next);
+            g = tables_.faces.Find(neighbour);
+            if (g < 0) g = AddFacet(next, neighbour);
+          }
         }
         if (g < 0) return Fail("a rotation did not land on a facet");
         if (g > f) {
@@ -555,6 +629,23 @@ class FacetWalk {
     Vec6 v = Vec6::Zero();
     v.head(k) = Eigen::Map<const Eigen::VectorXd>(span.basis_vector(q), k);
     return v;
+  }
+
+  /** A known facet other than f whose face contains ridge face R and
+   * differs from it in one summand's vertex set, or −1. */
+  int KnownNeighbour(const FaceKey& R, int f) const {
+    int found = -1;
+    for (int j = 0; j < L_ && found < 0; ++j) {
+      tables_.faces_but_one.ForEach(LeaveOneOutIndex::Hash(R, j), [&](int g) {
+        const FaceKey& K = tables_.faces.key(g);
+        Mask differ = (K.masks[j] & R.masks[j]) ^ R.masks[j];  // R_j ⊄ K_j
+        for (int i = 0; i < L_; ++i) differ |= i == j ? Mask{0} : K.masks[i] ^ R.masks[i];
+        if (g == f || differ != 0) return false;
+        found = g;
+        return true;
+      });
+    }
+    return found;
   }
 
   /** Every summand vertex's height along u, to tables_.height: shared by
@@ -1131,6 +1222,7 @@ class FacetWalk {
       tables_.normals.push_back(u);
       tables_.values.push_back(value);
       tables_.first_crossing.push_back(-1);
+      tables_.faces_but_one.Insert(face, f, L_);
     }
     return f;
   }
