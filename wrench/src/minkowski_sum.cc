@@ -300,6 +300,8 @@ bool DualBasis(const Columns6& M, Columns6& E) {
       }
     }
   }
+  double inverse[6];  // of L's diagonal: six divisions, not one per entry solved
+  for (int a = 0; a < n; ++a) inverse[a] = 1.0 / L[a][a];
   E.resize(6, n);
   for (int row = 0; row < 6; ++row) {
     // E's row is the solution x of L Lᵀ x = M's row.
@@ -307,12 +309,12 @@ bool DualBasis(const Columns6& M, Columns6& E) {
     for (int a = 0; a < n; ++a) {
       double sum = M(row, a);
       for (int c = 0; c < a; ++c) sum -= L[a][c] * x[c];
-      x[a] = sum / L[a][a];
+      x[a] = sum * inverse[a];
     }
     for (int a = n - 1; a >= 0; --a) {
       double sum = x[a];
       for (int c = a + 1; c < n; ++c) sum -= L[c][a] * x[c];
-      x[a] = sum / L[a][a];
+      x[a] = sum * inverse[a];
     }
     for (int a = 0; a < n; ++a) E(row, a) = x[a];
   }
