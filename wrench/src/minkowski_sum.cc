@@ -45,12 +45,25 @@ struct FaceKey {
   }
 };
 
+/** A face key's hash: a sum of the masks times odd constants (independent
+ * products, not a chain of dependent ones), then mixed, so that the top bits
+ * (which pick a slot) depend on every mask bit. A sum, so a key's hash
+ * without one summand's mask costs one product more. */
 struct FaceKeyHash {
-  std::uint64_t operator()(const FaceKey& key) const {
-    std::uint64_t h = 0;
-    for (Mask m : key.masks) h = (h ^ m) * 0x9e3779b97f4a7c15ULL, h ^= h >> 31;
-    return h;
+  static constexpr std::array<std::uint64_t, kMaxSummands> kOdd = {
+      0x9e3779b97f4a7c15ULL, 0xbf58476d1ce4e5b9ULL, 0x94d049bb133111ebULL, 0xd6e8feb86659fd93ULL,
+      0xa0761d6478bd642fULL, 0xe7037ed1a0b428dbULL, 0x8ebc6af09c88c6e3ULL, 0x589965cc75374cc3ULL};
+  static std::uint64_t Sum(const FaceKey& key) {
+    std::uint64_t sum = 0;
+    for (int i = 0; i < kMaxSummands; ++i) sum += key.masks[i] * kOdd[i];
+    return sum;
   }
+  static std::uint64_t Mix(std::uint64_t h) {
+    h ^= h >> 31;
+    h *= 0xbf58476d1ce4e5b9ULL;
+    return h ^ (h >> 29);
+  }
+  std::uint64_t operator()(const FaceKey& key) const { return Mix(Sum(key)); }
 };
 
 struct MaskHash {
@@ -139,15 +152,16 @@ class InternTable {
  */
 class LeaveOneOutIndex {
  public:
-  static std::uint64_t Hash(FaceKey key, int j) {
-    key.masks[j] = 0;
-    return FaceKeyHash{}(key) ^ (static_cast<std::uint64_t>(j + 1) * 0xc2b2ae3d27d4eb4fULL);
+  /** The hash of (key without summand j, j), from FaceKeyHash::Sum(key). */
+  static std::uint64_t Hash(const FaceKey& key, std::uint64_t sum, int j) {
+    return FaceKeyHash::Mix(sum - key.masks[j] * FaceKeyHash::kOdd[j] + static_cast<std::uint64_t>(j + 1));
   }
 
   void Insert(const FaceKey& key, int id, int summands) {
+    const std::uint64_t sum = FaceKeyHash::Sum(key);
     for (int j = 0; j < summands; ++j) {
       if (2 * (used_.size() + 1) > slots_.size()) Grow();
-      const std::uint64_t h = Hash(key, j);
+      const std::uint64_t h = Hash(key, sum, j);
       size_t s = static_cast<size_t>(h >> shift_);
       while (slots_[s].id >= 0) s = (s + 1) & (slots_.size() - 1);
       slots_[s] = {h, id};
@@ -637,8 +651,9 @@ class FacetWalk {
    * differs from it in one summand's vertex set, or −1. */
   int KnownNeighbour(const FaceKey& R, int f) const {
     int found = -1;
+    const std::uint64_t sum = FaceKeyHash::Sum(R);
     for (int j = 0; j < L_ && found < 0; ++j) {
-      tables_.faces_but_one.ForEach(LeaveOneOutIndex::Hash(R, j), [&](int g) {
+      tables_.faces_but_one.ForEach(LeaveOneOutIndex::Hash(R, sum, j), [&](int g) {
         const FaceKey& K = tables_.faces.key(g);
         Mask differ = (K.masks[j] & R.masks[j]) ^ R.masks[j];  // R_j ⊄ K_j
         for (int i = 0; i < L_; ++i) differ |= i == j ? Mask{0} : K.masks[i] ^ R.masks[i];
