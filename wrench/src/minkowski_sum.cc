@@ -71,53 +71,42 @@ struct MaskHash {
 };
 
 /**
- * Numbers distinct keys 0, 1, 2, … in the order they are first inserted:
- * an open-addressing table of key numbers (linear probing, at most half
- * full) over a vector of the keys, so that an insert allocates only when
- * the table grows.
+ * Numbered entries by hash, in open addressing: linear probing from the
+ * hash's top bits, at most half full, so that adding an entry allocates only
+ * when the table grows. The storage of InternTable and LeaveOneOutIndex.
  */
-template <typename Key, typename Hash>
-class InternTable {
+class HashSlots {
  public:
-  /** The key's number, and whether it is new. */
-  std::pair<int, bool> Insert(const Key& key) {
-    if (2 * (keys_.size() + 1) > slots_.size()) Grow();
-    const std::uint64_t h = Hash{}(key);
-    const size_t mask = slots_.size() - 1;
-    size_t s = static_cast<size_t>(h >> shift_);
-    for (; slots_[s].id >= 0; s = (s + 1) & mask) {
-      if (slots_[s].hash == h && keys_[slots_[s].id] == key) return {slots_[s].id, false};
+  void Put(std::uint64_t h, int id) {
+    entries_.push_back({h, id});
+    if (2 * entries_.size() > slots_.size()) {
+      Grow();
+    } else {
+      Place(entries_.back());
     }
-    slots_[s] = {h, static_cast<int>(keys_.size())};
-    keys_.push_back(key);
-    return {slots_[s].id, true};
   }
 
-  /** The key's number, or −1. */
-  int Find(const Key& key) const {
-    if (slots_.empty()) return -1;
-    const std::uint64_t h = Hash{}(key);
-    const size_t mask = slots_.size() - 1;
-    for (size_t s = static_cast<size_t>(h >> shift_); slots_[s].id >= 0; s = (s + 1) & mask) {
-      if (slots_[s].hash == h && keys_[slots_[s].id] == key) return slots_[s].id;
+  /** Calls visit(id) for each entry hashed h (and only those), from h's home
+   * slot to the first free one, until visit returns true. */
+  template <typename Visit>
+  void Probe(std::uint64_t h, const Visit& visit) const {
+    if (slots_.empty()) return;
+    for (size_t s = static_cast<size_t>(h >> shift_); slots_[s].id >= 0; s = (s + 1) & (slots_.size() - 1)) {
+      if (slots_[s].hash == h && visit(slots_[s].id)) return;
     }
-    return -1;
   }
 
-  const Key& key(int id) const { return keys_[id]; }
-  int size() const { return static_cast<int>(keys_.size()); }
-
-  /** Forgets every key and keeps the memory, in time proportional to the
-   * number of keys: each key's slot is found from its home slot by its
-   * number (slots freed before it may lie on the way). */
+  /** Forgets every entry and keeps the memory, in time proportional to the
+   * number of entries: each entry's slot is found from its home slot (slots
+   * freed before it may lie on the way). */
   void Clear() {
     const size_t mask = slots_.size() - 1;
-    for (size_t id = 0; id < keys_.size(); ++id) {
-      size_t s = static_cast<size_t>(Hash{}(keys_[id]) >> shift_);
-      while (slots_[s].id != static_cast<int>(id)) s = (s + 1) & mask;
+    for (const Slot& entry : entries_) {
+      size_t s = static_cast<size_t>(entry.hash >> shift_);
+      while (slots_[s].hash != entry.hash || slots_[s].id != entry.id) s = (s + 1) & mask;
       slots_[s].id = -1;
     }
-    keys_.clear();
+    entries_.clear();
   }
 
  private:
@@ -126,29 +115,67 @@ class InternTable {
     int id = -1;
   };
 
+  void Place(const Slot& entry) {
+    size_t s = static_cast<size_t>(entry.hash >> shift_);
+    while (slots_[s].id >= 0) s = (s + 1) & (slots_.size() - 1);
+    slots_[s] = entry;
+  }
+
   void Grow() {
     const size_t size = std::max<size_t>(64, 2 * slots_.size());
     shift_ = 64 - std::countr_zero(size);
-    std::vector<Slot> old = std::move(slots_);
     slots_.assign(size, Slot{});
-    for (const Slot& slot : old) {
-      if (slot.id < 0) continue;
-      size_t s = static_cast<size_t>(slot.hash >> shift_);
-      while (slots_[s].id >= 0) s = (s + 1) & (size - 1);
-      slots_[s] = slot;
-    }
+    for (const Slot& entry : entries_) Place(entry);
+  }
+
+  std::vector<Slot> slots_, entries_;
+  int shift_ = 64;
+};
+
+/** Numbers distinct keys 0, 1, 2, … in the order they are first inserted. */
+template <typename Key, typename Hash>
+class InternTable {
+ public:
+  /** The key's number, and whether it is new. */
+  std::pair<int, bool> Insert(const Key& key) {
+    const std::uint64_t h = Hash{}(key);
+    if (const int id = Find(key, h); id >= 0) return {id, false};
+    slots_.Put(h, static_cast<int>(keys_.size()));
+    keys_.push_back(key);
+    return {static_cast<int>(keys_.size()) - 1, true};
+  }
+
+  /** The key's number, or −1. */
+  int Find(const Key& key) const { return Find(key, Hash{}(key)); }
+
+  const Key& key(int id) const { return keys_[id]; }
+  int size() const { return static_cast<int>(keys_.size()); }
+
+  /** Forgets every key and keeps the memory. */
+  void Clear() {
+    slots_.Clear();
+    keys_.clear();
+  }
+
+ private:
+  int Find(const Key& key, std::uint64_t h) const {
+    int found = -1;
+    slots_.Probe(h, [&](int id) {
+      if (!(keys_[id] == key)) return false;
+      found = id;
+      return true;
+    });
+    return found;
   }
 
   std::vector<Key> keys_;
-  std::vector<Slot> slots_;
-  int shift_ = 64;
+  HashSlots slots_;
 };
 
 /**
  * A walk's facets by their face with one summand's vertex set left out
- * (each facet under each summand): an open-addressing multimap (linear
- * probing, at most half full) from the hash of (face without summand j, j)
- * to facet numbers.
+ * (each facet under each summand): a multimap from the hash of (face without
+ * summand j, j) to facet numbers.
  */
 class LeaveOneOutIndex {
  public:
@@ -159,56 +186,20 @@ class LeaveOneOutIndex {
 
   void Insert(const FaceKey& key, int id, int summands) {
     const std::uint64_t sum = FaceKeyHash::Sum(key);
-    for (int j = 0; j < summands; ++j) {
-      if (2 * (used_.size() + 1) > slots_.size()) Grow();
-      const std::uint64_t h = Hash(key, sum, j);
-      size_t s = static_cast<size_t>(h >> shift_);
-      while (slots_[s].id >= 0) s = (s + 1) & (slots_.size() - 1);
-      slots_[s] = {h, id};
-      used_.push_back(s);
-    }
+    for (int j = 0; j < summands; ++j) slots_.Put(Hash(key, sum, j), id);
   }
 
-  /** Calls visit(id) for each facet inserted with the hash of (key
-   * without summand j, j), and others that share the hash; stops when visit
+  /** Calls visit(id) for each facet inserted with hash h, until visit
    * returns true. */
   template <typename Visit>
   void ForEach(std::uint64_t h, const Visit& visit) const {
-    if (slots_.empty()) return;
-    for (size_t s = static_cast<size_t>(h >> shift_); slots_[s].id >= 0; s = (s + 1) & (slots_.size() - 1)) {
-      if (slots_[s].hash == h && visit(slots_[s].id)) return;
-    }
+    slots_.Probe(h, visit);
   }
 
-  void Clear() {
-    for (size_t s : used_) slots_[s].id = -1;
-    used_.clear();
-  }
+  void Clear() { slots_.Clear(); }
 
  private:
-  struct Slot {
-    std::uint64_t hash = 0;
-    int id = -1;
-  };
-
-  void Grow() {
-    const size_t size = std::max<size_t>(256, 2 * slots_.size());
-    shift_ = 64 - std::countr_zero(size);
-    std::vector<Slot> old = std::move(slots_);
-    slots_.assign(size, Slot{});
-    used_.clear();
-    for (const Slot& slot : old) {
-      if (slot.id < 0) continue;
-      size_t s = static_cast<size_t>(slot.hash >> shift_);
-      while (slots_[s].id >= 0) s = (s + 1) & (size - 1);
-      slots_[s] = slot;
-      used_.push_back(s);
-    }
-  }
-
-  std::vector<Slot> slots_;
-  std::vector<size_t> used_;
-  int shift_ = 64;
+  HashSlots slots_;
 };
 
 /** A summand of a walk: its points (columns, in the walk's ambient space)
