@@ -458,7 +458,10 @@ class FacetWalk {
         // query decides.
         int g = KnownNeighbour(ridge.face, f);
         if (g < 0) {
-          if (!have_heights) Heights(normal), have_heights = true;
+          if (!have_heights) {
+            Heights(normal);
+            have_heights = true;
+          }
           FaceKey reached;
           const Vec6 next = Rotate(normal, ridge.normal, ridge.face, &reached);
           if (next.isZero()) return Fail("a ridge has no neighbouring facet");
@@ -683,9 +686,10 @@ class FacetWalk {
    * tie maximises b/(−a), and then u' ∝ b u − a r. Only the neighbours of
    * S_i in the edge graph can tie first: the face they join S_i in is
    * connected. With `reached`, also the face S plus the candidates tight at
-   * the new direction: the neighbour's face when none of its new vertices is
-   * two edges away from S. The vertices' heights along u are in
-   * tables_.height (Heights(u)). */
+   * the new direction, each summand's grown vertex set closed to the
+   * smallest face containing it (Closure): the neighbour's face, unless a
+   * summand's face there is larger still. The vertices' heights along u are
+   * in tables_.height (Heights(u)). */
   Vec6 Rotate(const Vec6& u, const Vec6& r, const FaceKey& S, FaceKey* reached = nullptr) const {
     struct Candidate {
       double a, b;
