@@ -42,6 +42,26 @@ Stance RandomQuadrupedStance(int legs, std::uint64_t seed, const ConversionBacke
   return Stance(contacts, Eigen::Vector3d::Zero(), backend);
 }
 
+Stance MirroredQuadrupedStance(int legs, std::uint64_t seed, const ConversionBackend& backend) {
+  std::mt19937_64 rng(seed);
+  const Eigen::Matrix3d mirror = Eigen::Vector3d(1.0, -1.0, 1.0).asDiagonal();
+  std::vector<Contact> contacts;
+  for (int i = 0; i < 2; ++i) {
+    Contact left = RandomContact(i, rng);
+    left.friction.normal.y() = 0.0;  // the cone's frame is then its own mirror image
+    // {f : A f ≤ b} mirrored is {f : A M f ≤ b}, M = M⁻¹.
+    Contact right = left;
+    right.name += "_mirrored";
+    right.p_WC = mirror * left.p_WC;
+    right.actuation = HPolytope(left.actuation.A() * mirror, left.actuation.b(), left.actuation.C() * mirror,
+                                left.actuation.d());
+    contacts.push_back(left);
+    contacts.push_back(right);
+  }
+  contacts.resize(legs);
+  return Stance(contacts, Eigen::Vector3d::Zero(), backend);
+}
+
 std::shared_ptr<CallbackLeg> HyQThroughCallbacks(HyQLegName name) {
   auto hyq = std::make_shared<HyQLeg>(name, HyQDefaultTorqueLimits());
   auto position = [hyq](const Eigen::VectorXd& q) -> Eigen::Vector3d {

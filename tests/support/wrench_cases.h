@@ -32,6 +32,12 @@ Contact RandomContact(int index, std::mt19937_64& rng);
 /** A random quadruped on `legs` of RandomContact's feet, from `seed`. */
 Stance RandomQuadrupedStance(int legs, std::uint64_t seed, const ConversionBackend& backend);
 
+/** A random quadruped symmetric under the mirror y → −y: random left legs
+ * (RandomContact 0 and 1, cone normals in the xz-plane), each followed by
+ * its mirror image on the right; the first `legs` of LF, RF, LH, RH.
+ * Mirrored legs give sum faces with shared directions (degenerate facets). */
+Stance MirroredQuadrupedStance(int legs, std::uint64_t seed, const ConversionBackend& backend);
+
 /** HyQ's leg `name` plugged in through user callbacks (its analytic p and
  * J), as a Python user would: the CallbackLeg route on a known leg. */
 std::shared_ptr<CallbackLeg> HyQThroughCallbacks(HyQLegName name);
