@@ -258,6 +258,17 @@ void DualSimplex::Pivot(int leaving, int entering, double sign, double theta, do
   ++pivots_since_refactor_;
 }
 
+// c = A_Bᵀλ: a basic equality row r, oriented by sign, adds sign·λ to y_r.
+bool DualSimplex::EqualityMultipliers(Eigen::VectorXd& y) const {
+  if (basis_.empty()) return false;
+  const int m = static_cast<int>(A_.rows());
+  y.setZero(C_.rows());
+  for (size_t k = 0; k < basis_.size(); ++k) {
+    if (KindOf(basis_[k]) == Kind::kEquality) y[basis_[k] - m] += sign_[k] * lambda_[static_cast<Eigen::Index>(k)];
+  }
+  return true;
+}
+
 // The general simplex on the same problem, the finite bounds as rows.
 LinearProgramResult DualSimplex::SolveWithoutBasis(const Eigen::Ref<const Eigen::VectorXd>& c, double tol) {
   basis_.clear();

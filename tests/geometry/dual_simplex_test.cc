@@ -139,6 +139,15 @@ TEST(DualSimplexTest, AgreesWithTheGeneralSimplexOnRandomProblems) {
       EXPECT_LE((A * result.x - b).maxCoeff(), 1e-8);
       if (p > 0) {
         EXPECT_LE((C * result.x - d).cwiseAbs().maxCoeff(), 1e-8);
+        // The equalities' multipliers y price them exactly: dropping C x = d
+        // for the objective c − Cᵀy leaves the optimum value, less yᵀd.
+        Eigen::VectorXd y;
+        ASSERT_TRUE(lp.EqualityMultipliers(y));
+        const LinearProgramResult priced = SolveLinearProgram(c - C.transpose() * y, A_all, b_all,
+                                                              Eigen::MatrixXd(0, n), Eigen::VectorXd(0), kRelativeLpTolerance);
+        ASSERT_EQ(priced.status, LpStatus::kOptimal);
+        EXPECT_NEAR(priced.value + y.dot(d), result.value, 1e-7 * std::max(1.0, std::abs(reference.value)))
+            << "trial " << trial << " solve " << solve;
       }
       EXPECT_LE((result.x - upper).maxCoeff(), 1e-8);
       EXPECT_LE((lower - result.x).maxCoeff(), 1e-8);

@@ -58,6 +58,12 @@ class DualSimplex {
                                              const Eigen::Ref<const Eigen::VectorXd>& b,
                                              const Eigen::Ref<const Eigen::VectorXd>& d, double tol);
 
+  /** After a solve that returned kOptimal: the multipliers y of the rows of
+   * C at the optimum (c = Aᵀμ + Cᵀy + the bounds' multipliers, μ ≥ 0), or
+   * false when that solve was not by the dual simplex (SolveLinearProgram,
+   * which keeps no multipliers). */
+  bool EqualityMultipliers(Eigen::VectorXd& y) const;
+
   int num_variables() const { return static_cast<int>(A_.cols()); }
   int iterations() const { return iterations_; }       ///< pivots of the last solve
   bool warm_started() const { return warm_started_; }  ///< the last solve began at the previous basis
