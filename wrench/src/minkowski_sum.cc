@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <numbers>
 #include <numeric>
 #include <string>
 #include <unordered_map>
@@ -451,28 +452,8 @@ class FacetWalk {
       if (!RidgesToCross(f, face, normal, ridges)) return false;
       bool have_heights = false;
       for (const Ridge& ridge : ridges) {
-        // A ridge lies on two facets: a known facet other than this one whose
-        // face contains the ridge's is the neighbour. Found without rotating
-        // when its face differs from the ridge's in one summand; else the
-        // rotation's tight candidates usually give its face; else the support
-        // query decides.
-        int g = KnownNeighbour(ridge.face, f);
-        if (g < 0) {
-          if (!have_heights) {
-            Heights(normal);
-            have_heights = true;
-          }
-          FaceKey reached;
-          const Vec6 next = Rotate(normal, ridge.normal, ridge.face, &reached);
-          if (next.isZero()) return Fail("a ridge has no neighbouring facet");
-          g = tables_.faces.Find(reached);
-          if (g < 0 || g == f) {
-            const FaceKey neighbour = Support(next);
-            g = tables_.faces.Find(neighbour);
-            if (g < 0) g = AddFacet(next, neighbour);
-          }
-        }
-        if (g < 0) return Fail("a rotation did not land on a facet");
+        const int g = Neighbour(f, ridge, have_heights);
+        if (g < 0) return false;
         if (g > f) {
           tables_.crossings.push_back({ridge.face, tables_.first_crossing[g]});
           tables_.first_crossing[g] = static_cast<int>(tables_.crossings.size()) - 1;
@@ -480,6 +461,99 @@ class FacetWalk {
       }
     }
     return true;
+  }
+
+  /**
+   * The polygon in which the plane z(c) = p0 + D c (c ∈ R², this walk's
+   * coordinates) cuts the sum, by walking only the facets it crosses: from
+   * the facet reached from u (an outward normal of the sum at a point of the
+   * section), along each facet's edge of the section (EdgeOfSection) to the
+   * ridge where it ends, and across that ridge, counter-clockwise until the
+   * walk is back. To `facets` and `corners` (corner e ends edge e). Checked
+   * on the way: each edge begins where the last one ended and turns left,
+   * the turns add up to one winding, and every corner is on the inner side
+   * of every facet walked. False (with message()) when the sum is not of
+   * full dimension, a check fails, or the section is not such a polygon: it
+   * touches the sum in a segment or a point, or passes through a face of
+   * codimension three or more (the caller then cuts the whole H-rep).
+   */
+  bool WalkSection(const Vec6& p0, const Eigen::Matrix<double, 6, 2>& D, Vec6 u, std::vector<int>& facets,
+                   std::vector<Eigen::Vector2d>& corners) {
+    if (k_ != 6) return Fail("the section walk needs a sum of full dimension");
+    if (!LiftToFacet(u)) return Fail("no facet at the section");
+    const int start = AddFacet(u, Support(u));
+    if (start < 0) return Fail("no facet at the section");
+    double extent = 0.0;
+    for (int i = 0; i < L_; ++i) extent += W_[i].colwise().norm().maxCoeff();
+    const double tol = kRelativeIncidenceTolerance * extent;
+    // Corners computed from two facets' ridges agree to rounding, far
+    // inside the verification tolerance.
+    const double corner_tol = kRelativeVerificationTolerance * extent;
+    constexpr int kMaxEdges = 100000;
+    facets.clear();
+    corners.clear();
+    SectionEdge edge;
+    if (!EdgeOfSection(start, p0, D, tol, edge)) return false;
+    double turned = 0.0;
+    for (int f = start; facets.empty() || f != start;) {
+      if (static_cast<int>(facets.size()) == kMaxEdges) return Fail("the section walk does not close");
+      const Eigen::Vector2d corner = edge.base + edge.hi * edge.t;
+      facets.push_back(f);
+      corners.push_back(corner);
+      bool have_heights = false;
+      const int g = Neighbour(f, edge.exit, have_heights);
+      if (g < 0) return false;
+      SectionEdge next;
+      if (!EdgeOfSection(g, p0, D, tol, next)) return false;
+      const Eigen::Vector2d begin = next.base + next.lo * next.t;
+      if (!((D * (begin - corner)).norm() <= corner_tol)) return Fail("consecutive edges of the section do not meet");
+      const double cross = edge.t.x() * next.t.y() - edge.t.y() * next.t.x();
+      if (!(cross > 0.0)) return Fail("the section turns right at a corner");
+      turned += std::atan2(cross, edge.t.dot(next.t));
+      f = g;
+      edge = next;
+    }
+    if (std::abs(turned - 2.0 * std::numbers::pi) > 1e-6) return Fail("the section winds more than once");
+    for (const Eigen::Vector2d& corner : corners) {
+      const Vec6 z = p0 + D * corner;
+      for (const int f : facets) {
+        if (tables_.normals[f].dot(z) > tables_.values[f] + corner_tol) {
+          return Fail("a corner of the section is outside a facet walked");
+        }
+      }
+    }
+    return true;
+  }
+
+  /** The facet on the other side of facet f's ridge (new or known), or −1
+   * (with message()). A ridge lies on two facets: a known facet other than f
+   * whose face contains the ridge's is the neighbour. Found without rotating
+   * when its face differs from the ridge's in one summand; else the
+   * rotation's tight candidates usually give its face; else the support
+   * query decides. The rotations about f's ridges share the heights along
+   * f's normal, computed at the first (`have_heights`). */
+  int Neighbour(int f, const Ridge& ridge, bool& have_heights) {
+    int g = KnownNeighbour(ridge.face, f);
+    if (g >= 0) return g;
+    const Vec6 normal = tables_.normals[f];
+    if (!have_heights) {
+      Heights(normal);
+      have_heights = true;
+    }
+    FaceKey reached;
+    const Vec6 next = Rotate(normal, ridge.normal, ridge.face, &reached);
+    if (next.isZero()) {
+      Fail("a ridge has no neighbouring facet");
+      return -1;
+    }
+    g = tables_.faces.Find(reached);
+    if (g < 0 || g == f) {
+      const FaceKey neighbour = Support(next);
+      g = tables_.faces.Find(neighbour);
+      if (g < 0) g = AddFacet(next, neighbour);
+    }
+    if (g < 0) Fail("a rotation did not land on a facet");
+    return g;
   }
 
   /** The vertices (as keys) on facet f: every member sum when the summand
@@ -754,6 +828,60 @@ class FacetWalk {
       if (next.isZero()) return false;
       u = next;
     }
+    return true;
+  }
+
+  /** Where facet f meets the plane z(c) = p0 + D c: the points c = base + τ t,
+   * τ ∈ [lo, hi], t the counter-clockwise direction about the section; the
+   * facet's ridges bound τ, and `exit` is the one at hi. */
+  struct SectionEdge {
+    Eigen::Vector2d base, t;
+    double lo = 0.0, hi = 0.0;
+    Ridge exit;
+  };
+
+  /** Facet f's edge of the section (SectionEdge); false (with message())
+   * when the facet meets the plane in a point or not at all, or the edge
+   * ends on two ridges at once (within tol, in the walk's units). */
+  bool EdgeOfSection(int f, const Vec6& p0, const Eigen::Matrix<double, 6, 2>& D, double tol, SectionEdge& edge) {
+    const Vec6 u = tables_.normals[f];
+    const Eigen::Vector2d a = D.transpose() * u;  // the facet's row in c
+    const double a_norm = a.norm();
+    if (!(a_norm > kRelativeRankTolerance * D.norm())) return Fail("a facet at the section is parallel to its plane");
+    edge.t = Eigen::Vector2d(-a.y(), a.x()) / a_norm;
+    edge.base = a * ((tables_.values[f] - u.dot(p0)) / (a_norm * a_norm));
+    const Vec6 z = p0 + D * edge.base, dz = D * edge.t;
+    const double step = dz.norm();  // z moves by step per unit of τ
+    std::vector<Ridge>& ridges = tables_.ridges;
+    ridges.clear();
+    if (!RidgesToCross(f, tables_.faces.key(f), u, ridges)) return false;
+    edge.lo = -INFINITY;
+    edge.hi = INFINITY;
+    double second = INFINITY;  // the next ridge after hi
+    for (const Ridge& ridge : ridges) {
+      // The ridge is where the facet maximises its normal r: r·x ≤ h on it.
+      double h = 0.0;
+      for (int i = 0; i < L_; ++i) h += ridge.normal.dot(W_[i].col(std::countr_zero(ridge.face.masks[i])));
+      const double s = ridge.normal.dot(dz), rhs = h - ridge.normal.dot(z);
+      if (std::abs(s) <= kRelativeRankTolerance * step) {
+        // The line runs along the ridge: inside it, on it or outside.
+        if (rhs <= tol) return Fail("the section runs along a ridge or misses a facet");
+        continue;
+      }
+      const double tau = rhs / s;
+      if (s < 0.0) {
+        edge.lo = std::max(edge.lo, tau);
+      } else if (tau < edge.hi) {
+        second = edge.hi;
+        edge.hi = tau;
+        edge.exit = ridge;
+      } else {
+        second = std::min(second, tau);
+      }
+    }
+    if (!std::isfinite(edge.lo) || !std::isfinite(edge.hi)) return Fail("a facet's ridges do not bound the section");
+    if (!((edge.hi - edge.lo) * step > tol)) return Fail("the section meets a facet in a point or not at all");
+    if (!((second - edge.hi) * step > tol)) return Fail("the section passes through a face of codimension three");
     return true;
   }
 
@@ -1258,33 +1386,31 @@ class FacetWalk {
   std::shared_ptr<FaceMemo> memo_;
 };
 
-}  // namespace
-
-Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices) {
-  Conversion out;
-  out.diagnostics.backend = "structured";
+/** kOk when the walk takes these summands, else why not: kUnsupported for
+ * too many summands or vertices, kEmpty for an empty summand. */
+ConversionStatus CheckSummands(const std::vector<Summand>& summands, std::string& message) {
   if (summands.empty() || static_cast<int>(summands.size()) > kMaxSummands) {
-    out.status = ConversionStatus::kUnsupported;
-    out.diagnostics.message = "the structured sum takes 1 to " + std::to_string(kMaxSummands) + " summands, not " +
-                              std::to_string(summands.size());
-    return out;
+    message = "the structured sum takes 1 to " + std::to_string(kMaxSummands) + " summands, not " +
+              std::to_string(summands.size());
+    return ConversionStatus::kUnsupported;
   }
   for (size_t i = 0; i < summands.size(); ++i) {
     const Eigen::Index n = summands[i].vertices.cols();
     if (n == 0) {
-      out.status = ConversionStatus::kEmpty;
-      out.h_rep = HPolytope::MakeEmpty(6);
-      out.v_rep = VPolytope::MakeEmpty(6);
-      out.diagnostics.message = "summand " + std::to_string(i) + " is empty";
-      return out;
+      message = "summand " + std::to_string(i) + " is empty";
+      return ConversionStatus::kEmpty;
     }
     if (n > kMaxSummandVertices) {
-      out.status = ConversionStatus::kUnsupported;
-      out.diagnostics.message = "summand " + std::to_string(i) + " has " + std::to_string(n) + " vertices, more than " +
-                                std::to_string(kMaxSummandVertices);
-      return out;
+      message = "summand " + std::to_string(i) + " has " + std::to_string(n) + " vertices, more than " +
+                std::to_string(kMaxSummandVertices);
+      return ConversionStatus::kUnsupported;
     }
   }
+  return ConversionStatus::kOk;
+}
+
+/** The summands G_i Q_i as the walk's: mapped points, facets as vertex sets. */
+std::vector<PointSummand> PointSummands(const std::vector<Summand>& summands) {
   std::vector<PointSummand> points;
   for (const Summand& summand : summands) {
     PointSummand p{summand.G * summand.vertices, {}};
@@ -1295,7 +1421,21 @@ Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool wit
     }
     points.push_back(std::move(p));
   }
-  FacetWalk walk(points);
+  return points;
+}
+
+}  // namespace
+
+Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices) {
+  Conversion out;
+  out.diagnostics.backend = "structured";
+  out.status = CheckSummands(summands, out.diagnostics.message);
+  if (out.status == ConversionStatus::kEmpty) {
+    out.h_rep = HPolytope::MakeEmpty(6);
+    out.v_rep = VPolytope::MakeEmpty(6);
+  }
+  if (out.status != ConversionStatus::kOk) return out;
+  FacetWalk walk(PointSummands(summands));
   if (!walk.Walk()) {
     out.status = ConversionStatus::kNumericalFailure;
     out.diagnostics.message = walk.message();
@@ -1341,6 +1481,34 @@ Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool wit
     }
   }
   out.v_rep = VPolytope(std::move(V));
+  return out;
+}
+
+PlaneSection StructuredPlaneSection(const std::vector<Summand>& summands, const Eigen::Matrix<double, 6, 1>& w0,
+                                    const Eigen::Matrix<double, 6, 2>& M, const Eigen::Matrix<double, 6, 1>& normal) {
+  PlaneSection out;
+  out.status = CheckSummands(summands, out.message);
+  if (out.status != ConversionStatus::kOk) return out;
+  FacetWalk walk(PointSummands(summands));
+  // A sum of full dimension: its basis is 6 × 6 and orthonormal.
+  const Basis6& B = walk.basis();
+  std::vector<int> facets;
+  std::vector<Eigen::Vector2d> corners;
+  if (walk.dimension() != 6 || !walk.WalkSection(Vec6(B.transpose() * (w0 - walk.offset())), B.transpose() * M,
+                                                 Vec6(B.transpose() * normal), facets, corners)) {
+    out.status = ConversionStatus::kNumericalFailure;
+    out.message = walk.dimension() != 6 ? "the sum is not of full dimension" : walk.message();
+    return out;
+  }
+  const Eigen::Index m = static_cast<Eigen::Index>(facets.size());
+  out.A.resize(m, 6);
+  out.b.resize(m);
+  out.corners.resize(2, m);
+  for (Eigen::Index e = 0; e < m; ++e) {
+    out.A.row(e) = walk.AmbientNormal(facets[e]).transpose();
+    out.b[e] = walk.value(facets[e]) + out.A.row(e).dot(walk.offset());
+    out.corners.col(e) = corners[e];
+  }
   return out;
 }
 

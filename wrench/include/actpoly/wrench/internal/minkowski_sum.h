@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "actpoly/backends/backend.h"
@@ -40,6 +41,32 @@ inline constexpr int kMaxSummandVertices = 64;
  * message) when a near-degenerate tie leaves a rotation off a facet.
  */
 Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices);
+
+/** The polygon in which a plane cuts a sum: the facets it crosses, in
+ * counter-clockwise order (rows A x ≤ b), and the corners, in the plane's
+ * coordinates, where each facet's edge ends. */
+struct PlaneSection {
+  ConversionStatus status = ConversionStatus::kNumericalFailure;  ///< kOk, else `message` says why not
+  std::string message;
+  Eigen::MatrixXd A;
+  Eigen::VectorXd b;
+  Eigen::Matrix2Xd corners;
+};
+
+/**
+ * Where the plane {w0 + M c : c ∈ R²} cuts Σ_i G_i Q_i, without the rest of
+ * the sum: the walk of StructuredMinkowskiSum over only the facets the plane
+ * crosses, from the facet at `normal` (an outward normal of the sum at a
+ * point of the section) from ridge to ridge around the section. Each facet is
+ * a true facet of the sum (the walk's), and the polygon is checked to close
+ * convexly with every corner inside every facet walked. Status
+ * kNumericalFailure (with the reason) when the sum is not of full dimension
+ * or the section is not a polygon through facets and ridges only (it
+ * touches the sum in a segment or a point, or passes through a face of
+ * codimension three): the caller then cuts the whole H-rep.
+ */
+PlaneSection StructuredPlaneSection(const std::vector<Summand>& summands, const Eigen::Matrix<double, 6, 1>& w0,
+                                    const Eigen::Matrix<double, 6, 2>& M, const Eigen::Matrix<double, 6, 1>& normal);
 
 /** Σ_i G_i Q_i as the hull of every vertex sum, by `backend`: the slow,
  * independent route. Rays (unbounded summands) are mapped and added. */
