@@ -1,8 +1,12 @@
 #include "actpoly/wrench/feasible_region.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "actpoly/legs/hyq.h"
+#include "actpoly/wrench/internal/stance_summands.h"
 #include "actpoly/wrench/robot_stance.h"
 #include "actpoly/wrench/wrench_polytopes.h"
 #include "wrench_cases.h"
@@ -15,8 +19,33 @@ constexpr double kHeight = 0.0;  // the CoM at the base origin's height
 
 RegionQuery HyQQuery() { return RegionQuery{kHyQMass, kHeight, kDefaultGravity}; }
 
-// Every vertex of X is within tol of a vertex of Y and the counts agree.
-::testing::AssertionResult SamePolygon(const Region& X, const Region& Y, double tol) {
+// The vertices of a polygon without those within tol of the segment joining
+// their neighbours: what two routes, each exact to tol, can both resolve.
+Eigen::Matrix2Xd Resolved(const Eigen::Matrix2Xd& vertices, double tol) {
+  std::vector<Eigen::Vector2d> p;
+  for (Eigen::Index i = 0; i < vertices.cols(); ++i) p.push_back(vertices.col(i));
+  for (size_t i = 0; p.size() > 2 && i < p.size();) {
+    const Eigen::Vector2d a = p[(i + p.size() - 1) % p.size()], c = p[(i + 1) % p.size()];
+    const Eigen::Vector2d e = c - a;
+    const double off = std::abs(e.x() * (p[i].y() - a.y()) - e.y() * (p[i].x() - a.x())) / std::max(e.norm(), 1e-300);
+    if (off <= tol) {
+      p.erase(p.begin() + static_cast<std::ptrdiff_t>(i));
+      i = 0;
+    } else {
+      ++i;
+    }
+  }
+  Eigen::Matrix2Xd out(2, static_cast<Eigen::Index>(p.size()));
+  for (size_t i = 0; i < p.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = p[i];
+  return out;
+}
+
+// Every vertex of X is within tol of a vertex of Y and the counts agree, once
+// vertices within tol of their neighbours' segment are dropped.
+::testing::AssertionResult SamePolygon(const Region& X_region, const Region& Y_region, double tol) {
+  Region X = X_region, Y = Y_region;
+  X.vertices = Resolved(X.vertices, tol);
+  Y.vertices = Resolved(Y.vertices, tol);
   if (X.vertices.cols() != Y.vertices.cols()) {
     return ::testing::AssertionFailure() << X.vertices.cols() << " vs " << Y.vertices.cols() << " vertices:\n"
                                          << X.vertices << "\nvs\n"
@@ -69,6 +98,50 @@ TEST_F(HyQRegionTest, PreimageAndProjectionGiveTheSamePolygon) {
     EXPECT_GE(preimage.vertices.cols(), 3) << kind.name;
     EXPECT_TRUE(SamePolygon(preimage, projection, 1e-6)) << kind.name;
     EXPECT_NEAR(preimage.area, projection.area, 1e-6 * preimage.area) << kind.name;
+  }
+}
+
+// The stance's preimage walks only the facets the CoM plane crosses: the
+// same polygon as the whole H-rep's preimage and the projection, from facets
+// that are rows of the whole FWP, one per edge.
+TEST_F(HyQRegionTest, PreimageFromTheStanceWalksTheSectionToTheSamePolygon) {
+  for (const int legs : {3, 4}) {
+    const Stance stance = testing::HyQStance(legs, *dd_);
+    const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *dd_);
+    ASSERT_TRUE(fwp.succeeded());
+    for (const ContactLimits limits :
+         {ContactLimits::kFrictionAndActuation, ContactLimits::kActuationOnly, ContactLimits::kFrictionOnly}) {
+      const Region section = RegionByPreimage(stance, limits, HyQQuery(), *dd_);
+      const Region projection = RegionByProjection(stance, limits, HyQQuery());
+      ASSERT_EQ(section.status, Region::Status::kOk) << legs << " legs: " << section.message;
+      EXPECT_TRUE(section.message.empty()) << legs << " legs: " << section.message;
+      EXPECT_TRUE(SamePolygon(section, projection, 1e-6)) << legs << " legs, limits " << static_cast<int>(limits);
+    }
+    const Region whole = RegionByPreimage(*fwp.h_rep, stance.p_WO(), HyQQuery(), *dd_);
+    EXPECT_TRUE(SamePolygon(RegionByPreimage(stance, ContactLimits::kFrictionAndActuation, HyQQuery(), *dd_), whole,
+                            1e-9));
+
+    const Wrench w0 = RequiredWrench(kHyQMass, Eigen::Vector3d(0.0, 0.0, kHeight), stance.p_WO());
+    Eigen::Matrix<double, 6, 2> M = Eigen::Matrix<double, 6, 2>::Zero();
+    const Eigen::Vector3d force = -kHyQMass * kDefaultGravity;
+    M.block<3, 1>(3, 0) = Eigen::Vector3d::UnitX().cross(force);
+    M.block<3, 1>(3, 1) = Eigen::Vector3d::UnitY().cross(force);
+    // A normal at the region's vertex: the row of the whole FWP tightest there.
+    const Eigen::Vector2d corner = whole.vertices.col(0);
+    Eigen::Index tight = 0;
+    (fwp.h_rep->b() - fwp.h_rep->A() * (w0 + M * corner)).minCoeff(&tight);
+    const internal::PlaneSection cut = internal::StructuredPlaneSection(
+        internal::StanceSummands(stance, &ContactSets::feasible), w0, M, fwp.h_rep->A().row(tight).transpose());
+    ASSERT_EQ(cut.status, ConversionStatus::kOk) << cut.message;
+    EXPECT_EQ(cut.A.rows(), whole.vertices.cols());
+    for (Eigen::Index e = 0; e < cut.A.rows(); ++e) {
+      double nearest = INFINITY;
+      for (Eigen::Index f = 0; f < fwp.h_rep->num_inequalities(); ++f) {
+        nearest = std::min(nearest, (fwp.h_rep->A().row(f) - cut.A.row(e)).norm() +
+                                        std::abs(fwp.h_rep->b()[f] - cut.b[e]) / fwp.h_rep->b().cwiseAbs().maxCoeff());
+      }
+      EXPECT_LT(nearest, 1e-9) << "facet " << e << " of the section is not a facet of the FWP";
+    }
   }
 }
 
@@ -137,6 +210,8 @@ TEST_F(HyQRegionTest, TooHeavyARobotHasAnEmptyRegion) {
   EXPECT_EQ(RegionByProjection(stance, ContactLimits::kFrictionAndActuation, heavy).status, Region::Status::kEmpty);
   const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *dd_);
   EXPECT_EQ(RegionByPreimage(*fwp.h_rep, stance.p_WO(), heavy, *dd_).status, Region::Status::kEmpty);
+  EXPECT_EQ(RegionByPreimage(stance, ContactLimits::kFrictionAndActuation, heavy, *dd_).status,
+            Region::Status::kEmpty);
   RegionQuery bad = HyQQuery();
   bad.mass = -1.0;
   EXPECT_THROW((void)RegionByProjection(stance, ContactLimits::kFrictionOnly, bad), std::invalid_argument);
@@ -151,8 +226,45 @@ TEST_F(HyQRegionTest, TwoFeetGiveASegmentOrLess) {
   ASSERT_EQ(projection.status, Region::Status::kOk) << projection.message;
   ASSERT_EQ(preimage.status, Region::Status::kOk) << preimage.message;
   EXPECT_EQ(projection.vertices.cols(), 2);
+  const Region from_stance = RegionByPreimage(stance, ContactLimits::kFrictionAndActuation, HyQQuery(), *dd_);
+  ASSERT_EQ(from_stance.status, Region::Status::kOk) << from_stance.message;
+  EXPECT_TRUE(SamePolygon(from_stance, RegionByProjection(stance, ContactLimits::kFrictionAndActuation, HyQQuery()),
+                          1e-6));
   EXPECT_TRUE(SamePolygon(preimage, projection, 1e-6));
   EXPECT_EQ(projection.area, 0.0);
+}
+
+// Random quadrupeds on 3 and 4 legs, and mirror-symmetric ones (whose FWPs
+// have degenerate facets), each carrying a mass between 10 % and 90 % of
+// what its legs can lift: the section's preimage and the projection give the
+// same region, feasible and actuation, whichever way the preimage went.
+TEST(FeasibleRegionRoutesTest, SectionPreimageAndProjectionAgreeOnRandomStances) {
+  const auto dd = MakeBackend("dd");
+  int walked = 0, nonempty = 0;
+  for (std::uint64_t seed = 1; seed <= 120; ++seed) {
+    const int legs = 3 + static_cast<int>(seed % 2);
+    const Stance stance = seed % 3 == 0 ? testing::MirroredQuadrupedStance(legs, seed, *dd)
+                                        : testing::RandomQuadrupedStance(legs, seed, *dd);
+    if (!stance.EmptyContacts().empty()) continue;
+    double lift = 0.0;  // N: the most every leg can push up at once
+    for (const ContactSets& contact : stance.contacts()) lift += contact.feasible.v_rep->vertices().row(2).maxCoeff();
+    const double share = 0.1 + 0.8 * static_cast<double>((seed * 7919) % 101) / 100.0;
+    const RegionQuery query{share * lift / 9.81, 0.0, kDefaultGravity};
+    for (const ContactLimits limits : {ContactLimits::kFrictionAndActuation, ContactLimits::kActuationOnly}) {
+      const Region section = RegionByPreimage(stance, limits, query, *dd);
+      const Region projection = RegionByProjection(stance, limits, query);
+      ASSERT_EQ(section.status, projection.status) << "seed " << seed << ": " << section.message;
+      if (section.status != Region::Status::kOk) continue;
+      ++nonempty;
+      walked += section.message.empty();
+      EXPECT_TRUE(SamePolygon(section, projection, 1e-6)) << "seed " << seed << ": " << section.message;
+      EXPECT_NEAR(section.area, projection.area, 1e-6 * std::max(projection.area, 1e-6)) << "seed " << seed;
+    }
+  }
+  EXPECT_GT(nonempty, 100);
+  // Most sections are walked: a fallback is the exception.
+  EXPECT_GT(walked, nonempty * 3 / 4);
+  std::cout << walked << " of " << nonempty << " regions by the section walk\n";
 }
 
 }  // namespace

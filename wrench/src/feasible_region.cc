@@ -12,6 +12,8 @@
 
 #include "actpoly/geometry/internal/validation.h"
 #include "actpoly/geometry/tolerances.h"
+#include "actpoly/wrench/internal/stance_summands.h"
+#include "actpoly/wrench/wrench_polytopes.h"
 
 namespace actpoly {
 namespace {
@@ -59,6 +61,20 @@ Eigen::Vector2d CoMBox(const LiftedSystem& system, const AffineWrench& map, doub
   const Eigen::Vector2d radius = KG.cwiseAbs() * half_width;
   const double pad = 1e-9 * std::max(1.0, mid.cwiseAbs().maxCoeff() + radius.maxCoeff());
   return mid + side * (radius + Eigen::Vector2d::Constant(pad));
+}
+
+/** The lifted LP of a region over (f, x, y): A f ≤ b; G f − M (x, y) = w0;
+ * f in its box and (x, y) in the box K (G f − w0) takes over it, K = M⁺. */
+DualSimplex CoMProgram(const LiftedSystem& system, const AffineWrench& map) {
+  const Eigen::Index n = system.A.cols();
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(system.A.rows(), n + 2);
+  A.leftCols(n) = system.A;
+  Eigen::MatrixXd C(6, n + 2);
+  C << system.G, -map.M;
+  Eigen::VectorXd lower(n + 2), upper(n + 2);
+  lower << system.lower, CoMBox(system, map, -1.0);
+  upper << system.upper, CoMBox(system, map, 1.0);
+  return DualSimplex(std::move(A), std::move(C), std::move(lower), std::move(upper));
 }
 
 /** Counter-clockwise order about the centroid, repeated and collinear points
@@ -167,23 +183,52 @@ Region RegionByPreimage(const HPolytope& wrench_set, const Eigen::Vector3d& p_WO
   return Polygon(polygon.v_rep->vertices(), 1e-9);
 }
 
+Region RegionByPreimage(const Stance& stance, ContactLimits limits, const RegionQuery& query,
+                        const ConversionBackend& backend) {
+  CheckQuery(query);
+  if (limits == ContactLimits::kFrictionOnly) {
+    const Conversion cwc = ComputeCWC(stance, backend);
+    if (!cwc.succeeded()) return Outcome(Region::Status::kFailed, "the CWC failed: " + cwc.diagnostics.message);
+    return RegionByPreimage(*cwc.h_rep, stance.p_WO(), query, backend);
+  }
+  const bool actuation = limits == ContactLimits::kActuationOnly;
+  // The fallback, its reason in the message.
+  auto whole = [&](const std::string& why) {
+    const Conversion sum = actuation ? ComputeAWP(stance, SumMethod::kStructured, backend)
+                                     : ComputeFWP(stance, SumMethod::kStructured, backend);
+    if (sum.status == ConversionStatus::kEmpty) return Outcome(Region::Status::kEmpty);
+    if (!sum.succeeded()) return Outcome(Region::Status::kFailed, "the wrench polytope failed: " + sum.diagnostics.message);
+    Region region = RegionByPreimage(*sum.h_rep, stance.p_WO(), query, backend);
+    region.message = "the whole H-rep cut (" + why + ")" + (region.message.empty() ? "" : ": " + region.message);
+    return region;
+  };
+  if (stance.num_contacts() < 3) return whole("fewer than three contacts");
+  if (!actuation && !stance.EmptyContacts().empty()) return whole("a contact's force set is empty");
+  // One support point of the region, in a generic direction, by the lifted
+  // LP; its multipliers y give the sum's outward normal −y there.
+  const LiftedSystem system = MakeLiftedSystem(stance, limits);
+  const AffineWrench map = RequiredWrenchMap(stance.p_WO(), query);
+  DualSimplex lp_solver = CoMProgram(system, map);
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(lp_solver.num_variables());
+  c.tail<2>() << std::cos(0.3141592653), std::sin(0.3141592653);
+  const LinearProgramResult lp = lp_solver.Maximise(c, system.b, map.w0, kRelativeLpTolerance);
+  if (lp.status == LpStatus::kInfeasible) return Outcome(Region::Status::kEmpty);
+  Eigen::VectorXd y;
+  if (lp.status != LpStatus::kOptimal || !lp_solver.EqualityMultipliers(y)) return whole("no multipliers");
+  const internal::PlaneSection section = internal::StructuredPlaneSection(
+      internal::StanceSummands(stance, actuation ? &ContactSets::actuation : &ContactSets::feasible), map.w0, map.M,
+      -y);
+  if (section.status != ConversionStatus::kOk) return whole(section.message);
+  return Polygon(section.corners, 1e-9);
+}
+
 Region RegionByProjection(const Stance& stance, ContactLimits limits, const RegionQuery& query, double tol) {
   CheckQuery(query);
   internal::CheckTolerance("tol", tol);
   const LiftedSystem system = MakeLiftedSystem(stance, limits);
   const AffineWrench map = RequiredWrenchMap(stance.p_WO(), query);
-  const Eigen::Index n = system.A.cols();
-  // Variables (f, x, y): A f ≤ b; G f − M (x, y) = w0; f in its box and
-  // (x, y) in the box K(G f − w0) takes over it, K = M⁺.
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(system.A.rows(), n + 2);
-  A.leftCols(n) = system.A;
-  Eigen::MatrixXd C(6, n + 2);
-  C << system.G, -map.M;
-  Eigen::VectorXd lower(n + 2), upper(n + 2);
-  lower << system.lower, CoMBox(system, map, -1.0);
-  upper << system.upper, CoMBox(system, map, 1.0);
-  DualSimplex lp_solver(A, C, lower, upper);
-  Eigen::VectorXd c = Eigen::VectorXd::Zero(n + 2);
+  DualSimplex lp_solver = CoMProgram(system, map);
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(lp_solver.num_variables());
   auto support = [&](const Eigen::Vector2d& direction, Eigen::Vector2d& point) -> LpStatus {
     c.tail<2>() = direction;
     const LinearProgramResult lp = lp_solver.Maximise(c, system.b, map.w0, kRelativeLpTolerance);

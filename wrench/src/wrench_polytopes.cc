@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <string>
 
-#include "actpoly/wrench/internal/minkowski_sum.h"
+#include "actpoly/wrench/internal/stance_summands.h"
 
 namespace actpoly {
 namespace {
@@ -61,12 +61,7 @@ Conversion GenericSum(const Stance& stance, ContactSet set, const ConversionBack
 Conversion Sum(const Stance& stance, ContactSet set, SumMethod method, const ConversionBackend& backend,
                bool with_vertices) {
   if (method == SumMethod::kGeneric) return GenericSum(stance, set, backend);
-  std::vector<internal::Summand> summands;
-  for (int i = 0; i < stance.num_contacts(); ++i) {
-    const Conversion& s = stance.contacts()[i].*set;
-    summands.push_back({stance.G(i), s.v_rep->vertices(), s.incidence.facet_vertices});
-  }
-  Conversion result = internal::StructuredMinkowskiSum(summands, with_vertices);
+  Conversion result = internal::StructuredMinkowskiSum(internal::StanceSummands(stance, set), with_vertices);
   if (result.status != ConversionStatus::kNumericalFailure || method == SumMethod::kStructuredStrict) return result;
   // A near-degenerate tie the walk's tolerances cannot settle: the generic
   // hull (verified, exact fallback when needed) still gives the right set.
@@ -112,6 +107,19 @@ bool AddParallelepiped(const Conversion& P, const Eigen::Matrix<double, 6, 3>& G
 }
 
 }  // namespace
+
+namespace internal {
+
+std::vector<Summand> StanceSummands(const Stance& stance, Conversion ContactSets::*set) {
+  std::vector<Summand> summands;
+  for (int i = 0; i < stance.num_contacts(); ++i) {
+    const Conversion& s = stance.contacts()[i].*set;
+    summands.push_back({stance.G(i), s.v_rep->vertices(), s.incidence.facet_vertices});
+  }
+  return summands;
+}
+
+}  // namespace internal
 
 std::string_view ToString(SumMethod method) {
   switch (method) {

@@ -20,7 +20,7 @@ struct Region {
   Status status = Status::kFailed;
   Eigen::Matrix2Xd vertices;  ///< counter-clockwise, no repeated or collinear vertices
   double area = 0.0;          ///< m²
-  std::string message;
+  std::string message;  ///< why, when not kOk; from a stance's preimage, why it cut the whole H-rep
 };
 
 /** What the CoM must satisfy (DESIGN.md §1): mass m (kg), the CoM height z
@@ -42,6 +42,20 @@ struct RegionQuery {
  */
 [[nodiscard]] Region RegionByPreimage(const HPolytope& wrench_set, const Eigen::Vector3d& p_WO,
                                       const RegionQuery& query, const ConversionBackend& backend);
+
+/**
+ * The same preimage from the stance, cutting only the facets it needs: for
+ * the feasible and actuation regions, the facets of the FWP or AWP that the
+ * plane of w_req(x, y) crosses, walked around that plane's section from the
+ * facet at one support point of the region (one lifted LP), the rest of the
+ * sum never computed; for the support region, the CWC's H-rep by `backend`.
+ * When the section cannot be walked so (fewer than three contacts, a region
+ * that is a segment or a point, a section through a face of codimension
+ * three), the whole FWP or AWP by the structured sum and its preimage.
+ * @throws std::invalid_argument for m ≤ 0 or non-finite query values.
+ */
+[[nodiscard]] Region RegionByPreimage(const Stance& stance, ContactLimits limits, const RegionQuery& query,
+                                      const ConversionBackend& backend);
 
 /**
  * The same region without any H-rep of a sum: Bretl and Lall's iterative
