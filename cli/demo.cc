@@ -145,7 +145,8 @@ int RunDemo(const std::string& figure_path, const std::string& backend_name, std
                 backend_name.c_str(), cwc.h_rep->num_inequalities(), Time(cwc_us).c_str(), cwc_ok ? "ok" : "MISMATCH");
   out << line;
 
-  // Regions, by the preimage of each H-rep and by iterative projection.
+  // Regions, by the preimage of each H-rep, from the stance (the preimage of
+  // only the facets the CoM plane crosses) and by iterative projection.
   struct Kind {
     const char* name;
     const Conversion* set;
@@ -159,18 +160,24 @@ int RunDemo(const std::string& figure_path, const std::string& backend_name, std
   plot.title = "HyQ: feasible, support and actuation regions of the CoM (z = 0 m)";
   bool regions_ok = true;
   Region feasible;
-  out << "region     vertices  area [m^2]  preimage time  projection: vertices, max deviation, time\n";
+  out << "region     vertices  area [m^2]  preimage time  from the stance: time, max deviation  "
+         "projection: vertices, max deviation, time\n";
   for (const Kind& kind : kinds) {
-    Region preimage, projection;
+    Region preimage, section, projection;
     const double pre_us = MeanMicroseconds([&] { preimage = RegionByPreimage(*kind.set->h_rep, p_WO, query, *backend); });
+    const double section_us =
+        MeanMicroseconds([&] { section = RegionByPreimage(stance, kind.limits, query, *backend); });
     const double proj_us = MeanMicroseconds([&] { projection = RegionByProjection(stance, kind.limits, query); });
     const bool agree = preimage.status == Region::Status::kOk && projection.status == Region::Status::kOk &&
-                       preimage.vertices.cols() == projection.vertices.cols() && Deviation(preimage, projection) < 1e-6;
+                       section.status == Region::Status::kOk &&
+                       preimage.vertices.cols() == projection.vertices.cols() &&
+                       preimage.vertices.cols() == section.vertices.cols() && Deviation(preimage, projection) < 1e-6 &&
+                       Deviation(preimage, section) < 1e-6;
     regions_ok = regions_ok && agree;
-    std::snprintf(line, sizeof line, "%-10s %8d  %10.4f  %-13s  %d, %.1e m, %s  %s\n", kind.name,
-                  static_cast<int>(preimage.vertices.cols()), preimage.area, Time(pre_us).c_str(),
-                  static_cast<int>(projection.vertices.cols()), Deviation(preimage, projection),
-                  Time(proj_us).c_str(), agree ? "ok" : "MISMATCH");
+    std::snprintf(line, sizeof line, "%-10s %8d  %10.4f  %-13s  %-10s %.1e m          %d, %.1e m, %s  %s\n",
+                  kind.name, static_cast<int>(preimage.vertices.cols()), preimage.area, Time(pre_us).c_str(),
+                  Time(section_us).c_str(), Deviation(preimage, section), static_cast<int>(projection.vertices.cols()),
+                  Deviation(preimage, projection), Time(proj_us).c_str(), agree ? "ok" : "MISMATCH");
     out << line;
     plot.regions.push_back({std::string(kind.name) + " region", preimage.vertices, kind.rgb});
     if (std::string(kind.name) == "feasible") feasible = preimage;

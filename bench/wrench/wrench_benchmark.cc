@@ -218,14 +218,17 @@ void BM_Margin(benchmark::State& state) {
 }
 BENCHMARK(BM_Margin);
 
-// The feasible region of the HyQ fixture; the preimage route includes the
-// FWP's computation.
+// The feasible region of the HyQ fixture from the stance: the preimage of
+// the FWP's facets that the CoM plane crosses (found by walking them),
+// the preimage of the whole FWP (its computation included), the projection.
 void BM_FeasibleRegion(benchmark::State& state, const std::string& route) {
   const Stance& stance = Fixture("hyq");
   const RegionQuery query{kHyQMass, 0.0, kDefaultGravity};
   Region region;
   for (auto _ : state) {
     if (route == "preimage") {
+      region = RegionByPreimage(stance, ContactLimits::kFrictionAndActuation, query, Dd());
+    } else if (route == "preimage_whole") {
       const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, Dd());
       region = RegionByPreimage(*fwp.h_rep, stance.p_WO(), query, Dd());
     } else {
@@ -233,9 +236,11 @@ void BM_FeasibleRegion(benchmark::State& state, const std::string& route) {
     }
     benchmark::DoNotOptimize(region);
   }
+  if (!region.message.empty()) state.SkipWithError(region.message.c_str());
   state.counters["vertices"] = static_cast<double>(region.vertices.cols());
 }
 BENCHMARK_CAPTURE(BM_FeasibleRegion, preimage, std::string("preimage"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FeasibleRegion, preimage_whole, std::string("preimage_whole"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FeasibleRegion, projection, std::string("projection"))->Unit(benchmark::kMillisecond);
 
 // The stance optimiser from the HyQ fixture's feet, the CoM 12 cm forward

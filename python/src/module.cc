@@ -332,6 +332,17 @@ PYBIND11_MODULE(_actpoly, m) {
       "wrench_set"_a, "reference_point"_a, "mass"_a, "height"_a = 0.0, "gravity"_a = kDefaultGravity,
       "backend"_a = "dd", "the CoM (x, y) region at `height` whose static wrench lies in `wrench_set` (FWP, CWC, AWP)");
   m.def(
+      "region_from_stance",
+      [](const Stance& stance, const std::string& limits, double mass, double height, const Eigen::Vector3d& gravity,
+         const std::string& backend) {
+        return RegionDict(
+            RegionByPreimage(stance, ParseLimits(limits), {mass, height, gravity}, *MakeBackend(backend)));
+      },
+      "stance"_a, "limits"_a = "friction_and_actuation", "mass"_a, "height"_a = 0.0, "gravity"_a = kDefaultGravity,
+      "backend"_a = "dd",
+      "the same region as `region` from the stance: the preimage of only the FWP's (or AWP's) facets that the CoM "
+      "plane crosses, walked around it; limits as for region_by_projection");
+  m.def(
       "region_by_projection",
       [](const Stance& stance, const std::string& limits, double mass, double height, const Eigen::Vector3d& gravity) {
         return RegionDict(RegionByProjection(stance, ParseLimits(limits), {mass, height, gravity}));

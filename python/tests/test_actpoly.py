@@ -154,6 +154,10 @@ def test_warm_lifted_lp_and_projection_regions_agree_with_the_h_rep_routes():
     assert by_projection["status"] == by_preimage["status"] == "ok"
     assert by_projection["vertices"].shape == by_preimage["vertices"].shape
     assert abs(by_projection["area"] - by_preimage["area"]) < 1e-6 * by_preimage["area"]
+    from_stance = actpoly.region_from_stance(stance, mass=85.0)
+    assert from_stance["status"] == "ok" and from_stance["message"] == ""
+    assert from_stance["vertices"].shape == by_preimage["vertices"].shape
+    assert abs(from_stance["area"] - by_preimage["area"]) < 1e-9 * by_preimage["area"]
     with pytest.raises(ValueError, match="limits"):
         actpoly.region_by_projection(stance, limits="torque", mass=85.0)
 
