@@ -71,17 +71,6 @@ double Support(const HPolytope& P, const Eigen::VectorXd& u) {
   }
   const int set_dim = V.IsEmpty() ? -1 : dim - H.num_equalities();
   for (int f = 0; f < H.num_inequalities(); ++f) {
-    std::vector<int> on_vertices;
-    std::vector<int> on_rays;
-    for (int j = 0; j < V.num_vertices(); ++j) {
-      // On the facet for the rank test: within the backends' incidence band
-      // (1e-8 relative), so that near-coplanar generators a little further
-      // off (up to the validity tolerance) do not raise the rank.
-      if (std::abs(H.b()(f) - H.A().row(f).dot(V.vertices().col(j))) <= 1e-8 * scale) on_vertices.push_back(j);
-    }
-    for (int j = 0; j < V.num_rays(); ++j) {
-      if (std::abs(H.A().row(f).dot(V.rays().col(j))) <= 1e-7) on_rays.push_back(j);
-    }
     for (int j = 0; j < V.num_vertices(); ++j) {
       const double slack = std::abs(H.b()(f) - H.A().row(f).dot(V.vertices().col(j)));
       if (reported(incidence.facet_vertices[f], j) ? slack > tol : slack <= sure_off) {
@@ -96,7 +85,15 @@ double Support(const HPolytope& P, const Eigen::VectorXd& u) {
                                              << reported(incidence.facet_rays[f], j) << " but slack " << slack;
       }
     }
-    // Tightness: a facet of a k-dim set holds k affinely independent generators.
+    // Tightness: the generators reported on a facet of a k-dim set span
+    // exactly k dimensions (homogeneously). The reported ones, checked
+    // above to be within tol: a band of its own would also take in
+    // generators just off the facet (a near-coplanar neighbour a few 1e-9
+    // away) and raise the rank of a right facet.
+    const std::vector<int>& on_vertices = incidence.facet_vertices[f];
+    static const std::vector<int> kNoRays;
+    const std::vector<int>& on_rays =
+        static_cast<size_t>(f) < incidence.facet_rays.size() ? incidence.facet_rays[f] : kNoRays;
     Eigen::MatrixXd homogeneous(dim + 1, static_cast<Eigen::Index>(on_vertices.size() + on_rays.size()));
     Eigen::Index column = 0;
     for (const int j : on_vertices) homogeneous.col(column++) << scale, V.vertices().col(j);
