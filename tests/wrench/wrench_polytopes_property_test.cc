@@ -70,11 +70,7 @@ RC_GTEST_PROP(WrenchPolytopesPropertyTest, StructuredFwpIsValidTightCompleteAndM
 // Mirror-symmetric legs (a pair, or a pair and a third leg; four legs are
 // the symmetric HyQ test's): many facets have summand faces with shared
 // directions, which the walk splits into classes or walks whole. A fixed
-// sample of 300 stances, not a random one: stances the walk does not get
-// right exist, also before it split facets — MirroredQuadrupedStance(3, s)
-// for s = 6 and s = 450080155122342950 end in a numerical failure (qhull's
-// hull of the vertex sums fails too), for s = 1953349243546748 a facet's
-// tight vertex sums span the whole space. Open defects, not cases to skip.
+// sample of 300 stances.
 TEST(WrenchPolytopesPropertyTest, StructuredFwpOfMirroredLegsIsValidTightCompleteAndMatchesTheGenericHull) {
   const auto dd = MakeBackend("dd");
   const auto qhull = MakeBackend("qhull");
@@ -88,6 +84,29 @@ TEST(WrenchPolytopesPropertyTest, StructuredFwpOfMirroredLegsIsValidTightComplet
     ++checked;
   }
   EXPECT_GT(checked, 200);
+}
+
+// Stances the walk once got wrong, now walked without the generic hull. In
+// the first four a rotation about a degenerate facet's ridge left the
+// ridge — its normal, from an ill-conditioned dual basis, leant on the
+// ridge's own directions — and the walk gave up (qhull's hull of the
+// vertex sums fails on three of them too). Two have a facet with a
+// near-coplanar neighbour ~7e-9 (relative) away, on which the checks once
+// counted generators off the facet.
+TEST(WrenchPolytopesPropertyTest, StancesTheWalkOnceGotWrongAreWalked) {
+  const auto dd = MakeBackend("dd");
+  const auto qhull = MakeBackend("qhull");
+  const std::pair<const char*, Stance> stances[] = {
+      {"mirrored 3/6", testing::MirroredQuadrupedStance(3, 6, *dd)},
+      {"mirrored 3/450080155122342950", testing::MirroredQuadrupedStance(3, 450080155122342950ULL, *dd)},
+      {"mirrored 4/39", testing::MirroredQuadrupedStance(4, 39, *dd)},
+      {"random 3/32153990644479", testing::RandomQuadrupedStance(3, 32153990644479ULL, *dd)},
+      {"mirrored 3/1953349243546748", testing::MirroredQuadrupedStance(3, 1953349243546748ULL, *dd)}};
+  for (const auto& [name, stance] : stances) {
+    const Conversion fwp = ComputeFWP(stance, SumMethod::kStructuredStrict, *qhull, true);
+    ASSERT_EQ(fwp.status, ConversionStatus::kOk) << name << ": " << fwp.diagnostics.message;
+    EXPECT_NO_THROW(CheckStructuredFwp(stance, fwp, *qhull)) << name;
+  }
 }
 
 RC_GTEST_PROP(WrenchPolytopesPropertyTest, ZonotopeAwpMatchesTheStructuredSum, ()) {

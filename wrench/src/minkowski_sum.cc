@@ -540,20 +540,35 @@ class FacetWalk {
       Heights(normal);
       have_heights = true;
     }
-    FaceKey reached;
-    const Vec6 next = Rotate(normal, ridge.normal, ridge.face, &reached);
-    if (next.isZero()) {
-      Fail("a ridge has no neighbouring facet");
-      return -1;
+    auto rotate = [&](const Vec6& r) {
+      FaceKey reached;
+      const Vec6 next = Rotate(normal, r, ridge.face, &reached);
+      if (next.isZero()) return -2;
+      int h = tables_.faces.Find(reached);
+      if (h < 0 || h == f) {
+        const FaceKey neighbour = Support(next);
+        h = tables_.faces.Find(neighbour);
+        if (h < 0) h = AddFacet(next, neighbour);
+      }
+      return h;
+    };
+    g = rotate(ridge.normal);
+    if (g == -1) {
+      // A ridge normal from an ill-conditioned dual basis can lean on the
+      // ridge's own directions, and a long rotation then leaves the ridge:
+      // rotate again about the normal projected off them and off f's.
+      SpanCounter span(k_, kRelativeRankTolerance);
+      span.Add(normal);
+      AddDirections(ridge.face, span);
+      if (span.rank() == k_ - 1) {
+        Vec6 r = ridge.normal;
+        for (int q = 0; q < k_ - 1; ++q) r -= r.dot(Vector(span, q, k_)) * Vector(span, q, k_);
+        if (r.norm() > 0.0) g = rotate(r.normalized());
+      }
     }
-    g = tables_.faces.Find(reached);
-    if (g < 0 || g == f) {
-      const FaceKey neighbour = Support(next);
-      g = tables_.faces.Find(neighbour);
-      if (g < 0) g = AddFacet(next, neighbour);
-    }
-    if (g < 0) Fail("a rotation did not land on a facet");
-    return g;
+    if (g == -2) Fail("a ridge has no neighbouring facet");
+    if (g == -1) Fail("a rotation did not land on a facet");
+    return std::max(g, -1);
   }
 
   /** The vertices (as keys) on facet f: every member sum when the summand
