@@ -256,7 +256,8 @@ Region RegionByProjection(const Stance& stance, ContactLimits limits, const Regi
   constexpr int kMaxEdges = 10000;
   auto edge = inner.begin();
   int confirmed_in_a_row = 0;
-  for (int steps = 0; steps < kMaxEdges && confirmed_in_a_row < static_cast<int>(inner.size()); ++steps) {
+  for (int steps = 0; confirmed_in_a_row < static_cast<int>(inner.size()); ++steps) {
+    if (steps == kMaxEdges) return Outcome(Region::Status::kFailed, "the projection did not converge");
     auto next = std::next(edge) == inner.end() ? inner.begin() : std::next(edge);
     const Eigen::Vector2d along = *next - *edge;
     if (along.norm() <= tol) {
@@ -271,7 +272,12 @@ Region RegionByProjection(const Stance& stance, ContactLimits limits, const Regi
     if (support(normal, point) != LpStatus::kOptimal) {
       return Outcome(Region::Status::kFailed, "the lifted LP failed on an edge");
     }
-    if (normal.dot(point - *edge) > tol) {
+    // A new vertex lies beyond the edge. A support point at one of its ends
+    // — the same vertex from another LP, rounded a little past tol off the
+    // edge — confirms the edge: inserted, it would be found again and again.
+    const double end_tol = 100.0 * tol;
+    const bool at_an_end = (point - *edge).norm() <= end_tol || (point - *next).norm() <= end_tol;
+    if (normal.dot(point - *edge) > tol && !at_an_end) {
       inner.insert(next == inner.begin() ? inner.end() : next, point);
       confirmed_in_a_row = 0;
     } else {
