@@ -237,11 +237,13 @@ TEST_F(HyQRegionTest, TwoFeetGiveASegmentOrLess) {
 // Random quadrupeds on 3 and 4 legs, and mirror-symmetric ones (whose FWPs
 // have degenerate facets), each carrying a mass between 10 % and 90 % of
 // what its legs can lift: the section's preimage and the projection give the
-// same region, feasible and actuation, whichever way the preimage went.
+// same region, feasible and actuation. (Seed 193's actuation region once
+// caught the projection re-inserting a vertex it had already found, 1.3e-9
+// off its edge, until it gave up with part of the polygon missing.)
 TEST(FeasibleRegionRoutesTest, SectionPreimageAndProjectionAgreeOnRandomStances) {
   const auto dd = MakeBackend("dd");
   int walked = 0, nonempty = 0;
-  for (std::uint64_t seed = 1; seed <= 120; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 300; ++seed) {
     const int legs = 3 + static_cast<int>(seed % 2);
     const Stance stance = seed % 3 == 0 ? testing::MirroredQuadrupedStance(legs, seed, *dd)
                                         : testing::RandomQuadrupedStance(legs, seed, *dd);
@@ -261,9 +263,10 @@ TEST(FeasibleRegionRoutesTest, SectionPreimageAndProjectionAgreeOnRandomStances)
       EXPECT_NEAR(section.area, projection.area, 1e-6 * std::max(projection.area, 1e-6)) << "seed " << seed;
     }
   }
-  EXPECT_GT(nonempty, 100);
-  // Most sections are walked: a fallback is the exception.
-  EXPECT_GT(walked, nonempty * 3 / 4);
+  EXPECT_GT(nonempty, 300);
+  // Every section here is walked, corners through faces of codimension
+  // three (common: a region's corner over a foot) included.
+  EXPECT_EQ(walked, nonempty);
   std::cout << walked << " of " << nonempty << " regions by the section walk\n";
 }
 

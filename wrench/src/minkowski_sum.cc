@@ -463,66 +463,137 @@ class FacetWalk {
     return true;
   }
 
+  /** The plane of a section, z(c) = p0 + D c in this walk's coordinates,
+   * with the tolerances of its walk: `tol` for incidence, `corner_tol` for
+   * corners computed from different facets (rounding apart, far inside the
+   * verification tolerance). */
+  struct SectionPlane {
+    Vec6 p0;
+    Eigen::Matrix<double, 6, 2> D;
+    double tol, corner_tol;
+    bool Same(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const { return (D * (a - b)).norm() <= corner_tol; }
+  };
+
+  /** Where facet f meets the plane: the points c = base + τ t, τ ∈ [lo, hi],
+   * t the counter-clockwise direction about the section; the facet's ridges
+   * bound τ, and `exits` are those at hi (within tolerance). */
+  struct SectionEdge {
+    Eigen::Vector2d base, t;
+    double lo = 0.0, hi = 0.0;
+    std::vector<Ridge> exits;
+    Eigen::Vector2d Point(double tau) const { return base + tau * t; }
+  };
+
+  enum class Meets { kEdge, kPoint, kNot };
+
   /**
    * The polygon in which the plane z(c) = p0 + D c (c ∈ R², this walk's
    * coordinates) cuts the sum, by walking only the facets it crosses: from
    * the facet reached from u (an outward normal of the sum at a point of the
-   * section), along each facet's edge of the section (EdgeOfSection) to the
-   * ridge where it ends, and across that ridge, counter-clockwise until the
-   * walk is back. To `facets` and `corners` (corner e ends edge e). Checked
-   * on the way: each edge begins where the last one ended and turns left,
-   * the turns add up to one winding, and every corner is on the inner side
-   * of every facet walked. False (with message()) when the sum is not of
-   * full dimension, a check fails, or the section is not such a polygon: it
-   * touches the sum in a segment or a point, or passes through a face of
-   * codimension three or more (the caller then cuts the whole H-rep).
+   * section), along each facet's edge of the section (Section) to the ridge
+   * where it ends, and across that ridge, counter-clockwise until the walk
+   * is back. Where an edge ends on several ridges at once (the plane passes
+   * through a face of codimension three or more), the next edge is found
+   * among the facets around that corner (NextAtCorner). To `facets` and
+   * `corners` (corner e ends edge e). Checked on the way: each edge begins
+   * where the last one ended and turns left, the turns add up to one
+   * winding, and every corner is on the inner side of every facet walked.
+   * False (with message()) when the sum is not of full dimension, a check
+   * fails, or the section is not a polygon (it touches the sum in a segment
+   * or a point): the caller then cuts the whole H-rep.
    */
   bool WalkSection(const Vec6& p0, const Eigen::Matrix<double, 6, 2>& D, Vec6 u, std::vector<int>& facets,
                    std::vector<Eigen::Vector2d>& corners) {
     if (k_ != 6) return Fail("the section walk needs a sum of full dimension");
     if (!LiftToFacet(u)) return Fail("no facet at the section");
-    const int start = AddFacet(u, Support(u));
+    int start = AddFacet(u, Support(u));
     if (start < 0) return Fail("no facet at the section");
     double extent = 0.0;
     for (int i = 0; i < L_; ++i) extent += W_[i].colwise().norm().maxCoeff();
-    const double tol = kRelativeIncidenceTolerance * extent;
-    // Corners computed from two facets' ridges agree to rounding, far
-    // inside the verification tolerance.
-    const double corner_tol = kRelativeVerificationTolerance * extent;
+    const SectionPlane plane{p0, D, kRelativeIncidenceTolerance * extent, kRelativeVerificationTolerance * extent};
     constexpr int kMaxEdges = 100000;
     facets.clear();
     corners.clear();
     SectionEdge edge;
-    if (!EdgeOfSection(start, p0, D, tol, edge)) return false;
+    const Meets meets = Section(start, plane, edge);
+    if (meets == Meets::kNot) return Fail("the section misses the facet it starts from");
+    if (meets == Meets::kPoint) {
+      // The start touches the plane at a corner only: begin at a facet
+      // around it whose edge begins there.
+      start = NextAtCorner(start, edge.Point(edge.lo), plane, edge);
+      if (start < 0) return false;
+    }
     double turned = 0.0;
     for (int f = start; facets.empty() || f != start;) {
       if (static_cast<int>(facets.size()) == kMaxEdges) return Fail("the section walk does not close");
-      const Eigen::Vector2d corner = edge.base + edge.hi * edge.t;
+      const Eigen::Vector2d corner = edge.Point(edge.hi);
       facets.push_back(f);
       corners.push_back(corner);
-      bool have_heights = false;
-      const int g = Neighbour(f, edge.exit, have_heights);
-      if (g < 0) return false;
       SectionEdge next;
-      if (!EdgeOfSection(g, p0, D, tol, next)) return false;
-      const Eigen::Vector2d begin = next.base + next.lo * next.t;
-      if (!((D * (begin - corner)).norm() <= corner_tol)) return Fail("consecutive edges of the section do not meet");
+      int g = -1;
+      if (edge.exits.size() == 1) {
+        bool have_heights = false;
+        g = Neighbour(f, edge.exits.front(), have_heights);
+        if (g < 0) return false;
+        if (Section(g, plane, next) != Meets::kEdge || !plane.Same(next.Point(next.lo), corner)) g = -1;
+      }
+      if (g < 0) g = NextAtCorner(f, corner, plane, next);
+      if (g < 0) return false;
       const double cross = edge.t.x() * next.t.y() - edge.t.y() * next.t.x();
       if (!(cross > 0.0)) return Fail("the section turns right at a corner");
       turned += std::atan2(cross, edge.t.dot(next.t));
       f = g;
-      edge = next;
+      edge = std::move(next);
     }
     if (std::abs(turned - 2.0 * std::numbers::pi) > 1e-6) return Fail("the section winds more than once");
     for (const Eigen::Vector2d& corner : corners) {
       const Vec6 z = p0 + D * corner;
       for (const int f : facets) {
-        if (tables_.normals[f].dot(z) > tables_.values[f] + corner_tol) {
+        if (tables_.normals[f].dot(z) > tables_.values[f] + plane.corner_tol) {
           return Fail("a corner of the section is outside a facet walked");
         }
       }
     }
     return true;
+  }
+
+  /** The facet whose edge of the section begins at `corner`, to `next`: a
+   * breadth-first search from facet f over the facets through the corner's
+   * point, crossing their ridges through it. −1 (with message()) when none
+   * is found among the first few hundred. */
+  int NextAtCorner(int f, const Eigen::Vector2d& corner, const SectionPlane& plane, SectionEdge& next) {
+    constexpr size_t kMaxAround = 512;
+    const Vec6 x = plane.p0 + plane.D * corner;
+    std::vector<int> seen{f};
+    std::vector<std::pair<int, Ridge>> todo;
+    std::vector<Ridge> ridges;
+    auto through = [&](int g) {
+      ridges.clear();
+      if (!RidgesToCross(g, tables_.faces.key(g), tables_.normals[g], ridges)) return false;
+      for (const Ridge& ridge : ridges) {
+        if (RidgeValue(ridge) - ridge.normal.dot(x) <= plane.tol) todo.emplace_back(g, ridge);
+      }
+      return true;
+    };
+    if (!through(f)) return -1;
+    for (size_t q = 0; q < todo.size() && seen.size() < kMaxAround; ++q) {
+      bool have_heights = false;
+      const int g = Neighbour(todo[q].first, todo[q].second, have_heights);
+      if (g < 0) return -1;
+      if (std::find(seen.begin(), seen.end(), g) != seen.end()) continue;
+      seen.push_back(g);
+      if (Section(g, plane, next) == Meets::kEdge && plane.Same(next.Point(next.lo), corner)) return g;
+      if (!through(g)) return -1;
+    }
+    Fail("no edge of the section leaves a corner");
+    return -1;
+  }
+
+  /** The value h of a ridge's normal r on the ridge: r·x ≤ h on its facet. */
+  double RidgeValue(const Ridge& ridge) const {
+    double h = 0.0;
+    for (int i = 0; i < L_; ++i) h += ridge.normal.dot(W_[i].col(std::countr_zero(ridge.face.masks[i])));
+    return h;
   }
 
   /** The facet on the other side of facet f's ridge (new or known), or −1
@@ -846,58 +917,44 @@ class FacetWalk {
     return true;
   }
 
-  /** Where facet f meets the plane z(c) = p0 + D c: the points c = base + τ t,
-   * τ ∈ [lo, hi], t the counter-clockwise direction about the section; the
-   * facet's ridges bound τ, and `exit` is the one at hi. */
-  struct SectionEdge {
-    Eigen::Vector2d base, t;
-    double lo = 0.0, hi = 0.0;
-    Ridge exit;
-  };
-
-  /** Facet f's edge of the section (SectionEdge); false (with message())
-   * when the facet meets the plane in a point or not at all, or the edge
-   * ends on two ridges at once (within tol, in the walk's units). */
-  bool EdgeOfSection(int f, const Vec6& p0, const Eigen::Matrix<double, 6, 2>& D, double tol, SectionEdge& edge) {
+  /** Facet f's part of the section (SectionEdge): an edge, one point, or
+   * nothing (also when the plane is parallel to the facet or runs along one
+   * of its ridges, which a section through facets and ridges never does). */
+  Meets Section(int f, const SectionPlane& plane, SectionEdge& edge) {
     const Vec6 u = tables_.normals[f];
-    const Eigen::Vector2d a = D.transpose() * u;  // the facet's row in c
+    const Eigen::Vector2d a = plane.D.transpose() * u;  // the facet's row in c
     const double a_norm = a.norm();
-    if (!(a_norm > kRelativeRankTolerance * D.norm())) return Fail("a facet at the section is parallel to its plane");
+    if (!(a_norm > kRelativeRankTolerance * plane.D.norm())) return Meets::kNot;
     edge.t = Eigen::Vector2d(-a.y(), a.x()) / a_norm;
-    edge.base = a * ((tables_.values[f] - u.dot(p0)) / (a_norm * a_norm));
-    const Vec6 z = p0 + D * edge.base, dz = D * edge.t;
+    edge.base = a * ((tables_.values[f] - u.dot(plane.p0)) / (a_norm * a_norm));
+    const Vec6 z = plane.p0 + plane.D * edge.base, dz = plane.D * edge.t;
     const double step = dz.norm();  // z moves by step per unit of τ
     std::vector<Ridge>& ridges = tables_.ridges;
     ridges.clear();
-    if (!RidgesToCross(f, tables_.faces.key(f), u, ridges)) return false;
+    if (!RidgesToCross(f, tables_.faces.key(f), u, ridges)) return Meets::kNot;
+    thread_local std::vector<double> taus;
+    taus.clear();
     edge.lo = -INFINITY;
     edge.hi = INFINITY;
-    double second = INFINITY;  // the next ridge after hi
     for (const Ridge& ridge : ridges) {
-      // The ridge is where the facet maximises its normal r: r·x ≤ h on it.
-      double h = 0.0;
-      for (int i = 0; i < L_; ++i) h += ridge.normal.dot(W_[i].col(std::countr_zero(ridge.face.masks[i])));
-      const double s = ridge.normal.dot(dz), rhs = h - ridge.normal.dot(z);
+      const double s = ridge.normal.dot(dz), rhs = RidgeValue(ridge) - ridge.normal.dot(z);
       if (std::abs(s) <= kRelativeRankTolerance * step) {
-        // The line runs along the ridge: inside it, on it or outside.
-        if (rhs <= tol) return Fail("the section runs along a ridge or misses a facet");
+        if (rhs <= plane.tol) return Meets::kNot;  // along the ridge, or outside the facet
+        taus.push_back(NAN);
         continue;
       }
-      const double tau = rhs / s;
-      if (s < 0.0) {
-        edge.lo = std::max(edge.lo, tau);
-      } else if (tau < edge.hi) {
-        second = edge.hi;
-        edge.hi = tau;
-        edge.exit = ridge;
-      } else {
-        second = std::min(second, tau);
-      }
+      taus.push_back(rhs / s);
+      if (s < 0.0) edge.lo = std::max(edge.lo, rhs / s);
+      if (s > 0.0) edge.hi = std::min(edge.hi, rhs / s);
     }
-    if (!std::isfinite(edge.lo) || !std::isfinite(edge.hi)) return Fail("a facet's ridges do not bound the section");
-    if (!((edge.hi - edge.lo) * step > tol)) return Fail("the section meets a facet in a point or not at all");
-    if (!((second - edge.hi) * step > tol)) return Fail("the section passes through a face of codimension three");
-    return true;
+    if (!std::isfinite(edge.lo) || !std::isfinite(edge.hi)) return Meets::kNot;
+    const double length = (edge.hi - edge.lo) * step;
+    if (length < -plane.tol) return Meets::kNot;
+    edge.exits.clear();
+    for (size_t q = 0; q < ridges.size(); ++q) {
+      if (ridges[q].normal.dot(dz) > 0.0 && (edge.hi - taus[q]) * step <= plane.tol) edge.exits.push_back(ridges[q]);
+    }
+    return length > plane.tol ? Meets::kEdge : Meets::kPoint;
   }
 
   /** Whether ridge R was crossed into facet f. */
