@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 
 #include "actpoly/legs/hyq.h"
@@ -57,6 +58,31 @@ Eigen::Matrix2Xd Resolved(const Eigen::Matrix2Xd& vertices, double tol) {
     if (best > tol) return ::testing::AssertionFailure() << "vertex " << X.vertices.col(i).transpose() << " is " << best << " m away";
   }
   return ::testing::AssertionSuccess();
+}
+
+// The largest distance from a vertex of X to the boundary of Y.
+double FarthestVertex(const Region& X, const Region& Y) {
+  double farthest = 0.0;
+  const Eigen::Index n = Y.vertices.cols();
+  for (Eigen::Index i = 0; i < X.vertices.cols(); ++i) {
+    const Eigen::Vector2d p = X.vertices.col(i);
+    double nearest = INFINITY;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const Eigen::Vector2d a = Y.vertices.col(j), e = Y.vertices.col((j + 1) % n) - a;
+      const double t = e.squaredNorm() > 0.0 ? std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
+      nearest = std::min(nearest, (a + t * e - p).norm());
+    }
+    farthest = std::max(farthest, nearest);
+  }
+  return farthest;
+}
+
+double Perimeter(const Region& X) {
+  double length = 0.0;
+  for (Eigen::Index i = 0; i < X.vertices.cols(); ++i) {
+    length += (X.vertices.col((i + 1) % X.vertices.cols()) - X.vertices.col(i)).norm();
+  }
+  return length;
 }
 
 bool Feasible(const Stance& stance, const Eigen::Vector2d& xy) {
@@ -237,12 +263,18 @@ TEST_F(HyQRegionTest, TwoFeetGiveASegmentOrLess) {
 // Random quadrupeds on 3 and 4 legs, and mirror-symmetric ones (whose FWPs
 // have degenerate facets), each carrying a mass between 10 % and 90 % of
 // what its legs can lift: the section's preimage and the projection give the
-// same region, feasible and actuation. (Seed 193's actuation region once
-// caught the projection re-inserting a vertex it had already found, 1.3e-9
-// off its edge, until it gave up with part of the polygon missing.)
+// same region, feasible and actuation — within 1 µm of each other's boundary
+// (Hausdorff), the area to 1 µm times the perimeter, and the same vertices
+// wherever each is resolved (SamePolygon). The vertex counts can differ
+// where a chain of corners bulges less than a micron per corner (over 4000
+// stances, one: MirroredQuadrupedStance(4, 3549), corners 25 µm apart and
+// 0.2 µm off their neighbours' chord, on which the whole H-rep's preimage
+// gives a third count). (Seed 193's actuation region once caught the
+// projection re-inserting a vertex it had already found, 1.3e-9 off its
+// edge, until it gave up with part of the polygon missing.)
 TEST(FeasibleRegionRoutesTest, SectionPreimageAndProjectionAgreeOnRandomStances) {
   const auto dd = MakeBackend("dd");
-  int walked = 0, nonempty = 0;
+  int walked = 0, nonempty = 0, same_vertices = 0;
   for (std::uint64_t seed = 1; seed <= 300; ++seed) {
     const int legs = 3 + static_cast<int>(seed % 2);
     const Stance stance = seed % 3 == 0 ? testing::MirroredQuadrupedStance(legs, seed, *dd)
@@ -259,11 +291,14 @@ TEST(FeasibleRegionRoutesTest, SectionPreimageAndProjectionAgreeOnRandomStances)
       if (section.status != Region::Status::kOk) continue;
       ++nonempty;
       walked += section.message.empty();
-      EXPECT_TRUE(SamePolygon(section, projection, 1e-6)) << "seed " << seed << ": " << section.message;
-      EXPECT_NEAR(section.area, projection.area, 1e-6 * std::max(projection.area, 1e-6)) << "seed " << seed;
+      EXPECT_LE(std::max(FarthestVertex(section, projection), FarthestVertex(projection, section)), 1e-6)
+          << "seed " << seed;
+      EXPECT_NEAR(section.area, projection.area, 1e-6 * Perimeter(projection)) << "seed " << seed;
+      same_vertices += static_cast<bool>(SamePolygon(section, projection, 1e-6));
     }
   }
   EXPECT_GT(nonempty, 300);
+  EXPECT_EQ(same_vertices, nonempty);
   // Every section here is walked, corners through faces of codimension
   // three (common: a region's corner over a foot) included.
   EXPECT_EQ(walked, nonempty);
