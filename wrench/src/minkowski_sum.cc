@@ -497,21 +497,21 @@ class FacetWalk {
    * among the facets around that corner (NextAtCorner). To `facets` and
    * `corners` (corner e ends edge e). Checked on the way: each edge begins
    * where the last one ended and turns left, the turns add up to one
-   * winding, and every corner is on the inner side of every facet walked.
-   * False (with message()) when the sum is not of full dimension, a check
-   * fails, or the section is not a polygon (it touches the sum in a segment
-   * or a point): the caller then cuts the whole H-rep.
+   * winding, no facet is met twice, and every corner is on the inner side of
+   * every facet walked. For a sum of full dimension (k = 6). False (with
+   * message()) when a check fails or the section is not a polygon (it
+   * touches the sum in a segment or a point): the caller then cuts the
+   * whole H-rep.
    */
   bool WalkSection(const Vec6& p0, const Eigen::Matrix<double, 6, 2>& D, Vec6 u, std::vector<int>& facets,
                    std::vector<Eigen::Vector2d>& corners) {
-    if (k_ != 6) return Fail("the section walk needs a sum of full dimension");
+    ACTPOLY_DEMAND(k_ == 6);
     if (!LiftToFacet(u)) return Fail("no facet at the section");
     int start = AddFacet(u, Support(u));
     if (start < 0) return Fail("no facet at the section");
     double extent = 0.0;
     for (int i = 0; i < L_; ++i) extent += W_[i].colwise().norm().maxCoeff();
     const SectionPlane plane{p0, D, kRelativeIncidenceTolerance * extent, kRelativeVerificationTolerance * extent};
-    constexpr int kMaxEdges = 100000;
     facets.clear();
     corners.clear();
     SectionEdge edge;
@@ -525,7 +525,7 @@ class FacetWalk {
     }
     double turned = 0.0;
     for (int f = start; facets.empty() || f != start;) {
-      if (static_cast<int>(facets.size()) == kMaxEdges) return Fail("the section walk does not close");
+      if (std::find(facets.begin(), facets.end(), f) != facets.end()) return Fail("the section walk meets a facet twice");
       const Eigen::Vector2d corner = edge.Point(edge.hi);
       facets.push_back(f);
       corners.push_back(corner);
