@@ -241,6 +241,10 @@ TEST_F(HyQRegionTest, TooHeavyARobotHasAnEmptyRegion) {
   RegionQuery bad = HyQQuery();
   bad.mass = -1.0;
   EXPECT_THROW((void)RegionByProjection(stance, ContactLimits::kFrictionOnly, bad), std::invalid_argument);
+  EXPECT_THROW((void)RegionByPreimage(stance, ContactLimits::kFrictionAndActuation, bad, *dd_), std::invalid_argument);
+  bad = HyQQuery();
+  bad.height = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW((void)RegionByPreimage(stance, ContactLimits::kFrictionOnly, bad, *dd_), std::invalid_argument);
 }
 
 TEST_F(HyQRegionTest, TwoFeetGiveASegmentOrLess) {
