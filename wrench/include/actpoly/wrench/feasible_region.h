@@ -50,8 +50,8 @@ struct RegionQuery {
  * facet at one support point of the region (one lifted LP), the rest of the
  * sum never computed; for the support region, the CWC's H-rep by `backend`.
  * When the section cannot be walked so (fewer than three contacts, a region
- * that is a segment or a point, a section through a face of codimension
- * three), the whole FWP or AWP by the structured sum and its preimage.
+ * that is a segment or a point, a check of the walk failing), the whole FWP
+ * or AWP by the structured sum and its preimage; `message` then says why.
  * @throws std::invalid_argument for m ≤ 0 or non-finite query values.
  */
 [[nodiscard]] Region RegionByPreimage(const Stance& stance, ContactLimits limits, const RegionQuery& query,

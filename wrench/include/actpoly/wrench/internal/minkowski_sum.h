@@ -57,13 +57,13 @@ struct PlaneSection {
  * Where the plane {w0 + M c : c ∈ R²} cuts Σ_i G_i Q_i, without the rest of
  * the sum: the walk of StructuredMinkowskiSum over only the facets the plane
  * crosses, from the facet at `normal` (an outward normal of the sum at a
- * point of the section) from ridge to ridge around the section. Each facet is
- * a true facet of the sum (the walk's), and the polygon is checked to close
- * convexly with every corner inside every facet walked. Status
- * kNumericalFailure (with the reason) when the sum is not of full dimension
- * or the section is not a polygon through facets and ridges only (it
- * touches the sum in a segment or a point, or passes through a face of
- * codimension three): the caller then cuts the whole H-rep.
+ * point of the section) from ridge to ridge around the section, and around
+ * a corner where the plane passes through a face of codimension three or
+ * more. Each facet is a true facet of the sum (the walk's), and the polygon
+ * is checked to close convexly with every corner inside every facet walked.
+ * Status kNumericalFailure (with the reason) when the sum is not of full
+ * dimension, the section is not a polygon (it touches the sum in a segment
+ * or a point) or a check fails: the caller then cuts the whole H-rep.
  */
 PlaneSection StructuredPlaneSection(const std::vector<Summand>& summands, const Eigen::Matrix<double, 6, 1>& w0,
                                     const Eigen::Matrix<double, 6, 2>& M, const Eigen::Matrix<double, 6, 1>& normal);
