@@ -47,35 +47,45 @@ SpanCounter::SpanCounter(int dimension, double relative_tol) : dimension_(dimens
 }
 
 bool SpanCounter::AddWork() {
-  double length = 0.0;
-  for (int k = 0; k < dimension_; ++k) length += work_[k] * work_[k];
-  length = std::sqrt(length);
-  if (!(length > 0.0)) return false;
-  for (int q = 0; q < rank_; ++q) {
-    const double* e = basis_ + static_cast<std::size_t>(q) * dimension_;
-    double dot = 0.0;
-    for (int k = 0; k < dimension_; ++k) dot += e[k] * work_[k];
-    for (int k = 0; k < dimension_; ++k) work_[k] -= dot * e[k];
+  // The walks of the structured sum add vectors of R³…R⁶ by the hundred
+  // thousand: with the length fixed at compile time the loops unroll.
+  switch (dimension_) {
+    case 3: return AddWorkIn<3>();
+    case 4: return AddWorkIn<4>();
+    case 5: return AddWorkIn<5>();
+    case 6: return AddWorkIn<6>();
+    default: return AddWorkIn<0>();
   }
-  double residual = 0.0;
-  for (int k = 0; k < dimension_; ++k) residual += work_[k] * work_[k];
-  residual = std::sqrt(residual);
+}
+
+template <int kFixed>
+bool SpanCounter::AddWorkIn() {
+  const int dimension = kFixed > 0 ? kFixed : dimension_;
+  auto dot = [dimension](const double* x, const double* y) {
+    double sum = 0.0;
+    for (int k = 0; k < dimension; ++k) sum += x[k] * y[k];
+    return sum;
+  };
+  auto orthogonalise = [&] {
+    for (int q = 0; q < rank_; ++q) {
+      const double* e = basis_ + static_cast<std::size_t>(q) * dimension;
+      const double projection = dot(e, work_);
+      for (int k = 0; k < dimension; ++k) work_[k] -= projection * e[k];
+    }
+  };
+  const double length = std::sqrt(dot(work_, work_));
+  if (!(length > 0.0)) return false;
+  orthogonalise();
+  double residual = std::sqrt(dot(work_, work_));
   if (residual <= tol_ * length) return false;
   if (residual < 0.5 * length) {
     // Much of v was cancelled: orthogonalise once more ("twice is enough")
     // so that the new basis vector is orthogonal to working precision.
-    for (int q = 0; q < rank_; ++q) {
-      const double* e = basis_ + static_cast<std::size_t>(q) * dimension_;
-      double dot = 0.0;
-      for (int k = 0; k < dimension_; ++k) dot += e[k] * work_[k];
-      for (int k = 0; k < dimension_; ++k) work_[k] -= dot * e[k];
-    }
-    residual = 0.0;
-    for (int k = 0; k < dimension_; ++k) residual += work_[k] * work_[k];
-    residual = std::sqrt(residual);
+    orthogonalise();
+    residual = std::sqrt(dot(work_, work_));
   }
-  double* e = basis_ + static_cast<std::size_t>(rank_) * dimension_;
-  for (int k = 0; k < dimension_; ++k) e[k] = work_[k] / residual;
+  double* e = basis_ + static_cast<std::size_t>(rank_) * dimension;
+  for (int k = 0; k < dimension; ++k) e[k] = work_[k] / residual;
   ++rank_;
   return true;
 }

@@ -77,6 +77,9 @@ class SpanCounter {
     }
   }
   bool AddWork();
+  /** AddWork with the dimension fixed (kFixed > 0) or dimension_ (0). */
+  template <int kFixed>
+  bool AddWorkIn();
 
   static constexpr int kInline = 8;
   int dimension_;
