@@ -210,19 +210,25 @@ struct PointSummand {
   std::vector<Mask> facets;
 };
 
-/** What is known about a face of one summand: its dimension, points
- * whose differences span it (span[0] and span[1..dim]), and its facets. */
+/** What is known about a face of one summand: its vertex set, dimension,
+ * points whose differences span it (span[0] and span[1..dim]), and its
+ * facets. */
 struct LegFace {
+  Mask mask = 0;
   int dim = 0;
   std::array<int, 4> span{};
   bool facets_known = false;
   std::vector<Mask> facets;
 };
 
-/** A facet of a facet, with its outward normal r inside the facet. */
+/** A facet of a facet, with its outward normal r inside the facet. A ridge
+ * of a product facet gets r only when a crossing needs it: until then
+ * `pending` is the summand whose face the ridge replaces by a facet of it. */
 struct Ridge {
   FaceKey face;
   Vec6 normal;
+  int pending = -1;
+  std::uint64_t sum = 0;  // FaceKeyHash::Sum(face), set by RidgesToCross
 };
 
 /** What a walk collects: its facets (face, normal, support value) and, per
@@ -231,6 +237,7 @@ struct Ridge {
  * scratch, which keep their memory from walk to walk. */
 struct WalkTables {
   struct Crossing {
+    std::uint64_t sum;  // the ridge's FaceKeyHash::Sum: most keys compared differ
     FaceKey ridge;
     int next;
   };
@@ -446,16 +453,14 @@ class FacetWalk {
     // facets and is crossed once, from the first of them to be walked.
     std::vector<Ridge>& ridges = tables_.ridges;
     for (int f = 0; f < num_facets(); ++f) {
-      const Vec6 normal = tables_.normals[f];
-      const FaceKey face = tables_.faces.key(f);
+      FacetFrame frame(f);
       ridges.clear();
-      if (!RidgesToCross(f, face, normal, ridges)) return false;
-      bool have_heights = false;
-      for (const Ridge& ridge : ridges) {
-        const int g = Neighbour(f, ridge, have_heights);
+      if (!RidgesToCross(frame, ridges, false)) return false;
+      for (Ridge& ridge : ridges) {
+        const int g = Neighbour(frame, ridge);
         if (g < 0) return false;
         if (g > f) {
-          tables_.crossings.push_back({ridge.face, tables_.first_crossing[g]});
+          tables_.crossings.push_back({ridge.sum, ridge.face, tables_.first_crossing[g]});
           tables_.first_crossing[g] = static_cast<int>(tables_.crossings.size()) - 1;
         }
       }
@@ -532,8 +537,8 @@ class FacetWalk {
       SectionEdge next;
       int g = -1;
       if (edge.exits.size() == 1) {
-        bool have_heights = false;
-        g = Neighbour(f, edge.exits.front(), have_heights);
+        FacetFrame frame(f);
+        g = Neighbour(frame, edge.exits.front());
         if (g < 0) return false;
         if (Section(g, plane, next) != Meets::kEdge || !plane.Same(next.Point(next.lo), corner)) g = -1;
       }
@@ -569,7 +574,8 @@ class FacetWalk {
     std::vector<Ridge> ridges;
     auto through = [&](int g) {
       ridges.clear();
-      if (!RidgesToCross(g, tables_.faces.key(g), tables_.normals[g], ridges)) return false;
+      FacetFrame frame(g);
+      if (!RidgesToCross(frame, ridges, true)) return false;
       for (const Ridge& ridge : ridges) {
         if (RidgeValue(ridge) - ridge.normal.dot(x) <= plane.tol) todo.emplace_back(g, ridge);
       }
@@ -577,8 +583,8 @@ class FacetWalk {
     };
     if (!through(f)) return -1;
     for (size_t q = 0; q < todo.size() && seen.size() < kMaxAround; ++q) {
-      bool have_heights = false;
-      const int g = Neighbour(todo[q].first, todo[q].second, have_heights);
+      FacetFrame frame(todo[q].first);
+      const int g = Neighbour(frame, todo[q].second);
       if (g < 0) return -1;
       if (std::find(seen.begin(), seen.end(), g) != seen.end()) continue;
       seen.push_back(g);
@@ -596,26 +602,43 @@ class FacetWalk {
     return h;
   }
 
-  /** The facet on the other side of facet f's ridge (new or known), or −1
+  /** What the crossings from facet f share, each made on first need: the
+   * summand vertices' heights along f's normal (rotations) and the dual
+   * basis of a product facet's spanning directions (its ridges' normals,
+   * RidgeNormal). */
+  struct FacetFrame {
+    explicit FacetFrame(int facet) : f(facet) {}
+    int f;
+    bool have_heights = false, have_dual = false;
+    std::array<LegFace*, kMaxSummands> faces{};  // its summand faces, from RidgesToCross
+    Columns6 E;
+    std::array<int, kMaxSummands> block{};
+  };
+
+  /** The facet on the other side of a ridge of frame.f (new or known), or −1
    * (with message()). A ridge lies on two facets: a known facet other than f
    * whose face contains the ridge's is the neighbour. Found without rotating
-   * when its face differs from the ridge's in one summand; else the
-   * rotation's tight candidates usually give its face; else the support
-   * query decides. The rotations about f's ridges share the heights along
-   * f's normal, computed at the first (`have_heights`). */
-  int Neighbour(int f, const Ridge& ridge, bool& have_heights) {
-    int g = KnownNeighbour(ridge.face, f);
+   * (and without the ridge's normal) when its face differs from the ridge's
+   * in one summand; else the rotation's tight candidates usually give its
+   * face; else the support query decides. */
+  int Neighbour(FacetFrame& frame, Ridge& ridge) {
+    const int f = frame.f;
+    int g = KnownNeighbour(ridge, f);
     if (g >= 0) return g;
+    if (!RidgeNormal(frame, ridge)) return -1;
     const Vec6 normal = tables_.normals[f];
-    if (!have_heights) {
+    if (!frame.have_heights) {
       Heights(normal);
-      have_heights = true;
+      frame.have_heights = true;
     }
     auto rotate = [&](const Vec6& r) {
       FaceKey reached;
       const Vec6 next = Rotate(normal, r, ridge.face, &reached);
       if (next.isZero()) return -2;
       int h = tables_.faces.Find(reached);
+      // A new facet is usually the face reached; AddFacet keys it by its
+      // own support query, so a wrong guess cannot make a wrong facet.
+      if (h < 0) h = AddFacet(next, reached);
       if (h < 0 || h == f) {
         const FaceKey neighbour = Support(next);
         h = tables_.faces.Find(neighbour);
@@ -720,6 +743,7 @@ class FacetWalk {
     LegFace& face = leg_faces_[i][id];
     if (inserted) {
       // A new face, in a slot an earlier walk may have used.
+      face.mask = m;
       face.dim = 0;
       face.facets_known = false;
       face.facets.clear();
@@ -736,8 +760,9 @@ class FacetWalk {
 
   /** The facets of face m of summand i: its intersections with the summand's
    * facets that have one dimension less. */
-  const std::vector<Mask>& FaceFacets(int i, Mask m) {
-    LegFace& face = Face(i, m);  // a deque element: it stays put as faces are added
+  const std::vector<Mask>& FaceFacets(int i, LegFace& face) {
+    // `face` is a deque element: it stays put as faces are added.
+    const Mask m = face.mask;
     if (!face.facets_known) {
       for (Mask facet : leg_facets_[i]) {
         const Mask sub = m & facet;
@@ -803,11 +828,11 @@ class FacetWalk {
 
   /** A known facet other than f whose face contains ridge face R and
    * differs from it in one summand's vertex set, or −1. */
-  int KnownNeighbour(const FaceKey& R, int f) const {
+  int KnownNeighbour(const Ridge& ridge, int f) const {
     int found = -1;
-    const std::uint64_t sum = FaceKeyHash::Sum(R);
+    const FaceKey& R = ridge.face;
     for (int j = 0; j < L_ && found < 0; ++j) {
-      tables_.faces_but_one.ForEach(LeaveOneOutIndex::Hash(R, sum, j), [&](int g) {
+      tables_.faces_but_one.ForEach(LeaveOneOutIndex::Hash(R, ridge.sum, j), [&](int g) {
         const FaceKey& K = tables_.faces.key(g);
         Mask differ = (K.masks[j] & R.masks[j]) ^ R.masks[j];  // R_j ⊄ K_j
         for (int i = 0; i < L_; ++i) differ |= i == j ? Mask{0} : K.masks[i] ^ R.masks[i];
@@ -931,7 +956,8 @@ class FacetWalk {
     const double step = dz.norm();  // z moves by step per unit of τ
     std::vector<Ridge>& ridges = tables_.ridges;
     ridges.clear();
-    if (!RidgesToCross(f, tables_.faces.key(f), u, ridges)) return Meets::kNot;
+    FacetFrame frame(f);
+    if (!RidgesToCross(frame, ridges, true)) return Meets::kNot;
     thread_local std::vector<double> taus;
     taus.clear();
     edge.lo = -INFINITY;
@@ -958,59 +984,73 @@ class FacetWalk {
   }
 
   /** Whether ridge R was crossed into facet f. */
-  bool Crossed(int f, const FaceKey& R) const {
+  bool Crossed(int f, const Ridge& R) const {
     for (int c = tables_.first_crossing[f]; c >= 0; c = tables_.crossings[c].next) {
-      if (tables_.crossings[c].ridge == R) return true;
+      const WalkTables::Crossing& crossing = tables_.crossings[c];
+      if (crossing.sum == R.sum && crossing.ridge == R.face) return true;
     }
     return false;
   }
 
-  /** The ridges of facet f = (S, u) not crossed into it. */
-  bool RidgesToCross(int f, const FaceKey& S, const Vec6& u, std::vector<Ridge>& ridges) {
-    std::array<const LegFace*, kMaxSummands> faces{};  // deque elements: they stay put
+  /** The ridges of facet frame.f not crossed into it; a product facet's
+   * without their normals unless `with_normals`. */
+  bool RidgesToCross(FacetFrame& frame, std::vector<Ridge>& ridges, bool with_normals) {
+    const int f = frame.f;
+    const FaceKey S = tables_.faces.key(f);
+    std::array<LegFace*, kMaxSummands>& faces = frame.faces;  // deque elements: they stay put
     int dims = 0;
     for (int i = 0; i < L_; ++i) faces[i] = &Face(i, S.masks[i]), dims += faces[i]->dim;
     if (dims != k_ - 1) {
       std::vector<Ridge>& all = tables_.degenerate;
       all.clear();
-      if (!DegenerateRidges(S, u, all)) return false;
+      if (!DegenerateRidges(S, tables_.normals[f], all)) return false;
       for (Ridge& ridge : all) {
-        if (!Crossed(f, ridge.face)) ridges.push_back(std::move(ridge));
+        ridge.sum = FaceKeyHash::Sum(ridge.face);
+        if (!Crossed(f, ridge)) ridges.push_back(std::move(ridge));
       }
       return true;
     }
-    // Independent directions: the facet is a product, its directions D the
-    // direct sum of the faces' D_i, and its facets replace one S_i by a facet
-    // T of S_i. The ridge normal lies in D, ⊥ every D_j (j ≠ i) and ⊥ D(T):
-    // in the dual basis E of D's spanning vectors (Eᵀ d_m = δ), it is E_i c
-    // with c ⊥ the coordinates (E_iᵀ t) of T's directions.
-    Columns6 M(6, k_ - 1);
-    std::array<int, kMaxSummands> block{};
-    int column = 0;
+    // Independent directions: the facet is a product, and its facets
+    // replace one S_i by a facet T of S_i.
+    const std::uint64_t sum = FaceKeyHash::Sum(S);
     for (int i = 0; i < L_; ++i) {
-      block[i] = column;
-      for (int t = 1; t <= faces[i]->dim; ++t) {
-        M.col(column++) = W_[i].col(faces[i]->span[t]) - W_[i].col(faces[i]->span[0]);
-      }
-    }
-    Columns6 E;
-    bool have_E = false;  // only a ridge not yet crossed needs it
-    for (int i = 0; i < L_; ++i) {
-      const int dim = faces[i]->dim;
-      if (dim == 0) continue;
-      const std::vector<Mask>& facets = FaceFacets(i, S.masks[i]);
-      for (Mask T : facets) {
-        Ridge ridge{S, Vec6::Zero()};
+      if (faces[i]->dim == 0) continue;
+      for (Mask T : FaceFacets(i, *faces[i])) {
+        Ridge ridge{S, Vec6::Zero(), i, sum + (T - S.masks[i]) * FaceKeyHash::kOdd[i]};
         ridge.face.masks[i] = T;
-        if (Crossed(f, ridge.face)) continue;
-        if (!have_E && !DualBasis(M, E)) return Fail("a product facet's directions are dependent");
-        have_E = true;
-        if (!FaceRidgeNormal(i, S.masks[i], T, E.middleCols(block[i], dim), ridge.normal)) {
-          return Fail("a ridge of a product facet has no normal");
-        }
+        if (Crossed(f, ridge)) continue;
+        if (with_normals && !RidgeNormal(frame, ridge)) return false;
         ridges.push_back(std::move(ridge));
       }
     }
+    return true;
+  }
+
+  /** Makes a pending ridge normal of product facet frame.f (a frame
+   * RidgesToCross has seen). The facet's
+   * directions D are the direct sum of its faces' D_i; the ridge normal lies
+   * in D, ⊥ every D_j (j ≠ i) and ⊥ D(T): in the dual basis E of D's
+   * spanning vectors (Eᵀ d_m = δ), it is E_i c with c ⊥ the coordinates
+   * (E_iᵀ t) of T's directions. */
+  bool RidgeNormal(FacetFrame& frame, Ridge& ridge) {
+    if (ridge.pending < 0) return true;
+    const FaceKey S = tables_.faces.key(frame.f);
+    if (!frame.have_dual) {
+      Columns6 M(6, k_ - 1);
+      for (int i = 0, column = 0; i < L_; ++i) {
+        const LegFace& face = *frame.faces[i];
+        frame.block[i] = column;
+        for (int t = 1; t <= face.dim; ++t) M.col(column++) = W_[i].col(face.span[t]) - W_[i].col(face.span[0]);
+      }
+      if (!DualBasis(M, frame.E)) return Fail("a product facet's directions are dependent");
+      frame.have_dual = true;
+    }
+    const int i = ridge.pending;
+    const auto Ei = frame.E.middleCols(frame.block[i], frame.faces[i]->dim);
+    if (!FaceRidgeNormal(i, S.masks[i], ridge.face.masks[i], Ei, ridge.normal)) {
+      return Fail("a ridge of a product facet has no normal");
+    }
+    ridge.pending = -1;
     return true;
   }
 
@@ -1080,7 +1120,7 @@ class FacetWalk {
         summands[i].points.col(static_cast<Eigen::Index>(c)) = B.transpose() * W_[i].col(members[i][c]);
       }
       if (!kept) continue;
-      for (Mask T : FaceFacets(i, face)) {
+      for (Mask T : FaceFacets(i, Face(i, face))) {
         Mask local = 0;
         for (Mask m = T; m; m &= m - 1) local |= Mask{1} << position[std::countr_zero(m)];
         summands[i].facets.push_back(local);
@@ -1230,7 +1270,7 @@ class FacetWalk {
       const auto Ec = E.middleCols(block[c], block[c + 1] - block[c]);
       const int only = std::countr_zero(classes[c]);
       if (std::popcount(classes[c]) == 1 && Mc.cols() == Face(only, S.masks[only]).dim) {
-        for (Mask T : FaceFacets(only, S.masks[only])) {
+        for (Mask T : FaceFacets(only, Face(only, S.masks[only]))) {
           Ridge ridge{S, Vec6::Zero()};
           ridge.face.masks[only] = T;
           if (!FaceRidgeNormal(only, S.masks[only], T, Ec, ridge.normal)) return false;
