@@ -983,11 +983,12 @@ class FacetWalk {
     return length > plane.tol ? Meets::kEdge : Meets::kPoint;
   }
 
-  /** Whether ridge R was crossed into facet f. */
-  bool Crossed(int f, const Ridge& R) const {
+  /** Whether the ridge with face R (FaceKeyHash::Sum `sum`) was crossed
+   * into facet f. */
+  bool Crossed(int f, const FaceKey& R, std::uint64_t sum) const {
     for (int c = tables_.first_crossing[f]; c >= 0; c = tables_.crossings[c].next) {
       const WalkTables::Crossing& crossing = tables_.crossings[c];
-      if (crossing.sum == R.sum && crossing.ridge == R.face) return true;
+      if (crossing.sum == sum && crossing.ridge == R) return true;
     }
     return false;
   }
@@ -1006,7 +1007,7 @@ class FacetWalk {
       if (!DegenerateRidges(S, tables_.normals[f], all)) return false;
       for (Ridge& ridge : all) {
         ridge.sum = FaceKeyHash::Sum(ridge.face);
-        if (!Crossed(f, ridge)) ridges.push_back(std::move(ridge));
+        if (!Crossed(f, ridge.face, ridge.sum)) ridges.push_back(std::move(ridge));
       }
       return true;
     }
@@ -1016,11 +1017,12 @@ class FacetWalk {
     for (int i = 0; i < L_; ++i) {
       if (faces[i]->dim == 0) continue;
       for (Mask T : FaceFacets(i, *faces[i])) {
-        Ridge ridge{S, Vec6::Zero(), i, sum + (T - S.masks[i]) * FaceKeyHash::kOdd[i]};
-        ridge.face.masks[i] = T;
-        if (Crossed(f, ridge)) continue;
+        FaceKey R = S;
+        R.masks[i] = T;
+        const std::uint64_t ridge_sum = sum + (T - S.masks[i]) * FaceKeyHash::kOdd[i];
+        if (Crossed(f, R, ridge_sum)) continue;
+        Ridge& ridge = ridges.emplace_back(Ridge{R, Vec6::Zero(), i, ridge_sum});
         if (with_normals && !RidgeNormal(frame, ridge)) return false;
-        ridges.push_back(std::move(ridge));
       }
     }
     return true;
