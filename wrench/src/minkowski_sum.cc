@@ -737,23 +737,29 @@ class FacetWalk {
     return u;
   }
 
+  /** Summand i's face with vertex set m (made when first met). */
   LegFace& Face(int i, Mask m) {
-    const auto [id, inserted] = leg_face_ids_[i].Insert(m);
-    if (inserted && static_cast<size_t>(id) == leg_faces_[i].size()) leg_faces_[i].emplace_back();
+    const int id = leg_face_ids_[i].Find(m);
+    return id >= 0 ? leg_faces_[i][id] : NewFace(i, m);
+  }
+
+  /** Kept out of line: Face is called by the ten thousand, and finds the
+   * face almost always. */
+  [[gnu::noinline]] LegFace& NewFace(int i, Mask m) {
+    const int id = leg_face_ids_[i].Insert(m).first;
+    if (static_cast<size_t>(id) == leg_faces_[i].size()) leg_faces_[i].emplace_back();
+    // In a slot an earlier walk may have used.
     LegFace& face = leg_faces_[i][id];
-    if (inserted) {
-      // A new face, in a slot an earlier walk may have used.
-      face.mask = m;
-      face.dim = 0;
-      face.facets_known = false;
-      face.facets.clear();
-      face.span[0] = std::countr_zero(m);
-      SpanCounter span(k_, kRelativeRankTolerance);
-      for (Mask rest = m & (m - 1); rest && face.dim < 3; rest &= rest - 1) {
-        const int j = std::countr_zero(rest);
-        const Vec6 d = W_[i].col(j) - W_[i].col(face.span[0]);
-        if (span.Add(d)) face.span[++face.dim] = j;
-      }
+    face.mask = m;
+    face.dim = 0;
+    face.facets_known = false;
+    face.facets.clear();
+    face.span[0] = std::countr_zero(m);
+    SpanCounter span(k_, kRelativeRankTolerance);
+    for (Mask rest = m & (m - 1); rest && face.dim < 3; rest &= rest - 1) {
+      const int j = std::countr_zero(rest);
+      const Vec6 d = W_[i].col(j) - W_[i].col(face.span[0]);
+      if (span.Add(d)) face.span[++face.dim] = j;
     }
     return face;
   }
