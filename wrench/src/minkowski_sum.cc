@@ -764,8 +764,8 @@ class FacetWalk {
     return face;
   }
 
-  /** The facets of face m of summand i: its intersections with the summand's
-   * facets that have one dimension less. */
+  /** The facets of summand i's face `face`: its intersections with the
+   * summand's facets that have one dimension less. */
   const std::vector<Mask>& FaceFacets(int i, LegFace& face) {
     // `face` is a deque element: it stays put as faces are added.
     const Mask m = face.mask;
@@ -1042,6 +1042,7 @@ class FacetWalk {
    * (E_iᵀ t) of T's directions. */
   bool RidgeNormal(FacetFrame& frame, Ridge& ridge) {
     if (ridge.pending < 0) return true;
+    ACTPOLY_DEMAND(frame.faces[ridge.pending] != nullptr);
     const FaceKey S = tables_.faces.key(frame.f);
     if (!frame.have_dual) {
       Columns6 M(6, k_ - 1);
