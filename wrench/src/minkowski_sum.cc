@@ -254,10 +254,9 @@ struct WalkTables {
   std::vector<InternTable<Mask, MaskHash>> leg_face_ids;
   std::vector<std::deque<LegFace>> leg_faces;  // a deque: references stay valid as faces are added
   std::vector<std::vector<int>> global;
-  // Scratch: the summand vertices' heights along a facet's normal, the
-  // ridges to cross from the facet, a degenerate facet's ridges, and a
-  // sub-walk's summands, their members and their global numbers.
-  std::array<std::array<double, kMaxSummandVertices>, kMaxSummands> height;
+  // Scratch: the ridges to cross from a facet, a degenerate facet's
+  // ridges, and a sub-walk's summands, their members and their global
+  // numbers.
   std::vector<Ridge> ridges, degenerate;
   std::vector<PointSummand> sub_summands;
   std::vector<std::vector<int>> sub_members, sub_global;
@@ -602,14 +601,13 @@ class FacetWalk {
     return h;
   }
 
-  /** What the crossings from facet f share, each made on first need: the
-   * summand vertices' heights along f's normal (rotations) and the dual
+  /** What the crossings from facet f share, made on first need: the dual
    * basis of a product facet's spanning directions (its ridges' normals,
    * RidgeNormal). */
   struct FacetFrame {
     explicit FacetFrame(int facet) : f(facet) {}
     int f;
-    bool have_heights = false, have_dual = false;
+    bool have_dual = false;
     std::array<LegFace*, kMaxSummands> faces{};  // its summand faces, from RidgesToCross
     Columns6 E;
     std::array<int, kMaxSummands> block{};
@@ -627,10 +625,6 @@ class FacetWalk {
     if (g >= 0) return g;
     if (!RidgeNormal(frame, ridge)) return -1;
     const Vec6 normal = tables_.normals[f];
-    if (!frame.have_heights) {
-      Heights(normal);
-      frame.have_heights = true;
-    }
     auto rotate = [&](const Vec6& r) {
       FaceKey reached;
       const Vec6 next = Rotate(normal, r, ridge.face, &reached);
@@ -850,14 +844,6 @@ class FacetWalk {
     return found;
   }
 
-  /** Every summand vertex's height along u, to tables_.height: shared by
-   * the rotations about a facet's ridges. */
-  void Heights(const Vec6& u) {
-    for (int i = 0; i < L_; ++i) {
-      for (Eigen::Index j = 0; j < W_[i].cols(); ++j) tables_.height[i][j] = W_[i].col(j).dot(u);
-    }
-  }
-
   /** The smallest face of summand i containing the vertices m: the
    * intersection of the summand's facets that contain them. */
   Mask Closure(int i, Mask m) const {
@@ -879,8 +865,7 @@ class FacetWalk {
    * connected. With `reached`, also the face S plus the candidates tight at
    * the new direction, each summand's grown vertex set closed to the
    * smallest face containing it (Closure): the neighbour's face, unless a
-   * summand's face there is larger still. The vertices' heights along u are
-   * in tables_.height (Heights(u)). */
+   * summand's face there is larger still. */
   Vec6 Rotate(const Vec6& u, const Vec6& r, const FaceKey& S, FaceKey* reached = nullptr) const {
     struct Candidate {
       double a, b;
@@ -891,14 +876,13 @@ class FacetWalk {
     double best_a = 0.0, best_b = 0.0;  // best_a = 0: no candidate yet
     for (int i = 0; i < L_; ++i) {
       const Points6& W = W_[i];
-      const double* height = tables_.height[i].data();
       const int on = std::countr_zero(S.masks[i]);
-      const double top_u = height[on], top_r = W.col(on).dot(r);
+      const double top_u = W.col(on).dot(u), top_r = W.col(on).dot(r);
       Mask candidates = 0;
       for (Mask m = S.masks[i]; m; m &= m - 1) candidates |= adjacent_[i][std::countr_zero(m)];
       for (candidates &= ~S.masks[i]; candidates; candidates &= candidates - 1) {
         const int j = std::countr_zero(candidates);
-        const double a = height[j] - top_u, b = W.col(j).dot(r) - top_r;
+        const double a = W.col(j).dot(u) - top_u, b = W.col(j).dot(r) - top_r;
         // A vertex with a ≥ 0 is on S within tolerance and cannot be the
         // first tie; else b/(−a) > best_b/(−best_a), without dividing (both
         // −a > 0). Selects, not branches: which vertex wins is unpredictable.
@@ -939,7 +923,6 @@ class FacetWalk {
       const int free = span.rank();
       span.CompleteBasis();
       const Vec6 r = Vector(span, free, k_);
-      Heights(u);
       Vec6 next = Rotate(u, r, S);
       if (next.isZero()) next = Rotate(u, -r, S);
       if (next.isZero()) return false;
