@@ -1134,78 +1134,9 @@ class FacetWalk {
     return FacetWalk(tables_.sub_summands, memo_, &global, to_top_ * facet_basis_.topRows(k_), depth_ + 1);
   }
 
-  /** The summands of facet S in classes whose faces' direction spaces form
-   * a direct sum (S is then the product of the classes' sums): summands i
-   * and j share a class when a circuit of S's spanning directions — a
-   * direction off a greedy basis with the basis directions it needs —
-   * contains directions of both. A class of one summand is its face, of
-   * several a lower-dimensional sum. Returns the classes as sets of
-   * summands and, in M (columns grouped by class, class c from block[c]),
-   * the basis; fewer than two classes when there is no split. */
-  int Classes(const FaceKey& S, std::array<unsigned, kMaxSummands>& classes, Columns6& M,
-              std::array<int, kMaxSummands + 1>& block) {
-    SpanCounter span(k_, kRelativeRankTolerance);
-    Columns6 B(6, 0);
-    std::array<int, 6> owner{};
-    std::array<int, kMaxSummands> root;
-    std::iota(root.begin(), root.end(), 0);
-    auto find = [&](int x) {
-      while (root[x] != x) x = root[x] = root[root[x]];
-      return x;
-    };
-    std::array<std::pair<Vec6, int>, 3 * kMaxSummands> off;
-    int count = 0;
-    unsigned present = 0;
-    for (int i = 0; i < L_; ++i) {
-      const LegFace& face = Face(i, S.masks[i]);
-      if (face.dim > 0) present |= 1u << i;
-      for (int t = 1; t <= face.dim; ++t) {
-        const Vec6 d = W_[i].col(face.span[t]) - W_[i].col(face.span[0]);
-        if (span.Add(d)) {
-          if (B.cols() == 6) return 0;
-          B.conservativeResize(6, B.cols() + 1);
-          B.col(B.cols() - 1) = d;
-          owner[B.cols() - 1] = i;
-        } else {
-          off[count++] = {d, i};
-        }
-      }
-    }
-    Columns6 E;
-    if (B.cols() != k_ - 1 || !DualBasis(B, E)) return 0;
-    for (int c = 0; c < count; ++c) {
-      const auto& [d, i] = off[c];
-      for (Eigen::Index q = 0; q < B.cols(); ++q) {
-        // The coefficient of basis direction q in d; merging on a tiny one
-        // is safe (a coarser split is still a direct sum), missing one not.
-        if (std::abs(E.col(q).dot(d)) * B.col(q).norm() > kRelativeRankTolerance * d.norm()) {
-          root[find(owner[q])] = find(i);
-        }
-      }
-    }
-    int n = 0;
-    M.resize(6, B.cols());
-    block[0] = 0;
-    for (int i = 0; i < L_; ++i) {
-      if (!((present >> i) & 1) || find(i) != i) continue;
-      classes[n] = 0;
-      int column = block[n];
-      for (int j = 0; j < L_; ++j) {
-        if (((present >> j) & 1) && find(j) == i) classes[n] |= 1u << j;
-      }
-      for (Eigen::Index q = 0; q < B.cols(); ++q) {
-        if ((classes[n] >> owner[q]) & 1) M.col(column++) = B.col(q);
-      }
-      block[++n] = column;
-    }
-    return n;
-  }
-
-  /** Ridges of a facet whose summand faces are not independent: from its
-   * classes when it splits (SplitRidges), else the facets of the walk over
-   * all its faces. */
+  /** Ridges of a facet whose summand faces are not independent
+   * (EnumeratedRidges), remembered for the translates of its face. */
   bool DegenerateRidges(const FaceKey& S, const Vec6& u, std::vector<Ridge>& ridges) {
-    if (k_ <= 3) return LowDimensionalRidges(S, ridges);
     // Keyed without the summands whose face is one point: the face is then a
     // translate of every face with the same others, and so are its ridges,
     // which keep those points.
@@ -1224,13 +1155,7 @@ class FacetWalk {
       return true;
     }
     const size_t first = ridges.size();
-    if (!SplitRidges(S, ridges)) {
-      ridges.resize(first);
-      const Basis6 Q = FaceBasis(S);
-      ACTPOLY_DEMAND(Q.cols() == k_ - 1);
-      auto in_facet = [&](const Vec6& v) { return Vec6(v - v.dot(u) * u); };
-      if (!WalkRidges(S, (1u << L_) - 1, Q, in_facet, ridges)) return false;
-    }
+    if (!EnumeratedRidges(S, u, ridges)) return false;
     std::vector<KnownRidge> known;
     for (size_t q = first; q < ridges.size(); ++q) {
       Vec6 top = Vec6::Zero();
@@ -1243,78 +1168,144 @@ class FacetWalk {
     return true;
   }
 
-  /** The ridges of facet S as the product of its classes' sums (Classes):
-   * a class of one face gives that face's facets, a class of several the
-   * facets of the walk over them in their own span Q — with normal n in Q's
-   * coordinates, the functional x ↦ n·Qᵀx on the class and zero on the
-   * others, E_c M_cᵀ Q n in the dual basis. False when S does not split, or
-   * when a ridge so found is not the face of S its normal picks out (a split
-   * too ill-conditioned to map normals through): S is then walked whole. */
-  bool SplitRidges(const FaceKey& S, std::vector<Ridge>& ridges) {
-    std::array<unsigned, kMaxSummands> classes{};
-    std::array<int, kMaxSummands + 1> block{};
-    Columns6 M, E;
-    const int n = Classes(S, classes, M, block);
-    if (n < 2 || !DualBasis(M, E)) return false;
-    const size_t first = ridges.size();
-    for (int c = 0; c < n; ++c) {
-      const auto Mc = M.middleCols(block[c], block[c + 1] - block[c]);
-      const auto Ec = E.middleCols(block[c], block[c + 1] - block[c]);
-      const int only = std::countr_zero(classes[c]);
-      if (std::popcount(classes[c]) == 1 && Mc.cols() == Face(only, S.masks[only]).dim) {
-        for (Mask T : FaceFacets(only, Face(only, S.masks[only]))) {
-          Ridge ridge{S, Vec6::Zero()};
-          ridge.face.masks[only] = T;
-          if (!FaceRidgeNormal(only, S.masks[only], T, Ec, ridge.normal)) return false;
-          ridges.push_back(std::move(ridge));
+  /** The ridges of facet S (normal u) whose summand faces S_i are not
+   * independent, from the faces of the S_i. A ridge is a sum of faces
+   * R_i ⊆ S_i, and some faces G_i ⊆ R_i of the S_i have independent
+   * directions that span the ridge's (the cells of the mixed subdivision of
+   * the ridge that generic linear liftings of its summands induce are such
+   * sums). So each choice of faces G_i whose directions are independent
+   * and, with u, span k − 1 dimensions leaves a normal ±r; it is a ridge's
+   * when every G_i lies on the face of S_i that r maximises, and the ridge
+   * is the sum of those faces. A ridge found from several choices is kept
+   * once; when no choice was its own faces (a ridge whose faces are not
+   * independent), its normal is snapped to them, as AddFacet snaps a
+   * facet's. */
+  bool EnumeratedRidges(const FaceKey& S, const Vec6& u, std::vector<Ridge>& ridges) {
+    // The faces of dimension ≥ 1 of each S_i (a point adds no direction),
+    // and how many directions the summands from i on can add at most.
+    thread_local std::array<std::vector<LegFace*>, kMaxSummands> choices;  // deque elements: they stay put
+    std::array<int, kMaxSummands + 1> room{};
+    for (int i = L_ - 1; i >= 0; --i) {
+      std::vector<LegFace*>& faces = choices[i];
+      faces.clear();
+      LegFace& whole = Face(i, S.masks[i]);
+      if (whole.dim > 0) faces.push_back(&whole);
+      for (size_t next = 0; next < faces.size(); ++next) {
+        if (faces[next]->dim < 2) continue;
+        for (Mask T : FaceFacets(i, *faces[next])) {
+          LegFace* sub = &Face(i, T);
+          if (std::find(faces.begin(), faces.end(), sub) == faces.end()) faces.push_back(sub);
         }
-        continue;
       }
-      SpanCounter span(k_, kRelativeRankTolerance);
-      for (Eigen::Index q = 0; q < Mc.cols(); ++q) span.Add(Vec6(Mc.col(q)));
-      Basis6 Q(6, span.rank());
-      for (int q = 0; q < span.rank(); ++q) Q.col(q) = Vector(span, q, k_);
-      auto on_class = [&](const Vec6& v) { return Vec6(Ec * (Mc.transpose() * v)); };
-      if (!WalkRidges(S, classes[c], Q, on_class, ridges)) return false;
+      room[i] = room[i + 1] + whole.dim;
     }
-    for (size_t q = first; q < ridges.size(); ++q) {
-      for (int i = 0; i < L_; ++i) {
-        double best = -INFINITY;
-        for (Mask m = S.masks[i]; m; m &= m - 1) best = std::max(best, W_[i].col(std::countr_zero(m)).dot(ridges[q].normal));
-        Mask picked = 0;
+    // A ridge found, with whether its faces are the choice's (else it was
+    // found from faces inside its own, and its normal is snapped to them).
+    struct Found {
+      Ridge ridge;
+      bool exact;
+    };
+    thread_local std::vector<Found> found;
+    found.clear();
+    std::array<const LegFace*, kMaxSummands> chosen{};
+    SpanCounter span(k_, kRelativeRankTolerance);
+    span.Add(u);
+    // At k − 1 dimensions spanned: the choice's normal and what it picks.
+    auto leaf = [&](int used) {
+      // The unit vector e_j with the longest part off the span (of
+      // squared length ≥ 1/k) leaves r, normal to the span.
+      Vec6 off = Vec6::Ones();
+      for (int q = 0; q < k_ - 1; ++q) off -= Vector(span, q, k_).cwiseAbs2();
+      int axis = 0;
+      off.head(k_).maxCoeff(&axis);
+      Vec6 r = Vec6::Zero();
+      r[axis] = 1.0;
+      for (int q = 0; q < k_ - 1; ++q) r -= Vector(span, q, k_)[axis] * Vector(span, q, k_);
+      r.normalize();
+      // The faces r (high) and −r (low) pick out of each S_i; the chosen
+      // summands first, as most choices fail on one of them.
+      FaceKey high, low;
+      bool up = true, down = true, exact_up = true, exact_down = true;
+      auto pick = [&](int i) {
+        double h[kMaxSummandVertices];
+        double best = -INFINITY, worst = INFINITY;
         for (Mask m = S.masks[i]; m; m &= m - 1) {
           const int j = std::countr_zero(m);
-          picked |= static_cast<Mask>(W_[i].col(j).dot(ridges[q].normal) >= best - tol_[i]) << j;
+          h[j] = W_[i].col(j).dot(r);
+          best = std::max(best, h[j]);
+          worst = std::min(worst, h[j]);
         }
-        if (picked != ridges[q].face.masks[i]) return false;
+        for (Mask m = S.masks[i]; m; m &= m - 1) {
+          const int j = std::countr_zero(m);
+          high.masks[i] |= static_cast<Mask>(h[j] >= best - tol_[i]) << j;
+          low.masks[i] |= static_cast<Mask>(h[j] <= worst + tol_[i]) << j;
+        }
+      };
+      for (int i = 0; i < used && (up || down); ++i) {
+        if (!chosen[i]) continue;
+        pick(i);
+        const Mask G = chosen[i]->mask;
+        up = up && (G & ~high.masks[i]) == 0;
+        down = down && (G & ~low.masks[i]) == 0;
+        exact_up = exact_up && high.masks[i] == G;
+        exact_down = exact_down && low.masks[i] == G;
       }
-    }
-    return true;
-  }
-
-  /** The facets of the walk over face S's summand faces of `legs` in the
-   * coordinates Q, as ridges of S: their faces in this walk's numbers, their
-   * normals normal(Q n), normalised. */
-  template <typename NormalMap>
-  bool WalkRidges(const FaceKey& S, unsigned legs, const Basis6& Q, const NormalMap& normal,
-                  std::vector<Ridge>& ridges) {
-    FacetWalk sub = SubWalk(S, legs, Q);
-    if (!sub.Walk()) return Fail("in a degenerate facet: " + sub.message());
-    const std::vector<std::vector<int>>& members = tables_.sub_members;
-    for (int f = 0; f < sub.num_facets(); ++f) {
-      Ridge ridge{S, normal(Vec6(Q * sub.AmbientNormal(f))).normalized()};
+      if (!up && !down) return;
       for (int i = 0; i < L_; ++i) {
-        if (!((legs >> i) & 1)) continue;
-        ridge.face.masks[i] = 0;
-        for (Mask m = sub.face(f).masks[i]; m; m &= m - 1) {
-          ridge.face.masks[i] |= Mask{1} << members[i][std::countr_zero(m)];
-        }
+        if (i < used && chosen[i]) continue;
+        pick(i);
+        // A summand without a chosen face adds no direction only at a point.
+        exact_up = exact_up && std::has_single_bit(high.masks[i]);
+        exact_down = exact_down && std::has_single_bit(low.masks[i]);
       }
-      ridges.push_back(std::move(ridge));
+      if (up) found.push_back({{high, r}, exact_up});
+      if (down) found.push_back({{low, -r}, exact_down});
+    };
+    auto choose = [&](auto& self, int i) -> void {
+      const int rank = span.rank();
+      if (rank == k_ - 1) return leaf(i);
+      const int need = k_ - 1 - rank;
+      if (room[i] < need) return;
+      chosen[i] = nullptr;
+      if (room[i + 1] >= need) self(self, i + 1);
+      for (const LegFace* face : choices[i]) {
+        // The summands after i must be able to add what this face leaves.
+        if (face->dim > need || face->dim + room[i + 1] < need) continue;
+        bool independent = true;
+        for (int t = 1; t <= face->dim && independent; ++t) {
+          independent = span.Add(Vec6(W_[i].col(face->span[t]) - W_[i].col(face->span[0])));
+        }
+        if (independent) {
+          chosen[i] = face;
+          self(self, i + 1);
+        }
+        span.Truncate(rank);
+      }
+      chosen[i] = nullptr;
+    };
+    choose(choose, 0);
+    // Each ridge once, from an exact choice when there is one.
+    std::sort(found.begin(), found.end(), [](const Found& a, const Found& b) {
+      return a.ridge.face.masks < b.ridge.face.masks || (a.ridge.face == b.ridge.face && a.exact > b.exact);
+    });
+    for (size_t c = 0; c < found.size(); ++c) {
+      if (c > 0 && found[c].ridge.face == found[c - 1].ridge.face) continue;
+      Ridge& ridge = found[c].ridge;
+      if (!found[c].exact) {
+        SpanCounter own(k_, kRelativeRankTolerance);
+        own.Add(u);
+        AddDirections(ridge.face, own);
+        if (own.rank() != k_ - 1) return Fail("a ridge found in a degenerate facet does not have one dimension less");
+        for (int q = 0; q < k_ - 1; ++q) {
+          const Vec6 e = Vector(own, q, k_);
+          ridge.normal -= ridge.normal.dot(e) * e;
+        }
+        ridge.normal.normalize();
+      }
+      ridges.push_back(ridge);
     }
     return true;
   }
-
   FaceKey ToGlobal(const FaceKey& S) const {
     FaceKey key;
     for (int i = 0; i < L_; ++i) {
@@ -1331,80 +1322,6 @@ class FacetWalk {
       }
     }
     return key;
-  }
-
-  /** The ridges of a facet of dimension k − 1 ≤ 2 without a sub-walk: a
-   * segment's two ends (r = ±its direction), or a polygon's edges, whose
-   * normals are those of its summands' polygons (a Minkowski sum of polygons
-   * has the union of their edge normals). */
-  bool LowDimensionalRidges(const FaceKey& S, std::vector<Ridge>& ridges) {
-    SpanCounter span(k_, kRelativeRankTolerance);
-    AddDirections(S, span);
-    ACTPOLY_DEMAND(span.rank() == k_ - 1);
-    // Scratch kept by the thread: this runs for tens of thousands of facets
-    // and calls nothing that comes back here.
-    thread_local std::vector<Vec6> normals;
-    thread_local std::vector<Eigen::Vector2d> points, edge_normals;
-    normals.clear();
-    if (k_ == 2) {
-      normals = {Vector(span, 0, k_), -Vector(span, 0, k_)};
-    } else {
-      const Vec6 e1 = Vector(span, 0, k_), e2 = Vector(span, 1, k_);
-      for (int i = 0; i < L_; ++i) {
-        if (std::popcount(S.masks[i]) < 2) continue;
-        points.clear();
-        for (Mask m = S.masks[i]; m; m &= m - 1) {
-          const auto w = W_[i].col(std::countr_zero(m));
-          points.emplace_back(w.dot(e1), w.dot(e2));
-        }
-        ConvexHullEdgeNormals(points, tol_[i], edge_normals);
-        for (const Eigen::Vector2d& n : edge_normals) normals.push_back(n.x() * e1 + n.y() * e2);
-      }
-    }
-    for (const Vec6& r : normals) {
-      Ridge ridge{FaceKey{}, r};
-      for (int i = 0; i < L_; ++i) {
-        double best = -INFINITY;
-        for (Mask m = S.masks[i]; m; m &= m - 1) best = std::max(best, W_[i].col(std::countr_zero(m)).dot(r));
-        for (Mask m = S.masks[i]; m; m &= m - 1) {
-          const int j = std::countr_zero(m);
-          if (W_[i].col(j).dot(r) >= best - tol_[i]) ridge.face.masks[i] |= Mask{1} << j;
-        }
-      }
-      ridges.push_back(std::move(ridge));
-    }
-    return true;
-  }
-
-  /** The outward unit normals of the edges of the convex hull of `points`
-   * (a segment has two opposite ones) to `normals`, by Andrew's monotone
-   * chain; points within tol of an edge are on it. Sorts `points`. */
-  static void ConvexHullEdgeNormals(std::vector<Eigen::Vector2d>& points, double tol,
-                                    std::vector<Eigen::Vector2d>& normals) {
-    std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-      return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-    });
-    auto turn = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-      const Eigen::Vector2d oa = a - o, ob = b - o;
-      return (oa.x() * ob.y() - oa.y() * ob.x()) / std::max(oa.norm(), 1e-300);  // distance of b from line oa
-    };
-    thread_local std::vector<Eigen::Vector2d> hull;
-    hull.resize(2 * points.size());
-    size_t h = 0;
-    for (size_t i = 0; i < points.size(); ++i) {
-      while (h >= 2 && turn(hull[h - 2], hull[h - 1], points[i]) <= tol) --h;
-      hull[h++] = points[i];
-    }
-    for (size_t i = points.size() - 1, lower = h + 1; i-- > 0;) {
-      while (h >= lower && turn(hull[h - 2], hull[h - 1], points[i]) <= tol) --h;
-      hull[h++] = points[i];
-    }
-    hull.resize(h > 1 ? h - 1 : h);  // the last point repeats the first
-    normals.clear();
-    for (size_t i = 0; i < hull.size() && hull.size() >= 2; ++i) {
-      const Eigen::Vector2d edge = hull[(i + 1) % hull.size()] - hull[i];
-      if (edge.norm() > tol) normals.emplace_back(Eigen::Vector2d(edge.y(), -edge.x()).normalized());
-    }
   }
 
   /** Every sum of one member of each S_i. */

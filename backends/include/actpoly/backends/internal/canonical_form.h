@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <type_traits>
 #include <vector>
@@ -48,6 +49,10 @@ class SpanCounter {
   SpanCounter& operator=(const SpanCounter&) = delete;
 
   void Reset() { rank_ = 0; }
+  /** Forgets the basis vectors from number `rank` on (rank ≤ rank()): the
+   * span goes back to what it was after the first `rank` vectors that
+   * added to it. */
+  void Truncate(int rank) { rank_ = std::min(rank_, rank); }
   int rank() const { return rank_; }
 
   /** The q-th vector (q < rank()) of the orthonormal basis of the span. */
