@@ -1199,14 +1199,15 @@ class FacetWalk {
       }
       room[i] = room[i + 1] + whole.dim;
     }
-    // A ridge found, with whether its faces are the choice's (else it was
-    // found from faces inside its own, and its normal is snapped to them).
-    struct Found {
-      Ridge ridge;
-      bool exact;
-    };
-    thread_local std::vector<Found> found;
+    // The ridges found, numbered by face (the first choice's normal, or an
+    // exact one's), with whether that choice was exactly the ridge's faces
+    // (else its normal is snapped to them).
+    thread_local InternTable<FaceKey, FaceKeyHash> seen;
+    thread_local std::vector<Ridge> found;
+    thread_local std::vector<bool> exact;
+    seen.Clear();
     found.clear();
+    exact.clear();
     std::array<const LegFace*, kMaxSummands> chosen{};
     SpanCounter span(k_, kRelativeRankTolerance);
     span.Add(u);
@@ -1222,44 +1223,59 @@ class FacetWalk {
       r[axis] = 1.0;
       for (int q = 0; q < k_ - 1; ++q) r -= Vector(span, q, k_)[axis] * Vector(span, q, k_);
       r.normalize();
-      // The faces r (high) and −r (low) pick out of each S_i; the chosen
-      // summands first, as most choices fail on one of them.
-      FaceKey high, low;
-      bool up = true, down = true, exact_up = true, exact_down = true;
-      auto pick = [&](int i) {
-        double h[kMaxSummandVertices];
-        double best = -INFINITY, worst = INFINITY;
+      // Heights along r; the chosen summands first, as most choices fail on
+      // one of them: G_i lies on the face r (up) or −r (down) picks.
+      double h[kMaxSummands][kMaxSummandVertices];
+      std::array<double, kMaxSummands> best, worst;
+      auto heights = [&](int i) {
+        best[i] = -INFINITY, worst[i] = INFINITY;
         for (Mask m = S.masks[i]; m; m &= m - 1) {
           const int j = std::countr_zero(m);
-          h[j] = W_[i].col(j).dot(r);
-          best = std::max(best, h[j]);
-          worst = std::min(worst, h[j]);
-        }
-        for (Mask m = S.masks[i]; m; m &= m - 1) {
-          const int j = std::countr_zero(m);
-          high.masks[i] |= static_cast<Mask>(h[j] >= best - tol_[i]) << j;
-          low.masks[i] |= static_cast<Mask>(h[j] <= worst + tol_[i]) << j;
+          h[i][j] = W_[i].col(j).dot(r);
+          best[i] = std::max(best[i], h[i][j]);
+          worst[i] = std::min(worst[i], h[i][j]);
         }
       };
-      for (int i = 0; i < used && (up || down); ++i) {
+      bool up = true, down = true;
+      for (int i = 0; i < used; ++i) {
         if (!chosen[i]) continue;
-        pick(i);
-        const Mask G = chosen[i]->mask;
-        up = up && (G & ~high.masks[i]) == 0;
-        down = down && (G & ~low.masks[i]) == 0;
-        exact_up = exact_up && high.masks[i] == G;
-        exact_down = exact_down && low.masks[i] == G;
+        heights(i);
+        double low = INFINITY, high = -INFINITY;
+        for (Mask m = chosen[i]->mask; m; m &= m - 1) {
+          low = std::min(low, h[i][std::countr_zero(m)]);
+          high = std::max(high, h[i][std::countr_zero(m)]);
+        }
+        up = up && low >= best[i] - tol_[i];
+        down = down && high <= worst[i] + tol_[i];
+        if (!up && !down) return;
       }
-      if (!up && !down) return;
       for (int i = 0; i < L_; ++i) {
-        if (i < used && chosen[i]) continue;
-        pick(i);
-        // A summand without a chosen face adds no direction only at a point.
-        exact_up = exact_up && std::has_single_bit(high.masks[i]);
-        exact_down = exact_down && std::has_single_bit(low.masks[i]);
+        if (i >= used || !chosen[i]) heights(i);
       }
-      if (up) found.push_back({{high, r}, exact_up});
-      if (down) found.push_back({{low, -r}, exact_down});
+      for (const double sign : {1.0, -1.0}) {
+        if (!(sign > 0 ? up : down)) continue;
+        // The ridge's faces; exact when they are the chosen faces, and the
+        // others single points.
+        FaceKey face;
+        bool is_exact = true;
+        for (int i = 0; i < L_; ++i) {
+          const double floor = sign * (sign > 0 ? best[i] : worst[i]) - tol_[i];
+          for (Mask m = S.masks[i]; m; m &= m - 1) {
+            const int j = std::countr_zero(m);
+            face.masks[i] |= static_cast<Mask>(sign * h[i][j] >= floor) << j;
+          }
+          is_exact = is_exact && (i < used && chosen[i] ? face.masks[i] == chosen[i]->mask
+                                                        : std::has_single_bit(face.masks[i]));
+        }
+        const auto [id, inserted] = seen.Insert(face);
+        if (inserted) {
+          found.push_back({face, sign * r});
+          exact.push_back(is_exact);
+        } else if (is_exact && !exact[id]) {
+          found[id].normal = sign * r;
+          exact[id] = true;
+        }
+      }
     };
     auto choose = [&](auto& self, int i) -> void {
       const int rank = span.rank();
@@ -1284,14 +1300,9 @@ class FacetWalk {
       chosen[i] = nullptr;
     };
     choose(choose, 0);
-    // Each ridge once, from an exact choice when there is one.
-    std::sort(found.begin(), found.end(), [](const Found& a, const Found& b) {
-      return a.ridge.face.masks < b.ridge.face.masks || (a.ridge.face == b.ridge.face && a.exact > b.exact);
-    });
     for (size_t c = 0; c < found.size(); ++c) {
-      if (c > 0 && found[c].ridge.face == found[c - 1].ridge.face) continue;
-      Ridge& ridge = found[c].ridge;
-      if (!found[c].exact) {
+      Ridge& ridge = found[c];
+      if (!exact[c]) {
         SpanCounter own(k_, kRelativeRankTolerance);
         own.Add(u);
         AddDirections(ridge.face, own);
