@@ -149,6 +149,26 @@ TEST_F(WrenchPolytopesTest, ZonotopeRefusesANonParallelepiped) {
   EXPECT_NE(awp.diagnostics.message.find("A is not a parallelepiped"), std::string::npos) << awp.diagnostics.message;
 }
 
+TEST_F(WrenchPolytopesTest, ContactsAtOnePointSumTheirBoxes) {
+  // Two boxes pushed at the same point: a 3-D sum whose every facet is two
+  // parallel rectangles (a degenerate facet, its ridges enumerated), and
+  // which is the box of the summed bounds pushed there.
+  const Eigen::Vector3d p(0.3, 0.2, -0.5);
+  const Stance pair({BoxContact("a", p, {-40, -30, 100}, {50, 20, 300}, 1000.0),
+                     BoxContact("b", p, {-10, -5, 50}, {20, 35, 80}, 1000.0)},
+                    Eigen::Vector3d::Zero(), *dd_);
+  const Stance summed({BoxContact("a+b", p, {-50, -35, 150}, {70, 55, 380}, 1000.0)}, Eigen::Vector3d::Zero(), *dd_);
+  const Conversion fwp = ComputeFWP(pair, SumMethod::kStructuredStrict, *dd_, true);
+  const Conversion box = ComputeFWP(summed, SumMethod::kStructuredStrict, *dd_);
+  ASSERT_EQ(fwp.status, ConversionStatus::kOk) << fwp.diagnostics.message;
+  ASSERT_EQ(box.status, ConversionStatus::kOk) << box.diagnostics.message;
+  EXPECT_EQ(fwp.dimension(), 3);
+  EXPECT_EQ(fwp.h_rep->num_inequalities(), 6);
+  EXPECT_EQ(fwp.v_rep->num_vertices(), 8);
+  EXPECT_TRUE(SameFacets(*fwp.h_rep, *box.h_rep, 1e-9));
+  EXPECT_TRUE(IsCorrectHRepresentation(VertexSums(pair, &ContactSets::feasible), fwp, 2));
+}
+
 TEST_F(WrenchPolytopesTest, LargeFrictionTurnsTheFwpIntoTheAwp) {
   // Boxes that push only upwards lie inside a cone with μ = 1000.
   std::vector<Contact> contacts;
