@@ -1212,16 +1212,38 @@ class FacetWalk {
     SpanCounter span(k_, kRelativeRankTolerance);
     span.Add(u);
     // At k − 1 dimensions spanned: the choice's normal and what it picks.
+    // The normals found, by a hash of their rounding to multiples of 2⁻³⁰:
+    // a ridge whose faces are not independent is found again from every
+    // basis among its faces, and a choice that gives its normal again (to
+    // 10⁻¹²) stops there.
+    thread_local HashSlots by_normal;
+    by_normal.Clear();
+    auto normal_hash = [](const Vec6& r) {
+      std::uint64_t h = 0;
+      for (int d = 0; d < 6; ++d) h = h * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(std::llround(r[d] * 0x1p30));
+      return FaceKeyHash::Mix(h);
+    };
+    auto known = [&](const Vec6& r) {
+      bool again = false;
+      by_normal.Probe(normal_hash(r), [&](int id) { return again = (found[id].normal - r).lpNorm<Eigen::Infinity>() <= 1e-12; });
+      return again;
+    };
     auto leaf = [&](int used) {
       // The unit vector e_j with the longest part off the span (of
       // squared length ≥ 1/k) leaves r, normal to the span.
-      Vec6 off = Vec6::Ones();
-      for (int q = 0; q < k_ - 1; ++q) off -= Vector(span, q, k_).cwiseAbs2();
-      int axis = 0;
-      off.head(k_).maxCoeff(&axis);
+      std::array<double, 6> off;
+      off.fill(1.0);
+      for (int q = 0; q < k_ - 1; ++q) {
+        const double* b = span.basis_vector(q);
+        for (int d = 0; d < k_; ++d) off[d] -= b[d] * b[d];
+      }
+      const int axis = static_cast<int>(std::max_element(off.begin(), off.begin() + k_) - off.begin());
       Vec6 r = Vec6::Zero();
       r[axis] = 1.0;
-      for (int q = 0; q < k_ - 1; ++q) r -= Vector(span, q, k_)[axis] * Vector(span, q, k_);
+      for (int q = 0; q < k_ - 1; ++q) {
+        const double* b = span.basis_vector(q);
+        for (int d = 0; d < k_; ++d) r[d] -= b[axis] * b[d];
+      }
       r.normalize();
       // Heights along r; the chosen summands first, as most choices fail on
       // one of them: G_i lies on the face r (up) or −r (down) picks.
@@ -1249,6 +1271,9 @@ class FacetWalk {
         down = down && high <= worst[i] + tol_[i];
         if (!up && !down) return;
       }
+      up = up && !known(r);
+      down = down && !known(-r);
+      if (!up && !down) return;
       for (int i = 0; i < L_; ++i) {
         if (i >= used || !chosen[i]) heights(i);
       }
@@ -1271,6 +1296,7 @@ class FacetWalk {
         if (inserted) {
           found.push_back({face, sign * r});
           exact.push_back(is_exact);
+          by_normal.Put(normal_hash(sign * r), id);
         } else if (is_exact && !exact[id]) {
           found[id].normal = sign * r;
           exact[id] = true;
