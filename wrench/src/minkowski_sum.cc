@@ -1211,7 +1211,6 @@ class FacetWalk {
     std::array<const LegFace*, kMaxSummands> chosen{};
     SpanCounter span(k_, kRelativeRankTolerance);
     span.Add(u);
-    // At k − 1 dimensions spanned: the choice's normal and what it picks.
     // The normals found, by a hash of their rounding to multiples of 2⁻³⁰:
     // a ridge whose faces are not independent is found again from every
     // basis among its faces, and a choice that gives its normal again (to
@@ -1220,14 +1219,20 @@ class FacetWalk {
     by_normal.Clear();
     auto normal_hash = [](const Vec6& r) {
       std::uint64_t h = 0;
-      for (int d = 0; d < 6; ++d) h = h * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(std::llround(r[d] * 0x1p30));
+      for (int d = 0; d < 6; ++d) {
+        h = h * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(std::llround(r[d] * 0x1p30));
+      }
       return FaceKeyHash::Mix(h);
     };
     auto known = [&](const Vec6& r) {
       bool again = false;
-      by_normal.Probe(normal_hash(r), [&](int id) { return again = (found[id].normal - r).lpNorm<Eigen::Infinity>() <= 1e-12; });
+      by_normal.Probe(normal_hash(r), [&](int id) {
+        again = (found[id].normal - r).lpNorm<Eigen::Infinity>() <= 1e-12;
+        return again;
+      });
       return again;
     };
+    // At k − 1 dimensions spanned: the choice's normal and what it picks.
     auto leaf = [&](int used) {
       // The unit vector e_j with the longest part off the span (of
       // squared length ≥ 1/k) leaves r, normal to the span.
@@ -1289,8 +1294,8 @@ class FacetWalk {
             const int j = std::countr_zero(m);
             face.masks[i] |= static_cast<Mask>(sign * h[i][j] >= floor) << j;
           }
-          is_exact = is_exact && (i < used && chosen[i] ? face.masks[i] == chosen[i]->mask
-                                                        : std::has_single_bit(face.masks[i]));
+          is_exact = is_exact &&
+                     (i < used && chosen[i] ? face.masks[i] == chosen[i]->mask : std::has_single_bit(face.masks[i]));
         }
         const auto [id, inserted] = seen.Insert(face);
         if (inserted) {
