@@ -62,9 +62,16 @@ template <int kFixed>
 bool SpanCounter::AddWorkIn() {
   const int dimension = kFixed > 0 ? kFixed : dimension_;
   auto dot = [dimension](const double* x, const double* y) {
-    double sum = 0.0;
-    for (int k = 0; k < dimension; ++k) sum += x[k] * y[k];
-    return sum;
+    // Two partial sums, of the even and the odd entries: the pairs then go
+    // through the vector unit together.
+    double even = 0.0, odd = 0.0;
+    int k = 0;
+    for (; k + 1 < dimension; k += 2) {
+      even += x[k] * y[k];
+      odd += x[k + 1] * y[k + 1];
+    }
+    if (k < dimension) even += x[k] * y[k];
+    return even + odd;
   };
   auto orthogonalise = [&] {
     for (int q = 0; q < rank_; ++q) {

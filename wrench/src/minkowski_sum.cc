@@ -1211,7 +1211,7 @@ class FacetWalk {
     std::array<const LegFace*, kMaxSummands> chosen{};
     SpanCounter span(k_, kRelativeRankTolerance);
     span.Add(u);
-    // The normals found, by a hash of their rounding to multiples of 2⁻³⁰:
+    // The normals found, by a hash of their truncation to multiples of 2⁻³⁰:
     // a ridge whose faces are not independent is found again from every
     // basis among its faces, and a choice that gives its normal again (to
     // 10⁻¹²) stops there.
@@ -1220,7 +1220,7 @@ class FacetWalk {
     auto normal_hash = [](const Vec6& r) {
       std::uint64_t h = 0;
       for (int d = 0; d < 6; ++d) {
-        h = h * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(std::llround(r[d] * 0x1p30));
+        h = h * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(static_cast<std::int64_t>(r[d] * 0x1p30));
       }
       return FaceKeyHash::Mix(h);
     };
