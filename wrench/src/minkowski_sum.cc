@@ -333,6 +333,32 @@ bool DualBasis(const Columns6& M, Columns6& E) {
   return true;
 }
 
+/** Removes from u its part in the span of M's columns, which must be
+ * independent: false when a column adds less than kRelativeRankTolerance of
+ * its length to the span of those before it. Gram–Schmidt as in
+ * SpanCounter (a column much cancelled goes through twice), in fixed-size
+ * vectors that stay in registers: SpanCounter's general loops cost twice as
+ * much, and every product facet of a walk is snapped here. */
+bool OrthogonaliseAgainst(const Columns6& M, Vec6& u) {
+  const int n = static_cast<int>(M.cols());
+  Eigen::Matrix<double, 6, 6> Q;
+  for (int q = 0; q < n; ++q) {
+    Vec6 w = M.col(q);
+    const double length = w.norm();
+    for (int p = 0; p < q; ++p) w -= Q.col(p).dot(w) * Q.col(p);
+    double residual = w.norm();
+    if (!(residual > kRelativeRankTolerance * length)) return false;
+    if (residual < 0.5 * length) {
+      // Much of the column was cancelled: once more, as SpanCounter does.
+      for (int p = 0; p < q; ++p) w -= Q.col(p).dot(w) * Q.col(p);
+      residual = w.norm();
+    }
+    Q.col(q) = w / residual;
+  }
+  for (int q = 0; q < n; ++q) u -= Q.col(q).dot(u) * Q.col(q);
+  return true;
+}
+
 /** An orthogonal Q whose first `rank` columns span the columns of D. */
 struct SpanBasis {
   int rank = 0;
@@ -1028,13 +1054,8 @@ class FacetWalk {
     ACTPOLY_DEMAND(frame.faces[ridge.pending] != nullptr);
     const FaceKey S = tables_.faces.key(frame.f);
     if (!frame.have_dual) {
-      Columns6 M(6, k_ - 1);
-      for (int i = 0, column = 0; i < L_; ++i) {
-        const LegFace& face = *frame.faces[i];
-        frame.block[i] = column;
-        for (int t = 1; t <= face.dim; ++t) M.col(column++) = W_[i].col(face.span[t]) - W_[i].col(face.span[0]);
-      }
-      if (!DualBasis(M, frame.E)) return Fail("a product facet's directions are dependent");
+      for (int i = 0, column = 0; i < L_; column += frame.faces[i]->dim, ++i) frame.block[i] = column;
+      if (!DualBasis(Directions(frame.faces), frame.E)) return Fail("a product facet's directions are dependent");
       frame.have_dual = true;
     }
     const int i = ridge.pending;
@@ -1044,6 +1065,17 @@ class FacetWalk {
     }
     ridge.pending = -1;
     return true;
+  }
+
+  /** The spanning directions of faces S_i (one per summand, k − 1
+   * dimensions in all), summand by summand. */
+  Columns6 Directions(const std::array<LegFace*, kMaxSummands>& faces) const {
+    Columns6 M(6, k_ - 1);
+    for (int i = 0, column = 0; i < L_; ++i) {
+      const LegFace& face = *faces[i];
+      for (int t = 1; t <= face.dim; ++t) M.col(column++) = W_[i].col(face.span[t]) - W_[i].col(face.span[0]);
+    }
+    return M;
   }
 
   /** The outward unit normal r, within a product facet, of its ridge that
@@ -1388,12 +1420,20 @@ class FacetWalk {
    * known), keyed by the support face of the snapped normal; −1 when S or
    * that face does not span a hyperplane. */
   int AddFacet(Vec6 u, const FaceKey& S) {
-    SpanCounter span(k_, kRelativeRankTolerance);
-    AddDirections(S, span);
-    if (span.rank() != k_ - 1) return -1;
-    for (int q = 0; q < k_ - 1; ++q) {
-      const Vec6 e = Vector(span, q, k_);
-      u -= u.dot(e) * e;
+    std::array<LegFace*, kMaxSummands> faces{};  // deque elements: they stay put
+    int dims = 0;
+    for (int i = 0; i < L_; ++i) faces[i] = &Face(i, S.masks[i]), dims += faces[i]->dim;
+    if (dims == k_ - 1) {
+      // Usually: then the k − 1 spanning directions must be independent.
+      if (!OrthogonaliseAgainst(Directions(faces), u)) return -1;
+    } else {
+      SpanCounter span(k_, kRelativeRankTolerance);
+      AddDirections(S, span);
+      if (span.rank() != k_ - 1) return -1;
+      for (int q = 0; q < k_ - 1; ++q) {
+        const Vec6 e = Vector(span, q, k_);
+        u -= u.dot(e) * e;
+      }
     }
     const double length = u.norm();
     if (!(length > 0.0)) return -1;
@@ -1401,24 +1441,9 @@ class FacetWalk {
     double value = 0.0;
     const FaceKey face = Support(u, &value);
     if (!(face == S)) {
-      // Usually S and a few more vertices: then those must add no direction.
-      bool grown = true;
-      for (int i = 0; i < L_; ++i) grown = grown && (face.masks[i] & S.masks[i]) == S.masks[i];
-      if (grown) {
-        // The grown summand faces' directions contain S_i's: adding them to
-        // S's span gives the rank of the new face's directions.
-        for (int i = 0; i < L_; ++i) {
-          if (face.masks[i] == S.masks[i]) continue;
-          const LegFace& leg = Face(i, face.masks[i]);
-          for (int t = 1; t <= leg.dim; ++t) {
-            if (span.Add(Vec6(W_[i].col(leg.span[t]) - W_[i].col(leg.span[0])))) return -1;
-          }
-        }
-      } else {
-        SpanCounter other(k_, kRelativeRankTolerance);
-        AddDirections(face, other);
-        if (other.rank() != k_ - 1) return -1;
-      }
+      SpanCounter other(k_, kRelativeRankTolerance);
+      AddDirections(face, other);
+      if (other.rank() != k_ - 1) return -1;
     }
     const auto [f, inserted] = tables_.faces.Insert(face);
     if (inserted) {
