@@ -74,7 +74,7 @@ struct MaskHash {
 /**
  * Numbered entries by hash, in open addressing: linear probing from the
  * hash's top bits, at most half full, so that adding an entry allocates only
- * when the table grows. The storage of InternTable and LeaveOneOutIndex.
+ * when the table grows. The storage of InternTable.
  */
 class HashSlots {
  public:
@@ -137,17 +137,26 @@ class HashSlots {
 template <typename Key, typename Hash>
 class InternTable {
  public:
-  /** The key's number, and whether it is new. */
-  std::pair<int, bool> Insert(const Key& key) {
-    const std::uint64_t h = Hash{}(key);
+  /** The key's number, and whether it is new; h is its hash, when known. */
+  std::pair<int, bool> Insert(const Key& key) { return Insert(key, Hash{}(key)); }
+  std::pair<int, bool> Insert(const Key& key, std::uint64_t h) {
     if (const int id = Find(key, h); id >= 0) return {id, false};
     slots_.Put(h, static_cast<int>(keys_.size()));
     keys_.push_back(key);
     return {static_cast<int>(keys_.size()) - 1, true};
   }
 
-  /** The key's number, or −1. */
+  /** The key's number, or −1; h is its hash, when known. */
   int Find(const Key& key) const { return Find(key, Hash{}(key)); }
+  int Find(const Key& key, std::uint64_t h) const {
+    int found = -1;
+    slots_.Probe(h, [&](int id) {
+      if (!(keys_[id] == key)) return false;
+      found = id;
+      return true;
+    });
+    return found;
+  }
 
   const Key& key(int id) const { return keys_[id]; }
   int size() const { return static_cast<int>(keys_.size()); }
@@ -159,47 +168,7 @@ class InternTable {
   }
 
  private:
-  int Find(const Key& key, std::uint64_t h) const {
-    int found = -1;
-    slots_.Probe(h, [&](int id) {
-      if (!(keys_[id] == key)) return false;
-      found = id;
-      return true;
-    });
-    return found;
-  }
-
   std::vector<Key> keys_;
-  HashSlots slots_;
-};
-
-/**
- * A walk's facets by their face with one summand's vertex set left out
- * (each facet under each summand): a multimap from the hash of (face without
- * summand j, j) to facet numbers.
- */
-class LeaveOneOutIndex {
- public:
-  /** The hash of (key without summand j, j), from FaceKeyHash::Sum(key). */
-  static std::uint64_t Hash(const FaceKey& key, std::uint64_t sum, int j) {
-    return FaceKeyHash::Mix(sum - key.masks[j] * FaceKeyHash::kOdd[j] + static_cast<std::uint64_t>(j + 1));
-  }
-
-  void Insert(const FaceKey& key, int id, int summands) {
-    const std::uint64_t sum = FaceKeyHash::Sum(key);
-    for (int j = 0; j < summands; ++j) slots_.Put(Hash(key, sum, j), id);
-  }
-
-  /** Calls visit(id) for each facet inserted with hash h, until visit
-   * returns true. */
-  template <typename Visit>
-  void ForEach(std::uint64_t h, const Visit& visit) const {
-    slots_.Probe(h, visit);
-  }
-
-  void Clear() { slots_.Clear(); }
-
- private:
   HashSlots slots_;
 };
 
@@ -228,25 +197,27 @@ struct Ridge {
   FaceKey face;
   Vec6 normal;
   int pending = -1;
-  std::uint64_t sum = 0;  // FaceKeyHash::Sum(face), set by RidgesToCross
+  std::uint64_t sum = 0;  // FaceKeyHash::Sum(face)
 };
 
-/** What a walk collects: its facets (face, normal, support value) and, per
- * facet, the ridges already crossed into it from a facet walked before it
- * (a list threaded through `crossings`); and its summands' state and its
- * scratch, which keep their memory from walk to walk. */
+/** What a walk collects: its facets (face, normal, support value); every
+ * ridge of the facets found so far, with the facets on its two sides (−1
+ * while one is not found); a degenerate facet's ridges (with their normals:
+ * degenerate_ridges[degenerate_of[f]], −1 for a product facet); and its
+ * summands' state and its scratch, which keep their memory from walk to
+ * walk. */
 struct WalkTables {
-  struct Crossing {
-    std::uint64_t sum;  // the ridge's FaceKeyHash::Sum: most keys compared differ
-    FaceKey ridge;
-    int next;
-  };
   InternTable<FaceKey, FaceKeyHash> faces;
-  LeaveOneOutIndex faces_but_one;
   std::vector<Vec6> normals;
   std::vector<double> values;
-  std::vector<int> first_crossing;
-  std::vector<Crossing> crossings;
+  HashSlots ridge_slots;  // ridge numbers by their face's hash
+  std::vector<std::array<int, 2>> sides;
+  // Facet f's ridges' numbers from ridge_of[first_ridge[f]] on, in the
+  // order FacetWalk::Ridges lists them.
+  std::vector<int> first_ridge, ridge_of;
+  std::vector<int> degenerate_of;
+  std::vector<std::vector<Ridge>> degenerate_ridges;
+  int degenerate_count = 0;  // the lists in use, from the front
   // Per summand (every walk has the top walk's number of summands).
   std::vector<Points6> W;
   std::vector<double> tol;
@@ -254,10 +225,9 @@ struct WalkTables {
   std::vector<InternTable<Mask, MaskHash>> leg_face_ids;
   std::vector<std::deque<LegFace>> leg_faces;  // a deque: references stay valid as faces are added
   std::vector<std::vector<int>> global;
-  // Scratch: the ridges to cross from a facet, a degenerate facet's
-  // ridges, and a sub-walk's summands, their members and their global
-  // numbers.
-  std::vector<Ridge> ridges, degenerate;
+  // Scratch: the ridges of a facet, and a sub-walk's summands, their
+  // members and their global numbers.
+  std::vector<Ridge> ridges;
   std::vector<PointSummand> sub_summands;
   std::vector<std::vector<int>> sub_members, sub_global;
 };
@@ -271,11 +241,14 @@ WalkTables& TablesAt(int depth) {
   thread_local std::array<WalkTables, 8> pool;
   WalkTables& tables = pool[depth];
   tables.faces.Clear();
-  tables.faces_but_one.Clear();
   tables.normals.clear();
   tables.values.clear();
-  tables.first_crossing.clear();
-  tables.crossings.clear();
+  tables.ridge_slots.Clear();
+  tables.sides.clear();
+  tables.first_ridge.clear();
+  tables.ridge_of.clear();
+  tables.degenerate_of.clear();
+  tables.degenerate_count = 0;
   return tables;
 }
 
@@ -375,8 +348,12 @@ SpanBasis Span(const Eigen::MatrixXd& D, int ambient) {
 /**
  * The facet-to-facet walk over Σ_i Q_i, the Q_i given by their points in an
  * ambient Rᵈ (d ≤ 6). Works in the k-dimensional linear hull of the sum's
- * directions; a facet whose summand faces are not independent gets its
- * ridges from a walk over those faces, one dimension down.
+ * directions. Each facet found puts its ridges into a ridge table with
+ * itself on one side; a ridge lies on exactly two facets, so the walk
+ * rotates only about the ridges whose other side is still unknown (one
+ * rotation per facet found). A facet whose summand faces are not
+ * independent gets its ridges by enumeration (EnumeratedRidges), and its
+ * vertices from a walk over those faces, one dimension down.
  */
 class FacetWalk {
  public:
@@ -473,21 +450,18 @@ class FacetWalk {
       AddFacet(-u, Support(-u));
       return true;
     }
-    if (!LiftToFacet(u) || AddFacet(u, Support(u)) < 0) return Fail("could not reach a first facet");
-    // Facets are walked in the order they are found. Each ridge joins two
-    // facets and is crossed once, from the first of them to be walked.
+    if (!LiftToFacet(u)) return Fail("could not reach a first facet");
+    if (AddFacet(u, Support(u)) < 0) return broken_ ? false : Fail("could not reach a first facet");
+    // Facets are walked in the order they are found. A ridge is crossed
+    // only while the facet on its other side is not found: a found facet's
+    // ridges are in the ridge table from the moment it is found.
     std::vector<Ridge>& ridges = tables_.ridges;
     for (int f = 0; f < num_facets(); ++f) {
       FacetFrame frame(f);
       ridges.clear();
-      if (!RidgesToCross(frame, ridges, false)) return false;
+      if (!Ridges(frame, ridges, false, true)) return false;
       for (Ridge& ridge : ridges) {
-        const int g = Neighbour(frame, ridge);
-        if (g < 0) return false;
-        if (g > f) {
-          tables_.crossings.push_back({ridge.sum, ridge.face, tables_.first_crossing[g]});
-          tables_.first_crossing[g] = static_cast<int>(tables_.crossings.size()) - 1;
-        }
+        if (Cross(frame, ridge) < 0) return false;
       }
     }
     return true;
@@ -538,7 +512,7 @@ class FacetWalk {
     ACTPOLY_DEMAND(k_ == 6);
     if (!LiftToFacet(u)) return Fail("no facet at the section");
     int start = AddFacet(u, Support(u));
-    if (start < 0) return Fail("no facet at the section");
+    if (start < 0) return broken_ ? false : Fail("no facet at the section");
     double extent = 0.0;
     for (int i = 0; i < L_; ++i) extent += W_[i].colwise().norm().maxCoeff();
     const SectionPlane plane{p0, D, kRelativeIncidenceTolerance * extent, kRelativeVerificationTolerance * extent};
@@ -555,7 +529,8 @@ class FacetWalk {
     }
     double turned = 0.0;
     for (int f = start; facets.empty() || f != start;) {
-      if (std::find(facets.begin(), facets.end(), f) != facets.end()) return Fail("the section walk meets a facet twice");
+      if (std::find(facets.begin(), facets.end(), f) != facets.end())
+        return Fail("the section walk meets a facet twice");
       const Eigen::Vector2d corner = edge.Point(edge.hi);
       facets.push_back(f);
       corners.push_back(corner);
@@ -600,7 +575,7 @@ class FacetWalk {
     auto through = [&](int g) {
       ridges.clear();
       FacetFrame frame(g);
-      if (!RidgesToCross(frame, ridges, true)) return false;
+      if (!Ridges(frame, ridges, true)) return false;
       for (const Ridge& ridge : ridges) {
         if (RidgeValue(ridge) - ridge.normal.dot(x) <= plane.tol) todo.emplace_back(g, ridge);
       }
@@ -634,21 +609,24 @@ class FacetWalk {
     explicit FacetFrame(int facet) : f(facet) {}
     int f;
     bool have_dual = false;
-    std::array<LegFace*, kMaxSummands> faces{};  // its summand faces, from RidgesToCross
+    std::array<LegFace*, kMaxSummands> faces{};  // its summand faces, from Ridges
     Columns6 E;
     std::array<int, kMaxSummands> block{};
   };
 
   /** The facet on the other side of a ridge of frame.f (new or known), or −1
-   * (with message()). A ridge lies on two facets: a known facet other than f
-   * whose face contains the ridge's is the neighbour. Found without rotating
-   * (and without the ridge's normal) when its face differs from the ridge's
-   * in one summand; else the rotation's tight candidates usually give its
-   * face; else the support query decides. */
+   * (with message()). Found without rotating (and without the ridge's
+   * normal) when the ridge table has it; else the rotation's tight
+   * candidates usually give its face; else the support query decides. */
   int Neighbour(FacetFrame& frame, Ridge& ridge) {
+    const int g = Across(ridge, frame.f);
+    return g >= 0 ? g : Cross(frame, ridge);
+  }
+
+  /** The facet across a ridge of frame.f by rotating about it: Neighbour
+   * without the ridge table. */
+  int Cross(FacetFrame& frame, Ridge& ridge) {
     const int f = frame.f;
-    int g = KnownNeighbour(ridge, f);
-    if (g >= 0) return g;
     if (!RidgeNormal(frame, ridge)) return -1;
     const Vec6 normal = tables_.normals[f];
     auto rotate = [&](const Vec6& r) {
@@ -666,8 +644,8 @@ class FacetWalk {
       }
       return h;
     };
-    g = rotate(ridge.normal);
-    if (g == -1) {
+    int g = rotate(ridge.normal);
+    if (g == -1 && !broken_) {
       // A ridge normal from an ill-conditioned dual basis can lean on the
       // ridge's own directions, and a long rotation then leaves the ridge:
       // rotate again about the normal projected off them and off f's.
@@ -680,9 +658,59 @@ class FacetWalk {
         if (r.norm() > 0.0) g = rotate(r.normalized());
       }
     }
+    if (broken_) return -1;
     if (g == -2) Fail("a ridge has no neighbouring facet");
     if (g == -1) Fail("a rotation did not land on a facet");
+    if (g >= 0) Join(ridge, f, g);
     return std::max(g, -1);
+  }
+
+  /** The number of ridge R (FaceKeyHash::Sum `sum`) in the ridge table, or
+   * −1. The table keeps hashes, not faces: a ridge is the one hashed alike
+   * whose first facet's face contains R's, as a ridge lies on two facets
+   * only. */
+  int RidgeNumber(const FaceKey& R, std::uint64_t sum) const {
+    int found = -1;
+    tables_.ridge_slots.Probe(FaceKeyHash::Mix(sum), [&](int id) {
+      const FaceKey& K = tables_.faces.key(tables_.sides[id][0]);
+      Mask outside = 0;  // over every mask, unused ones zero: no branch
+      for (int i = 0; i < kMaxSummands; ++i) outside |= R.masks[i] & ~K.masks[i];
+      if (outside != 0) return false;
+      found = id;
+      return true;
+    });
+    return found;
+  }
+
+  /** The facet other than f known on ridge `ridge`'s other side, or −1. */
+  int Across(const Ridge& ridge, int f) const {
+    const int id = RidgeNumber(ridge.face, ridge.sum);
+    if (id < 0) return -1;
+    const std::array<int, 2>& on = tables_.sides[id];
+    return on[0] == f ? on[1] : on[0];
+  }
+
+  /** Records facet f on ridge R (FaceKeyHash::Sum `sum`): on its first side
+   * when R is new, else on its second unless f is on it already. Returns
+   * the ridge's number. */
+  int Side(const FaceKey& R, std::uint64_t sum, int f) {
+    const int id = RidgeNumber(R, sum);
+    if (id < 0) {
+      tables_.ridge_slots.Put(FaceKeyHash::Mix(sum), static_cast<int>(tables_.sides.size()));
+      tables_.sides.push_back({f, -1});
+      return static_cast<int>(tables_.sides.size()) - 1;
+    }
+    if (std::array<int, 2>& on = tables_.sides[id]; on[0] != f && on[1] < 0) on[1] = f;
+    return id;
+  }
+
+  /** Makes facets f and g the two sides of the ridge a rotation crossed
+   * from f to g: g's own ridges usually include it already, but a ridge of
+   * g numbered differently (rounding at a degenerate facet) must not be
+   * crossed again. */
+  void Join(const Ridge& ridge, int f, int g) {
+    Side(ridge.face, ridge.sum, f);
+    Side(ridge.face, ridge.sum, g);
   }
 
   /** The vertices (as keys) on facet f: every member sum when the summand
@@ -852,24 +880,6 @@ class FacetWalk {
     return v;
   }
 
-  /** A known facet other than f whose face contains ridge face R and
-   * differs from it in one summand's vertex set, or −1. */
-  int KnownNeighbour(const Ridge& ridge, int f) const {
-    int found = -1;
-    const FaceKey& R = ridge.face;
-    for (int j = 0; j < L_ && found < 0; ++j) {
-      tables_.faces_but_one.ForEach(LeaveOneOutIndex::Hash(R, ridge.sum, j), [&](int g) {
-        const FaceKey& K = tables_.faces.key(g);
-        Mask differ = (K.masks[j] & R.masks[j]) ^ R.masks[j];  // R_j ⊄ K_j
-        for (int i = 0; i < L_; ++i) differ |= i == j ? Mask{0} : K.masks[i] ^ R.masks[i];
-        if (g == f || differ != 0) return false;
-        found = g;
-        return true;
-      });
-    }
-    return found;
-  }
-
   /** The smallest face of summand i containing the vertices m: the
    * intersection of the summand's facets that contain them. */
   Mask Closure(int i, Mask m) const {
@@ -972,7 +982,7 @@ class FacetWalk {
     std::vector<Ridge>& ridges = tables_.ridges;
     ridges.clear();
     FacetFrame frame(f);
-    if (!RidgesToCross(frame, ridges, true)) return Meets::kNot;
+    if (!Ridges(frame, ridges, true)) return Meets::kNot;
     thread_local std::vector<double> taus;
     taus.clear();
     edge.lo = -INFINITY;
@@ -998,53 +1008,51 @@ class FacetWalk {
     return length > plane.tol ? Meets::kEdge : Meets::kPoint;
   }
 
-  /** Whether the ridge with face R (FaceKeyHash::Sum `sum`) was crossed
-   * into facet f. */
-  bool Crossed(int f, const FaceKey& R, std::uint64_t sum) const {
-    for (int c = tables_.first_crossing[f]; c >= 0; c = tables_.crossings[c].next) {
-      const WalkTables::Crossing& crossing = tables_.crossings[c];
-      if (crossing.sum == sum && crossing.ridge == R) return true;
-    }
-    return false;
-  }
-
-  /** The ridges of facet frame.f not crossed into it; a product facet's
-   * without their normals unless `with_normals`. */
-  bool RidgesToCross(FacetFrame& frame, std::vector<Ridge>& ridges, bool with_normals) {
+  /** The ridges of facet frame.f (only those whose other side is not found
+   * yet, when `open_only`); a product facet's without their normals unless
+   * `with_normals`. */
+  bool Ridges(FacetFrame& frame, std::vector<Ridge>& ridges, bool with_normals, bool open_only = false) {
     const int f = frame.f;
-    const FaceKey S = tables_.faces.key(f);
-    std::array<LegFace*, kMaxSummands>& faces = frame.faces;  // deque elements: they stay put
-    int dims = 0;
-    for (int i = 0; i < L_; ++i) faces[i] = &Face(i, S.masks[i]), dims += faces[i]->dim;
-    if (dims != k_ - 1) {
-      std::vector<Ridge>& all = tables_.degenerate;
-      all.clear();
-      if (!DegenerateRidges(S, tables_.normals[f], all)) return false;
-      for (Ridge& ridge : all) {
-        ridge.sum = FaceKeyHash::Sum(ridge.face);
-        if (!Crossed(f, ridge.face, ridge.sum)) ridges.push_back(std::move(ridge));
+    const int* number = tables_.ridge_of.data() + tables_.first_ridge[f];
+    auto open = [&] { return !open_only || tables_.sides[*number++][1] < 0; };
+    if (tables_.degenerate_of[f] >= 0) {
+      for (const Ridge& ridge : tables_.degenerate_ridges[tables_.degenerate_of[f]]) {
+        if (open()) ridges.push_back(ridge);
       }
       return true;
     }
-    // Independent directions: the facet is a product, and its facets
-    // replace one S_i by a facet T of S_i.
+    std::array<LegFace*, kMaxSummands>& faces = frame.faces;  // deque elements: they stay put
+    const FaceKey S = tables_.faces.key(f);
+    for (int i = 0; i < L_; ++i) faces[i] = &Face(i, S.masks[i]);
+    ForEachProductRidge(S, faces, [&](const FaceKey& R, std::uint64_t sum, int i) {
+      if (open()) ridges.push_back(Ridge{R, Vec6::Zero(), i, sum});
+    });
+    if (with_normals) {
+      for (Ridge& ridge : ridges) {
+        if (!RidgeNormal(frame, ridge)) return false;
+      }
+    }
+    return true;
+  }
+
+  /** Calls visit(R, FaceKeyHash::Sum(R), i) for each ridge R of product
+   * facet S (summand faces `faces`): its facets replace one S_i by a facet
+   * of S_i, as its directions are independent. */
+  template <typename Visit>
+  void ForEachProductRidge(const FaceKey& S, const std::array<LegFace*, kMaxSummands>& faces, const Visit& visit) {
     const std::uint64_t sum = FaceKeyHash::Sum(S);
     for (int i = 0; i < L_; ++i) {
       if (faces[i]->dim == 0) continue;
       for (Mask T : FaceFacets(i, *faces[i])) {
         FaceKey R = S;
         R.masks[i] = T;
-        const std::uint64_t ridge_sum = sum + (T - S.masks[i]) * FaceKeyHash::kOdd[i];
-        if (Crossed(f, R, ridge_sum)) continue;
-        Ridge& ridge = ridges.emplace_back(Ridge{R, Vec6::Zero(), i, ridge_sum});
-        if (with_normals && !RidgeNormal(frame, ridge)) return false;
+        visit(R, sum + (T - S.masks[i]) * FaceKeyHash::kOdd[i], i);
       }
     }
-    return true;
   }
 
   /** Makes a pending ridge normal of product facet frame.f (a frame
-   * RidgesToCross has seen). The facet's
+   * Ridges has seen). The facet's
    * directions D are the direct sum of its faces' D_i; the ridge normal lies
    * in D, ⊥ every D_j (j ≠ i) and ⊥ D(T): in the dual basis E of D's
    * spanning vectors (Eᵀ d_m = δ), it is E_i c with c ⊥ the coordinates
@@ -1445,12 +1453,42 @@ class FacetWalk {
       AddDirections(face, other);
       if (other.rank() != k_ - 1) return -1;
     }
+    return Record(face, u, value);
+  }
+
+  /** Facet `face` (unit normal u, support value `value`): its number, new
+   * or known; −1 (with message()) when a new degenerate facet's ridges
+   * cannot be found. A new facet's ridges go into the ridge table with it
+   * on one side; a degenerate facet's are enumerated now (DegenerateRidges),
+   * and kept for their normals. */
+  int Record(const FaceKey& face, const Vec6& u, double value) {
     const auto [f, inserted] = tables_.faces.Insert(face);
-    if (inserted) {
-      tables_.normals.push_back(u);
-      tables_.values.push_back(value);
-      tables_.first_crossing.push_back(-1);
-      tables_.faces_but_one.Insert(face, f, L_);
+    if (!inserted) return f;
+    tables_.normals.push_back(u);
+    tables_.values.push_back(value);
+    tables_.degenerate_of.push_back(-1);
+    tables_.first_ridge.push_back(static_cast<int>(tables_.ridge_of.size()));
+    std::array<LegFace*, kMaxSummands> faces{};  // deque elements: they stay put
+    int dims = 0;
+    for (int i = 0; i < L_; ++i) faces[i] = &Face(i, face.masks[i]), dims += faces[i]->dim;
+    if (dims == k_ - 1) {
+      ForEachProductRidge(
+          face, faces, [&](const FaceKey& R, std::uint64_t sum, int) { tables_.ridge_of.push_back(Side(R, sum, f)); });
+      return f;
+    }
+    if (tables_.degenerate_count == static_cast<int>(tables_.degenerate_ridges.size())) {
+      tables_.degenerate_ridges.emplace_back();
+    }
+    tables_.degenerate_of[f] = tables_.degenerate_count++;
+    std::vector<Ridge>& ridges = tables_.degenerate_ridges[tables_.degenerate_of[f]];
+    ridges.clear();
+    if (!DegenerateRidges(face, u, ridges)) {
+      broken_ = true;
+      return -1;
+    }
+    for (Ridge& ridge : ridges) {
+      ridge.sum = FaceKeyHash::Sum(ridge.face);
+      tables_.ridge_of.push_back(Side(ridge.face, ridge.sum, f));
     }
     return f;
   }
@@ -1471,6 +1509,7 @@ class FacetWalk {
   Basis6 to_top_;  // this walk's coordinates to the top walk's ambient ones
   Point6 offset_;
   std::string message_;
+  bool broken_ = false;  // Record failed: the tables are incomplete
   std::shared_ptr<FaceMemo> memo_;
 };
 

@@ -28,9 +28,11 @@ inline constexpr int kMaxSummandVertices = 64;
  * same direction; it is a facet when its directions span the sum's affine
  * hull minus one. From one facet, each ridge (a facet of the facet: when the
  * S_i's directions are independent, a facet of one S_i with the others
- * kept; otherwise enumerated from the faces of the S_i) is a hinge: rotating the facet's normal about it until another vertex of
- * some summand becomes tight gives the neighbouring facet. Facets are keyed
- * by their face tuples, so no floating comparison decides identity.
+ * kept; otherwise enumerated from the faces of the S_i) is a hinge: rotating
+ * the facet's normal about it until another vertex of some summand becomes
+ * tight gives the neighbouring facet. A ridge whose two facets are both
+ * found is not crossed. Facets are keyed by their face tuples, so no
+ * floating comparison decides identity.
  *
  * Returns the H-rep (unit rows, the affine hull as equalities when the sum is
  * lower-dimensional) and, when `with_vertices`, the extreme points (sums of
