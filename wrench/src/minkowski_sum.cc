@@ -216,6 +216,7 @@ struct WalkTables {
   // order FacetWalk::Ridges lists them.
   std::vector<int> first_ridge, ridge_of;
   std::vector<int> degenerate_of;
+  std::vector<std::array<LegFace*, kMaxSummands>> facet_faces;  // each facet's summand faces
   std::vector<std::vector<Ridge>> degenerate_ridges;
   int degenerate_count = 0;  // the lists in use, from the front
   // Per summand (every walk has the top walk's number of summands).
@@ -248,6 +249,7 @@ WalkTables& TablesAt(int depth) {
   tables.first_ridge.clear();
   tables.ridge_of.clear();
   tables.degenerate_of.clear();
+  tables.facet_faces.clear();
   tables.degenerate_count = 0;
   return tables;
 }
@@ -1021,10 +1023,9 @@ class FacetWalk {
       }
       return true;
     }
-    std::array<LegFace*, kMaxSummands>& faces = frame.faces;  // deque elements: they stay put
-    const FaceKey S = tables_.faces.key(f);
-    for (int i = 0; i < L_; ++i) faces[i] = &Face(i, S.masks[i]);
-    ForEachProductRidge(S, faces, [&](const FaceKey& R, std::uint64_t sum, int i) {
+    std::array<LegFace*, kMaxSummands>& faces = frame.faces;
+    faces = tables_.facet_faces[f];
+    ForEachProductRidge(tables_.faces.key(f), faces, [&](const FaceKey& R, std::uint64_t sum, int i) {
       if (open()) ridges.push_back(Ridge{R, Vec6::Zero(), i, sum});
     });
     if (with_normals) {
@@ -1453,7 +1454,7 @@ class FacetWalk {
       AddDirections(face, other);
       if (other.rank() != k_ - 1) return -1;
     }
-    return Record(face, u, value);
+    return Record(face, u, value, face == S ? &faces : nullptr);
   }
 
   /** Facet `face` (unit normal u, support value `value`): its number, new
@@ -1461,16 +1462,20 @@ class FacetWalk {
    * cannot be found. A new facet's ridges go into the ridge table with it
    * on one side; a degenerate facet's are enumerated now (DegenerateRidges),
    * and kept for their normals. */
-  int Record(const FaceKey& face, const Vec6& u, double value) {
+  int Record(const FaceKey& face, const Vec6& u, double value,
+             const std::array<LegFace*, kMaxSummands>* known_faces = nullptr) {
     const auto [f, inserted] = tables_.faces.Insert(face);
     if (!inserted) return f;
     tables_.normals.push_back(u);
     tables_.values.push_back(value);
     tables_.degenerate_of.push_back(-1);
     tables_.first_ridge.push_back(static_cast<int>(tables_.ridge_of.size()));
-    std::array<LegFace*, kMaxSummands> faces{};  // deque elements: they stay put
+    std::array<LegFace*, kMaxSummands>& faces = tables_.facet_faces.emplace_back();  // deque elements: they stay put
     int dims = 0;
-    for (int i = 0; i < L_; ++i) faces[i] = &Face(i, face.masks[i]), dims += faces[i]->dim;
+    for (int i = 0; i < L_; ++i) {
+      faces[i] = known_faces ? (*known_faces)[i] : &Face(i, face.masks[i]);
+      dims += faces[i]->dim;
+    }
     if (dims == k_ - 1) {
       ForEachProductRidge(
           face, faces, [&](const FaceKey& R, std::uint64_t sum, int) { tables_.ridge_of.push_back(Side(R, sum, f)); });
