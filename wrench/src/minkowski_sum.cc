@@ -1250,7 +1250,9 @@ class FacetWalk {
     found.clear();
     exact.clear();
     std::array<const LegFace*, kMaxSummands> chosen{};
-    SpanCounter span(k_, kRelativeRankTolerance);
+    // In all 6 coordinates (zero from k on), so that the leaf's loops have
+    // a fixed length.
+    SpanCounter span(6, kRelativeRankTolerance);
     span.Add(u);
     // The normals found, by a hash of their truncation to multiples of 2⁻³⁰:
     // a ridge whose faces are not independent is found again from every
@@ -1277,18 +1279,13 @@ class FacetWalk {
     auto leaf = [&](int used) {
       // The unit vector e_j with the longest part off the span (of
       // squared length ≥ 1/k) leaves r, normal to the span.
-      std::array<double, 6> off;
-      off.fill(1.0);
+      Vec6 off = Vec6::Ones();
+      for (int q = 0; q < k_ - 1; ++q) off -= Eigen::Map<const Vec6>(span.basis_vector(q)).cwiseAbs2();
+      const int axis = static_cast<int>(std::max_element(off.data(), off.data() + k_) - off.data());
+      Vec6 r = Vec6::Unit(axis);
       for (int q = 0; q < k_ - 1; ++q) {
-        const double* b = span.basis_vector(q);
-        for (int d = 0; d < k_; ++d) off[d] -= b[d] * b[d];
-      }
-      const int axis = static_cast<int>(std::max_element(off.begin(), off.begin() + k_) - off.begin());
-      Vec6 r = Vec6::Zero();
-      r[axis] = 1.0;
-      for (int q = 0; q < k_ - 1; ++q) {
-        const double* b = span.basis_vector(q);
-        for (int d = 0; d < k_; ++d) r[d] -= b[axis] * b[d];
+        const Eigen::Map<const Vec6> b(span.basis_vector(q));
+        r -= b[axis] * b;
       }
       r.normalize();
       // Heights along r; the chosen summands first, as most choices fail on
