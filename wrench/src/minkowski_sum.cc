@@ -268,46 +268,6 @@ struct VertexKeyHash {
 /** At most six vectors of R⁶, one per column. */
 using Columns6 = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
 
-/** The dual basis E = M (MᵀM)⁻¹ of M's columns in their span (Mᵀ E = I), by
- * a Cholesky factorisation of MᵀM written out for these sizes (Eigen's
- * general solvers cost ten times more here); false when MᵀM is not
- * numerically positive definite. */
-bool DualBasis(const Columns6& M, Columns6& E) {
-  const int n = static_cast<int>(M.cols());
-  double L[6][6];
-  for (int a = 0; a < n; ++a) {
-    for (int b = 0; b <= a; ++b) {
-      double sum = M.col(a).dot(M.col(b));
-      for (int c = 0; c < b; ++c) sum -= L[a][c] * L[b][c];
-      if (a == b) {
-        if (!(sum > 0.0)) return false;
-        L[a][a] = std::sqrt(sum);
-      } else {
-        L[a][b] = sum / L[b][b];
-      }
-    }
-  }
-  double inverse[6];  // of L's diagonal: six divisions, not one per entry solved
-  for (int a = 0; a < n; ++a) inverse[a] = 1.0 / L[a][a];
-  E.resize(6, n);
-  for (int row = 0; row < 6; ++row) {
-    // E's row is the solution x of L Lᵀ x = M's row.
-    double x[6];
-    for (int a = 0; a < n; ++a) {
-      double sum = M(row, a);
-      for (int c = 0; c < a; ++c) sum -= L[a][c] * x[c];
-      x[a] = sum * inverse[a];
-    }
-    for (int a = n - 1; a >= 0; --a) {
-      double sum = x[a];
-      for (int c = a + 1; c < n; ++c) sum -= L[c][a] * x[c];
-      x[a] = sum * inverse[a];
-    }
-    for (int a = 0; a < n; ++a) E(row, a) = x[a];
-  }
-  return true;
-}
-
 /** Removes from u its part in the span of M's columns, which must be
  * independent: false when a column adds less than kRelativeRankTolerance of
  * its length to the span of those before it. Gram–Schmidt as in
@@ -604,16 +564,12 @@ class FacetWalk {
     return h;
   }
 
-  /** What the crossings from facet f share, made on first need: the dual
-   * basis of a product facet's spanning directions (its ridges' normals,
-   * RidgeNormal). */
+  /** What the crossings from facet f share: its summand faces, from
+   * Ridges. */
   struct FacetFrame {
     explicit FacetFrame(int facet) : f(facet) {}
     int f;
-    bool have_dual = false;
-    std::array<LegFace*, kMaxSummands> faces{};  // its summand faces, from Ridges
-    Columns6 E;
-    std::array<int, kMaxSummands> block{};
+    std::array<LegFace*, kMaxSummands> faces{};
   };
 
   /** The facet on the other side of a ridge of frame.f (new or known), or −1
@@ -630,41 +586,28 @@ class FacetWalk {
   int Cross(FacetFrame& frame, Ridge& ridge) {
     const int f = frame.f;
     if (!RidgeNormal(frame, ridge)) return -1;
-    const Vec6 normal = tables_.normals[f];
-    auto rotate = [&](const Vec6& r) {
-      FaceKey reached;
-      const Vec6 next = Rotate(normal, r, ridge.face, &reached);
-      if (next.isZero()) return -2;
-      int h = tables_.faces.Find(reached);
-      // A new facet is usually the face reached; AddFacet keys it by its
-      // own support query, so a wrong guess cannot make a wrong facet.
-      if (h < 0) h = AddFacet(next, reached);
-      if (h < 0 || h == f) {
-        const FaceKey neighbour = Support(next);
-        h = tables_.faces.Find(neighbour);
-        if (h < 0) h = AddFacet(next, neighbour);
-      }
-      return h;
-    };
-    int g = rotate(ridge.normal);
-    if (g == -1 && !broken_) {
-      // A ridge normal from an ill-conditioned dual basis can lean on the
-      // ridge's own directions, and a long rotation then leaves the ridge:
-      // rotate again about the normal projected off them and off f's.
-      SpanCounter span(k_, kRelativeRankTolerance);
-      span.Add(normal);
-      AddDirections(ridge.face, span);
-      if (span.rank() == k_ - 1) {
-        Vec6 r = ridge.normal;
-        for (int q = 0; q < k_ - 1; ++q) r -= r.dot(Vector(span, q, k_)) * Vector(span, q, k_);
-        if (r.norm() > 0.0) g = rotate(r.normalized());
-      }
+    FaceKey reached;
+    const Vec6 next = Rotate(tables_.normals[f], ridge.normal, ridge.face, &reached);
+    if (next.isZero()) {
+      Fail("a ridge has no neighbouring facet");
+      return -1;
+    }
+    int g = tables_.faces.Find(reached);
+    // A new facet is usually the face reached; AddFacet keys it by its own
+    // support query, so a wrong guess cannot make a wrong facet.
+    if (g < 0) g = AddFacet(next, reached);
+    if (!broken_ && (g < 0 || g == f)) {
+      const FaceKey neighbour = Support(next);
+      g = tables_.faces.Find(neighbour);
+      if (g < 0) g = AddFacet(next, neighbour);
     }
     if (broken_) return -1;
-    if (g == -2) Fail("a ridge has no neighbouring facet");
-    if (g == -1) Fail("a rotation did not land on a facet");
-    if (g >= 0) Join(ridge, f, g);
-    return std::max(g, -1);
+    if (g < 0) {
+      Fail("a rotation did not land on a facet");
+      return -1;
+    }
+    Join(ridge, f, g);
+    return g;
   }
 
   /** The number of ridge R (FaceKeyHash::Sum `sum`) in the ridge table, or
@@ -1052,69 +995,40 @@ class FacetWalk {
     }
   }
 
-  /** Makes a pending ridge normal of product facet frame.f (a frame
-   * Ridges has seen). The facet's
-   * directions D are the direct sum of its faces' D_i; the ridge normal lies
-   * in D, ⊥ every D_j (j ≠ i) and ⊥ D(T): in the dual basis E of D's
-   * spanning vectors (Eᵀ d_m = δ), it is E_i c with c ⊥ the coordinates
-   * (E_iᵀ t) of T's directions. */
+  /** Makes a pending ridge normal of product facet frame.f (a frame Ridges
+   * has seen). The ridge replaces summand i's face S_i by its facet T; its
+   * outward normal r is the part of d = w_out − w_T (w_out a point of S_i
+   * off T, w_T one of T) orthogonal to the ridge's directions (T's and the
+   * other summands' faces') and to the facet's normal, negated. */
   bool RidgeNormal(FacetFrame& frame, Ridge& ridge) {
     if (ridge.pending < 0) return true;
-    ACTPOLY_DEMAND(frame.faces[ridge.pending] != nullptr);
-    const FaceKey S = tables_.faces.key(frame.f);
-    if (!frame.have_dual) {
-      for (int i = 0, column = 0; i < L_; column += frame.faces[i]->dim, ++i) frame.block[i] = column;
-      if (!DualBasis(Directions(frame.faces), frame.E)) return Fail("a product facet's directions are dependent");
-      frame.have_dual = true;
-    }
     const int i = ridge.pending;
-    const auto Ei = frame.E.middleCols(frame.block[i], frame.faces[i]->dim);
-    if (!FaceRidgeNormal(i, S.masks[i], ridge.face.masks[i], Ei, ridge.normal)) {
+    const Mask F = frame.faces[i]->mask, T = ridge.face.masks[i];
+    std::array<LegFace*, kMaxSummands> faces = frame.faces;
+    faces[i] = &Face(i, T);
+    Columns6 M = Directions(faces, 1);
+    M.col(M.cols() - 1) = tables_.normals[frame.f];
+    Vec6 d = W_[i].col(std::countr_zero(F & ~T)) - W_[i].col(std::countr_zero(T));
+    const double length = d.norm();
+    if (!OrthogonaliseAgainst(M, d) || !(d.norm() > kRelativeRankTolerance * length)) {
       return Fail("a ridge of a product facet has no normal");
     }
+    ridge.normal = -d.normalized();
     ridge.pending = -1;
     return true;
   }
 
-  /** The spanning directions of faces S_i (one per summand, k − 1
-   * dimensions in all), summand by summand. */
-  Columns6 Directions(const std::array<LegFace*, kMaxSummands>& faces) const {
-    Columns6 M(6, k_ - 1);
+  /** The spanning directions of faces S_i (one per summand), summand by
+   * summand, and `extra` columns more for the caller. */
+  Columns6 Directions(const std::array<LegFace*, kMaxSummands>& faces, int extra = 0) const {
+    int dims = 0;
+    for (int i = 0; i < L_; ++i) dims += faces[i]->dim;
+    Columns6 M(6, dims + extra);
     for (int i = 0, column = 0; i < L_; ++i) {
       const LegFace& face = *faces[i];
       for (int t = 1; t <= face.dim; ++t) M.col(column++) = W_[i].col(face.span[t]) - W_[i].col(face.span[0]);
     }
     return M;
-  }
-
-  /** The outward unit normal r, within a product facet, of its ridge that
-   * replaces summand i's face F (dimension d) by F's facet T; Ei holds the d
-   * columns of the dual basis that belong to F's spanning directions. */
-  template <typename Dual>
-  bool FaceRidgeNormal(int i, Mask F, Mask T, const Dual& Ei, Vec6& r) {
-    const int dim = static_cast<int>(Ei.cols());
-    const LegFace& sub = Face(i, T);
-    auto coordinates = [&](int s) -> Eigen::Vector3d {
-      Eigen::Vector3d tau = Eigen::Vector3d::Zero();
-      tau.head(dim) = Ei.transpose() * (W_[i].col(sub.span[s]) - W_[i].col(sub.span[0]));
-      return tau;
-    };
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    if (dim == 1) {
-      c[0] = 1.0;
-    } else if (dim == 2) {
-      const Eigen::Vector3d tau = coordinates(1);
-      c << tau[1], -tau[0], 0.0;
-    } else {
-      c = coordinates(1).cross(coordinates(2));
-    }
-    r = Ei * c.head(dim);
-    const double length = r.norm();
-    if (!(length > 0.0)) return false;
-    r /= length;
-    const int inside = std::countr_zero(F & ~T), on = std::countr_zero(T);
-    if (r.dot(W_[i].col(inside) - W_[i].col(on)) > 0.0) r = -r;
-    return true;
   }
 
   /** The orthonormal basis (padded to 6 rows) of the span of face S's
