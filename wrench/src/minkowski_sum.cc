@@ -74,7 +74,8 @@ struct MaskHash {
 /**
  * Numbered entries by hash, in open addressing: linear probing from the
  * hash's top bits, at most half full, so that adding an entry allocates only
- * when the table grows. The storage of InternTable.
+ * when the table grows. The storage of InternTable and of the walk's ridge
+ * table.
  */
 class HashSlots {
  public:
@@ -137,26 +138,17 @@ class HashSlots {
 template <typename Key, typename Hash>
 class InternTable {
  public:
-  /** The key's number, and whether it is new; h is its hash, when known. */
-  std::pair<int, bool> Insert(const Key& key) { return Insert(key, Hash{}(key)); }
-  std::pair<int, bool> Insert(const Key& key, std::uint64_t h) {
+  /** The key's number, and whether it is new. */
+  std::pair<int, bool> Insert(const Key& key) {
+    const std::uint64_t h = Hash{}(key);
     if (const int id = Find(key, h); id >= 0) return {id, false};
     slots_.Put(h, static_cast<int>(keys_.size()));
     keys_.push_back(key);
     return {static_cast<int>(keys_.size()) - 1, true};
   }
 
-  /** The key's number, or −1; h is its hash, when known. */
+  /** The key's number, or −1. */
   int Find(const Key& key) const { return Find(key, Hash{}(key)); }
-  int Find(const Key& key, std::uint64_t h) const {
-    int found = -1;
-    slots_.Probe(h, [&](int id) {
-      if (!(keys_[id] == key)) return false;
-      found = id;
-      return true;
-    });
-    return found;
-  }
 
   const Key& key(int id) const { return keys_[id]; }
   int size() const { return static_cast<int>(keys_.size()); }
@@ -168,6 +160,16 @@ class InternTable {
   }
 
  private:
+  int Find(const Key& key, std::uint64_t h) const {
+    int found = -1;
+    slots_.Probe(h, [&](int id) {
+      if (!(keys_[id] == key)) return false;
+      found = id;
+      return true;
+    });
+    return found;
+  }
+
   std::vector<Key> keys_;
   HashSlots slots_;
 };
@@ -491,8 +493,9 @@ class FacetWalk {
     }
     double turned = 0.0;
     for (int f = start; facets.empty() || f != start;) {
-      if (std::find(facets.begin(), facets.end(), f) != facets.end())
+      if (std::find(facets.begin(), facets.end(), f) != facets.end()) {
         return Fail("the section walk meets a facet twice");
+      }
       const Eigen::Vector2d corner = edge.Point(edge.hi);
       facets.push_back(f);
       corners.push_back(corner);
@@ -1381,7 +1384,9 @@ class FacetWalk {
     tables_.values.push_back(value);
     tables_.degenerate_of.push_back(-1);
     tables_.first_ridge.push_back(static_cast<int>(tables_.ridge_of.size()));
-    std::array<LegFace*, kMaxSummands>& faces = tables_.facet_faces.emplace_back();  // deque elements: they stay put
+    // Deque elements, which stay put; the reference into the table is used
+    // before any facet is added.
+    std::array<LegFace*, kMaxSummands>& faces = tables_.facet_faces.emplace_back();
     int dims = 0;
     for (int i = 0; i < L_; ++i) {
       faces[i] = known_faces ? (*known_faces)[i] : &Face(i, face.masks[i]);
