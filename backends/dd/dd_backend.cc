@@ -37,14 +37,14 @@ DoubleDescription<T, kD>& Workspace(DdArithmetic<T> arithmetic) {
 
 // The output stays valid until the next RunCone of the same T on this thread.
 template <typename T>
-const DdOutput<T>& RunCone(const std::vector<T>& M, int m, int D, DdArithmetic<T> arithmetic) {
+const DdOutput<T>& RunCone(const std::vector<T>& M, int m, int D, DdArithmetic<T> arithmetic, std::uint64_t budget) {
   switch (D) {
     case 4:
-      return Workspace<T, 4>(arithmetic).Run(M, m, D);
+      return Workspace<T, 4>(arithmetic).Run(M, m, D, budget);
     case 7:
-      return Workspace<T, 7>(arithmetic).Run(M, m, D);
+      return Workspace<T, 7>(arithmetic).Run(M, m, D, budget);
     default:
-      return Workspace<T, 0>(arithmetic).Run(M, m, D);
+      return Workspace<T, 0>(arithmetic).Run(M, m, D, budget);
   }
 }
 
@@ -325,9 +325,15 @@ class DdBackend final : public ConversionBackend {
   // extreme rays as columns of Y; true when they came from the exact run.
   bool Solve(const ConeProblem& cone, Eigen::MatrixXd& Y, RowSets& sets, CoreResult& result) const {
     if (!options_.exact_only) {
-      const DdOutput<double>& out =
-          RunCone<double>(cone.rows, cone.m, cone.D, DdArithmetic<double>{.zero_tol = options_.zero_tolerance});
+      const DdOutput<double>& out = RunCone<double>(
+          cone.rows, cone.m, cone.D, DdArithmetic<double>{.zero_tol = options_.zero_tolerance}, options_.work_budget);
       const std::string problem = out.ok ? VerifyFloating(cone, out) : out.message;
+      if (out.over_budget) {
+        // The exact run would cost more still.
+        result.status = ConversionStatus::kNumericalFailure;
+        result.message = "floating-point DD: " + problem;
+        return false;
+      }
       if (problem.empty()) {
         Y = Eigen::Map<const Eigen::MatrixXd>(out.rays.data(), cone.D, out.num_rays());
         sets = RaySetsOfRows(out, cone.m);
@@ -336,8 +342,8 @@ class DdBackend final : public ConversionBackend {
       result.exact_fallback = true;
       result.message = "floating-point DD: " + problem + "; re-ran in exact arithmetic";
     }
-    const DdOutput<mpq_class>& out =
-        RunCone<mpq_class>(RationaliseRows(cone.exact_rows(), cone.m, cone.D), cone.m, cone.D, {});
+    const DdOutput<mpq_class>& out = RunCone<mpq_class>(RationaliseRows(cone.exact_rows(), cone.m, cone.D), cone.m,
+                                                        cone.D, {}, options_.work_budget / kExactOperationCost);
     if (!out.ok) {
       result.status = ConversionStatus::kNumericalFailure;
       result.message += (result.message.empty() ? "" : "; ") + std::string("exact DD: ") + out.message;

@@ -6,6 +6,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -71,6 +72,7 @@ template <typename T>
 struct DdOutput {
   bool ok = false;
   std::string message;                   ///< why it failed, when !ok
+  bool over_budget = false;              ///< it failed because its work passed the budget
   int dimension = 0;                     ///< D
   int words = 0;                         ///< 64-bit words per zero set
   std::vector<T> rays;                   ///< num_rays() × D, row-major
@@ -91,12 +93,19 @@ class DoubleDescription {
   void set_arithmetic(DdArithmetic<T> arithmetic) { arithmetic_ = arithmetic; }
 
   /** Runs the method. The output lives in this object (so that a reused
-   * object does not allocate in steady state) until the next Run. */
-  const DdOutput<T>& Run(const std::vector<T>& M, int m, int run_time_D) {
+   * object does not allocate in steady state) until the next Run. The run
+   * stops (!ok, with a message that says so) once its work passes `budget`
+   * word operations (dot products, adjacency tests): a count, not a time,
+   * so that whether a run finishes does not depend on the machine. */
+  const DdOutput<T>& Run(const std::vector<T>& M, int m, int run_time_D,
+                         std::uint64_t budget = std::numeric_limits<std::uint64_t>::max()) {
+    budget_ = budget;
+    work_ = 0;
     D_ = kD > 0 ? kD : run_time_D;
     m_ = m;
     words_ = (m + 63) / 64;
     out_.ok = false;
+    out_.over_budget = false;
     out_.message.clear();
     out_.dimension = D_;
     out_.words = words_;
@@ -227,6 +236,18 @@ class DoubleDescription {
       if (sign > 0) positive_[num_positive++] = r;
       if (sign < 0) negative_[num_negative++] = r;
     }
+    // The row's work, in word operations: its dot products, the adjacency
+    // tests of its ray pairs (zero sets of `words_` words) and, for many
+    // rays, the transposed zero sets they read.
+    work_ += static_cast<std::uint64_t>(R) * static_cast<std::uint64_t>(D()) +
+             static_cast<std::uint64_t>(num_positive) * static_cast<std::uint64_t>(num_negative) * words_ +
+             (R > kScanRays ? static_cast<std::uint64_t>(m_) * static_cast<std::uint64_t>((R + 63) / 64) : 0);
+    if (work_ > budget_) {
+      message = "stopped at row " + std::to_string(index) + " of " + std::to_string(m_) + " with " + std::to_string(R) +
+                " rays: over the work budget of " + std::to_string(budget_) + " word operations";
+      out_.over_budget = true;
+      return false;
+    }
     const std::uint64_t bit = std::uint64_t{1} << (index % 64);
     const int word = index / 64;
     if (num_negative == 0) {
@@ -351,6 +372,7 @@ class DoubleDescription {
   DdArithmetic<T> arithmetic_;
   int D_ = 0;
   int m_ = 0;
+  std::uint64_t budget_ = 0, work_ = 0;  // the word operations a run may do, and has done
   int words_ = 1;
   DdOutput<T> out_;
   std::vector<int> basis_;

@@ -25,6 +25,19 @@ TEST(DdBackendTest, ExactFallbackRepairsAFailedFloatingRun) {
   EXPECT_TRUE(testing::IsCorrectVRepresentation(leg, result, 1));
 }
 
+// A conversion whose work passes the budget stops with a status and a
+// message that says so, in both arithmetics, instead of running on.
+TEST(DdBackendTest, WorkBudgetStopsALargeConversionWithAClearStatus) {
+  const HPolytope leg = testing::MakeLegCone(16);
+  ASSERT_TRUE(ToVRepresentation(leg, *MakeBackend("dd")).succeeded());
+  for (const bool exact : {false, true}) {
+    const std::unique_ptr<ConversionBackend> tight = internal::MakeDdBackend({.exact_only = exact, .work_budget = 50});
+    const Conversion result = ToVRepresentation(leg, *tight);
+    EXPECT_EQ(result.status, ConversionStatus::kNumericalFailure);
+    EXPECT_NE(result.diagnostics.message.find("over the work budget"), std::string::npos) << result.diagnostics.message;
+  }
+}
+
 TEST(DdBackendTest, FloatingRunNeedsNoFallbackOnTheLegCone) {
   const Conversion result = ToVRepresentation(testing::MakeLegCone(8), *MakeBackend("dd"));
   ASSERT_TRUE(result.succeeded());

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 
 #include "actpoly/backends/backend.h"
@@ -11,6 +12,12 @@
 
 namespace actpoly::internal {
 
+/** DdOptions::work_budget's default (word operations), and how many
+ * floating-point operations one exact one is worth (GMP rationals against
+ * doubles). */
+inline constexpr std::uint64_t kDefaultDdWorkBudget = 5'000'000'000ULL;
+inline constexpr std::uint64_t kExactOperationCost = 50;
+
 /** Options of our double-description backend. */
 struct DdOptions {
   /** Skip the floating-point run and compute in GMP rationals ("dd_exact"). */
@@ -18,6 +25,13 @@ struct DdOptions {
   /** |row · ray| below this counts as zero in the floating-point run (rows
    * unit, rays max-normalised). Tests raise it to force the exact fallback. */
   double zero_tolerance = 1e-9;
+  /** The most work (word operations: dot products and adjacency tests) a
+   * floating-point run does before it stops with kNumericalFailure ("over
+   * the work budget"); the exact run may do kExactOperationCost times less, as
+   * each of its operations costs that much more. A count, so that the
+   * outcome does not depend on the machine; the default bounds one
+   * conversion to seconds. */
+  std::uint64_t work_budget = kDefaultDdWorkBudget;
 };
 
 std::unique_ptr<ConversionBackend> MakeDdBackend(const DdOptions& options);
