@@ -1,5 +1,6 @@
 #include "actpoly/geometry/linear_program.h"
 
+#include <Eigen/QR>
 #include <algorithm>
 #include <limits>
 #include <vector>
@@ -70,6 +71,41 @@ class Tableau {
   std::vector<Eigen::Index> basis_;
   double feasibility_tol_;
 };
+
+// The tableau's x carries the rounding of every pivot, and the Harris ratio
+// test lets right-hand sides go negative within the tolerance: over the
+// hundreds of degenerate pivots of a large H-rep's vertex that adds up to
+// a point well outside. The basis names the vertex: x is recomputed from the
+// original rows it makes tight (the inequalities whose slack is not basic,
+// and the equalities), by least squares.
+void Polish(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b,
+            const Eigen::Ref<const Eigen::MatrixXd>& C, const Eigen::Ref<const Eigen::VectorXd>& d,
+            const std::vector<Eigen::Index>& basis, Eigen::Index first_slack, Eigen::VectorXd& x) {
+  std::vector<bool> slack_basic(static_cast<std::size_t>(A.rows()), false);
+  for (const Eigen::Index column : basis) {
+    if (column >= first_slack && column < first_slack + A.rows()) {
+      slack_basic[static_cast<std::size_t>(column - first_slack)] = true;
+    }
+  }
+  std::vector<Eigen::Index> tight;
+  for (Eigen::Index i = 0; i < A.rows(); ++i) {
+    if (!slack_basic[static_cast<std::size_t>(i)]) tight.push_back(i);
+  }
+  const Eigen::Index n = x.size();
+  Eigen::MatrixXd M(static_cast<Eigen::Index>(tight.size()) + C.rows(), n);
+  Eigen::VectorXd r(M.rows());
+  for (std::size_t t = 0; t < tight.size(); ++t) {
+    M.row(static_cast<Eigen::Index>(t)) = A.row(tight[t]);
+    r(static_cast<Eigen::Index>(t)) = b(tight[t]);
+  }
+  M.bottomRows(C.rows()) = C;
+  r.tail(C.rows()) = d;
+  if (M.rows() == 0) return;
+  // The correction from x, so that directions the tight rows leave free
+  // keep the tableau's value.
+  const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(M);
+  x += cod.solve(r - M * x);
+}
 
 }  // namespace
 
@@ -165,6 +201,13 @@ LinearProgramResult SolveLinearProgram(const Eigen::Ref<const Eigen::VectorXd>& 
   Eigen::VectorXd y = Eigen::VectorXd::Zero(columns);
   for (Eigen::Index i = 0; i < m + p; ++i) y(tableau.basis()[i]) = tableau.rhs(i);
   result.x = y.head(n) - y.segment(n, n);
+  Polish(A, b, C, d, tableau.basis(), first_slack, result.x);
+  const bool feasible = (m == 0 || (A * result.x - b).maxCoeff() <= 10.0 * feasibility_tol) &&
+                        (p == 0 || (C * result.x - d).cwiseAbs().maxCoeff() <= 10.0 * feasibility_tol);
+  if (!feasible) {
+    result.status = LpStatus::kIterationLimit;
+    return result;
+  }
   result.value = c.dot(result.x);
   return result;
 }
