@@ -1,9 +1,8 @@
 #pragma once
 
 #include <cstdint>
-#include <random>
-
 #include <memory>
+#include <random>
 
 #include "actpoly/backends/backend.h"
 #include "actpoly/legs/callback_leg.h"
@@ -21,6 +20,30 @@ Stance HyQStance(int legs, const ConversionBackend& backend, const FrictionCone&
  * with leg masses: mirror-symmetric, so many facets of its FWP have
  * dependent summand faces (parallel edges and faces of mirrored legs). */
 Stance HyQSymmetricStance(const ConversionBackend& backend);
+
+/**
+ * How a near-symmetric stance departs from HyQSymmetricStance: what a real
+ * robot's state looks like. Each field moves every leg by its own seeded
+ * random amount of the given size; zero keeps the symmetric value.
+ */
+struct NearSymmetry {
+  double foot_shift = 0.0;      ///< m, each foot coordinate moved by up to this
+  double joint_shift = 0.0;     ///< rad, each IK joint angle moved by up to this (the foot then follows)
+  int joint_decimals = -1;      ///< ≥ 0: LF's IK joint angles rounded to this many decimals, as an encoder reads
+  double normal_tilt = 0.0;     ///< rad, each cone normal tilted by up to this
+  double uniform_torque = 0.0;  ///< N·m, > 0: every joint's limit this one value (else 50/100/100)
+  double torque_spread = 0.0;   ///< relative, each joint's torque limit scaled by 1 ± up to this
+  double mu_spread = 0.0;       ///< relative, each leg's μ scaled by 1 ± up to this (a per-leg override)
+  /** > 0: LF, RF and LH on the body's x axis, RF this far off it (m), RH
+   * at its corner; 0: the rectangle. */
+  double collinear_gap = 0.0;
+  /** > 0: LF and RF both under the body's midline, this far apart (m);
+   * 0: the rectangle. */
+  double coincident_gap = 0.0;
+};
+
+/** HyQSymmetricStance departed from by `near` (seeded by `seed`). */
+Stance NearSymmetricHyQStance(const NearSymmetry& near, std::uint64_t seed, const ConversionBackend& backend);
 
 /** A random contact `index` of a quadruped (the sign pattern of its foot
  * follows the index): a foot near (±0.3, ±0.2, −0.5) m, a random 3×3 Jacobian
