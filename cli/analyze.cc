@@ -45,20 +45,22 @@ std::string Row(const char* format, ...) {
   return line;
 }
 
+// "?" where the FWP could not be computed.
+const char* YesNo(const std::optional<bool>& answer) { return !answer ? "?" : *answer ? "yes" : "no"; }
+
 void PrintQueries(const Analysis& analysis, std::ostream& out) {
   if (!analysis.wrench_queries.empty()) {
     out << "wrench [f; m about o] [N, N m]                              FWP   LP    margin [N]\n";
     for (const WrenchQueryResult& q : analysis.wrench_queries) {
       out << Row("(%7.1f %7.1f %7.1f %7.1f %7.1f %7.1f)  %-5s %-5s %10.2f\n", q.wrench[0], q.wrench[1], q.wrench[2],
-                 q.wrench[3], q.wrench[4], q.wrench[5], q.feasible ? "yes" : "no", q.lp_feasible ? "yes" : "no",
-                 q.margin);
+                 q.wrench[3], q.wrench[4], q.wrench[5], YesNo(q.feasible), q.lp_feasible ? "yes" : "no", q.margin);
     }
   }
   if (!analysis.com_queries.empty()) {
     out << "CoM [m]                      FWP   LP    margin [N]\n";
     for (const ComQueryResult& q : analysis.com_queries) {
-      out << Row("(%7.3f %7.3f %7.3f)    %-5s %-5s %10.2f\n", q.com[0], q.com[1], q.com[2],
-                 q.answer.feasible ? "yes" : "no", q.answer.lp_feasible ? "yes" : "no", q.answer.margin);
+      out << Row("(%7.3f %7.3f %7.3f)    %-5s %-5s %10.2f\n", q.com[0], q.com[1], q.com[2], YesNo(q.answer.feasible),
+                 q.answer.lp_feasible ? "yes" : "no", q.answer.margin);
     }
   }
   if (analysis.stance_optimum) {
@@ -69,11 +71,13 @@ void PrintQueries(const Analysis& analysis, std::ostream& out) {
   }
 }
 
-// Both routes must give the same answer: an H-rep membership and the LP.
+// Both routes must give the same answer where both answer: an H-rep
+// membership and the LP.
 bool QueriesAgree(const Analysis& analysis) {
+  auto agrees = [](const WrenchQueryResult& q) { return !q.feasible || *q.feasible == q.lp_feasible; };
   bool agree = true;
-  for (const WrenchQueryResult& q : analysis.wrench_queries) agree = agree && q.feasible == q.lp_feasible;
-  for (const ComQueryResult& q : analysis.com_queries) agree = agree && q.answer.feasible == q.answer.lp_feasible;
+  for (const WrenchQueryResult& q : analysis.wrench_queries) agree = agree && agrees(q);
+  for (const ComQueryResult& q : analysis.com_queries) agree = agree && agrees(q.answer);
   return agree;
 }
 
@@ -82,8 +86,8 @@ void DrawRegions(const Analysis& analysis, const Scenario& scenario, const std::
     throw std::invalid_argument(scenario.source + ": --plot needs the regions: set queries.feasible_region");
   }
   RegionPlot plot;
-  plot.title = "feasible, support and actuation regions of the CoM (z = " +
-               Row("%.3f", *scenario.queries.region_height) + " m)";
+  plot.title =
+      "feasible, support and actuation regions of the CoM (z = " + Row("%.3f", *scenario.queries.region_height) + " m)";
   const std::pair<const char*, const Region*> regions[] = {{"support region", &*analysis.support_region},
                                                            {"actuation region", &*analysis.actuation_region},
                                                            {"feasible region", &*analysis.feasible_region}};

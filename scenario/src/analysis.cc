@@ -1,10 +1,12 @@
 #include "actpoly/scenario/analysis.h"
 
+#include <algorithm>
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "actpoly/backends/backend.h"
+#include "actpoly/geometry/tolerances.h"
 #include "actpoly/wrench/wrench_polytopes.h"
 
 namespace actpoly {
@@ -21,10 +23,17 @@ WrenchQueryResult Answer(const Analysis& analysis, LiftedLp& lifted_lp, const Wr
   WrenchQueryResult result;
   result.wrench = w;
   if (analysis.fwp.succeeded()) {
-    result.feasible = analysis.fwp.h_rep->Contains(w, 1e-9);
-    result.margin = Margin(*analysis.fwp.h_rep, w, analysis.characteristic_length).margin;
-  } else {
+    // The H-rep's rows are known to a fraction of its scale (relative
+    // tolerances): closer to its boundary than that, it does not decide.
+    const HPolytope& fwp = *analysis.fwp.h_rep;
+    const double accuracy = kRelativeVerificationTolerance * std::max({1.0, DataScale(fwp.b()), DataScale(fwp.d())});
+    result.margin = Margin(fwp, w, analysis.characteristic_length, accuracy).margin;
+    if (std::abs(result.margin) > accuracy) result.feasible = result.margin > 0.0;
+  } else if (analysis.fwp.status == ConversionStatus::kEmpty) {
+    result.feasible = false;
     result.margin = -std::numeric_limits<double>::infinity();  // an empty FWP holds nothing
+  } else {
+    result.margin = std::numeric_limits<double>::quiet_NaN();  // not known: the FWP failed
   }
   const LiftedContainment lifted = lifted_lp.Contains(w);
   result.lp_feasible = lifted.feasible;
@@ -82,9 +91,12 @@ Json RegionJson(const Region& r) {
 Json Query(const WrenchQueryResult& q) {
   Json forces = Json::array();
   for (const Eigen::Vector3d& f : q.contact_forces) forces.push_back(List(f));
-  // JSON has no infinity: an empty FWP's margin is null.
-  return Json{{"feasible", q.feasible}, {"lp_feasible", q.lp_feasible},
-              {"margin", std::isfinite(q.margin) ? Json(q.margin) : Json(nullptr)}, {"contact_forces", forces}};
+  // JSON has no infinity: an empty FWP's margin is null, and so are the
+  // H-rep's answer and margin when the FWP failed.
+  return Json{{"feasible", q.feasible ? Json(*q.feasible) : Json(nullptr)},
+              {"lp_feasible", q.lp_feasible},
+              {"margin", std::isfinite(q.margin) ? Json(q.margin) : Json(nullptr)},
+              {"contact_forces", forces}};
 }
 
 }  // namespace
@@ -130,18 +142,26 @@ Analysis Analyze(const Scenario& scenario, const Progress& progress) {
   if (scenario.queries.region_height) {
     start = Clock::now();
     const RegionQuery query{*scenario.mass, *scenario.queries.region_height, scenario.gravity};
-    const auto region = [&](const Conversion& set) {
-      if (!set.succeeded()) {
+    // A wrench set that could not be computed leaves the iterative
+    // projection, which needs no H-rep of it.
+    const auto region = [&](const Conversion& set, ContactLimits limits) {
+      if (set.status == ConversionStatus::kEmpty) {
         Region none;
-        none.status = set.status == ConversionStatus::kEmpty ? Region::Status::kEmpty : Region::Status::kFailed;
-        none.message = "the wrench set is " + std::string(ToString(set.status));
+        none.status = Region::Status::kEmpty;
+        none.message = "the wrench set is empty";
         return none;
+      }
+      if (!set.succeeded()) {
+        Region projected = RegionByProjection(analysis.stance, limits, query);
+        projected.message = "by iterative projection: the wrench set is " + std::string(ToString(set.status)) +
+                            (projected.message.empty() ? "" : "; " + projected.message);
+        return projected;
       }
       return RegionByPreimage(*set.h_rep, scenario.reference_point, query, *backend);
     };
-    analysis.feasible_region = region(analysis.fwp);
-    analysis.support_region = region(analysis.cwc);
-    analysis.actuation_region = region(analysis.awp);
+    analysis.feasible_region = region(analysis.fwp, ContactLimits::kFrictionAndActuation);
+    analysis.support_region = region(analysis.cwc, ContactLimits::kFrictionOnly);
+    analysis.actuation_region = region(analysis.awp, ContactLimits::kActuationOnly);
     analysis.timings_us["regions"] = MicrosecondsSince(start);
   }
 

@@ -4,7 +4,8 @@ actpoly_add_test(scenario_test
   LIBS actpoly::scenario actpoly::backends actpoly_wrench_cases nlohmann_json::nlohmann_json)
 target_compile_definitions(scenario_test PRIVATE
   ACTPOLY_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/examples/scenarios"
-  ACTPOLY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
+  ACTPOLY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots"
+  ACTPOLY_SCENARIO_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The command: analyze writes both files; check prints the table; bad input
 # is exit code 2 with the JSON path named, and no result file.

@@ -19,6 +19,54 @@ namespace {
 
 std::string Example(const std::string& name) { return std::string(ACTPOLY_SCENARIOS_DIR) + "/" + name; }
 
+// One leg given by encoder-rounded joint angles: whatever the FWP's status,
+// the analysis ends, the queries that the H-rep answers agree with the
+// lifted LP, an FWP that could not be computed answers none (it is not an
+// empty set), and the feasible region is still drawn.
+TEST(ScenarioTest, EncoderReadingEndsWithAnswersThatAgree) {
+  const Scenario scenario = LoadScenario(std::string(ACTPOLY_SCENARIO_DATA_DIR) + "/hyq_encoder_reading.json");
+  const Analysis analysis = Analyze(scenario);
+  const bool computed = analysis.fwp.succeeded();
+  if (!computed) {
+    EXPECT_EQ(analysis.fwp.status, ConversionStatus::kNumericalFailure);
+  }
+  for (const ComQueryResult& q : analysis.com_queries) {
+    ASSERT_EQ(q.answer.feasible.has_value(), computed);
+    if (computed) {
+      EXPECT_EQ(*q.answer.feasible, q.answer.lp_feasible) << q.com.transpose();
+    }
+  }
+  EXPECT_TRUE(analysis.com_queries[0].answer.lp_feasible);
+  EXPECT_FALSE(analysis.com_queries[2].answer.lp_feasible);
+  ASSERT_TRUE(analysis.feasible_region);
+  EXPECT_EQ(analysis.feasible_region->status, Region::Status::kOk) << analysis.feasible_region->message;
+  EXPECT_GT(analysis.feasible_region->area, 0.1);
+}
+
+// Force sets that are unbounded (a zero or rank-one Jacobian) or so large
+// that relative tolerances exceed the queries' scale (torque limits of
+// 1e12 N·m): the H-rep either answers as the lifted LP does or does not
+// answer, and an unbounded set names its contact.
+TEST(ScenarioTest, UnboundedAndHugeForceSetsNeverGiveTwoAnswers) {
+  for (const char* name : {"zero_jacobian.json", "rank_one_jacobian.json", "huge_torque_limits.json"}) {
+    SCOPED_TRACE(name);
+    const Analysis analysis = Analyze(LoadScenario(std::string(ACTPOLY_SCENARIO_DATA_DIR) + "/" + name));
+    std::vector<WrenchQueryResult> answers = analysis.wrench_queries;
+    for (const ComQueryResult& q : analysis.com_queries) answers.push_back(q.answer);
+    ASSERT_FALSE(answers.empty());
+    for (const WrenchQueryResult& q : answers) {
+      EXPECT_TRUE(q.lp_feasible);
+      if (q.feasible) {
+        EXPECT_TRUE(*q.feasible);
+      }
+    }
+    if (analysis.fwp.status == ConversionStatus::kUnsupported) {
+      EXPECT_NE(analysis.fwp.diagnostics.message.find("unbounded at A"), std::string::npos)
+          << analysis.fwp.diagnostics.message;
+    }
+  }
+}
+
 // The HyQ example analysed from its file gives the FWP of the same stance
 // built through the C++ API.
 TEST(ScenarioTest, HyQExampleMatchesTheStanceBuiltInCode) {
@@ -43,8 +91,9 @@ TEST(ScenarioTest, HyQExampleMatchesTheStanceBuiltInCode) {
   EXPECT_TRUE(testing::SameFacets(*analysis.fwp.h_rep, *fwp.h_rep, 1e-9));
   ASSERT_EQ(analysis.com_queries.size(), 3u);
   for (const ComQueryResult& q : analysis.com_queries) {
-    EXPECT_EQ(q.answer.feasible, q.answer.lp_feasible) << q.com.transpose();
-    EXPECT_EQ(q.answer.feasible, fwp.h_rep->Contains(RequiredWrench(85.0, q.com, Eigen::Vector3d::Zero()), 1e-9));
+    EXPECT_EQ(q.answer.feasible, std::optional<bool>(q.answer.lp_feasible)) << q.com.transpose();
+    EXPECT_EQ(q.answer.feasible,
+              std::optional<bool>(fwp.h_rep->Contains(RequiredWrench(85.0, q.com, Eigen::Vector3d::Zero()), 1e-9)));
   }
   ASSERT_TRUE(analysis.feasible_region);
   EXPECT_EQ(analysis.feasible_region->status, Region::Status::kOk);
@@ -87,7 +136,7 @@ TEST(ScenarioTest, ContactsGivenByJacobiansNeedNoRobot) {
   const Analysis analysis = Analyze(scenario);
   EXPECT_EQ(analysis.fwp.status, ConversionStatus::kOk) << analysis.fwp.diagnostics.message;
   ASSERT_EQ(analysis.wrench_queries.size(), 1u);
-  EXPECT_EQ(analysis.wrench_queries[0].feasible, analysis.wrench_queries[0].lp_feasible);
+  EXPECT_EQ(analysis.wrench_queries[0].feasible, std::optional<bool>(analysis.wrench_queries[0].lp_feasible));
 }
 
 TEST(ScenarioTest, UrdfRobotScenarioGivesNestedRegions) {
@@ -139,7 +188,8 @@ TEST(ScenarioTest, BadScenariosNameThePathAndTheValue) {
       {R"({"mass": 85, "contacts": [{"leg": "A", "position": [0, 0, 0], "jacobian": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
            "torque_min": [-1, -1, -1], "torque_max": [1, 1, 1]}], "queries": {"optimise_stance": true}})",
        "test.json: queries.optimise_stance: needs a robot"},
-      {"{" + hyq + R"("contacts": [{"leg": "LF", "joint_positions": [0, 0.5, -1]}], "queries": {"optimise_stance": true}})",
+      {"{" + hyq +
+           R"("contacts": [{"leg": "LF", "joint_positions": [0, 0.5, -1]}], "queries": {"optimise_stance": true}})",
        "test.json: queries.optimise_stance: needs every contact placed by \"position\"; contacts[0]"},
   };
   for (const auto& [text, expected] : cases) {

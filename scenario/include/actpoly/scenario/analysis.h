@@ -16,9 +16,14 @@ namespace actpoly {
  * realise it from the lifted LP (an independent route; both are reported). */
 struct WrenchQueryResult {
   Wrench wrench;
-  bool feasible = false;     ///< w ∈ FWP by the H-rep
+  /** w ∈ FWP by the H-rep; none when the FWP could not be computed (its
+   * status says why) or w lies within the H-rep's accuracy of its boundary
+   * (kRelativeVerificationTolerance of its scale): the LP still answers. */
+  std::optional<bool> feasible;
   bool lp_feasible = false;  ///< by the lifted LP
-  double margin = 0.0;       ///< scaled distance to the FWP boundary (N)
+  /** Scaled distance to the FWP boundary (N): −∞ for an empty FWP, NaN when
+   * the FWP could not be computed. */
+  double margin = 0.0;
   std::vector<Eigen::Vector3d> contact_forces;  ///< when lp_feasible
 };
 
