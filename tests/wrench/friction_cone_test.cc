@@ -1,8 +1,8 @@
 #include "actpoly/wrench/friction_cone.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <numbers>
 
 #include "actpoly/wrench/stance.h"
@@ -15,7 +15,7 @@ TEST(FrictionConeTest, OuterPyramidIsJetLegsConvention) {
   cone.mu = 0.5;
   cone.approximation = ConeApproximation::kOuter;
   const HPolytope C = cone.ToHPolytope();
-  EXPECT_TRUE(C.Contains(Eigen::Vector3d(0.5, 0.5, 1.0), 1e-12));    // |f_x| ≤ μ f_z and |f_y| ≤ μ f_z
+  EXPECT_TRUE(C.Contains(Eigen::Vector3d(0.5, 0.5, 1.0), 1e-12));  // |f_x| ≤ μ f_z and |f_y| ≤ μ f_z
   EXPECT_FALSE(C.Contains(Eigen::Vector3d(0.51, 0.0, 1.0), 1e-12));
 }
 
@@ -70,6 +70,19 @@ TEST(FrictionConeTest, NormalForceBoundsAddRows) {
   EXPECT_TRUE(C.Contains(Eigen::Vector3d(0, 0, 100), 1e-9));
 }
 
+// A normal whose norm overflows a double is still a direction: the cone
+// stays the one about (1, 0, 1)/√2, rejecting forces against it.
+TEST(FrictionConeTest, HugeNormalIsNormalisedWithoutOverflow) {
+  FrictionCone cone;
+  cone.normal = Eigen::Vector3d(1e200, 0.0, 1e200);
+  const Eigen::Vector3d n = cone.Frame().col(0);
+  EXPECT_LT((n - Eigen::Vector3d(1.0, 0.0, 1.0).normalized()).norm(), 1e-15);
+  const HPolytope C = cone.ToHPolytope();
+  EXPECT_TRUE(C.Contains(10.0 * n, 1e-9));
+  EXPECT_FALSE(C.Contains(-10.0 * n, 1e-9));
+  EXPECT_FALSE(C.Contains(Eigen::Vector3d(0.0, 0.0, -10.0), 1e-9));
+}
+
 TEST(FrictionConeTest, InvalidConesNameTheField) {
   auto message = [](FrictionCone cone) -> std::string {
     try {
@@ -93,6 +106,11 @@ TEST(FrictionConeTest, InvalidConesNameTheField) {
   cone = FrictionCone{};
   cone.edges = 2;
   EXPECT_NE(message(cone).find("edges = 2"), std::string::npos);
+  cone.edges = FrictionCone::kMaxEdges + 1;
+  EXPECT_NE(message(cone).find("edges = 17 must be in [3, 16]"), std::string::npos) << message(cone);
+  cone = FrictionCone{};
+  cone.mu = 1e300;
+  EXPECT_NE(message(cone).find("mu = 1e+300"), std::string::npos) << message(cone);
   cone = FrictionCone{};
   cone.f_min = 10;
   cone.f_max = 5;

@@ -21,12 +21,12 @@ ConeApproximation ParseConeApproximation(std::string_view name) {
 
 void FrictionCone::Validate() const {
   std::ostringstream message;
-  if (!normal.allFinite() || normal.norm() == 0.0) {
+  if (!normal.allFinite() || normal.cwiseAbs().maxCoeff() == 0.0) {
     message << "friction cone normal = (" << normal.transpose() << ") must be finite and non-zero";
-  } else if (!std::isfinite(mu) || mu <= 0.0) {
-    message << "friction coefficient mu = " << mu << " must be finite and positive";
-  } else if (edges < 3) {
-    message << "friction cone edges = " << edges << " must be at least 3";
+  } else if (!std::isfinite(mu) || mu <= 0.0 || mu > kMaxMu) {
+    message << "friction coefficient mu = " << mu << " must be in (0, " << kMaxMu << "]";
+  } else if (edges < 3 || edges > kMaxEdges) {
+    message << "friction cone edges = " << edges << " must be in [3, " << kMaxEdges << "]";
   } else if (!std::isfinite(f_min) || f_min < 0.0) {
     message << "friction cone f_min = " << f_min << " N must be finite and non-negative";
   } else if (std::isnan(f_max) || f_max < f_min) {
@@ -39,7 +39,9 @@ void FrictionCone::Validate() const {
 
 Eigen::Matrix3d FrictionCone::Frame() const {
   Validate();
-  const Eigen::Vector3d n = normal.normalized();
+  // Scaled first, so that a normal like (1e200, 0, 1e200) does not overflow
+  // its norm.
+  const Eigen::Vector3d n = (normal / normal.cwiseAbs().maxCoeff()).normalized();
   Eigen::Vector3d t1 = Eigen::Vector3d::UnitX() - n.x() * n;
   // n ∥ e_x: e_x − (e_x·n)n vanishes; use e_y.
   if (t1.norm() < 1e-12) t1 = Eigen::Vector3d::UnitY() - n.y() * n;

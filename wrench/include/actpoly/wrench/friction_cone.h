@@ -31,15 +31,24 @@ ConeApproximation ParseConeApproximation(std::string_view name);
  * when n ∥ e_x), t₂ = n × t₁.
  */
 struct FrictionCone {
+  /** The most faces a pyramid may have: F = P ∩ C then has at most about
+   * 2k + 8 vertices, which keeps every sum over the stance's legs within the
+   * structured walk's vertex limit and its time in milliseconds. */
+  static constexpr int kMaxEdges = 16;
+  /** The largest μ taken: beyond it the pyramid no longer limits any force
+   * a leg can exert, and its rows lose their precision. */
+  static constexpr double kMaxMu = 100.0;
+
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< n, the contact normal (normalised on use)
-  double mu = 0.8;                                    ///< μ > 0
-  int edges = 4;                                      ///< k ≥ 3
+  double mu = 0.8;                                    ///< 0 < μ ≤ kMaxMu
+  int edges = 4;                                      ///< 3 ≤ k ≤ kMaxEdges
   ConeApproximation approximation = ConeApproximation::kInner;
-  double f_min = 0.0;                                     ///< N, lower bound on n·f (≥ 0)
+  double f_min = 0.0;                                      ///< N, lower bound on n·f (≥ 0)
   double f_max = std::numeric_limits<double>::infinity();  ///< N, upper bound on n·f (∞: none)
 
-  /** @throws std::invalid_argument naming the field: μ ≤ 0 or non-finite, a
-   * zero or non-finite normal, k < 3, f_min < 0, f_max < f_min. */
+  /** @throws std::invalid_argument naming the field: μ ≤ 0, above kMaxMu or
+   * non-finite, a zero or non-finite normal, k outside [3, kMaxEdges],
+   * f_min < 0, f_max < f_min. */
   void Validate() const;
 
   /** The unit normal n and the tangent basis (t₁, t₂) as the columns n, t₁, t₂. */
