@@ -1,12 +1,15 @@
 #include "actpoly/legs/urdf_leg.h"
 
+#include <console_bridge/console.h>
 #include <nlopt.h>
+#include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
-#include <console_bridge/console.h>
 #include <fstream>
+#include <iterator>
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -15,7 +18,6 @@
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
-#include <urdf_parser/urdf_parser.h>
 
 #include "actpoly/geometry/internal/validation.h"
 
@@ -58,13 +60,26 @@ UrdfDescription::Model Parse(const std::string& xml, const std::string& source) 
     urdf = urdf::parseURDF(xml);
     console_bridge::restorePreviousOutputHandler();
   }
-  if (!urdf) {
+  // urdfdom may log an error and still return a model: a mass of "nan" is
+  // then a massless link.
+  if (!urdf || !collector.errors.empty()) {
     throw std::invalid_argument("urdf '" + source + "' is not a valid URDF" +
                                 (collector.errors.empty() ? std::string() : ": " + collector.errors));
   }
   UrdfDescription::Model model{urdf, source, 0.0};
   for (const auto& [name, link] : urdf->links_) {
-    if (link->inertial) model.total_mass += link->inertial->mass;
+    if (!link->inertial) continue;
+    const urdf::Inertial& in = *link->inertial;
+    const double values[] = {in.mass, in.ixx, in.iyy, in.izz, in.ixy, in.ixz, in.iyz};
+    if (!std::isfinite(in.mass) || in.mass < 0.0 ||
+        !std::all_of(std::begin(values), std::end(values), [](double v) { return std::isfinite(v); })) {
+      std::ostringstream message;
+      message << "urdf '" << source << "': link '" << name << "' has mass " << in.mass << " kg and inertia (" << in.ixx
+              << ", " << in.iyy << ", " << in.izz << ", " << in.ixy << ", " << in.ixz << ", " << in.iyz
+              << "): the mass must be finite and non-negative, the inertia finite";
+      throw std::invalid_argument(message.str());
+    }
+    model.total_mass += in.mass;
   }
   return model;
 }
@@ -175,7 +190,9 @@ std::shared_ptr<const UrdfLeg::Chain> BuildChain(const UrdfDescription::Model& m
     chain->joint_names.push_back(joint.name);
   }
   if (chain->joint_names.empty()) throw std::invalid_argument(where + "the chain has no moving joint");
-  const auto to_eigen = [](const std::vector<double>& v) { return Eigen::Map<const Eigen::VectorXd>(v.data(), v.size()).eval(); };
+  const auto to_eigen = [](const std::vector<double>& v) {
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), v.size()).eval();
+  };
   chain->q_min = to_eigen(q_min);
   chain->q_max = to_eigen(q_max);
   chain->tau_max = to_eigen(effort);
@@ -243,11 +260,20 @@ std::string NloptStatus(nlopt_result status) {
 }  // namespace
 
 UrdfDescription UrdfDescription::FromFile(const std::string& path) {
-  std::ifstream file(path);
+  std::ifstream file(path, std::ios::binary);
   if (!file) throw std::invalid_argument("urdf file '" + path + "' cannot be read");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return UrdfDescription(std::make_shared<const Model>(Parse(text.str(), path)));
+  // At most one byte more than the limit is read: /dev/zero ends here too.
+  std::string text(kMaxUrdfBytes + 1, '\0');
+  file.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(file.gcount()));
+  if (text.size() > kMaxUrdfBytes) {
+    throw std::invalid_argument("urdf file '" + path + "' is larger than " + std::to_string(kMaxUrdfBytes) + " bytes");
+  }
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+    throw std::invalid_argument("urdf file '" + path + "' is not XML text: a NUL byte at offset " +
+                                std::to_string(nul));
+  }
+  return UrdfDescription(std::make_shared<const Model>(Parse(text, path)));
 }
 
 UrdfDescription UrdfDescription::FromString(const std::string& xml, const std::string& source) {
@@ -263,8 +289,7 @@ UrdfLeg::UrdfLeg(const UrdfDescription& urdf, std::string name, const std::strin
     : UrdfLeg(BuildChain(*urdf.model_, name, base_link, foot_link, options), std::move(name)) {}
 
 UrdfLeg::UrdfLeg(std::shared_ptr<const Chain> chain, std::string name)
-    : LegModel(std::move(name), chain->q_min, chain->q_max, chain->tau_min, chain->tau_max),
-      chain_(std::move(chain)) {}
+    : LegModel(std::move(name), chain->q_min, chain->q_max, chain->tau_min, chain->tau_max), chain_(std::move(chain)) {}
 
 const std::vector<std::string>& UrdfLeg::joint_names() const { return chain_->joint_names; }
 double UrdfLeg::mass() const { return chain_->mass; }
@@ -303,9 +328,8 @@ IkResult UrdfLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF) const {
   for (const double fraction : {0.5, 0.25, 0.75, 0.1, 0.9}) {
     Eigen::VectorXd q(n);
     for (int j = 0; j < n; ++j) {
-      q[j] = std::isfinite(q_min()[j]) && std::isfinite(q_max()[j])
-                 ? q_min()[j] + fraction * (q_max()[j] - q_min()[j])
-                 : (fraction - 0.5) * 2.0 * M_PI;
+      q[j] = std::isfinite(q_min()[j]) && std::isfinite(q_max()[j]) ? q_min()[j] + fraction * (q_max()[j] - q_min()[j])
+                                                                    : (fraction - 0.5) * 2.0 * M_PI;
     }
     double objective = 0.0;
     status = nlopt_optimize(opt, q.data(), &objective);

@@ -87,15 +87,17 @@ TEST(UrdfLegTest, ShippedLegsHaveConsistentJacobiansAndInverseKinematics) {
 // hip: small enough to compute g(q) by hand.
 constexpr double kL1 = 0.4, kC1 = 0.15, kC2 = 0.12, kM1 = 2.0, kM2 = 1.0, kMotor = 0.5, kMotorAt = 0.1;
 
-std::string TwoLinkUrdf(const std::string& hip_type = "revolute", const std::string& knee_limit =
-                                                                      R"(<limit lower="-2" upper="2" effort="30" velocity="1"/>)") {
+std::string TwoLinkUrdf(const std::string& hip_type = "revolute",
+                        const std::string& knee_limit = R"(<limit lower="-2" upper="2" effort="30" velocity="1"/>)") {
   return R"(<?xml version="1.0"?>
 <robot name="two_link">
   <link name="base"/>
   <link name="mount"><inertial><origin xyz="0 0 0"/><mass value="7"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
   <joint name="mount_joint" type="fixed"><parent link="base"/><child link="mount"/><origin xyz="0.1 0.2 0" rpy="0 0 0"/></joint>
   <link name="thigh"><inertial><origin xyz="0 0 -0.15"/><mass value="2"/><inertia ixx="0.1" iyy="0.1" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
-  <joint name="hip" type=")" + hip_type + R"("><parent link="mount"/><child link="thigh"/><origin xyz="0 0 0"/><axis xyz="0 1 0"/><limit lower="-2" upper="2" effort="40" velocity="1"/></joint>
+  <joint name="hip" type=")" +
+         hip_type +
+         R"("><parent link="mount"/><child link="thigh"/><origin xyz="0 0 0"/><axis xyz="0 1 0"/><limit lower="-2" upper="2" effort="40" velocity="1"/></joint>
   <link name="motor"><inertial><origin xyz="0 0 0"/><mass value="0.5"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
   <joint name="motor_joint" type="fixed"><parent link="thigh"/><child link="motor"/><origin xyz="0 0.05 -0.1"/></joint>
   <link name="shank"><inertial><origin xyz="0 0 -0.12"/><mass value="1"/><inertia ixx="0.05" iyy="0.05" izz="0.005" ixy="0" ixz="0" iyz="0"/></inertial></link>
@@ -153,6 +155,25 @@ TEST(UrdfLegTest, ContinuousAndPrismaticJointsAreRead) {
   }
 }
 
+// Link masses that are not a mass, and a file that never ends, are
+// refused naming the link or the file.
+TEST(UrdfLegTest, BadMassesAndEndlessFilesAreRefused) {
+  for (const char* mass : {"nan", "-1", "inf"}) {
+    std::string urdf = TwoLinkUrdf();
+    urdf.replace(urdf.find(R"(<mass value="2"/>)"), 17, std::string(R"(<mass value=")") + mass + R"("/>)");
+    try {
+      (void)UrdfDescription::FromString(urdf, "bad_mass.urdf");
+      ADD_FAILURE() << "mass " << mass << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      EXPECT_TRUE(what.find("link 'thigh' has mass") != std::string::npos ||
+                  what.find("inertial element for Link [thigh]") != std::string::npos)
+          << what;
+    }
+  }
+  EXPECT_THROW((void)UrdfDescription::FromFile("/dev/zero"), std::invalid_argument);
+}
+
 TEST(UrdfLegTest, UnreachableFootReportsNloptAndTheResidual) {
   const Robot hyq = LoadShipped(ShippedRobots()[0]);
   const IkResult ik = hyq.leg("LF").InverseKinematics(Eigen::Vector3d(0.37, 0.2, -1.5));
@@ -204,7 +225,8 @@ TEST(UrdfLegTest, BadDescriptionsAreClearErrors) {
                 "joint 'hip' is floating, planar");
   ExpectInvalid(
       [&] {
-        UrdfLeg(UrdfDescription::FromString(TwoLinkUrdf("revolute", R"(<limit lower="-2" upper="2" effort="0" velocity="1"/>)")),
+        UrdfLeg(UrdfDescription::FromString(
+                    TwoLinkUrdf("revolute", R"(<limit lower="-2" upper="2" effort="0" velocity="1"/>)")),
                 "l", "base", "foot");
       },
       "joint 'knee' needs a positive, finite effort limit");

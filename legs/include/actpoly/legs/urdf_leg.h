@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -12,14 +13,19 @@
 
 namespace actpoly {
 
+/** The largest URDF file read: a robot's description is kilobytes. */
+inline constexpr std::size_t kMaxUrdfBytes = 64u << 20;
+
 /**
  * A parsed URDF robot description (urdfdom), from which UrdfLeg reads legs.
  * Cheap to copy: copies share the parsed model.
  */
 class UrdfDescription {
  public:
-  /** @throws std::invalid_argument naming the file when it cannot be read or
-   * is not a valid URDF (with urdfdom's reason). */
+  /** @throws std::invalid_argument naming the file when it cannot be read,
+   * is larger than kMaxUrdfBytes, is not a valid URDF (with urdfdom's
+   * reason), or gives a link a non-finite or negative mass or a non-finite
+   * inertia. */
   static UrdfDescription FromFile(const std::string& path);
   /** The same for URDF text; `source` names it in error messages. */
   static UrdfDescription FromString(const std::string& xml, const std::string& source = "<urdf string>");
