@@ -1,6 +1,7 @@
 #include "actpoly/scenario/scenario.h"
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -74,11 +75,17 @@ class Node {
     if (!(x > 0.0)) Fail("must be > 0, got " + value_->dump());
     return x;
   }
-  int Integer(int minimum) const {
+  // An integer in [minimum, maximum], compared before any narrowing.
+  int Integer(int minimum, int maximum) const {
     if (!value_->is_number_integer()) Fail("must be an integer, got " + value_->dump());
-    const int x = value_->get<int>();
-    if (x < minimum) Fail("must be ≥ " + std::to_string(minimum) + ", got " + std::to_string(x));
-    return x;
+    // Compared as a signed 64-bit integer, unless above its range.
+    const bool huge =
+        value_->is_number_unsigned() && value_->get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX);
+    const bool in_range = !huge && value_->get<std::int64_t>() >= minimum && value_->get<std::int64_t>() <= maximum;
+    if (!in_range) {
+      Fail("must be in [" + std::to_string(minimum) + ", " + std::to_string(maximum) + "], got " + value_->dump());
+    }
+    return value_->get<int>();
   }
   bool Bool() const {
     if (!value_->is_boolean()) Fail("must be true or false, got " + value_->dump());
@@ -136,8 +143,12 @@ class Node {
 // The friction keys of the scenario's "friction" object or of a contact,
 // over `cone` (the defaults).
 FrictionCone ReadFriction(const Node& node, FrictionCone cone) {
-  if (auto mu = node.Find("mu")) cone.mu = mu->Positive();
-  if (auto edges = node.Find("cone_edges")) cone.edges = edges->Integer(3);
+  if (auto mu = node.Find("mu")) {
+    cone.mu = mu->Positive();
+    if (cone.mu > FrictionCone::kMaxMu)
+      mu->Fail("must be ≤ " + Json(FrictionCone::kMaxMu).dump() + ", got " + mu->json().dump());
+  }
+  if (auto edges = node.Find("cone_edges")) cone.edges = edges->Integer(3, FrictionCone::kMaxEdges);
   if (auto approximation = node.Find("approximation")) {
     const std::string name = approximation->String();
     if (name != "inner" && name != "outer") approximation->Fail("must be \"inner\" or \"outer\", got \"" + name + "\"");
@@ -187,10 +198,23 @@ std::shared_ptr<const Robot> ReadRobot(const Node& node, const std::optional<Nod
 }  // namespace
 
 Scenario ParseScenario(const std::string& json_text, const std::string& source, const std::string& directory) {
+  if (const std::size_t nul = json_text.find('\0'); nul != std::string::npos) {
+    throw std::invalid_argument(source + ": not a JSON text: a NUL byte at offset " + std::to_string(nul));
+  }
+  // Nesting is checked as the parser goes, before its recursion can
+  // exhaust the stack.
+  const Json::parser_callback_t shallow = [&source](int depth, Json::parse_event_t, Json&) {
+    if (depth > kMaxScenarioDepth) {
+      throw std::invalid_argument(source + ": not a scenario: nested deeper than " + std::to_string(kMaxScenarioDepth) +
+                                  " levels");
+    }
+    return true;
+  };
   Json document;
   try {
-    document = Json::parse(json_text);
-  } catch (const Json::parse_error& error) {
+    document = Json::parse(json_text, shallow);
+  } catch (const Json::exception& error) {
+    // Syntax, and numbers out of the double range ("number overflow").
     throw std::invalid_argument(source + ": not valid JSON: " + error.what());
   }
   const Node root(document, "", source);
@@ -259,9 +283,11 @@ Scenario ParseScenario(const std::string& json_text, const std::string& source, 
       }
       if (!contact.torque_min) node.Require("torque_min", "required without a robot or a torque_limits list");
       if (!contact.torque_max) node.Require("torque_max", "required without a robot or a torque_limits list");
-      for (const auto& [name, v] : {std::pair{"torque_min", contact.torque_min}, std::pair{"torque_max", contact.torque_max},
-                                    std::pair{"gravity_torques", contact.gravity_torques}}) {
-        if (v && v->size() != n) node[name].Fail("must have " + std::to_string(n) + " entries (the Jacobian's columns)");
+      for (const auto& [name, v] :
+           {std::pair{"torque_min", contact.torque_min}, std::pair{"torque_max", contact.torque_max},
+            std::pair{"gravity_torques", contact.gravity_torques}}) {
+        if (v && v->size() != n)
+          node[name].Fail("must have " + std::to_string(n) + " entries (the Jacobian's columns)");
       }
     }
     if (contact.torque_min && contact.torque_max && (contact.torque_min->array() > contact.torque_max->array()).any()) {
@@ -401,11 +427,17 @@ void SaveScenario(const std::string& json_text, const std::string& path) {
 }
 
 Scenario LoadScenario(const std::string& path) {
-  std::ifstream file(path);
+  std::ifstream file(path, std::ios::binary);
   if (!file) throw std::invalid_argument("scenario file '" + path + "' cannot be read");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return ParseScenario(text.str(), path, std::filesystem::path(path).parent_path().string());
+  // At most one byte more than the limit is read: /dev/zero ends here too.
+  std::string text(kMaxScenarioBytes + 1, '\0');
+  file.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(file.gcount()));
+  if (text.size() > kMaxScenarioBytes) {
+    throw std::invalid_argument("scenario file '" + path + "' is larger than " + std::to_string(kMaxScenarioBytes) +
+                                " bytes");
+  }
+  return ParseScenario(text, path, std::filesystem::path(path).parent_path().string());
 }
 
 std::vector<ResolvedContact> ResolveContacts(const Scenario& scenario) {
@@ -426,7 +458,9 @@ std::vector<ResolvedContact> ResolveContacts(const Scenario& scenario) {
         if (l->name() == c.leg) leg = l.get();
         known += (known.empty() ? "" : ", ") + l->name();
       }
-      if (leg == nullptr) throw std::invalid_argument(where + "robot '" + scenario.robot->name() + "' has no such leg (legs: " + known + ")");
+      if (leg == nullptr)
+        throw std::invalid_argument(where + "robot '" + scenario.robot->name() + "' has no such leg (legs: " + known +
+                                    ")");
       if (c.joint_positions) {
         if (c.joint_positions->size() != leg->num_joints() || !leg->WithinJointLimits(*c.joint_positions)) {
           std::ostringstream message;
@@ -448,7 +482,8 @@ std::vector<ResolvedContact> ResolveContacts(const Scenario& scenario) {
       tau_min = c.torque_min.value_or(leg->tau_min());
       tau_max = c.torque_max.value_or(leg->tau_max());
       if (tau_min.size() != leg->num_joints() || tau_max.size() != leg->num_joints()) {
-        throw std::invalid_argument(where + "torque limits must have " + std::to_string(leg->num_joints()) + " entries");
+        throw std::invalid_argument(where + "torque limits must have " + std::to_string(leg->num_joints()) +
+                                    " entries");
       }
     } else {
       p = *c.position;

@@ -67,6 +67,24 @@ TEST(ScenarioTest, UnboundedAndHugeForceSetsNeverGiveTwoAnswers) {
   }
 }
 
+// Input no scenario is made of is refused with its reason before it can
+// exhaust the stack or the memory: 100 000 nested lists, NUL bytes.
+TEST(ScenarioTest, HostileTextIsRefusedWithItsReason) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  EXPECT_THROW(
+      {
+        try {
+          (void)ParseScenario(deep, "deep.json");
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("deep.json: not a scenario: nested deeper than"), std::string::npos)
+              << e.what();
+          throw;
+        }
+      },
+      std::invalid_argument);
+  EXPECT_THROW((void)ParseScenario(std::string("{}\0", 3), "nul.json"), std::invalid_argument);
+}
+
 // The HyQ example analysed from its file gives the FWP of the same stance
 // built through the C++ API.
 TEST(ScenarioTest, HyQExampleMatchesTheStanceBuiltInCode) {
@@ -175,7 +193,8 @@ TEST(ScenarioTest, BadScenariosNameThePathAndTheValue) {
       {"{" + hyq + feet + R"(, "backend": "lrs"})", "test.json: backend: unknown backend \"lrs\" (known: "},
       {R"({"robot": "hyq", )" + feet + R"(, "queries": {"com_positions": [[0, 0, 0]]}})",
        "test.json: mass: missing (required by queries.com_positions)"},
-      {"{" + hyq + feet + R"(, "friction": {"cone_edges": 2}})", "test.json: friction.cone_edges: must be ≥ 3, got 2"},
+      {"{" + hyq + feet + R"(, "friction": {"cone_edges": 2}})",
+       "test.json: friction.cone_edges: must be in [3, 16], got 2"},
       {"{" + hyq + feet + R"(, "friction": {"approximation": "tangent"}})",
        "test.json: friction.approximation: must be \"inner\" or \"outer\", got \"tangent\""},
       {R"({"robot": "spot", )" + feet + "}", "test.json: robot: must be \"hyq\" or {\"urdf\": …}, got \"spot\""},

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,10 +18,10 @@ namespace actpoly {
  * its foot position (IK) or its joint angles, or — without a robot — a
  * contact point with its Jacobian and torque limits given directly. */
 struct ScenarioContact {
-  std::string leg;                                ///< the robot's leg, or a name
-  std::optional<Eigen::Vector3d> position;        ///< foot / contact point, base frame (m)
-  std::optional<Eigen::VectorXd> joint_positions;  ///< q (rad), instead of IK
-  std::optional<Eigen::MatrixXd> jacobian;         ///< 3 × n, without a robot
+  std::string leg;                                        ///< the robot's leg, or a name
+  std::optional<Eigen::Vector3d> position;                ///< foot / contact point, base frame (m)
+  std::optional<Eigen::VectorXd> joint_positions;         ///< q (rad), instead of IK
+  std::optional<Eigen::MatrixXd> jacobian;                ///< 3 × n, without a robot
   std::optional<Eigen::VectorXd> torque_min, torque_max;  ///< override, or without a robot
   std::optional<Eigen::VectorXd> gravity_torques;         ///< without a robot (default 0)
   FrictionCone friction;                                  ///< with the scenario's defaults filled in
@@ -41,7 +42,7 @@ struct Scenario {
   /** The "robot" value as JSON text ("\"hyq\"", or the URDF object with
    * its path made absolute), for ScenarioJson; empty without a robot. */
   std::string robot_json;
-  std::optional<double> mass;          ///< kg; required by CoM queries and regions
+  std::optional<double> mass;  ///< kg; required by CoM queries and regions
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   Eigen::Vector3d gravity = kDefaultGravity;
   Eigen::Vector3d reference_point = Eigen::Vector3d::Zero();  ///< o
@@ -51,14 +52,22 @@ struct Scenario {
   ScenarioQueries queries;
 };
 
+/** The largest scenario file read, and the deepest nesting of its JSON: a
+ * scenario is a few kilobytes, nested four or five levels. */
+inline constexpr std::size_t kMaxScenarioBytes = 64u << 20;
+inline constexpr int kMaxScenarioDepth = 32;
+
 /** Parses scenario JSON (docs/scenario.md). A URDF path is read relative to
  * `directory`.
- * @throws std::invalid_argument "SOURCE: PATH: what" for malformed JSON,
- * an unknown or missing key (PATH is its JSON path, e.g. contacts[1].mu), a
- * wrong type or size, or a value out of range (non-finite, μ ≤ 0, …). */
+ * @throws std::invalid_argument "SOURCE: PATH: what" for malformed JSON
+ * (also a NUL byte, nesting deeper than kMaxScenarioDepth, a number beyond
+ * the double range), an unknown or missing key (PATH is its JSON path, e.g.
+ * contacts[1].mu), a wrong type or size, or a value out of range
+ * (non-finite, μ ≤ 0, cone_edges outside [3, FrictionCone::kMaxEdges], …). */
 Scenario ParseScenario(const std::string& json_text, const std::string& source, const std::string& directory = ".");
 
-/** ParseScenario of a file. @throws std::invalid_argument if it cannot be read. */
+/** ParseScenario of a file. @throws std::invalid_argument if it cannot be
+ * read or is larger than kMaxScenarioBytes. */
 Scenario LoadScenario(const std::string& path);
 
 /**
