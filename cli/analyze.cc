@@ -1,10 +1,16 @@
 #include "analyze.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdarg>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -16,6 +22,62 @@
 namespace actpoly::cli {
 namespace {
 
+// The files a command writes, each first to a temporary file in its own
+// folder and renamed over the final path only once every file is complete:
+// a failure (or a signal) midway leaves the old files as they were. The
+// temporaries of an object destroyed before Commit are removed.
+class OutputFiles {
+ public:
+  explicit OutputFiles(const std::string& input) : input_(Canonical(input)) {}
+  OutputFiles(const OutputFiles&) = delete;
+  OutputFiles& operator=(const OutputFiles&) = delete;
+  ~OutputFiles() {
+    std::error_code ignored;
+    for (const auto& [temporary, path] : files_) std::filesystem::remove(temporary, ignored);
+  }
+
+  /** Where to write `path` (`what` names it in messages): a temporary beside
+   * it, with its extension.
+   * @throws std::invalid_argument when its folder does not exist or it is
+   * the input. */
+  std::string Add(const std::string& path, const char* what) {
+    const std::filesystem::path target(path);
+    const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
+    if (!std::filesystem::is_directory(folder)) {
+      throw std::invalid_argument(std::string(what) + " '" + path + "': the folder '" + folder.string() +
+                                  "' does not exist");
+    }
+    if (Canonical(path) == input_) {
+      throw std::invalid_argument(std::string(what) + " '" + path + "' is the scenario file itself");
+    }
+    std::string name(1, '.');
+    name.append(target.stem().string()).append(".tmp").append(std::to_string(getpid()));
+    name.append(target.extension().string());
+    const std::filesystem::path temporary = folder / name;
+    files_.emplace_back(temporary.string(), path);
+    return files_.back().first;
+  }
+
+  /** Renames every temporary over its path. */
+  void Commit() {
+    for (const auto& [temporary, path] : files_) {
+      std::error_code error;
+      std::filesystem::rename(temporary, path, error);
+      if (error) throw std::invalid_argument("cannot write '" + path + "': " + error.message());
+    }
+    files_.clear();
+  }
+
+ private:
+  static std::filesystem::path Canonical(const std::string& path) {
+    std::error_code ignored;
+    return std::filesystem::weakly_canonical(path, ignored);
+  }
+
+  std::filesystem::path input_;
+  std::vector<std::pair<std::string, std::string>> files_;  // (temporary, final path)
+};
+
 Scenario Load(const AnalyzeRequest& request) {
   Scenario scenario = LoadScenario(request.scenario);
   if (request.backend) {
@@ -25,12 +87,18 @@ Scenario Load(const AnalyzeRequest& request) {
   return scenario;
 }
 
-// A progress line on stderr once a batch has run for a second.
-Progress ProgressLine(bool quiet) {
-  if (quiet) return nullptr;
-  const auto start = std::chrono::steady_clock::now();
-  return [start](std::size_t done, std::size_t total) {
-    if (std::chrono::steady_clock::now() - start < std::chrono::seconds(1)) return;
+// A progress line on stderr once a batch has run for a second, redrawn at
+// most four times a second; only on a terminal unless asked for.
+Progress ProgressLine(const AnalyzeRequest& request) {
+  if (request.quiet || (!request.progress && !isatty(STDERR_FILENO))) return nullptr;
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  auto shown = std::make_shared<Clock::time_point>(start);
+  return [start, shown](std::size_t done, std::size_t total) {
+    const Clock::time_point now = Clock::now();
+    if (now - start < std::chrono::seconds(1)) return;
+    if (done < total && now - *shown < std::chrono::milliseconds(250)) return;
+    *shown = now;
     std::fprintf(stderr, "\ractpoly: %zu of %zu queries%s", done, total, done == total ? "\n" : "");
   };
 }
@@ -108,17 +176,26 @@ void DrawRegions(const Analysis& analysis, const Scenario& scenario, const std::
 }
 
 // PREFIX<leg>.png for each contact with a nonempty feasible force set.
-std::vector<std::string> DrawForces(const Analysis& analysis, const std::string& prefix) {
+// One figure per contact, named after its leg, which must then be a plain
+// name: it becomes part of a file name.
+std::vector<std::string> DrawForces(const Analysis& analysis, const std::string& prefix, OutputFiles& files) {
   std::vector<std::string> written;
   for (const ContactSets& c : analysis.stance.contacts()) {
     if (c.feasible.status != ConversionStatus::kOk) continue;
+    const bool plain = !c.name.empty() && std::all_of(c.name.begin(), c.name.end(), [](unsigned char ch) {
+      return std::isalnum(ch) || ch == '_' || ch == '-';
+    });
+    if (!plain) {
+      throw std::invalid_argument("--plot-forces: leg '" + c.name +
+                                  "' cannot name a file (letters, digits, '_' and '-' only)");
+    }
     ForcePolytopePlot plot;
     plot.title = c.name + ": feasible contact forces F = P ∩ C";
     plot.vertices = c.feasible.v_rep->vertices();
     plot.facets = c.feasible.incidence.facet_vertices;
     plot.cone_edges = c.cone_edges;
     written.push_back(prefix + c.name + ".png");
-    DrawForcePolytopePlot(plot, written.back());
+    DrawForcePolytopePlot(plot, files.Add(written.back(), "--plot-forces"));
   }
   return written;
 }
@@ -127,17 +204,20 @@ std::vector<std::string> DrawForces(const Analysis& analysis, const std::string&
 
 int RunAnalyze(const AnalyzeRequest& request, std::ostream& out) {
   const Scenario scenario = Load(request);
-  const Analysis analysis = Analyze(scenario, ProgressLine(request.quiet));
+  const Analysis analysis = Analyze(scenario, ProgressLine(request));
   const std::string json = AnalysisJson(analysis);  // complete before anything is written
-  if (!request.plot.empty()) DrawRegions(analysis, scenario, request.plot);
+  OutputFiles files(request.scenario);
+  if (!request.plot.empty()) DrawRegions(analysis, scenario, files.Add(request.plot, "--plot"));
   const std::vector<std::string> force_plots =
-      request.force_plots.empty() ? std::vector<std::string>() : DrawForces(analysis, request.force_plots);
+      request.force_plots.empty() ? std::vector<std::string>() : DrawForces(analysis, request.force_plots, files);
   if (!request.result.empty()) {
-    std::ofstream file(request.result);
+    const std::string temporary = files.Add(request.result, "the result file");
+    std::ofstream file(temporary);
     if (!file || !(file << json) || !file.flush()) {
       throw std::invalid_argument("cannot write the result file '" + request.result + "'");
     }
   }
+  files.Commit();
   out << scenario.source << ": " << analysis.stance.num_contacts() << " contacts, backend " << analysis.backend << "\n"
       << Row("AWP %s, %d facets (%.0f us); FWP %s, %d facets (%.0f us); CWC %s, %d facets (%.0f us)\n",
              std::string(ToString(analysis.awp.status)).c_str(),
@@ -168,7 +248,7 @@ int RunCheck(const AnalyzeRequest& request, std::ostream& out) {
       !scenario.queries.optimise_stance) {
     throw std::invalid_argument(scenario.source + ": queries: no wrenches, com_positions or optimise_stance to check");
   }
-  const Analysis analysis = Analyze(scenario, ProgressLine(request.quiet));
+  const Analysis analysis = Analyze(scenario, ProgressLine(request));
   PrintQueries(analysis, out);
   return QueriesAgree(analysis) ? 0 : 1;
 }

@@ -14,6 +14,7 @@ struct AnalyzeRequest {
   std::string force_plots;             ///< per-leg force polytope figures PREFIX<leg>.png (empty: none)
   std::optional<std::string> backend;  ///< overrides the scenario's
   bool quiet = false;                  ///< no progress line on stderr
+  bool progress = false;               ///< a progress line also when stderr is not a terminal
 };
 
 /** `actpoly analyze`: everything, RESULT.json and the figure, written only

@@ -23,10 +23,12 @@ int main(int argc, char** argv) {
     command->add_option("scenario", request.scenario, "the scenario (docs/scenario.md)")->required();
     command->add_option("--backend", request.backend, "overrides the scenario's backend");
     command->add_flag("--quiet", request.quiet, "no progress line on stderr");
+    command->add_flag("--progress", request.progress, "a progress line even when stderr is not a terminal");
   }
   analyze->add_option("-o,--output", request.result, "RESULT.json to write");
   analyze->add_option("--plot", request.plot, "the regions figure to write (.png or .svg)");
-  analyze->add_option("--plot-forces", request.force_plots, "per-leg force polytope figures, written to PREFIX<leg>.png");
+  analyze->add_option("--plot-forces", request.force_plots,
+                      "per-leg force polytope figures, written to PREFIX<leg>.png");
   CLI11_PARSE(app, argc, argv);
   try {
     if (demo->parsed()) return actpoly::cli::RunDemo(figure, demo_backend, std::cout);

@@ -90,7 +90,7 @@ inline void Axes(cairo_t* cr, const View& view, const Bounds& b, double step, co
 /** A PNG or SVG (by the extension) of width × height, drawn by draw(cr) on a
  * white background.
  * @throws std::invalid_argument for another extension or a size below
- * 100 × 100; std::runtime_error when the file cannot be written. */
+ * 100 × 100, or when the file cannot be written (naming it and why). */
 template <typename Draw>
 void WriteFigure(const std::string& path, int width, int height, Draw&& draw) {
   const bool png = EndsWith(path, ".png"), svg = EndsWith(path, ".svg");
@@ -109,7 +109,7 @@ void WriteFigure(const std::string& path, int width, int height, Draw&& draw) {
   if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(surface);
   cairo_surface_destroy(surface);
   if (status != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error("could not write '" + path + "': " + cairo_status_to_string(status));
+    throw std::invalid_argument("could not write '" + path + "': " + cairo_status_to_string(status));
   }
 }
 

@@ -50,7 +50,7 @@ TEST(RegionPlotTest, SvgIsWritten) {
 TEST(RegionPlotTest, BadRequestsAreRejected) {
   EXPECT_THROW(DrawRegionPlot(Square(), "figure.jpg"), std::invalid_argument);
   EXPECT_THROW(DrawRegionPlot(RegionPlot{}, "empty.png"), std::invalid_argument);
-  EXPECT_THROW(DrawRegionPlot(Square(), "/nonexistent/directory/figure.png"), std::runtime_error);
+  EXPECT_THROW(DrawRegionPlot(Square(), "/nonexistent/directory/figure.png"), std::invalid_argument);
 }
 
 }  // namespace

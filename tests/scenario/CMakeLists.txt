@@ -23,10 +23,44 @@ set_tests_properties(Cli.CheckPrintsTheQueryTable PROPERTIES PASS_REGULAR_EXPRES
 add_test(NAME Cli.CheckRunsTheStanceOptimiser COMMAND actpoly check ${scenarios}/hyq_optimise.json --quiet)
 set_tests_properties(Cli.CheckRunsTheStanceOptimiser PROPERTIES
   PASS_REGULAR_EXPRESSION "best CoM \\([-0-9. ]+\\) m: margin [-0-9.]+ N \\(from [-0-9.]+ N at the start\\), [0-9]+ evaluations")
-add_test(NAME Cli.BadScenarioIsExitCodeTwoAndWritesNothing
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;analyze;${CMAKE_CURRENT_SOURCE_DIR}/data/bad_mu.json;-o;${out}/bad_result.json"
-          -DEXPECT_EXIT=2 "-DEXPECT_STDERR=bad_mu.json: contacts\\[0\\].mu: must be > 0, got -0.5"
-          -DEXPECT_NO_FILE=${out}/bad_result.json -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+# Bad scenarios (data/bad/FILE): exit code 2, a message that names the file,
+# the JSON path and the value (the fragment after "|"), and no result file.
+set(bad_scenarios
+  "mu_negative.json|contacts\\[0\\].mu: must be > 0, got -0.5"
+  "mu_huge.json|contacts\\[2\\].mu: must be ≤ 100.0, got 1e\\+300"
+  "cone_edges_wrapping.json|contacts\\[0\\].cone_edges: must be in \\[3, 16\\], got 4294967299"
+  "cone_edges_negative.json|contacts\\[0\\].cone_edges: must be in \\[3, 16\\], got -2147483649"
+  "cone_edges_too_many.json|contacts\\[1\\].cone_edges: must be in \\[3, 16\\], got 64"
+  "nested_com_query.json|queries.com_positions\\[0\\]: must have 3 entries"
+  "number_overflow.json|not valid JSON: .*number overflow parsing '1e400'"
+  "nul_after_json.json|not a JSON text: a NUL byte at offset"
+  "deep_nesting.json|not a scenario: nested deeper than 32 levels")
+foreach(entry IN LISTS bad_scenarios)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 file)
+  list(GET parts 1 fragment)
+  add_test(NAME Cli.BadScenario.${file}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;analyze;${CMAKE_CURRENT_SOURCE_DIR}/data/bad/${file};-o;${out}/bad_${file}"
+            -DEXPECT_EXIT=2 "-DEXPECT_STDERR=${file}: ${fragment}"
+            -DEXPECT_NO_FILE=${out}/bad_${file} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+endforeach()
+# Outputs: a result file that would overwrite the scenario, a figure in a
+# folder that does not exist, and a scenario that never ends are refused
+# with exit code 2, leaving no file behind.
+add_test(NAME Cli.ResultFileThatIsTheScenarioIsRefused
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;analyze;${scenarios}/jacobians.json;-o;${scenarios}/jacobians.json;--quiet"
+          -DEXPECT_EXIT=2 "-DEXPECT_STDERR=is the scenario file itself" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+add_test(NAME Cli.FigureInAMissingFolderLeavesNoResult
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;analyze;${scenarios}/hyq_stance.json;-o;${out}/no_folder_result.json;--plot;${out}/no/such/folder/regions.png;--quiet"
+          -DEXPECT_EXIT=2 "-DEXPECT_STDERR=--plot .*does not exist" -DEXPECT_NO_FILE=${out}/no_folder_result.json
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+add_test(NAME Cli.LegThatCannotNameAFileIsRefused
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;analyze;${CMAKE_CURRENT_SOURCE_DIR}/data/bad/leg_escape.json;-o;${out}/escape_result.json;--plot-forces;${out}/escape_;--quiet"
+          -DEXPECT_EXIT=2 "-DEXPECT_STDERR=leg '../escape' cannot name a file" -DEXPECT_NO_FILE=${out}/escape_result.json
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+add_test(NAME Cli.EndlessScenarioIsRefused
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;check;/dev/zero"
+          -DEXPECT_EXIT=2 "-DEXPECT_STDERR=is larger than 67108864 bytes" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 add_test(NAME Cli.MissingScenarioFileIsExitCodeTwo
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;check;${out}/no_such_scenario.json"
           -DEXPECT_EXIT=2 "-DEXPECT_STDERR=cannot be read" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)

@@ -22,9 +22,8 @@ struct ForcePolytopePlot {
  * Draws `plot` to `path` (PNG or SVG by its extension): each facet a
  * translucent polygon, the cone's edges from the origin to the polytope's
  * extent, axes in N on the projections.
- * @throws std::invalid_argument for another extension, no vertices, or a
- * facet index out of range; std::runtime_error when the file cannot be
- * written.
+ * @throws std::invalid_argument for another extension, no vertices, a
+ * facet index out of range, or a file that cannot be written.
  */
 void DrawForcePolytopePlot(const ForcePolytopePlot& plot, const std::string& path);
 

@@ -30,8 +30,8 @@ struct RegionPlot {
 /**
  * Draws `plot` to `path`, PNG or SVG by its extension, with axes in metres,
  * a grid and a legend.
- * @throws std::invalid_argument for another extension or a figure with
- * nothing to draw; std::runtime_error when the file cannot be written.
+ * @throws std::invalid_argument for another extension, a figure with
+ * nothing to draw, or a file that cannot be written.
  */
 void DrawRegionPlot(const RegionPlot& plot, const std::string& path);
 
