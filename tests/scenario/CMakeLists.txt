@@ -27,7 +27,7 @@ set_tests_properties(Cli.CheckRunsTheStanceOptimiser PROPERTIES
 # the JSON path and the value (the fragment after "|"), and no result file.
 set(bad_scenarios
   "mu_negative.json|contacts\\[0\\].mu: must be > 0, got -0.5"
-  "mu_huge.json|contacts\\[2\\].mu: must be ≤ 100.0, got 1e\\+300"
+  "mu_huge.json|contacts\\[2\\].mu: must be ≤ 1000000.0, got 1e\\+300"
   "cone_edges_wrapping.json|contacts\\[0\\].cone_edges: must be in \\[3, 16\\], got 4294967299"
   "cone_edges_negative.json|contacts\\[0\\].cone_edges: must be in \\[3, 16\\], got -2147483649"
   "cone_edges_too_many.json|contacts\\[1\\].cone_edges: must be in \\[3, 16\\], got 64"

@@ -35,9 +35,10 @@ struct FrictionCone {
    * 2k + 8 vertices, which keeps every sum over the stance's legs within the
    * structured walk's vertex limit and its time in milliseconds. */
   static constexpr int kMaxEdges = 16;
-  /** The largest μ taken: beyond it the pyramid no longer limits any force
-   * a leg can exert, and its rows lose their precision. */
-  static constexpr double kMaxMu = 100.0;
+  /** The largest μ taken (10⁶ already stands for a contact that does not
+   * slip): beyond it the pyramid's rows, u_j − μ'n normalised, lose their
+   * tangential part to rounding. */
+  static constexpr double kMaxMu = 1e6;
 
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< n, the contact normal (normalised on use)
   double mu = 0.8;                                    ///< 0 < μ ≤ kMaxMu
