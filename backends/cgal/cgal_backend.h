@@ -1,9 +1,9 @@
 #pragma once
 
+#include <CGAL/Convex_hull_3/dual/halfspace_intersection_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation.h>
 #include <CGAL/convex_hull_3.h>
-#include <CGAL/Convex_hull_3/dual/halfspace_intersection_3.h>
 
 #include <Eigen/LU>
 #include <string>
@@ -117,10 +117,40 @@ class CgalBackend final : public ConversionBackend {
     result.first.resize(3, static_cast<Eigen::Index>(vertices.size()));
     for (std::size_t j = 0; j < vertices.size(); ++j) result.first.col(static_cast<Eigen::Index>(j)) = vertices[j];
     result.rays.resize(3, 0);
+    // Every vertex found satisfies the rows (the base class checks that); a
+    // vertex dropped (the inexact kernel's constructions round) shows as a
+    // facet of their hull that does not support the set.
+    if (const std::string missing = MissingVertices(A, b, result.first, tol); !missing.empty()) {
+      result.status = ConversionStatus::kVerificationFailed;
+      result.message = "CGAL's halfspace intersection " + missing;
+    }
     return result;
   }
 
  private:
+  // Empty when the hull of V is {A x ≤ b}: each of its facets' normals n
+  // has max nᵀx over the rows (an LP) equal to max nᵀv over V within tol;
+  // else which facet of the hull falls short, and by how much.
+  static std::string MissingVertices(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::MatrixXd& V,
+                                     double tol) {
+    if (V.cols() < 4) return "found " + std::to_string(V.cols()) + " vertices of a 3-D set";
+    const HPolytope H(A, b);
+    for (const std::vector<Eigen::Index>& triangle : HullTriangles(V)) {
+      const Eigen::Vector3d origin = V.col(triangle[0]);
+      const Eigen::Vector3d e1 = V.col(triangle[1]) - origin, e2 = V.col(triangle[2]) - origin;
+      Eigen::Vector3d n = e1.cross(e2);
+      if (!(n.norm() > 0.0)) continue;
+      n.normalize();
+      const double from_v = (n.transpose() * V).maxCoeff();
+      const SupportResult from_h = H.Support(n);
+      if (from_h.status == SupportStatus::kFinite && from_h.value > from_v + 1e2 * tol) {
+        return "dropped vertices: the rows reach " + std::to_string(from_h.value - from_v) +
+               " beyond the vertices found along a facet of their hull (use cgal_exact)";
+      }
+    }
+    return "";
+  }
+
   // The triangles of the 3-D hull, by input column.
   static std::vector<std::vector<Eigen::Index>> HullTriangles(const Eigen::MatrixXd& points) {
     using Point = typename Kernel3::Point_3;
@@ -151,8 +181,8 @@ class CgalBackend final : public ConversionBackend {
       Eigen::Index index = -1;  // the input column of a triangulation vertex
     };
     using Vertex = CGAL::Triangulation_vertex<KernelD, Column>;
-    using Tds = CGAL::Triangulation_data_structure<CGAL::Dynamic_dimension_tag, Vertex,
-                                                   CGAL::Triangulation_full_cell<KernelD>>;
+    using Tds =
+        CGAL::Triangulation_data_structure<CGAL::Dynamic_dimension_tag, Vertex, CGAL::Triangulation_full_cell<KernelD>>;
     using Triangulation = CGAL::Triangulation<KernelD, Tds>;
     using Point = typename KernelD::Point_d;
     const int k = static_cast<int>(points.rows());

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "actpoly/geometry/operations.h"
 #include "actpoly/legs/hyq.h"
+#include "actpoly/wrench/friction_cone.h"
 #include "compare.h"
 
 namespace actpoly {
@@ -77,8 +79,7 @@ TEST(ActuationPolytopeTest, StretchedLegIsIllConditionedForVertexMappingButHRepS
   J << 0.0, -0.69, -0.34, 0.5, 0.0, 0.0, 0.1, 1e-9, 1e-9 + 1e-17;
   const Eigen::Vector3d g = Eigen::Vector3d::Zero(), tau(50, 100, 100);
   const auto backend = MakeBackend("dd");
-  const ActuationPolytope V =
-      ComputeActuationPolytope(J, g, -tau, tau, ActuationMethod::kVertexMapping, *backend);
+  const ActuationPolytope V = ComputeActuationPolytope(J, g, -tau, tau, ActuationMethod::kVertexMapping, *backend);
   EXPECT_NE(V.status, ActuationStatus::kOk);
   EXPECT_GT(V.condition_number, kMaxConditionNumber);
   const ActuationPolytope H = ComputeActuationPolytope(J, g, -tau, tau, ActuationMethod::kHRep, *backend);
@@ -103,6 +104,31 @@ TEST(ActuationPolytopeTest, JointThatCannotPushIsDroppedOrEmpties) {
   EXPECT_TRUE(ActuationHRepresentation(J, Eigen::Vector3d(0, 15, 0), -tau, tau).IsEmpty());
 }
 
+// Leg A of examples/scenarios/jacobians.json intersected with its friction
+// cone: 9 vertices by dd and cdd_exact. CGAL's inexact halfspace
+// intersection finds 5; it must say that it failed, and the exact kernel
+// must agree with dd.
+TEST(ActuationPolytopeTest, EveryBackendFindsTheJacobianExampleLegOrSaysItFailed) {
+  Eigen::Matrix3d J;
+  J << 0.0, -0.45, -0.2, 0.4, 0.0, 0.0, 0.0, -0.1, -0.3;
+  const Eigen::Vector3d limit = Eigen::Vector3d::Constant(60.0);
+  const HPolytope F =
+      Intersection(ActuationHRepresentation(J, Eigen::Vector3d::Zero(), -limit, limit), FrictionCone{}.ToHPolytope());
+  const Conversion reference = ToVRepresentation(F, *MakeBackend("dd"));
+  ASSERT_TRUE(reference.succeeded());
+  ASSERT_EQ(reference.v_rep->num_vertices(), 9);
+  for (const std::string& name : KnownBackends()) {
+    SCOPED_TRACE(name);
+    const Conversion result = ToVRepresentation(F, *MakeBackend(name));
+    if (!result.succeeded()) {
+      EXPECT_FALSE(result.diagnostics.message.empty());
+      EXPECT_NE(name, "cgal_exact");
+      continue;
+    }
+    EXPECT_TRUE(SameColumnSet(result.v_rep->vertices(), reference.v_rep->vertices(), 1e-7));
+  }
+}
+
 TEST(ActuationPolytopeTest, BadInputNamesTheArgument) {
   const auto backend = MakeBackend("dd");
   const Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
@@ -115,8 +141,9 @@ TEST(ActuationPolytopeTest, BadInputNamesTheArgument) {
     }
     return "";
   };
-  EXPECT_NE(message([&] { (void)ComputeActuationPolytope(J, z, tau, -tau, ActuationMethod::kHRep, *backend); })
-                .find("tau_min[0] = 1 exceeds tau_max[0] = -1"),
+  EXPECT_NE(message([&] {
+              (void)ComputeActuationPolytope(J, z, tau, -tau, ActuationMethod::kHRep, *backend);
+            }).find("tau_min[0] = 1 exceeds tau_max[0] = -1"),
             std::string::npos);
   EXPECT_NE(message([&] {
               (void)ComputeActuationPolytope(J, Eigen::Vector2d(0, 0), -tau, tau, ActuationMethod::kHRep, *backend);
@@ -124,8 +151,9 @@ TEST(ActuationPolytopeTest, BadInputNamesTheArgument) {
             std::string::npos);
   Eigen::Matrix3d bad = J;
   bad(1, 2) = std::nan("");
-  EXPECT_NE(message([&] { (void)ComputeActuationPolytope(bad, z, -tau, tau, ActuationMethod::kHRep, *backend); })
-                .find("J(1, 2)"),
+  EXPECT_NE(message([&] {
+              (void)ComputeActuationPolytope(bad, z, -tau, tau, ActuationMethod::kHRep, *backend);
+            }).find("J(1, 2)"),
             std::string::npos);
   EXPECT_THROW(ParseActuationMethod("lagrange"), std::invalid_argument);
   EXPECT_EQ(ParseActuationMethod("chiacchio"), ActuationMethod::kChiacchio);
