@@ -1,6 +1,7 @@
 #include "actpoly/geometry/internal/validation.h"
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -56,6 +57,19 @@ void CheckTolerance(std::string_view name, double tol) {
   std::ostringstream message;
   message << name << " = " << tol << " must be finite and >= 0";
   throw std::invalid_argument(message.str());
+}
+
+std::string ReadBoundedFile(const std::string& path, std::size_t max_bytes, std::string_view what) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw std::invalid_argument(std::string(what) + " '" + path + "' cannot be read");
+  std::string text(max_bytes + 1, '\0');
+  file.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(file.gcount()));
+  if (text.size() > max_bytes) {
+    throw std::invalid_argument(std::string(what) + " '" + path + "' is larger than " + std::to_string(max_bytes) +
+                                " bytes");
+  }
+  return text;
 }
 
 }  // namespace internal

@@ -51,6 +51,9 @@ class ErrorCollector final : public console_bridge::OutputHandler {
 };
 
 UrdfDescription::Model Parse(const std::string& xml, const std::string& source) {
+  if (const std::size_t nul = xml.find('\0'); nul != std::string::npos) {
+    throw std::invalid_argument("urdf '" + source + "' is not XML text: a NUL byte at offset " + std::to_string(nul));
+  }
   static std::mutex parse_mutex;
   ErrorCollector collector;
   urdf::ModelInterfaceSharedPtr urdf;
@@ -260,20 +263,8 @@ std::string NloptStatus(nlopt_result status) {
 }  // namespace
 
 UrdfDescription UrdfDescription::FromFile(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw std::invalid_argument("urdf file '" + path + "' cannot be read");
-  // At most one byte more than the limit is read: /dev/zero ends here too.
-  std::string text(kMaxUrdfBytes + 1, '\0');
-  file.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(file.gcount()));
-  if (text.size() > kMaxUrdfBytes) {
-    throw std::invalid_argument("urdf file '" + path + "' is larger than " + std::to_string(kMaxUrdfBytes) + " bytes");
-  }
-  if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
-    throw std::invalid_argument("urdf file '" + path + "' is not XML text: a NUL byte at offset " +
-                                std::to_string(nul));
-  }
-  return UrdfDescription(std::make_shared<const Model>(Parse(text, path)));
+  return UrdfDescription(
+      std::make_shared<const Model>(Parse(internal::ReadBoundedFile(path, kMaxUrdfBytes, "urdf file"), path)));
 }
 
 UrdfDescription UrdfDescription::FromString(const std::string& xml, const std::string& source) {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "actpoly/backends/backend.h"
+#include "actpoly/geometry/internal/validation.h"
 #include "actpoly/legs/hyq.h"
 #include "actpoly/legs/urdf_leg.h"
 #include "actpoly/wrench/actuation_polytope.h"
@@ -427,17 +428,8 @@ void SaveScenario(const std::string& json_text, const std::string& path) {
 }
 
 Scenario LoadScenario(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw std::invalid_argument("scenario file '" + path + "' cannot be read");
-  // At most one byte more than the limit is read: /dev/zero ends here too.
-  std::string text(kMaxScenarioBytes + 1, '\0');
-  file.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(file.gcount()));
-  if (text.size() > kMaxScenarioBytes) {
-    throw std::invalid_argument("scenario file '" + path + "' is larger than " + std::to_string(kMaxScenarioBytes) +
-                                " bytes");
-  }
-  return ParseScenario(text, path, std::filesystem::path(path).parent_path().string());
+  return ParseScenario(internal::ReadBoundedFile(path, kMaxScenarioBytes, "scenario file"), path,
+                       std::filesystem::path(path).parent_path().string());
 }
 
 std::vector<ResolvedContact> ResolveContacts(const Scenario& scenario) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -26,5 +27,11 @@ void CheckOrdered(std::string_view lower_name, const Eigen::Ref<const Eigen::Vec
 
 /** @throws std::invalid_argument unless tol is finite and ≥ 0. */
 void CheckTolerance(std::string_view name, double tol);
+
+/** The bytes of the file at `path`, reading at most max_bytes + 1 of them
+ * (so that /dev/zero ends too).
+ * @throws std::invalid_argument "<what> '<path>' cannot be read" or "… is
+ * larger than <max_bytes> bytes". */
+std::string ReadBoundedFile(const std::string& path, std::size_t max_bytes, std::string_view what);
 
 }  // namespace actpoly::internal
