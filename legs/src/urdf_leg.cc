@@ -8,7 +8,6 @@
 #include <array>
 #include <atomic>
 #include <cmath>
-#include <fstream>
 #include <iterator>
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
