@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cstdarg>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -18,65 +17,10 @@
 #include "actpoly/plot/force_polytope_plot.h"
 #include "actpoly/plot/region_plot.h"
 #include "actpoly/scenario/analysis.h"
+#include "output_files.h"
 
 namespace actpoly::cli {
 namespace {
-
-// The files a command writes, each first to a temporary file in its own
-// folder and renamed over the final path only once every file is complete:
-// a failure (or a signal) midway leaves the old files as they were. The
-// temporaries of an object destroyed before Commit are removed.
-class OutputFiles {
- public:
-  explicit OutputFiles(const std::string& input) : input_(Canonical(input)) {}
-  OutputFiles(const OutputFiles&) = delete;
-  OutputFiles& operator=(const OutputFiles&) = delete;
-  ~OutputFiles() {
-    std::error_code ignored;
-    for (const auto& [temporary, path] : files_) std::filesystem::remove(temporary, ignored);
-  }
-
-  /** Where to write `path` (`what` names it in messages): a temporary beside
-   * it, with its extension.
-   * @throws std::invalid_argument when its folder does not exist or it is
-   * the input. */
-  std::string Add(const std::string& path, const char* what) {
-    const std::filesystem::path target(path);
-    const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
-    if (!std::filesystem::is_directory(folder)) {
-      throw std::invalid_argument(std::string(what) + " '" + path + "': the folder '" + folder.string() +
-                                  "' does not exist");
-    }
-    if (Canonical(path) == input_) {
-      throw std::invalid_argument(std::string(what) + " '" + path + "' is the scenario file itself");
-    }
-    std::string name(1, '.');
-    name.append(target.stem().string()).append(".tmp").append(std::to_string(getpid()));
-    name.append(target.extension().string());
-    const std::filesystem::path temporary = folder / name;
-    files_.emplace_back(temporary.string(), path);
-    return files_.back().first;
-  }
-
-  /** Renames every temporary over its path. */
-  void Commit() {
-    for (const auto& [temporary, path] : files_) {
-      std::error_code error;
-      std::filesystem::rename(temporary, path, error);
-      if (error) throw std::invalid_argument("cannot write '" + path + "': " + error.message());
-    }
-    files_.clear();
-  }
-
- private:
-  static std::filesystem::path Canonical(const std::string& path) {
-    std::error_code ignored;
-    return std::filesystem::weakly_canonical(path, ignored);
-  }
-
-  std::filesystem::path input_;
-  std::vector<std::pair<std::string, std::string>> files_;  // (temporary, final path)
-};
 
 Scenario Load(const AnalyzeRequest& request) {
   Scenario scenario = LoadScenario(request.scenario);
@@ -113,7 +57,8 @@ std::string Row(const char* format, ...) {
   return line;
 }
 
-// "?" where the FWP could not be computed.
+// "?" where the H-rep does not answer (the FWP failed, or the wrench is
+// within its accuracy of the boundary).
 const char* YesNo(const std::optional<bool>& answer) { return !answer ? "?" : *answer ? "yes" : "no"; }
 
 void PrintQueries(const Analysis& analysis, std::ostream& out) {
