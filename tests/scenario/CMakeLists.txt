@@ -2,6 +2,11 @@ find_package(nlohmann_json 3 REQUIRED)
 actpoly_add_test(scenario_test
   SOURCES scenario_test.cc
   LIBS actpoly::scenario actpoly::backends actpoly_wrench_cases nlohmann_json::nlohmann_json)
+find_package(rapidcheck REQUIRED)
+actpoly_add_test(scenario_property_test
+  SOURCES scenario_property_test.cc
+  LIBS actpoly::scenario rapidcheck rapidcheck_gtest)
+target_compile_definitions(scenario_property_test PRIVATE ACTPOLY_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/examples/scenarios")
 target_compile_definitions(scenario_test PRIVATE
   ACTPOLY_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/examples/scenarios"
   ACTPOLY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots"
