@@ -1,5 +1,6 @@
 #include "actpoly/scenario/scenario.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -308,6 +309,13 @@ Scenario ParseScenario(const std::string& json_text, const std::string& source, 
         if (contact.leg != leg) continue;
         contact.torque_min = entry["min"].Vector();
         contact.torque_max = entry["max"].Vector();
+        if (contact.torque_min->size() != contact.torque_max->size()) entry.Fail("min and max differ in length");
+        for (Eigen::Index j = 0; j < contact.torque_min->size(); ++j) {
+          if ((*contact.torque_min)[j] > (*contact.torque_max)[j]) {
+            entry.Fail("min[" + std::to_string(j) + "] = " + Json((*contact.torque_min)[j]).dump() + " exceeds max[" +
+                       std::to_string(j) + "] = " + Json((*contact.torque_max)[j]).dump());
+          }
+        }
         used = true;
       }
       if (!used) entry.Fail("no contact uses leg '" + leg + "'");
@@ -326,7 +334,18 @@ Scenario ParseScenario(const std::string& json_text, const std::string& source, 
       for (const Node& w : wrenches->Items()) scenario.queries.wrenches.push_back(w.Vector(6));
     }
     if (auto coms = queries->Find("com_positions")) {
-      for (const Node& c : coms->Items()) scenario.queries.com_positions.push_back(c.Vector(3));
+      for (const Node& c : coms->Items()) {
+        scenario.queries.com_positions.push_back(c.Vector(3));
+        // The required wrench m(a − g⃗) and its moment must be numbers.
+        if (scenario.mass) {
+          const Eigen::Vector3d force = -*scenario.mass * scenario.gravity;
+          const Eigen::Vector3d moment =
+              (scenario.queries.com_positions.back() - scenario.reference_point).cross(force);
+          if (!force.allFinite() || !moment.allFinite()) {
+            c.Fail("the required wrench of mass " + Json(*scenario.mass).dump() + " kg here overflows");
+          }
+        }
+      }
       if (!scenario.queries.com_positions.empty()) root.Require("mass", "required by queries.com_positions");
     }
     if (auto region = queries->Find("feasible_region")) {

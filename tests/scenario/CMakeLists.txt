@@ -39,7 +39,9 @@ set(bad_scenarios
   "nested_com_query.json|queries.com_positions\\[0\\]: must have 3 entries"
   "number_overflow.json|not valid JSON: .*number overflow parsing '1e400'"
   "nul_after_json.json|not a JSON text: a NUL byte at offset"
-  "deep_nesting.json|not a scenario: nested deeper than 32 levels")
+  "deep_nesting.json|not a scenario: nested deeper than 32 levels"
+  "mass_overflowing.json|queries.com_positions\\[0\\]: the required wrench of mass 1e\\+308 kg here overflows"
+  "torque_min_above_max.json|torque_limits.LF: min\\[0\\] = 10.0 exceeds max\\[0\\] = -10.0")
 foreach(entry IN LISTS bad_scenarios)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 file)
