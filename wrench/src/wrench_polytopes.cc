@@ -29,9 +29,12 @@ std::optional<Conversion> CheckSummands(const Stance& stance, ContactSet set, Su
   std::string empty, failed, unbounded;
   for (const ContactSets& c : stance.contacts()) {
     const Conversion& s = c.*set;
-    if (s.status == ConversionStatus::kEmpty) empty += (empty.empty() ? "" : ", ") + c.name;
-    else if (!s.succeeded()) failed += (failed.empty() ? "" : ", ") + c.name + " (" + s.diagnostics.message + ")";
-    else if (s.status == ConversionStatus::kUnbounded) unbounded += (unbounded.empty() ? "" : ", ") + c.name;
+    if (s.status == ConversionStatus::kEmpty)
+      empty += (empty.empty() ? "" : ", ") + c.name;
+    else if (!s.succeeded())
+      failed += (failed.empty() ? "" : ", ") + c.name + " (" + s.diagnostics.message + ")";
+    else if (s.status == ConversionStatus::kUnbounded)
+      unbounded += (unbounded.empty() ? "" : ", ") + c.name;
   }
   const std::string name(ToString(method));
   if (!failed.empty()) {
@@ -64,8 +67,17 @@ Conversion Sum(const Stance& stance, ContactSet set, SumMethod method, const Con
   Conversion result = internal::StructuredMinkowskiSum(internal::StanceSummands(stance, set), with_vertices);
   if (result.status != ConversionStatus::kNumericalFailure || method == SumMethod::kStructuredStrict) return result;
   // A near-degenerate tie the walk's tolerances cannot settle: the generic
-  // hull (verified, exact fallback when needed) still gives the right set.
+  // hull (verified, exact fallback when needed) still gives the right set,
+  // when it is small enough to take no more than a second or so.
   const std::string why = result.diagnostics.message;
+  double sums = 1.0;
+  for (const ContactSets& c : stance.contacts()) sums *= static_cast<double>((c.*set).v_rep->num_vertices());
+  if (sums > kMaxFallbackVertexSums) {
+    result.diagnostics.message = "structured walk failed (" + why + "); the generic hull of " +
+                                 std::to_string(static_cast<long long>(sums)) + " vertex sums is over the fallback's " +
+                                 std::to_string(kMaxFallbackVertexSums) + " (SumMethod::kGeneric runs it)";
+    return result;
+  }
   result = GenericSum(stance, set, backend);
   result.diagnostics.message = "structured walk failed (" + why + "); generic hull by " + backend.name() +
                                (result.diagnostics.message.empty() ? "" : ": " + result.diagnostics.message);
@@ -95,8 +107,7 @@ bool AddParallelepiped(const Conversion& P, const Eigen::Matrix<double, 6, 3>& G
   const double tol = 1e-9 * V.cwiseAbs().maxCoeff();
   for (int v = 0; v < 8; ++v) {
     const Eigen::Vector3d s = g.colPivHouseholderQr().solve(V.col(v) - c);
-    if ((s.cwiseAbs() - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff() > 1e-9 ||
-        (g * s + c - V.col(v)).norm() > tol) {
+    if ((s.cwiseAbs() - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff() > 1e-9 || (g * s + c - V.col(v)).norm() > tol) {
       return false;
     }
   }
@@ -123,10 +134,14 @@ std::vector<Summand> StanceSummands(const Stance& stance, Conversion ContactSets
 
 std::string_view ToString(SumMethod method) {
   switch (method) {
-    case SumMethod::kStructured: return "structured";
-    case SumMethod::kStructuredStrict: return "structured_strict";
-    case SumMethod::kZonotope: return "zonotope";
-    case SumMethod::kGeneric: return "generic";
+    case SumMethod::kStructured:
+      return "structured";
+    case SumMethod::kStructuredStrict:
+      return "structured_strict";
+    case SumMethod::kZonotope:
+      return "zonotope";
+    case SumMethod::kGeneric:
+      return "generic";
   }
   return "?";
 }

@@ -24,6 +24,11 @@ enum class SumMethod {
   kGeneric,
 };
 
+/** The most vertex sums (the product of the contacts' vertex counts) for
+ * which kStructured falls back to the generic hull: three legs of 16
+ * vertices. */
+inline constexpr int kMaxFallbackVertexSums = 4096;
+
 /** "structured", "structured_strict", "zonotope", "generic". */
 std::string_view ToString(SumMethod method);
 
@@ -38,8 +43,11 @@ std::string_view ToString(SumMethod method);
  * method ("structured", "zonotope", "generic_qhull", …).
  *
  * `backend` forms the hull for kGeneric, and for kStructured when the walk
- * meets a near-degenerate tie its tolerances cannot settle (rare; the
- * diagnostics then say "structured walk failed" and name the backend). Status kEmpty when some F_i is
+ * meets a near-degenerate tie its tolerances cannot settle (the diagnostics
+ * then say "structured walk failed" and name the backend) and there are at
+ * most kMaxFallbackVertexSums vertex sums: beyond that the generic hull
+ * takes seconds to minutes, and kStructured returns the walk's
+ * kNumericalFailure saying so (kGeneric still runs it). Status kEmpty when some F_i is
  * empty (the message names the contacts); kUnsupported when the method does
  * not apply (the message says why: a non-parallelepiped P_i for kZonotope, an
  * unbounded set for kStructured).
