@@ -35,12 +35,9 @@ double MeanMicroseconds(Call&& call) {
 
 std::string Time(double us) {
   char text[32];
-  if (us < 1e3)
-    std::snprintf(text, sizeof text, "%.2f us", us);
-  else if (us < 1e6)
-    std::snprintf(text, sizeof text, "%.2f ms", us / 1e3);
-  else
-    std::snprintf(text, sizeof text, "%.2f s", us / 1e6);
+  if (us < 1e3) std::snprintf(text, sizeof text, "%.2f us", us);
+  else if (us < 1e6) std::snprintf(text, sizeof text, "%.2f ms", us / 1e3);
+  else std::snprintf(text, sizeof text, "%.2f s", us / 1e6);
   return text;
 }
 
@@ -58,8 +55,7 @@ double Deviation(const Region& a, const Region& b) {
   double worst = 0.0;
   for (Eigen::Index i = 0; i < a.vertices.cols(); ++i) {
     double best = INFINITY;
-    for (Eigen::Index j = 0; j < b.vertices.cols(); ++j)
-      best = std::min(best, (a.vertices.col(i) - b.vertices.col(j)).norm());
+    for (Eigen::Index j = 0; j < b.vertices.cols(); ++j) best = std::min(best, (a.vertices.col(i) - b.vertices.col(j)).norm());
     worst = std::max(worst, best);
   }
   return worst;
@@ -114,8 +110,7 @@ int RunDemo(const std::string& figure_path, const std::string& backend_name, std
     for (int i = 0; i < P.num_inequalities(); ++i) {
       bool found = false;
       for (int j = 0; j < Q.num_inequalities() && !found; ++j) {
-        found = (P.A().row(i) - Q.A().row(j)).norm() < 1e-6 &&
-                std::abs(P.b()[i] - Q.b()[j]) < 1e-6 * (1 + std::abs(P.b()[i]));
+        found = (P.A().row(i) - Q.A().row(j)).norm() < 1e-6 && std::abs(P.b()[i] - Q.b()[j]) < 1e-6 * (1 + std::abs(P.b()[i]));
       }
       if (!found) return false;
     }
@@ -131,21 +126,20 @@ int RunDemo(const std::string& figure_path, const std::string& backend_name, std
   }
   out << "set  method      facets  time        independent check\n";
   char line[256];
-  std::snprintf(line, sizeof line,
-                "AWP  zonotope    %6d  %-10s  %s: the structured Minkowski sum gives the same %d facets\n",
+  std::snprintf(line, sizeof line, "AWP  zonotope    %6d  %-10s  %s: the structured Minkowski sum gives the same %d facets\n",
                 awp.h_rep->num_inequalities(), Time(awp_us).c_str(), awp_ok ? "ok" : "MISMATCH",
                 awp_check.h_rep->num_inequalities());
   out << line;
-  std::snprintf(
-      line, sizeof line,
-      "FWP  structured  %6d  %-10s  %s: qhull on all %d vertex sums gives the same %d facets (%s, %.0fx slower)\n",
-      fwp.h_rep->num_inequalities(), Time(fwp_us).c_str(), fwp_ok ? "ok" : "MISMATCH",
-      [&] {
-        int n = 1;
-        for (const ContactSets& c : stance.contacts()) n *= c.feasible.v_rep->num_vertices();
-        return n;
-      }(),
-      fwp_check.succeeded() ? fwp_check.h_rep->num_inequalities() : -1, Time(generic_us).c_str(), generic_us / fwp_us);
+  std::snprintf(line, sizeof line,
+                "FWP  structured  %6d  %-10s  %s: qhull on all %d vertex sums gives the same %d facets (%s, %.0fx slower)\n",
+                fwp.h_rep->num_inequalities(), Time(fwp_us).c_str(), fwp_ok ? "ok" : "MISMATCH",
+                [&] {
+                  int n = 1;
+                  for (const ContactSets& c : stance.contacts()) n *= c.feasible.v_rep->num_vertices();
+                  return n;
+                }(),
+                fwp_check.succeeded() ? fwp_check.h_rep->num_inequalities() : -1, Time(generic_us).c_str(),
+                generic_us / fwp_us);
   out << line;
   std::snprintf(line, sizeof line, "CWC  %-10s  %6d  %-10s  %s: every mapped friction edge satisfies it\n\n",
                 backend_name.c_str(), cwc.h_rep->num_inequalities(), Time(cwc_us).c_str(), cwc_ok ? "ok" : "MISMATCH");
@@ -170,8 +164,7 @@ int RunDemo(const std::string& figure_path, const std::string& backend_name, std
          "projection: vertices, max deviation, time\n";
   for (const Kind& kind : kinds) {
     Region preimage, section, projection;
-    const double pre_us =
-        MeanMicroseconds([&] { preimage = RegionByPreimage(*kind.set->h_rep, p_WO, query, *backend); });
+    const double pre_us = MeanMicroseconds([&] { preimage = RegionByPreimage(*kind.set->h_rep, p_WO, query, *backend); });
     const double section_us =
         MeanMicroseconds([&] { section = RegionByPreimage(stance, kind.limits, query, *backend); });
     const double proj_us = MeanMicroseconds([&] { projection = RegionByProjection(stance, kind.limits, query); });
@@ -181,8 +174,8 @@ int RunDemo(const std::string& figure_path, const std::string& backend_name, std
                        preimage.vertices.cols() == section.vertices.cols() && Deviation(preimage, projection) < 1e-6 &&
                        Deviation(preimage, section) < 1e-6;
     regions_ok = regions_ok && agree;
-    std::snprintf(line, sizeof line, "%-10s %8d  %10.4f  %-13s  %-10s %.1e m          %d, %.1e m, %s  %s\n", kind.name,
-                  static_cast<int>(preimage.vertices.cols()), preimage.area, Time(pre_us).c_str(),
+    std::snprintf(line, sizeof line, "%-10s %8d  %10.4f  %-13s  %-10s %.1e m          %d, %.1e m, %s  %s\n",
+                  kind.name, static_cast<int>(preimage.vertices.cols()), preimage.area, Time(pre_us).c_str(),
                   Time(section_us).c_str(), Deviation(preimage, section), static_cast<int>(projection.vertices.cols()),
                   Deviation(preimage, projection), Time(proj_us).c_str(), agree ? "ok" : "MISMATCH");
     out << line;

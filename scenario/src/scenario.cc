@@ -147,8 +147,9 @@ class Node {
 FrictionCone ReadFriction(const Node& node, FrictionCone cone) {
   if (auto mu = node.Find("mu")) {
     cone.mu = mu->Positive();
-    if (cone.mu > FrictionCone::kMaxMu)
+    if (cone.mu > FrictionCone::kMaxMu) {
       mu->Fail("must be ≤ " + Json(FrictionCone::kMaxMu).dump() + ", got " + mu->json().dump());
+    }
   }
   if (auto edges = node.Find("cone_edges")) cone.edges = edges->Integer(3, FrictionCone::kMaxEdges);
   if (auto approximation = node.Find("approximation")) {
@@ -288,8 +289,9 @@ Scenario ParseScenario(const std::string& json_text, const std::string& source, 
       for (const auto& [name, v] :
            {std::pair{"torque_min", contact.torque_min}, std::pair{"torque_max", contact.torque_max},
             std::pair{"gravity_torques", contact.gravity_torques}}) {
-        if (v && v->size() != n)
+        if (v && v->size() != n) {
           node[name].Fail("must have " + std::to_string(n) + " entries (the Jacobian's columns)");
+        }
       }
     }
     if (contact.torque_min && contact.torque_max && (contact.torque_min->array() > contact.torque_max->array()).any()) {
@@ -469,9 +471,10 @@ std::vector<ResolvedContact> ResolveContacts(const Scenario& scenario) {
         if (l->name() == c.leg) leg = l.get();
         known += (known.empty() ? "" : ", ") + l->name();
       }
-      if (leg == nullptr)
+      if (leg == nullptr) {
         throw std::invalid_argument(where + "robot '" + scenario.robot->name() + "' has no such leg (legs: " + known +
                                     ")");
+      }
       if (c.joint_positions) {
         if (c.joint_positions->size() != leg->num_joints() || !leg->WithinJointLimits(*c.joint_positions)) {
           std::ostringstream message;

@@ -29,12 +29,13 @@ std::optional<Conversion> CheckSummands(const Stance& stance, ContactSet set, Su
   std::string empty, failed, unbounded;
   for (const ContactSets& c : stance.contacts()) {
     const Conversion& s = c.*set;
-    if (s.status == ConversionStatus::kEmpty)
+    if (s.status == ConversionStatus::kEmpty) {
       empty += (empty.empty() ? "" : ", ") + c.name;
-    else if (!s.succeeded())
+    } else if (!s.succeeded()) {
       failed += (failed.empty() ? "" : ", ") + c.name + " (" + s.diagnostics.message + ")";
-    else if (s.status == ConversionStatus::kUnbounded)
+    } else if (s.status == ConversionStatus::kUnbounded) {
       unbounded += (unbounded.empty() ? "" : ", ") + c.name;
+    }
   }
   const std::string name(ToString(method));
   if (!failed.empty()) {
