@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <fstream>
@@ -76,7 +77,11 @@ void PrintQueries(const Analysis& analysis, std::ostream& out) {
                  q.answer.lp_feasible ? "yes" : "no", q.answer.margin);
     }
   }
-  if (analysis.stance_optimum) {
+  if (analysis.stance_optimum && !std::isfinite(analysis.stance_optimum->margin)) {
+    const StanceOptimum& o = *analysis.stance_optimum;
+    out << Row("infeasible everywhere searched: no CoM within the search box can stand (%d evaluations, %d rejected)\n",
+               o.evaluations, o.rejected);
+  } else if (analysis.stance_optimum) {
     const StanceOptimum& o = *analysis.stance_optimum;
     out << Row("best CoM (%.3f %.3f %.3f) m: margin %.2f N (from %.2f N at the start), %d evaluations, NLopt %s\n",
                o.p_WCoM[0], o.p_WCoM[1], o.p_WCoM[2], o.margin, o.initial_margin, o.evaluations,

@@ -237,7 +237,8 @@ std::string AnalysisJson(const Analysis& analysis) {
                                          {"evaluations", o.evaluations},
                                          {"rejected", o.rejected},
                                          {"nlopt_status", o.nlopt_status},
-                                         {"converged", o.converged}};
+                                         {"converged", o.converged},
+                                         {"feasible_anywhere", std::isfinite(o.margin)}};
   }
   result["timings_us"] = Json(analysis.timings_us);
   return result.dump(2) + "\n";

@@ -25,6 +25,10 @@ add_test(NAME Cli.AnalyzeReadsAUrdfRobot
           -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/solo_result.json" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 add_test(NAME Cli.CheckPrintsTheQueryTable COMMAND actpoly check ${scenarios}/jacobians.json --quiet)
 set_tests_properties(Cli.CheckPrintsTheQueryTable PROPERTIES PASS_REGULAR_EXPRESSION "CoM \\[m\\] +FWP +LP")
+add_test(NAME Cli.OptimiserOnTwoFeetSaysInfeasibleEverywhere
+  COMMAND actpoly check ${CMAKE_CURRENT_SOURCE_DIR}/data/two_feet_optimise.json --quiet)
+set_tests_properties(Cli.OptimiserOnTwoFeetSaysInfeasibleEverywhere PROPERTIES
+  PASS_REGULAR_EXPRESSION "infeasible everywhere searched: no CoM within the search box can stand")
 add_test(NAME Cli.CheckRunsTheStanceOptimiser COMMAND actpoly check ${scenarios}/hyq_optimise.json --quiet)
 set_tests_properties(Cli.CheckRunsTheStanceOptimiser PROPERTIES
   PASS_REGULAR_EXPRESSION "best CoM \\([-0-9. ]+\\) m: margin [-0-9.]+ N \\(from [-0-9.]+ N at the start\\), [0-9]+ evaluations")
