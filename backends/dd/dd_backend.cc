@@ -25,26 +25,23 @@ struct ConeProblem {
   std::function<std::vector<double>()> exact_rows;
 };
 
-// Per-thread scratch: a reused DoubleDescription keeps its buffers, so that
-// steady-state calls do not allocate. Nothing carries over between calls
-// (Run resets it), and threads never share one.
+// The DD with D fixed at compile time where the backends' cones have it (3-D
+// sets homogenised: 4; 6-D: 7); its output, copied out of the run's scratch.
 template <typename T, int kD>
-DoubleDescription<T, kD>& Workspace(DdArithmetic<T> arithmetic) {
-  thread_local DoubleDescription<T, kD> dd;
-  dd.set_arithmetic(arithmetic);
-  return dd;
+DdOutput<T> RunConeIn(const std::vector<T>& M, int m, int D, DdArithmetic<T> arithmetic, std::uint64_t budget) {
+  DoubleDescription<T, kD> dd(arithmetic);
+  return dd.Run(M, m, D, budget);
 }
 
-// The output stays valid until the next RunCone of the same T on this thread.
 template <typename T>
-const DdOutput<T>& RunCone(const std::vector<T>& M, int m, int D, DdArithmetic<T> arithmetic, std::uint64_t budget) {
+DdOutput<T> RunCone(const std::vector<T>& M, int m, int D, DdArithmetic<T> arithmetic, std::uint64_t budget) {
   switch (D) {
     case 4:
-      return Workspace<T, 4>(arithmetic).Run(M, m, D, budget);
+      return RunConeIn<T, 4>(M, m, D, arithmetic, budget);
     case 7:
-      return Workspace<T, 7>(arithmetic).Run(M, m, D, budget);
+      return RunConeIn<T, 7>(M, m, D, arithmetic, budget);
     default:
-      return Workspace<T, 0>(arithmetic).Run(M, m, D, budget);
+      return RunConeIn<T, 0>(M, m, D, arithmetic, budget);
   }
 }
 

@@ -1,4 +1,4 @@
-// Leg kinematics and per-leg actuation polytopes (issue 4 item 7).
+// Leg kinematics and per-leg actuation polytopes.
 //   build/bench/actpoly_bench --benchmark_filter='BM_Leg|BM_Actuation'
 
 #include <benchmark/benchmark.h>

@@ -284,18 +284,28 @@ bool ContainmentIndex::Contains(const Eigen::Ref<const Eigen::VectorXd>& x, doub
   internal::CheckSize("x", x.rows(), x.cols(), ambient_dimension(), 1);
   internal::CheckFinite("x", x);
   internal::CheckTolerance("tol", tol);
-  return ContainsChecked(x, tol);
+  ContainmentWorkspace workspace;
+  return ContainsChecked(x, tol, workspace);
 }
 
-bool ContainmentIndex::ContainsChecked(const Eigen::Ref<const Eigen::VectorXd>& x, double tol) const {
+bool ContainmentIndex::Contains(const Eigen::Ref<const Eigen::VectorXd>& x, double tol,
+                                ContainmentWorkspace& workspace) const {
+  internal::CheckSize("x", x.rows(), x.cols(), ambient_dimension(), 1);
+  internal::CheckFinite("x", x);
+  internal::CheckTolerance("tol", tol);
+  return ContainsChecked(x, tol, workspace);
+}
+
+bool ContainmentIndex::ContainsChecked(const Eigen::Ref<const Eigen::VectorXd>& x, double tol,
+                                       ContainmentWorkspace& workspace) const {
   if (C_.rows() > 0 && (C_ * x - d_).cwiseAbs().maxCoeff() > tol) return false;
   if (num_clusters_ == 0) return true;
-  // Per-thread scratch, grown only: queries allocate nothing once warm. A
-  // level's groups that do not clear go to found (their indices) and bounds
-  // (their values), after those of the level above.
-  thread_local Eigen::VectorXd point, y, slack;
-  thread_local Eigen::VectorXf query, bounds;
-  thread_local std::vector<int> found;
+  // The caller's scratch, grown only. A level's groups that do not clear go
+  // to found (their indices) and bounds (their values), after those of the
+  // level above.
+  Eigen::VectorXd &point = workspace.point, &y = workspace.y, &slack = workspace.slack;
+  Eigen::VectorXf &query = workspace.query, &bounds = workspace.bounds;
+  std::vector<int>& found = workspace.found;
   const int n = ambient_dimension();
   const Eigen::Index clusters = clusters_.bounds.rows(), groups = clusters + subclusters_.bounds.rows();
   if (bounds.size() < groups) bounds.resize(groups);
@@ -350,7 +360,8 @@ std::vector<bool> ContainmentIndex::ContainsBatch(const Eigen::Ref<const Eigen::
   internal::CheckFinite("X", X);
   internal::CheckTolerance("tol", tol);
   std::vector<bool> inside(static_cast<std::size_t>(X.cols()));
-  for (Eigen::Index j = 0; j < X.cols(); ++j) inside[j] = ContainsChecked(X.col(j), tol);
+  ContainmentWorkspace workspace;
+  for (Eigen::Index j = 0; j < X.cols(); ++j) inside[j] = ContainsChecked(X.col(j), tol, workspace);
   return inside;
 }
 

@@ -307,7 +307,10 @@ PYBIND11_MODULE(_actpoly, m) {
   py::class_<ContainmentIndex>(m, "ContainmentIndex",
                                "an H-rep prepared for many membership queries (rows clustered by direction)")
       .def(py::init<const HPolytope&, const Eigen::VectorXd&, int>(), "polytope"_a, "reference"_a, "clusters"_a = 0)
-      .def("contains", &ContainmentIndex::Contains, "x"_a, "tol"_a = 1e-9)
+      .def("contains",
+           py::overload_cast<const Eigen::Ref<const Eigen::VectorXd>&, double>(&ContainmentIndex::Contains,
+                                                                                 py::const_),
+           "x"_a, "tol"_a = 1e-9)
       .def("contains_batch", &ContainmentIndex::ContainsBatch, "X"_a, "tol"_a = 1e-9)
       .def_property_readonly("num_clusters", &ContainmentIndex::num_clusters);
   m.def(

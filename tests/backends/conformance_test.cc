@@ -1,5 +1,5 @@
-// One conformance suite, run by every registered backend on the same cases
-// (issue 2 item 11); the expected counts come from the constructions in
+// One conformance suite, run by every registered backend on the same cases;
+// the expected counts come from the constructions in
 // tests/support/cases.cc, never from a backend.
 
 #include <gtest/gtest.h>

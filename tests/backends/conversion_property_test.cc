@@ -1,4 +1,4 @@
-// Property tests over random inputs (issue 2 item 12): round trips, the
+// Property tests over random inputs: round trips, the
 // three checks of DESIGN.md §5, and exact agreement on integer inputs.
 // Run with a fixed seed in CI: RC_PARAMS="seed=…" (scripts/test sets it);
 // a failure prints the seed and the shrunk case.

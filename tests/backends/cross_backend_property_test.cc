@@ -1,4 +1,4 @@
-// Cross-backend agreement (issue 3 item 5): on random inputs in d = 2…7,
+// Cross-backend agreement: on random inputs in d = 2…7,
 // every backend of the build returns the same set as dd: the same status
 // and dimension, the same vertices (as a set) and the same facets (unit
 // rows as a set), so every pair agrees. Floating cddlib is the exception

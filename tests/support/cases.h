@@ -70,7 +70,7 @@ struct ConformanceCase {
 /** GoogleTest prints a case by its name. */
 void PrintTo(const ConformanceCase& c, std::ostream* os);
 
-/** The cases of the conformance suite (issue 2, item 11). */
+/** The cases of the conformance suite. */
 std::vector<ConformanceCase> ConformanceCases();
 
 }  // namespace actpoly::testing

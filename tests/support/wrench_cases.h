@@ -13,7 +13,7 @@ namespace actpoly::testing {
 
 /** HyQ on its first `legs` feet of LF, RF, LH, RH near (±0.3, ±0.2, −0.5) m,
  * torque limits 50/100/100 N·m, μ = 0.8, k = 4 (inner), moments about the
- * base origin: the fixture of issue 5. */
+ * base origin. */
 Stance HyQStance(int legs, const ConversionBackend& backend, const FrictionCone& friction = FrictionCone{});
 
 /** HyQ on the demo's rectangular stance, feet at (±0.35, ±0.25, −0.55) m

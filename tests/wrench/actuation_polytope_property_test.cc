@@ -1,4 +1,4 @@
-// Property tests for the four actuation-polytope methods (issue 4 item 6):
+// Property tests for the four actuation-polytope methods:
 // random Jacobians and torque limits, n = 2…7.
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Property tests for the wrench polytopes (issue 5 item 8): random stances
+// Property tests for the wrench polytopes: random stances
 // of 1–4 contacts with random feet, normals, μ, k, Jacobians and torque
 // limits. The structured sum must pass the checks of DESIGN.md §5 against
 // the vertex sums, and agree with the generic hull facet for facet.

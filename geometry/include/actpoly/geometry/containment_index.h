@@ -34,6 +34,15 @@ namespace actpoly {
  * of the nominal stance) gives fast ones. Building costs about 20 k-means
  * passes over the rows.
  */
+/** A ContainmentIndex query's scratch: a thread keeps one and passes it to
+ * its queries, which then allocate nothing once it has grown to the index's
+ * size. Never shared between threads at once. */
+struct ContainmentWorkspace {
+  Eigen::VectorXd point, y, slack;
+  Eigen::VectorXf query, bounds;
+  std::vector<int> found;  // groups that do not clear, level by level
+};
+
 class ContainmentIndex {
  public:
   /** @param clusters the number of clusters; 0 chooses about √m.
@@ -45,6 +54,9 @@ class ContainmentIndex {
    * tol, as HPolytope::Contains. @throws std::invalid_argument for a wrong
    * size or a non-finite x. */
   [[nodiscard]] bool Contains(const Eigen::Ref<const Eigen::VectorXd>& x, double tol) const;
+  /** The same in the caller's scratch: a loop of queries pays no allocation. */
+  [[nodiscard]] bool Contains(const Eigen::Ref<const Eigen::VectorXd>& x, double tol,
+                              ContainmentWorkspace& workspace) const;
 
   /** Contains for each column of X (ambient dimension × n). */
   [[nodiscard]] std::vector<bool> ContainsBatch(const Eigen::Ref<const Eigen::MatrixXd>& X, double tol) const;
@@ -59,7 +71,7 @@ class ContainmentIndex {
     Eigen::MatrixXf bounds;
     std::vector<int> first;  // group G's members (sub-clusters or rows) are first[G] … first[G+1] − 1
   };
-  bool ContainsChecked(const Eigen::Ref<const Eigen::VectorXd>& x, double tol) const;
+  bool ContainsChecked(const Eigen::Ref<const Eigen::VectorXd>& x, double tol, ContainmentWorkspace& workspace) const;
 
   Eigen::MatrixXd rows_;  // (A, −b), sub-cluster by sub-cluster, padded: a row's product with (x, 1) is a_jᵀx − b_j
   Groups clusters_, subclusters_;
