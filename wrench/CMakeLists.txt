@@ -5,6 +5,10 @@ actpoly_add_module(actpoly_wrench wrench
   src/feasible_region.cc
   src/friction_cone.cc
   src/minkowski_sum.cc
+  src/minkowski/facet_walk.cc
+  src/minkowski/ridge_enumeration.cc
+  src/minkowski/section_walk.cc
+  src/minkowski/zonotope.cc
   src/robot_stance.cc
   src/stance_optimiser.cc
   src/stance.cc
