@@ -12,6 +12,7 @@ actpoly_add_module(actpoly_wrench wrench
   src/robot_stance.cc
   src/stance_optimiser.cc
   src/stance.cc
+  src/sum_workspace.cc
   src/wrench_polytopes.cc
 )
 target_link_libraries(actpoly_wrench PUBLIC actpoly::backend_interface actpoly::legs PRIVATE NLopt::nlopt)

@@ -47,15 +47,17 @@ void Report(benchmark::State& state, const Conversion& result) {
   state.counters["dimension"] = result.dimension();
 }
 
-using SumFunction = Conversion (*)(const Stance&, SumMethod, const ConversionBackend&, bool);
+using SumFunction = Conversion (*)(const Stance&, SumMethod, const ConversionBackend&, bool, SumWorkspace*);
 
 void BM_Sum(benchmark::State& state, SumFunction sum, SumMethod method, const std::string& backend,
             const std::string& fixture) {
   const Stance& stance = Fixture(fixture);
   const auto b = MakeBackend(backend);
+  // As a controller computing stance after stance: one workspace, reused.
+  SumWorkspace workspace;
   Conversion result;
   for (auto _ : state) {
-    result = sum(stance, method, *b, false);
+    result = sum(stance, method, *b, false, &workspace);
     benchmark::DoNotOptimize(result);
   }
   Report(state, result);

@@ -60,7 +60,7 @@ std::vector<PointSummand> PointSummands(const std::vector<Summand>& summands) {
 
 }  // namespace
 
-Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices) {
+Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices, SumWorkspace* workspace) {
   Conversion out;
   out.diagnostics.backend = "structured";
   out.status = CheckSummands(summands, out.diagnostics.message);
@@ -69,8 +69,8 @@ Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool wit
     out.v_rep = VPolytope::MakeEmpty(6);
   }
   if (out.status != ConversionStatus::kOk) return out;
-  WalkWorkspace workspace;
-  FacetWalk walk(workspace, PointSummands(summands));
+  SumWorkspace own;
+  FacetWalk walk((workspace ? *workspace : own).walk(), PointSummands(summands));
   if (!walk.Walk()) {
     out.status = ConversionStatus::kNumericalFailure;
     out.diagnostics.message = walk.message();

@@ -63,9 +63,9 @@ Conversion GenericSum(const Stance& stance, ContactSet set, const ConversionBack
 }
 
 Conversion Sum(const Stance& stance, ContactSet set, SumMethod method, const ConversionBackend& backend,
-               bool with_vertices) {
+               bool with_vertices, SumWorkspace* workspace) {
   if (method == SumMethod::kGeneric) return GenericSum(stance, set, backend);
-  Conversion result = internal::StructuredMinkowskiSum(internal::StanceSummands(stance, set), with_vertices);
+  Conversion result = internal::StructuredMinkowskiSum(internal::StanceSummands(stance, set), with_vertices, workspace);
   if (result.status != ConversionStatus::kNumericalFailure || method == SumMethod::kStructuredStrict) return result;
   // A near-degenerate tie the walk's tolerances cannot settle: the generic
   // hull (verified, exact fallback when needed) still gives the right set,
@@ -135,19 +135,25 @@ std::vector<Summand> StanceSummands(const Stance& stance, Conversion ContactSets
 
 std::string_view ToString(SumMethod method) {
   switch (method) {
-    case SumMethod::kStructured: return "structured";
-    case SumMethod::kStructuredStrict: return "structured_strict";
-    case SumMethod::kZonotope: return "zonotope";
-    case SumMethod::kGeneric: return "generic";
+    case SumMethod::kStructured:
+      return "structured";
+    case SumMethod::kStructuredStrict:
+      return "structured_strict";
+    case SumMethod::kZonotope:
+      return "zonotope";
+    case SumMethod::kGeneric:
+      return "generic";
   }
   return "?";
 }
 
-Conversion ComputeAWP(const Stance& stance, SumMethod method, const ConversionBackend& backend, bool with_vertices) {
+Conversion ComputeAWP(const Stance& stance, SumMethod method, const ConversionBackend& backend, bool with_vertices,
+                      SumWorkspace* workspace) {
   if (auto refused = CheckSummands(stance, &ContactSets::actuation, method, "the actuation polytope")) {
     return *refused;
   }
-  if (method != SumMethod::kZonotope) return Sum(stance, &ContactSets::actuation, method, backend, with_vertices);
+  if (method != SumMethod::kZonotope)
+    return Sum(stance, &ContactSets::actuation, method, backend, with_vertices, workspace);
   Eigen::MatrixXd generators(6, 0);
   Eigen::VectorXd center = Eigen::VectorXd::Zero(6);
   for (int i = 0; i < stance.num_contacts(); ++i) {
@@ -160,14 +166,15 @@ Conversion ComputeAWP(const Stance& stance, SumMethod method, const ConversionBa
   return internal::ZonotopeHRepresentation(generators, center);
 }
 
-Conversion ComputeFWP(const Stance& stance, SumMethod method, const ConversionBackend& backend, bool with_vertices) {
+Conversion ComputeFWP(const Stance& stance, SumMethod method, const ConversionBackend& backend, bool with_vertices,
+                      SumWorkspace* workspace) {
   if (method == SumMethod::kZonotope) {
     return Refusal(ConversionStatus::kUnsupported, "zonotope", "the FWP is not a zonotope: use the structured sum");
   }
   if (auto refused = CheckSummands(stance, &ContactSets::feasible, method, "the feasible force set")) {
     return *refused;
   }
-  return Sum(stance, &ContactSets::feasible, method, backend, with_vertices);
+  return Sum(stance, &ContactSets::feasible, method, backend, with_vertices, workspace);
 }
 
 Conversion ComputeCWC(const Stance& stance, const ConversionBackend& backend) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "actpoly/backends/backend.h"
+#include "actpoly/wrench/sum_workspace.h"
 
 namespace actpoly::internal {
 
@@ -39,9 +40,11 @@ inline constexpr int kMaxSummandVertices = 64;
  * one vertex per summand) with the facet incidence. Status kUnsupported when
  * there are more than kMaxSummands summands or a summand has more than
  * kMaxSummandVertices vertices; kNumericalFailure (with the step in the
- * message) when a near-degenerate tie leaves a rotation off a facet.
+ * message) when a near-degenerate tie leaves a rotation off a facet. The
+ * walk's tables are `workspace`'s, or the call's own when it is null.
  */
-Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices);
+Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices,
+                                  SumWorkspace* workspace = nullptr);
 
 /** The polygon in which a plane cuts a sum: the facets it crosses, in
  * counter-clockwise order (rows A x ≤ b), and the corners, in the plane's

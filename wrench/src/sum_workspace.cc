@@ -1,0 +1,12 @@
+#include "actpoly/wrench/sum_workspace.h"
+
+#include "minkowski/walk_tables.h"
+
+namespace actpoly {
+
+SumWorkspace::SumWorkspace() : walk_(std::make_unique<internal::minkowski::WalkWorkspace>()) {}
+SumWorkspace::~SumWorkspace() = default;
+SumWorkspace::SumWorkspace(SumWorkspace&&) noexcept = default;
+SumWorkspace& SumWorkspace::operator=(SumWorkspace&&) noexcept = default;
+
+}  // namespace actpoly
