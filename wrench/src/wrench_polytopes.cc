@@ -135,14 +135,10 @@ std::vector<Summand> StanceSummands(const Stance& stance, Conversion ContactSets
 
 std::string_view ToString(SumMethod method) {
   switch (method) {
-    case SumMethod::kStructured:
-      return "structured";
-    case SumMethod::kStructuredStrict:
-      return "structured_strict";
-    case SumMethod::kZonotope:
-      return "zonotope";
-    case SumMethod::kGeneric:
-      return "generic";
+    case SumMethod::kStructured: return "structured";
+    case SumMethod::kStructuredStrict: return "structured_strict";
+    case SumMethod::kZonotope: return "zonotope";
+    case SumMethod::kGeneric: return "generic";
   }
   return "?";
 }
