@@ -3,6 +3,10 @@
 actpoly_add_module(actpoly_backend_interface backend_interface
   src/backend.cc
   src/canonical_form.cc
+  src/conversion_steps.cc
+  src/generator_form.cc
+  src/pointed_reduction.cc
+  src/polarity.cc
   src/rational.cc
 )
 target_link_libraries(actpoly_backend_interface PUBLIC actpoly::geometry PkgConfig::GMPXX)

@@ -8,6 +8,7 @@ actpoly_add_module(actpoly_geometry geometry
   src/interior.cc
   src/linear_program.cc
   src/operations.cc
+  src/span_counter.cc
   src/v_polytope.cc
   src/validation.cc
 )

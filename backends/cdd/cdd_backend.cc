@@ -121,28 +121,28 @@ class CddBackend final : public ConversionBackend {
       : ConversionBackend(exact ? "cdd_exact" : "cdd", {.unbounded = true, .exact = exact}), exact_(exact) {}
 
  protected:
-  CoreResult DoFacets(const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays) const final {
+  CoreFacets DoFacets(const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays) const final {
     const Eigen::Index k = points.rows();
     Eigen::MatrixXd input(points.cols() + rays.cols(), k + 1);
     input.topRows(points.cols()) << Eigen::VectorXd::Ones(points.cols()), points.transpose();
     input.bottomRows(rays.cols()) << Eigen::VectorXd::Zero(rays.cols()), rays.transpose();
-    CoreResult result;
+    CoreFacets result;
     Eigen::MatrixXd out;
     if (!Run(input, true, out, result.message)) {
       result.status = ConversionStatus::kNumericalFailure;
       return result;
     }
     // Rows (β, −a): aᵀx ≤ β.
-    result.first = -out.rightCols(k);
-    result.second = out.col(0);
+    result.A = -out.rightCols(k);
+    result.b = out.col(0);
     return result;
   }
 
-  CoreResult DoGenerators(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const final {
+  CoreGenerators DoGenerators(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const final {
     const Eigen::Index k = A.cols();
     Eigen::MatrixXd input(A.rows(), k + 1);
     input << b, -A;
-    CoreResult result;
+    CoreGenerators result;
     Eigen::MatrixXd out;
     if (!Run(input, false, out, result.message)) {
       result.status = ConversionStatus::kNumericalFailure;
@@ -158,10 +158,10 @@ class CddBackend final : public ConversionBackend {
       result.status = ConversionStatus::kEmpty;
       return result;
     }
-    result.first = out(points, Eigen::seqN(1, k)).transpose();
-    for (Eigen::Index j = 0; j < result.first.cols(); ++j) result.first.col(j) /= out(points[j], 0);
+    result.points = out(points, Eigen::seqN(1, k)).transpose();
+    for (Eigen::Index j = 0; j < result.points.cols(); ++j) result.points.col(j) /= out(points[j], 0);
     // For a cone (b = 0) cdd lists the rays only; its apex is the origin.
-    if (points.empty()) result.first = Eigen::MatrixXd::Zero(k, 1);
+    if (points.empty()) result.points = Eigen::MatrixXd::Zero(k, 1);
     result.rays = out(rays, Eigen::seqN(1, k)).transpose();
     return result;
   }

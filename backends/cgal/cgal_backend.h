@@ -40,16 +40,16 @@ class CgalBackend final : public ConversionBackend {
       : ConversionBackend(std::move(name), {.unbounded = false, .exact = exact, .needs_interior_point = true}) {}
 
  protected:
-  CoreResult DoFacets(const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays) const final {
-    CoreResult result;
+  CoreFacets DoFacets(const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays) const final {
+    CoreFacets result;
     if (rays.cols() > 0) {
       result.status = ConversionStatus::kUnsupported;
       result.message = name() + " does not take rays";
       return result;
     }
     if (points.rows() == 1) {  // a segment's facets are its ends
-      result.first = Eigen::Vector2d(1.0, -1.0);
-      result.second = Eigen::Vector2d(points.maxCoeff(), -points.minCoeff());
+      result.A = Eigen::Vector2d(1.0, -1.0);
+      result.b = Eigen::Vector2d(points.maxCoeff(), -points.minCoeff());
       return result;
     }
     const std::vector<std::vector<Eigen::Index>> simplices =
@@ -77,18 +77,18 @@ class CgalBackend final : public ConversionBackend {
       if (((points.transpose() * plane.head(k)).array() - plane(k)).maxCoeff() > tol) continue;
       planes.push_back(std::move(plane));
     }
-    result.first.resize(static_cast<Eigen::Index>(planes.size()), k);
-    result.second.resize(static_cast<Eigen::Index>(planes.size()));
+    result.A.resize(static_cast<Eigen::Index>(planes.size()), k);
+    result.b.resize(static_cast<Eigen::Index>(planes.size()));
     for (std::size_t f = 0; f < planes.size(); ++f) {
-      result.first.row(static_cast<Eigen::Index>(f)) = planes[f].head(k).transpose();
-      result.second(static_cast<Eigen::Index>(f)) = planes[f](k);
+      result.A.row(static_cast<Eigen::Index>(f)) = planes[f].head(k).transpose();
+      result.b(static_cast<Eigen::Index>(f)) = planes[f](k);
     }
     return result;
   }
 
-  CoreResult DoGenerators(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const final {
+  CoreGenerators DoGenerators(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const final {
     if (A.cols() != 3) return GeneratorsByPolarity(A, b);
-    CoreResult result;
+    CoreGenerators result;
     const InscribedBall ball = LargestInscribedBall(HPolytope(A, b));
     if (ball.status != LpStatus::kOptimal || !(ball.radius > 0.0)) {
       // The base class has moved implicit equalities out and found the set
@@ -114,13 +114,13 @@ class CgalBackend final : public ConversionBackend {
       for (const Eigen::Vector3d& y : vertices) seen = seen || (x - y).norm() <= tol;
       if (!seen) vertices.push_back(x);
     }
-    result.first.resize(3, static_cast<Eigen::Index>(vertices.size()));
-    for (std::size_t j = 0; j < vertices.size(); ++j) result.first.col(static_cast<Eigen::Index>(j)) = vertices[j];
+    result.points.resize(3, static_cast<Eigen::Index>(vertices.size()));
+    for (std::size_t j = 0; j < vertices.size(); ++j) result.points.col(static_cast<Eigen::Index>(j)) = vertices[j];
     result.rays.resize(3, 0);
     // Every vertex found satisfies the rows (the base class checks that); a
     // vertex dropped (the inexact kernel's constructions round) shows as a
     // facet of their hull that does not support the set.
-    if (const std::string missing = MissingVertices(A, b, result.first, tol); !missing.empty()) {
+    if (const std::string missing = MissingVertices(A, b, result.points, tol); !missing.empty()) {
       result.status = ConversionStatus::kVerificationFailed;
       result.message = "CGAL's halfspace intersection " + missing;
     }
@@ -176,7 +176,7 @@ class CgalBackend final : public ConversionBackend {
 
   // The hull's (k − 1)-simplices in Rᵏ from the dD triangulation, by input
   // column; kNumericalFailure if the triangulation is not k-dimensional.
-  static std::vector<std::vector<Eigen::Index>> HullSimplices(const Eigen::MatrixXd& points, CoreResult& result) {
+  static std::vector<std::vector<Eigen::Index>> HullSimplices(const Eigen::MatrixXd& points, CoreOutcome& result) {
     struct Column {
       Eigen::Index index = -1;  // the input column of a triangulation vertex
     };

@@ -194,7 +194,7 @@ class DdBackend final : public ConversionBackend {
         options_(options) {}
 
  protected:
-  CoreResult DoFacets(const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays) const final {
+  CoreFacets DoFacets(const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays) const final {
     // The facets of conv(P) + cone(R) are the extreme rays y = (β, −a) of
     // { y : (1, p)ᵀy ≥ 0 ∀p, (0, r)ᵀy ≥ 0 ∀r }, i.e. β − aᵀp ≥ 0, −aᵀr ≥ 0.
     // The floating run centres and scales the points to O(1).
@@ -208,7 +208,7 @@ class DdBackend final : public ConversionBackend {
     cone.exact_rows = [&points, &rays] {
       return HomogenisedGenerators(points, rays, Eigen::VectorXd::Zero(points.rows()), 1.0, false);
     };
-    CoreResult result;
+    CoreFacets result;
     Eigen::MatrixXd Y;
     RowSets sets;
     const bool exact = Solve(cone, Y, sets, result);
@@ -218,9 +218,9 @@ class DdBackend final : public ConversionBackend {
     for (Eigen::Index r = 0; r < Y.cols(); ++r) {
       if (Y.col(r).tail(k).norm() > kRelativeRankTolerance * Y.col(r).cwiseAbs().maxCoeff()) kept.push_back(r);
     }
-    result.first = -Y(Eigen::seqN(1, k), kept).transpose();
-    result.second = Y(0, kept).transpose();
-    if (!exact) result.second = spread * result.second + result.first * centre;
+    result.A = -Y(Eigen::seqN(1, k), kept).transpose();
+    result.b = Y(0, kept).transpose();
+    if (!exact) result.b = spread * result.b + result.A * centre;
     // Extreme generators and incidence from the zero sets. A line direction
     // (±r both given) is on every cone ray and would dominate every point:
     // then the set is not pointed, and the base class canonicalises by rank.
@@ -249,11 +249,11 @@ class DdBackend final : public ConversionBackend {
         }
       }
     }
-    result.form = std::move(form);
+    result.form = std::make_unique<internal::CanonicalForm>(std::move(form));
     return result;
   }
 
-  CoreResult DoGenerators(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const final {
+  CoreGenerators DoGenerators(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const final {
     // The generators of { A z ≤ b } are the extreme rays y = (t, z) of
     // { y : t ≥ 0, b t − A z ≥ 0 }: points z/t where t > 0, rays where t = 0.
     // The floating run scales b to O(1).
@@ -264,7 +264,7 @@ class DdBackend final : public ConversionBackend {
     const double scale = DataScale(b);
     cone.rows = HomogenisedInequalities(A, b, scale, true);
     cone.exact_rows = [&A, &b] { return HomogenisedInequalities(A, b, 1.0, false); };
-    CoreResult result;
+    CoreGenerators result;
     Eigen::MatrixXd Y;
     RowSets sets;
     const bool exact = Solve(cone, Y, sets, result);
@@ -279,9 +279,9 @@ class DdBackend final : public ConversionBackend {
       result.status = ConversionStatus::kEmpty;
       return result;
     }
-    result.first.resize(k, static_cast<Eigen::Index>(points.size()));
+    result.points.resize(k, static_cast<Eigen::Index>(points.size()));
     for (std::size_t j = 0; j < points.size(); ++j) {
-      result.first.col(j) = Y.col(points[j]).tail(k) / Y(0, points[j]) * (exact ? 1.0 : scale);
+      result.points.col(j) = Y.col(points[j]).tail(k) / Y(0, points[j]) * (exact ? 1.0 : scale);
     }
     result.rays = Y(Eigen::seqN(1, k), rays);
     // Facets (never the row t ≥ 0, which is compared but not output) and
@@ -313,14 +313,14 @@ class DdBackend final : public ConversionBackend {
         if (sets.Has(row, static_cast<int>(r))) on_rays.push_back(generator_index[r]);
       }
     }
-    result.form = std::move(form);
+    result.form = std::make_unique<internal::CanonicalForm>(std::move(form));
     return result;
   }
 
  private:
   // Runs the DD (floating, verified, with the exact fallback) and returns the
   // extreme rays as columns of Y; true when they came from the exact run.
-  bool Solve(const ConeProblem& cone, Eigen::MatrixXd& Y, RowSets& sets, CoreResult& result) const {
+  bool Solve(const ConeProblem& cone, Eigen::MatrixXd& Y, RowSets& sets, CoreOutcome& result) const {
     if (!options_.exact_only) {
       const DdOutput<double>& out = RunCone<double>(
           cone.rows, cone.m, cone.D, DdArithmetic<double>{.zero_tol = options_.zero_tolerance}, options_.work_budget);

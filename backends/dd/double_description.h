@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "actpoly/geometry/tolerances.h"
+
 /** @file
  * The double-description method (Motzkin; Fukuda & Prodon 1996) for the
  * extreme rays of a pointed polyhedral cone { y ∈ R^D : M y ≥ 0 }, templated
@@ -33,7 +35,7 @@ template <>
 struct DdArithmetic<double> {
   /** |v| ≤ zero_tol counts as 0; rows are unit-normalised and rays
    * max-normalised, so values are O(1) and an absolute tolerance is relative. */
-  double zero_tol = 1e-9;
+  double zero_tol = kRelativeIncidenceTolerance;
 
   int Sign(double v) const { return v > zero_tol ? 1 : (v < -zero_tol ? -1 : 0); }
 

@@ -16,25 +16,25 @@ class QhullBackend final : public ConversionBackend {
   QhullBackend() : ConversionBackend("qhull", {.unbounded = false, .exact = false, .needs_interior_point = true}) {}
 
  protected:
-  CoreResult DoFacets(const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays) const final {
-    CoreResult result;
+  CoreFacets DoFacets(const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays) const final {
+    CoreFacets result;
     if (rays.cols() > 0) {
       result.status = ConversionStatus::kUnsupported;
       result.message = "qhull does not take rays";
       return result;
     }
     if (points.rows() == 1) {  // qhull starts at 2-D; a segment's facets are its ends
-      result.first = Eigen::Vector2d(1.0, -1.0);
-      result.second = Eigen::Vector2d(points.maxCoeff(), -points.minCoeff());
+      result.A = Eigen::Vector2d(1.0, -1.0);
+      result.b = Eigen::Vector2d(points.maxCoeff(), -points.minCoeff());
       return result;
     }
     Eigen::VectorXd offsets;
-    if (!QhullFacets(points, result.first, offsets, result)) return result;
-    result.second = -offsets;
+    if (!QhullFacets(points, result.A, offsets, result)) return result;
+    result.b = -offsets;
     return result;
   }
 
-  CoreResult DoGenerators(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const final {
+  CoreGenerators DoGenerators(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const final {
     return GeneratorsByPolarity(A, b);
   }
 
@@ -44,7 +44,7 @@ class QhullBackend final : public ConversionBackend {
   // into true (non-simplicial) ones, no QbB scaling. Reentrant: one qhT per call.
   // On failure, sets result's status and message and returns false.
   static bool QhullFacets(const Eigen::MatrixXd& points, Eigen::MatrixXd& normals, Eigen::VectorXd& offsets,
-                          CoreResult& result) {
+                          CoreOutcome& result) {
     std::string& message = result.message;
     const int dim = static_cast<int>(points.rows());
     std::vector<coordT> coordinates(points.data(), points.data() + points.size());  // column-major = point-major

@@ -18,7 +18,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "actpoly/backends/internal/canonical_form.h"
+#include "actpoly/geometry/internal/span_counter.h"
 #include "actpoly/geometry/demand.h"
 #include "actpoly/geometry/tolerances.h"
 #include "actpoly/wrench/internal/minkowski_sum.h"

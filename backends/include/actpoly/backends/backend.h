@@ -8,9 +8,12 @@
 #include <vector>
 
 #include "actpoly/backends/conversion.h"
-#include "actpoly/backends/internal/canonical_form.h"
 
 namespace actpoly {
+
+namespace internal {
+struct CanonicalForm;
+}  // namespace internal
 
 /** What a backend can do. An input outside these gets kUnsupported. */
 struct BackendCapabilities {
@@ -54,29 +57,43 @@ class ConversionBackend {
   ConversionBackend(std::string name, BackendCapabilities capabilities)
       : name_(std::move(name)), capabilities_(capabilities) {}
 
-  /** What a backend core returns. Redundant rows or generators are allowed;
-   * the base class removes them. */
-  struct CoreResult {
+  /** What a backend core reports besides its result. Redundant rows or
+   * generators are allowed; the base class removes them. */
+  struct CoreOutcome {
+    CoreOutcome();
+    CoreOutcome(CoreOutcome&&) noexcept;
+    CoreOutcome& operator=(CoreOutcome&&) noexcept;
+    ~CoreOutcome();
+
     ConversionStatus status = ConversionStatus::kOk;  ///< kOk, kEmpty, kNumericalFailure or kUnsupported
-    Eigen::MatrixXd first;                            ///< DoFacets: rows A (m × k); DoGenerators: points (k × n)
-    Eigen::VectorXd second;                           ///< DoFacets: b (m)
-    Eigen::MatrixXd rays;                             ///< DoGenerators: rays (k × r)
     bool exact_fallback = false;
     std::string message;
     /** Optional: a core that knows the irredundant form and incidence of
      * its result (the DD does, from its zero sets) returns it here, indexed
      * into its own rows (DoFacets) or its input rows and own generators
      * (DoGenerators); the base class then skips its own canonicalisation. */
-    std::optional<internal::CanonicalForm> form;
+    std::unique_ptr<internal::CanonicalForm> form;
+  };
+
+  /** DoFacets' result: rows A z ≤ b. */
+  struct CoreFacets : CoreOutcome {
+    Eigen::MatrixXd A;  ///< m × k
+    Eigen::VectorXd b;  ///< m
+  };
+
+  /** DoGenerators' result: conv(points) + cone(rays). */
+  struct CoreGenerators : CoreOutcome {
+    Eigen::MatrixXd points;  ///< k × n
+    Eigen::MatrixXd rays;    ///< k × r
   };
 
   /** Facet-defining inequalities A z ≤ b of conv(points) + cone(rays) ⊂ Rᵏ,
    * where the points and rays affinely span Rᵏ (k ≥ 1, at least one point). */
-  virtual CoreResult DoFacets(const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays) const = 0;
+  virtual CoreFacets DoFacets(const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays) const = 0;
 
   /** Points and rays generating { z ∈ Rᵏ : A z ≤ b }, where A (m × k) has rank
    * k (so the set has no lines), or status kEmpty. */
-  virtual CoreResult DoGenerators(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const = 0;
+  virtual CoreGenerators DoGenerators(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const = 0;
 
   /** DoGenerators for a core that only hulls points: polarity about the
    * centre c of the largest inscribed ball. { aᵢᵀz ≤ bᵢ } is bounded with c
@@ -85,7 +102,7 @@ class ConversionBackend {
    * vertex c + n/β. kEmpty when the ball has negative radius; kUnsupported
    * (with the reason) when there is no interior point or the set is
    * unbounded. */
-  CoreResult GeneratorsByPolarity(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const;
+  CoreGenerators GeneratorsByPolarity(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) const;
 
  private:
   void FillHRepresentation(const VPolytope& P, Conversion& out) const;

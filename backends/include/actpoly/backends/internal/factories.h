@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "actpoly/backends/backend.h"
+#include "actpoly/geometry/tolerances.h"
 
 /** @file
  * The constructors behind the registry (MakeBackend). Users call MakeBackend;
@@ -24,7 +25,7 @@ struct DdOptions {
   bool exact_only = false;
   /** |row · ray| below this counts as zero in the floating-point run (rows
    * unit, rays max-normalised). Tests raise it to force the exact fallback. */
-  double zero_tolerance = 1e-9;
+  double zero_tolerance = kRelativeIncidenceTolerance;
   /** The most work (word operations: dot products and adjacency tests) a
    * floating-point run does before it stops with kNumericalFailure ("over
    * the work budget"); the exact run may do kExactOperationCost times less, as
