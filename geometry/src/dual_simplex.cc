@@ -9,13 +9,12 @@
 #include "actpoly/geometry/internal/clones.h"
 #include "actpoly/geometry/internal/select.h"
 #include "actpoly/geometry/internal/validation.h"
+#include "actpoly/geometry/tolerances.h"
+#include "sparse_rows.h"
 
 namespace actpoly {
 namespace {
 
-// Pivots smaller than this fraction of the largest candidate entry are not
-// taken: they would make A_B nearly singular.
-constexpr double kRelativePivotTolerance = 1e-9;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 Eigen::VectorXd InverseRowNorms(const Eigen::MatrixXd& M) {
@@ -99,25 +98,6 @@ bool InvertByColumns(Eigen::MatrixXd& W, Eigen::MatrixXd& inverse) {
 
 }  // namespace
 
-DualSimplex::SparseRows::SparseRows(const Eigen::MatrixXd& M)
-    : rows(static_cast<int>(M.rows())),
-      width(M.rows() > 0 ? static_cast<int>((M.array() != 0.0).rowwise().count().maxCoeff()) : 0),
-      column(static_cast<std::size_t>(rows) * static_cast<std::size_t>(width), 0),
-      value(column.size(), 0.0) {
-  for (int i = 0; i < rows; ++i) {
-    std::size_t entry = static_cast<std::size_t>(i) * static_cast<std::size_t>(width);
-    for (Eigen::Index j = 0; j < M.cols(); ++j) {
-      if (M(i, j) == 0.0) continue;
-      column[entry] = static_cast<int>(j);
-      value[entry++] = M(i, j);
-    }
-  }
-}
-
-void DualSimplex::SparseRows::Product(const Eigen::VectorXd& v, double* out) const {
-  for (int i = 0; i < rows; ++i) out[i] = Dot(i, v);
-}
-
 DualSimplex::DualSimplex(Eigen::MatrixXd A, Eigen::MatrixXd C, Eigen::VectorXd lower, Eigen::VectorXd upper)
     : A_(std::move(A)),
       C_(std::move(C)),
@@ -125,8 +105,8 @@ DualSimplex::DualSimplex(Eigen::MatrixXd A, Eigen::MatrixXd C, Eigen::VectorXd l
       upper_(std::move(upper)),
       inv_norm_A_(InverseRowNorms(A_)),
       inv_norm_C_(InverseRowNorms(C_)),
-      sparse_A_(A_),
-      sparse_C_(C_) {
+      sparse_A_(std::make_shared<const internal::SparseRows>(A_)),
+      sparse_C_(std::make_shared<const internal::SparseRows>(C_)) {
   const Eigen::Index n = A_.cols();
   internal::CheckSize("C", C_.rows(), C_.cols(), -1, n);
   internal::CheckSize("lower", lower_.rows(), lower_.cols(), n, 1);
@@ -295,6 +275,153 @@ LinearProgramResult DualSimplex::SolveWithoutBasis(const Eigen::Ref<const Eigen:
   return SolveLinearProgram(c, A, b, C_, d_, tol);
 }
 
+// Warm start when the previous basis is dual feasible for this c, else the
+// bounds' basis; false when there is none (SolveWithoutBasis then).
+bool DualSimplex::StartBasis(const Eigen::Ref<const Eigen::VectorXd>& c, double optimality_tol) {
+  const int n = static_cast<int>(A_.cols());
+  warm_started_ = false;
+  if (!basis_.empty()) {
+    lambda_.setZero();
+    for (int j = 0; j < n; ++j) {
+      if (c[j] != 0.0) lambda_ += c[j] * B_inv_T_.col(j);
+    }
+    warm_started_ = true;
+    for (int k = 0; k < n && warm_started_; ++k) {
+      if (lambda_floor_[k] < 0.0) continue;
+      if (lambda_[k] < -optimality_tol) warm_started_ = false;
+      lambda_[k] = std::max(lambda_[k], 0.0);
+    }
+  }
+  std::fill(dependent_.begin(), dependent_.end(), 0);
+  if (!warm_started_) {
+    if (!HasColdBasis(c)) return false;
+    ColdBasis(c);
+  }
+  for (int k = 0; k < n; ++k) rhs_B_[k] = Rhs(basis_[k], sign_[k]);
+  ComputeVertex();
+  return true;
+}
+
+// Pricing: the entering row, −1 when x is feasible. Equalities first,
+// violated or not, so that every vertex from then on satisfies C x = d
+// exactly, not only within tol. Then the most violated row (Bland: the
+// first violated, in index order). Sets its orientation and its violation
+// (in units of its norm).
+int DualSimplex::EnteringRow(bool bland, double feasibility_tol, double& sign, double& violation_out) {
+  const int m = static_cast<int>(A_.rows());
+  const int p = static_cast<int>(C_.rows());
+  const int n = static_cast<int>(A_.cols());
+  sign = 1.0;
+  violation_out = feasibility_tol;
+  sparse_C_->Product(x_, equality_residual_.data());
+  equality_residual_ -= d_;
+  for (int e = 0; e < p; ++e) {
+    if (IsBasic(m + e) || dependent_[e]) continue;
+    sign = equality_residual_[e] >= 0.0 ? 1.0 : -1.0;
+    violation_out = std::abs(equality_residual_[e]) * inv_norm_C_[e];
+    return m + e;
+  }
+  // Every constraint's violation (−∞ for the basic ones), and the largest —
+  // computed without branches, since which row wins is unpredictable.
+  const double worst = feasibility_tol;
+  double* violation = violation_.data();
+  const double* offset = violation_offset_.data();
+  for (int i = 0; i < m; ++i) violation[i] = (sparse_A_->Dot(i, x_) - b_[i]) * inv_norm_A_[i] + offset[i];
+  for (int e = 0; e < p; ++e) violation[m + e] = std::abs(equality_residual_[e]) * inv_norm_C_[e] + offset[m + e];
+  for (int j = 0; j < n; ++j) violation[m + p + j] = x_[j] - upper_[j] + offset[m + p + j];
+  for (int j = 0; j < n; ++j) violation[m + p + n + j] = lower_[j] - x_[j] + offset[m + p + n + j];
+  const int constraints = m + p + 2 * n;
+  double largest = worst;
+  if (bland) {
+    for (int i = 0; i < constraints && largest == worst; ++i) largest = violation[i] > worst ? violation[i] : worst;
+  } else {
+    for (int i = 0; i < constraints; ++i) largest = std::max(largest, violation[i]);
+  }
+  int entering = -1;
+  for (int i = 0; i < constraints && largest > worst && entering < 0; ++i) {
+    if (violation[i] == largest) entering = i;
+  }
+  if (entering >= 0 && KindOf(entering) == Kind::kEquality)
+    sign = equality_residual_[entering - m] > 0.0 ? 1.0 : -1.0;
+  violation_out = largest;
+  return entering;
+}
+
+// α = A_B⁻ᵀ a_r: how the entering row (oriented by sign) is made of the
+// basic ones.
+void DualSimplex::EnteringColumn(int entering, double sign) {
+  const int m = static_cast<int>(A_.rows());
+  const int p = static_cast<int>(C_.rows());
+  const int n = static_cast<int>(A_.cols());
+  switch (KindOf(entering)) {
+    case Kind::kInequality:
+    case Kind::kEquality: {
+      const internal::SparseRows& rows = entering < m ? *sparse_A_ : *sparse_C_;
+      const std::size_t first = rows.First(entering < m ? entering : entering - m);
+      CombineColumns(B_inv_T_.data(), n, &rows.column[first], &rows.value[first], rows.width, sign, alpha_.data());
+      break;
+    }
+    case Kind::kUpper:
+      alpha_ = B_inv_T_.col(entering - m - p);
+      break;
+    case Kind::kLower:
+      alpha_ = -B_inv_T_.col(entering - m - p - n);
+      break;
+  }
+}
+
+// Harris' ratio test, first pass, over the sign-constrained basic rows
+// (equalities, once basic, stay: their multipliers are free): ratio_[k] =
+// λ_k / α_k for the candidates, +∞ for the others, by selects the compiler
+// vectorises; returns the least relaxed ratio (λ_k + slack) / α_k.
+double DualSimplex::RatioBound(double harris_slack) {
+  const int n = static_cast<int>(A_.cols());
+  const double pivot_floor = kRelativePivotTolerance * std::max(1.0, alpha_.cwiseAbs().maxCoeff());
+  for (int k = 0; k < n; ++k) {
+    const bool candidate = (alpha_[k] > pivot_floor) & (lambda_floor_[k] == 0.0);
+    const double inverse = 1.0 / alpha_[k];
+    ratio_[k] = internal::Select(candidate, lambda_[k] * inverse, kInfinity);
+    relaxed_ratio_[k] = internal::Select(candidate, (lambda_[k] + harris_slack) * inverse, kInfinity);
+  }
+  double bound = kInfinity;
+  for (int k = 0; k < n; ++k) bound = std::min(bound, relaxed_ratio_[k]);
+  return bound;
+}
+
+// Harris' second pass: among the rows whose ratio is within the bound, the
+// largest pivot (Bland: the smallest constraint index).
+int DualSimplex::LeavingRow(double bound, bool bland) const {
+  const int n = static_cast<int>(A_.cols());
+  int leaving = -1, leaving_row = std::numeric_limits<int>::max();
+  double leaving_alpha = -kInfinity;
+  const double ratio_limit = bound * (1.0 + 1e-12) + 1e-300;
+  for (int k = 0; k < n; ++k) {
+    const bool better = (ratio_[k] <= ratio_limit) & (bland ? basis_[k] < leaving_row : alpha_[k] > leaving_alpha);
+    leaving = better ? k : leaving;
+    leaving_row = better ? basis_[k] : leaving_row;
+    leaving_alpha = internal::Select(better, alpha_[k], leaving_alpha);
+  }
+  return leaving;
+}
+
+// a_rᵀx in the entering row's orientation.
+double DualSimplex::EnteringActivity(int entering, double sign) const {
+  const int m = static_cast<int>(A_.rows());
+  const int p = static_cast<int>(C_.rows());
+  const int n = static_cast<int>(A_.cols());
+  switch (KindOf(entering)) {
+    case Kind::kInequality:
+      return sparse_A_->Dot(entering, x_);
+    case Kind::kEquality:
+      return sign * sparse_C_->Dot(entering - m, x_);
+    case Kind::kUpper:
+      return x_[entering - m - p];
+    case Kind::kLower:
+      return -x_[entering - m - p - n];
+  }
+  return 0.0;
+}
+
 LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd>& c,
                                           const Eigen::Ref<const Eigen::VectorXd>& b,
                                           const Eigen::Ref<const Eigen::VectorXd>& d, double tol) {
@@ -312,28 +439,7 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
   d_ = d;
   const double feasibility_tol = tol * std::max({1.0, MaxAbs(b), MaxAbs(d)});
   const double optimality_tol = tol * std::max(1.0, MaxAbs(c));
-
-  // Warm start when the previous basis is dual feasible for this c.
-  warm_started_ = false;
-  if (!basis_.empty()) {
-    lambda_.setZero();
-    for (int j = 0; j < n; ++j) {
-      if (c[j] != 0.0) lambda_ += c[j] * B_inv_T_.col(j);
-    }
-    warm_started_ = true;
-    for (int k = 0; k < n && warm_started_; ++k) {
-      if (lambda_floor_[k] < 0.0) continue;
-      if (lambda_[k] < -optimality_tol) warm_started_ = false;
-      lambda_[k] = std::max(lambda_[k], 0.0);
-    }
-  }
-  std::fill(dependent_.begin(), dependent_.end(), 0);
-  if (!warm_started_) {
-    if (!HasColdBasis(c)) return SolveWithoutBasis(c, tol);
-    ColdBasis(c);
-  }
-  for (int k = 0; k < n; ++k) rhs_B_[k] = Rhs(basis_[k], sign_[k]);
-  ComputeVertex();
+  if (!StartBasis(c, optimality_tol)) return SolveWithoutBasis(c, tol);
 
   LinearProgramResult result;
   const int max_iterations = 50 * (m + p + n) + 100;
@@ -348,97 +454,23 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
       ComputeVertex();
     }
     const bool bland = degenerate_in_a_row >= kStallLimit;
-
-    // The entering row. Equalities first, violated or not, so that every
-    // vertex from then on satisfies C x = d exactly, not only within tol.
-    // Then the most violated row (Bland: the first violated, in index order).
-    int entering = -1;
-    double entering_sign = 1.0;
-    double worst = feasibility_tol;
-    sparse_C_.Product(x_, equality_residual_.data());
-    equality_residual_ -= d_;
-    for (int e = 0; e < p && entering < 0; ++e) {
-      if (IsBasic(m + e) || dependent_[e]) continue;
-      entering = m + e;
-      entering_sign = equality_residual_[e] >= 0.0 ? 1.0 : -1.0;
-      worst = std::abs(equality_residual_[e]) * inv_norm_C_[e];
-    }
-    if (entering < 0) {
-      // Every constraint's violation, in units of its norm (−∞ for the
-      // basic ones), and the largest — computed without branches, since
-      // which row wins is unpredictable.
-      double* violation = violation_.data();
-      const double* offset = violation_offset_.data();
-      for (int i = 0; i < m; ++i) violation[i] = (sparse_A_.Dot(i, x_) - b_[i]) * inv_norm_A_[i] + offset[i];
-      for (int e = 0; e < p; ++e) violation[m + e] = std::abs(equality_residual_[e]) * inv_norm_C_[e] + offset[m + e];
-      for (int j = 0; j < n; ++j) violation[m + p + j] = x_[j] - upper_[j] + offset[m + p + j];
-      for (int j = 0; j < n; ++j) violation[m + p + n + j] = lower_[j] - x_[j] + offset[m + p + n + j];
-      const int constraints = m + p + 2 * n;
-      double largest = worst;
-      if (bland) {
-        for (int i = 0; i < constraints && largest == worst; ++i) largest = violation[i] > worst ? violation[i] : worst;
-      } else {
-        for (int i = 0; i < constraints; ++i) largest = std::max(largest, violation[i]);
-      }
-      for (int i = 0; i < constraints && largest > worst && entering < 0; ++i) {
-        if (violation[i] == largest) entering = i;
-      }
-      if (entering >= 0 && KindOf(entering) == Kind::kEquality)
-        entering_sign = equality_residual_[entering - m] > 0.0 ? 1.0 : -1.0;
-      worst = largest;
-    }
+    double sign = 1.0, violation = 0.0;
+    const int entering = EnteringRow(bland, feasibility_tol, sign, violation);
     if (entering < 0) {
       result.status = LpStatus::kOptimal;
       result.x = x_;
       result.value = c.dot(x_);
       return result;
     }
-
-    // α = A_B⁻ᵀ a_r: how the entering row is made of the basic ones.
-    switch (KindOf(entering)) {
-      case Kind::kInequality:
-      case Kind::kEquality: {
-        const SparseRows& rows = entering < m ? sparse_A_ : sparse_C_;
-        const int i = entering < m ? entering : entering - m;
-        const auto first = static_cast<std::size_t>(i) * static_cast<std::size_t>(rows.width);
-        CombineColumns(B_inv_T_.data(), n, &rows.column[first], &rows.value[first], rows.width, entering_sign,
-                       alpha_.data());
-        break;
-      }
-      case Kind::kUpper:
-        alpha_ = B_inv_T_.col(entering - m - p);
-        break;
-      case Kind::kLower:
-        alpha_ = -B_inv_T_.col(entering - m - p - n);
-        break;
-    }
-
-    // Harris' ratio test over the sign-constrained basic rows; equalities,
-    // once basic, stay (their multipliers are free).
-    const double pivot_floor = kRelativePivotTolerance * std::max(1.0, alpha_.cwiseAbs().maxCoeff());
-    // ratio_[k] = λ_k / α_k for the candidates, +∞ for the others.
+    EnteringColumn(entering, sign);
     const double harris_slack = bland ? 0.0 : optimality_tol;
-    // ratio_[k] = λ_k / α_k for the candidates, +∞ for the others, by
-    // selects the compiler vectorises; the bound is the least Harris ratio
-    // (λ_k + slack) / α_k.
-    auto ratio_bound = [&] {
-      for (int k = 0; k < n; ++k) {
-        const bool candidate = (alpha_[k] > pivot_floor) & (lambda_floor_[k] == 0.0);
-        const double inverse = 1.0 / alpha_[k];
-        ratio_[k] = internal::Select(candidate, lambda_[k] * inverse, kInfinity);
-        relaxed_ratio_[k] = internal::Select(candidate, (lambda_[k] + harris_slack) * inverse, kInfinity);
-      }
-      double bound = kInfinity;
-      for (int k = 0; k < n; ++k) bound = std::min(bound, relaxed_ratio_[k]);
-      return bound;
-    };
-    double bound = ratio_bound();
-    if (bound == kInfinity && KindOf(entering) == Kind::kEquality && worst <= feasibility_tol) {
+    double bound = RatioBound(harris_slack);
+    if (bound == kInfinity && KindOf(entering) == Kind::kEquality && violation <= feasibility_tol) {
       // A satisfied equality may enter from either side; when neither works
       // it depends on the basic equalities and stays out.
-      entering_sign = -entering_sign;
+      sign = -sign;
       alpha_ = -alpha_;
-      bound = ratio_bound();
+      bound = RatioBound(harris_slack);
       if (bound == kInfinity) {
         dependent_[entering - m] = 1;
         continue;
@@ -450,33 +482,10 @@ LinearProgramResult DualSimplex::Maximise(const Eigen::Ref<const Eigen::VectorXd
       result.status = LpStatus::kInfeasible;
       return result;
     }
-    int leaving = -1, leaving_row = std::numeric_limits<int>::max();
-    double leaving_alpha = -kInfinity;
-    const double ratio_limit = bound * (1.0 + 1e-12) + 1e-300;
-    for (int k = 0; k < n; ++k) {
-      const bool better = (ratio_[k] <= ratio_limit) & (bland ? basis_[k] < leaving_row : alpha_[k] > leaving_alpha);
-      leaving = better ? k : leaving;
-      leaving_row = better ? basis_[k] : leaving_row;
-      leaving_alpha = internal::Select(better, alpha_[k], leaving_alpha);
-    }
+    const int leaving = LeavingRow(bound, bland);
     const double theta = lambda_[leaving] / alpha_[leaving];
     degenerate_in_a_row = theta > 1e-6 * optimality_tol ? 0 : degenerate_in_a_row + 1;
-    double a_x;  // a_rᵀx in the entering row's orientation
-    switch (KindOf(entering)) {
-      case Kind::kInequality:
-        a_x = sparse_A_.Dot(entering, x_);
-        break;
-      case Kind::kEquality:
-        a_x = entering_sign * sparse_C_.Dot(entering - m, x_);
-        break;
-      case Kind::kUpper:
-        a_x = x_[entering - m - p];
-        break;
-      case Kind::kLower:
-        a_x = -x_[entering - m - p - n];
-        break;
-    }
-    Pivot(leaving, entering, entering_sign, theta, a_x);
+    Pivot(leaving, entering, sign, theta, EnteringActivity(entering, sign));
     for (int k = 0; k < n; ++k) lambda_[k] = std::max(lambda_[k], lambda_floor_[k]);
   }
   result.status = LpStatus::kIterationLimit;

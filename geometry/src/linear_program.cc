@@ -6,13 +6,13 @@
 #include <vector>
 
 #include "actpoly/geometry/internal/validation.h"
+#include "actpoly/geometry/tolerances.h"
 
 namespace actpoly {
 namespace {
 
 // Entries of magnitude below this are not used as pivots; the constraint
 // rows are unit-normalised, so tableau entries are of order one.
-constexpr double kPivotTolerance = 1e-9;
 
 // A dense simplex tableau [T | rhs] with one basic column per row.
 class Tableau {
@@ -52,13 +52,13 @@ class Tableau {
       // it, the largest pivot (small pivots are what ruins a dense tableau).
       double bound = std::numeric_limits<double>::infinity();
       for (Eigen::Index i = 0; i < rows; ++i) {
-        if (T_(i, entering) > kPivotTolerance)
+        if (T_(i, entering) > kRelativePivotTolerance)
           bound = std::min(bound, (std::max(rhs(i), 0.0) + feasibility_tol_) / T_(i, entering));
       }
       if (bound == std::numeric_limits<double>::infinity()) return LpStatus::kUnbounded;
       Eigen::Index leaving = -1;
       for (Eigen::Index i = 0; i < rows; ++i) {
-        if (T_(i, entering) <= kPivotTolerance || std::max(rhs(i), 0.0) / T_(i, entering) > bound) continue;
+        if (T_(i, entering) <= kRelativePivotTolerance || std::max(rhs(i), 0.0) / T_(i, entering) > bound) continue;
         if (leaving < 0 || T_(i, entering) > T_(leaving, entering)) leaving = i;
       }
       Pivot(leaving, entering);
@@ -184,7 +184,7 @@ LinearProgramResult SolveLinearProgram(const Eigen::Ref<const Eigen::VectorXd>& 
     for (Eigen::Index i = 0; i < m + p; ++i) {
       if (tableau.basis()[i] < first_artificial) continue;
       for (Eigen::Index j = 0; j < first_artificial; ++j) {
-        if (std::abs(T(i, j)) > 1e-9) {
+        if (std::abs(T(i, j)) > kRelativePivotTolerance) {
           tableau.Pivot(i, j);
           break;
         }

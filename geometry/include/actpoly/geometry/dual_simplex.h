@@ -1,11 +1,16 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "actpoly/geometry/linear_program.h"
 
 namespace actpoly {
+
+namespace internal {
+struct SparseRows;
+}  // namespace internal
 
 /**
  * A bounded dual simplex for sequences of small LPs that share their matrices:
@@ -84,6 +89,13 @@ class DualSimplex {
   bool HasColdBasis(const Eigen::Ref<const Eigen::VectorXd>& c) const;
   void ColdBasis(const Eigen::Ref<const Eigen::VectorXd>& c);
   LinearProgramResult SolveWithoutBasis(const Eigen::Ref<const Eigen::VectorXd>& c, double tol);
+  // The steps of Maximise.
+  bool StartBasis(const Eigen::Ref<const Eigen::VectorXd>& c, double optimality_tol);
+  int EnteringRow(bool bland, double feasibility_tol, double& sign, double& violation);
+  void EnteringColumn(int entering, double sign);
+  double RatioBound(double harris_slack);
+  int LeavingRow(double bound, bool bland) const;
+  double EnteringActivity(int entering, double sign) const;
   bool Refactor();
   void Pivot(int leaving, int entering, double sign, double theta, double a_x);
   void ComputeVertex();
@@ -91,24 +103,8 @@ class DualSimplex {
   Eigen::MatrixXd A_, C_;
   Eigen::VectorXd lower_, upper_;
   Eigen::VectorXd inv_norm_A_, inv_norm_C_;
-  // A sparse matrix by rows, every row padded with zeros to the same width
-  // (a loop per row then has one trip count: a varying one is mispredicted):
-  // row i's nonzeros are value[i·width + t] in column[i·width + t], t <
-  // width. The lifted systems are block-sparse: 4 of 13 entries per row of
-  // A, 8 per row of C.
-  struct SparseRows {
-    explicit SparseRows(const Eigen::MatrixXd& M);
-    double Dot(int i, const Eigen::VectorXd& v) const {  // row i · v
-      double dot = 0.0;
-      for (int e = i * width; e < (i + 1) * width; ++e) dot += value[e] * v[column[e]];
-      return dot;
-    }
-    void Product(const Eigen::VectorXd& v, double* out) const;  // out ← M v
-    int rows, width;
-    std::vector<int> column;
-    std::vector<double> value;
-  };
-  SparseRows sparse_A_, sparse_C_;
+  // Immutable once built, so copies of the solver share them.
+  std::shared_ptr<const internal::SparseRows> sparse_A_, sparse_C_;
 
   // The basis: constraint indices (inequalities 0…m−1, equalities m…m+p−1,
   // upper bounds m+p…m+p+n−1, lower bounds after them), the orientation of

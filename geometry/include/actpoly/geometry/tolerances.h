@@ -32,6 +32,36 @@ inline constexpr double kRelativeRankTolerance = 1e-9;
  * scale of its right-hand side. */
 inline constexpr double kRelativeLpTolerance = 1e-9;
 
+/** The default tolerance of membership and feasibility queries (a wrench in
+ * an H-rep, the lifted LP, the margin): a row may be violated by this
+ * fraction of max(1, the data's scale), 1e-9 of an 800 N weight is 0.8 µN. */
+inline constexpr double kRelativeQueryTolerance = 1e-9;
+
+/** Bounding boxes of converted sets, used as variable bounds of LPs, are
+ * padded by this fraction of their extent so that their own vertices stay
+ * strictly inside. */
+inline constexpr double kRelativeBoxPadding = 1e-9;
+
+/** A limit binds at an optimum when its row is tight to this fraction of
+ * 1 + |b| (looser than incidence: the optimum comes from another route). */
+inline constexpr double kRelativeTightnessTolerance = 1e-7;
+
+/** Simplex pivots smaller than this fraction of the largest candidate entry
+ * are not taken: they would make the basis nearly singular. */
+inline constexpr double kRelativePivotTolerance = 1e-9;
+
+/** Two unit normals are the same when they differ by less than this (a
+ * cosine's worth, dimensionless). */
+inline constexpr double kUnitNormalTolerance = 1e-9;
+
+/** Inverse kinematics has converged when the foot is this close to its
+ * target, in metres (0.1 nm: far below any encoder's resolution). */
+inline constexpr double kFootPositionTolerance = 1e-10;
+
+/** Joint angles this far outside a limit, in radians, still count as within
+ * it (rounding of a solution that lies on the limit). */
+inline constexpr double kJointLimitTolerance = 1e-9;
+
 /** The largest absolute entry of `values`, or 1 when all are zero: the unit
  * that relative tolerances are multiplied by. */
 double DataScale(const Eigen::Ref<const Eigen::MatrixXd>& values);
