@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "actpoly/geometry/tolerances.h"
+
 namespace actpoly {
 namespace {
 
@@ -65,7 +67,6 @@ void CallbackLeg::DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinem
 }
 
 IkResult CallbackLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF) const {
-  constexpr double kTolerance = 1e-10;  // m
   constexpr int kMaxIterations = 200;
   const int n = num_joints();
   LegKinematics kinematics = MakeKinematics();
@@ -74,7 +75,7 @@ IkResult CallbackLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF) const {
   DoCompute(result.q, kinematics);
   Eigen::Vector3d error = p_WF - kinematics.p_WF;
   double lambda = 1e-3;
-  for (int iteration = 0; iteration < kMaxIterations && error.norm() > kTolerance; ++iteration) {
+  for (int iteration = 0; iteration < kMaxIterations && error.norm() > kFootPositionTolerance; ++iteration) {
     const Eigen::MatrixXd& J = kinematics.J_WF;
     const Eigen::MatrixXd H = J.transpose() * J + lambda * Eigen::MatrixXd::Identity(n, n);
     const Eigen::VectorXd step = H.ldlt().solve(J.transpose() * error);
@@ -93,7 +94,7 @@ IkResult CallbackLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF) const {
     }
   }
   result.residual = error.norm();
-  if (result.residual <= kTolerance) {
+  if (result.residual <= kFootPositionTolerance) {
     result.status = IkStatus::kOk;
   } else {
     std::ostringstream message;

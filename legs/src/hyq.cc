@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "actpoly/geometry/tolerances.h"
+
 namespace actpoly {
 namespace {
 
@@ -105,7 +107,7 @@ IkResult HyQLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF) const {
   LegKinematics kinematics = MakeKinematics();
   DoCompute(result.q, kinematics);
   result.residual = (kinematics.p_WF - p_WF).norm();
-  if (!WithinJointLimits(result.q, 1e-9)) {
+  if (!WithinJointLimits(result.q, kJointLimitTolerance)) {
     result.status = IkStatus::kOutsideJointLimits;
     message << "leg " << name() << ": foot (" << p_WF.transpose() << ") m needs q = (" << result.q.transpose()
             << ") rad, outside the joint limits [" << q_min().transpose() << "] .. [" << q_max().transpose() << "]";

@@ -19,6 +19,7 @@
 #include <stdexcept>
 
 #include "actpoly/geometry/internal/validation.h"
+#include "actpoly/geometry/tolerances.h"
 
 namespace actpoly {
 
@@ -203,7 +204,7 @@ std::shared_ptr<const UrdfLeg::Chain> BuildChain(const UrdfDescription::Model& m
 }
 
 // KDL's solvers keep state, so each LegKinematics owns a set.
-struct Workspace {
+struct Workspace final : LegWorkspace {
   explicit Workspace(const UrdfLeg::Chain& chain)
       : chain_id(chain.id),
         q(chain.kdl.getNrOfJoints()),
@@ -284,7 +285,7 @@ UrdfLeg::UrdfLeg(std::shared_ptr<const Chain> chain, std::string name)
 const std::vector<std::string>& UrdfLeg::joint_names() const { return chain_->joint_names; }
 double UrdfLeg::mass() const { return chain_->mass; }
 
-std::shared_ptr<void> UrdfLeg::DoMakeWorkspace() const { return std::make_shared<Workspace>(*chain_); }
+std::unique_ptr<LegWorkspace> UrdfLeg::DoMakeWorkspace() const { return std::make_unique<Workspace>(*chain_); }
 
 void UrdfLeg::DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const {
   auto* ws = static_cast<Workspace*>(out.workspace.get());
@@ -297,7 +298,6 @@ void UrdfLeg::DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematic
 }
 
 IkResult UrdfLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF) const {
-  constexpr double kTolerance = 1e-10;  // m
   const int n = num_joints();
   LegKinematics kinematics = MakeKinematics();
   IkProblem problem{chain_.get(), static_cast<Workspace*>(kinematics.workspace.get()), &kinematics, p_WF};
@@ -305,7 +305,7 @@ IkResult UrdfLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF) const {
   nlopt_set_lower_bounds(opt, q_min().data());
   nlopt_set_upper_bounds(opt, q_max().data());
   nlopt_set_min_objective(opt, IkObjective, &problem);
-  nlopt_set_stopval(opt, 0.5 * kTolerance * kTolerance * 1e-2);
+  nlopt_set_stopval(opt, 0.5 * kFootPositionTolerance * kFootPositionTolerance * 1e-2);
   nlopt_set_xtol_abs1(opt, 1e-15);
   nlopt_set_maxeval(opt, 500);
 
@@ -329,10 +329,10 @@ IkResult UrdfLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF) const {
       result.residual = residual;
       result.q = q;
     }
-    if (result.residual <= kTolerance) break;
+    if (result.residual <= kFootPositionTolerance) break;
   }
   nlopt_destroy(opt);
-  if (result.residual <= kTolerance) {
+  if (result.residual <= kFootPositionTolerance) {
     result.status = IkStatus::kOk;
     return result;
   }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <string>
 
+#include "actpoly/geometry/tolerances.h"
 #include "actpoly/wrench/internal/stance_summands.h"
 
 namespace actpoly {
@@ -105,10 +106,10 @@ bool AddParallelepiped(const Conversion& P, const Eigen::Matrix<double, 6, 3>& G
   }
   if (found != 3) return false;
   const Eigen::Vector3d c = V.col(0) + g.rowwise().sum();
-  const double tol = 1e-9 * V.cwiseAbs().maxCoeff();
+  const double tol = kRelativeIncidenceTolerance * V.cwiseAbs().maxCoeff();
   for (int v = 0; v < 8; ++v) {
     const Eigen::Vector3d s = g.colPivHouseholderQr().solve(V.col(v) - c);
-    if ((s.cwiseAbs() - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff() > 1e-9 || (g * s + c - V.col(v)).norm() > tol) {
+    if ((s.cwiseAbs() - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff() > kRelativeIncidenceTolerance || (g * s + c - V.col(v)).norm() > tol) {
       return false;
     }
   }

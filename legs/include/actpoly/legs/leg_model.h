@@ -4,7 +4,15 @@
 #include <memory>
 #include <string>
 
+#include "actpoly/geometry/tolerances.h"
+
 namespace actpoly {
+
+/** Scratch memory a leg model keeps per LegKinematics (a URDF leg's KDL
+ * solvers, say): each model that needs one derives its own. */
+struct LegWorkspace {
+  virtual ~LegWorkspace() = default;
+};
 
 /**
  * What one leg's kinematics give at a configuration q, in caller storage: the
@@ -16,12 +24,29 @@ namespace actpoly {
  * writes into it without allocating.
  */
 struct LegKinematics {
+  LegKinematics() = default;
+  /** A copy holds the results, not the scratch: the copy's first Compute
+   * makes its own, so that two copies never share it. */
+  LegKinematics(const LegKinematics& other) : p_WF(other.p_WF), J_WF(other.J_WF), g(other.g) {}
+  LegKinematics& operator=(const LegKinematics& other) {
+    if (this != &other) {
+      p_WF = other.p_WF;
+      J_WF = other.J_WF;
+      g = other.g;
+      workspace.reset();
+    }
+    return *this;
+  }
+  LegKinematics(LegKinematics&&) = default;
+  LegKinematics& operator=(LegKinematics&&) = default;
+  ~LegKinematics() = default;
+
   Eigen::Vector3d p_WF = Eigen::Vector3d::Zero();
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_WF;
   Eigen::VectorXd g;
   /// The model's own scratch (a URDF leg's KDL solvers, say), or null: made
   /// by MakeKinematics() so that Compute does not allocate.
-  std::shared_ptr<void> workspace;
+  std::unique_ptr<LegWorkspace> workspace;
 };
 
 /** Why inverse kinematics has no answer. */
@@ -77,7 +102,7 @@ class LegModel {
   [[nodiscard]] IkResult InverseKinematics(const Eigen::Vector3d& p_WF) const;
 
   /** True when q_min ≤ q ≤ q_max entrywise, within tol rad. */
-  bool WithinJointLimits(const Eigen::Ref<const Eigen::VectorXd>& q, double tol = 1e-12) const;
+  bool WithinJointLimits(const Eigen::Ref<const Eigen::VectorXd>& q, double tol = kJointLimitTolerance) const;
 
  protected:
   /** @throws std::invalid_argument naming the argument when the limits have
@@ -87,7 +112,7 @@ class LegModel {
            Eigen::VectorXd tau_max);
 
   /** Scratch for LegKinematics::workspace; none by default. */
-  virtual std::shared_ptr<void> DoMakeWorkspace() const { return nullptr; }
+  virtual std::unique_ptr<LegWorkspace> DoMakeWorkspace() const { return nullptr; }
   virtual void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const = 0;
   virtual IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF) const = 0;
 

@@ -88,7 +88,7 @@ class UrdfLeg final : public LegModel {
   struct Chain;  ///< KDL's chain, kept out of this header
 
  protected:
-  std::shared_ptr<void> DoMakeWorkspace() const final;
+  std::unique_ptr<LegWorkspace> DoMakeWorkspace() const final;
   void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const final;
   IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF) const final;
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "actpoly/backends/backend.h"
+#include "actpoly/geometry/tolerances.h"
 #include "actpoly/wrench/feasibility.h"
 #include "actpoly/wrench/stance.h"
 
@@ -66,6 +67,6 @@ struct RegionQuery {
  * `limits` picks the feasible (both), support (friction) or actuation region.
  */
 [[nodiscard]] Region RegionByProjection(const Stance& stance, ContactLimits limits, const RegionQuery& query,
-                                        double tol = 1e-9);
+                                        double tol = kRelativeQueryTolerance);
 
 }  // namespace actpoly
