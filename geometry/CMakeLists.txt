@@ -1,6 +1,7 @@
 actpoly_add_module(actpoly_geometry geometry
   src/affine_hull.cc
   src/containment_index.cc
+  src/convex_polygon.cc
   src/convex_set.cc
   src/demand.cc
   src/dual_simplex.cc

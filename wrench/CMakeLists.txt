@@ -1,17 +1,20 @@
 # Force polytopes, friction cones, wrench polytopes and feasibility queries.
 actpoly_add_module(actpoly_wrench wrench
   src/actuation_polytope.cc
-  src/feasibility.cc
+  src/binding_limits.cc
   src/feasible_region.cc
   src/friction_cone.cc
-  src/minkowski_sum.cc
+  src/lifted_lp.cc
+  src/margin.cc
   src/minkowski/facet_walk.cc
   src/minkowski/ridge_enumeration.cc
   src/minkowski/section_walk.cc
   src/minkowski/zonotope.cc
+  src/minkowski_sum.cc
+  src/required_wrench.cc
   src/robot_stance.cc
-  src/stance_optimiser.cc
   src/stance.cc
+  src/stance_optimiser.cc
   src/sum_workspace.cc
   src/wrench_polytopes.cc
 )

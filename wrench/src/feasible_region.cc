@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "actpoly/geometry/convex_polygon.h"
 #include "actpoly/geometry/internal/validation.h"
 #include "actpoly/geometry/tolerances.h"
 #include "actpoly/wrench/internal/stance_summands.h"
@@ -46,7 +47,7 @@ AffineWrench RequiredWrenchMap(const Eigen::Vector3d& p_WO, const RegionQuery& q
 
 // One side (−1 lower, +1 upper) of the box of CoM positions (x, y) that the
 // bounded contact forces allow: (x, y) = K (G f − w0) with K = M⁺, over the
-// box of f, padded by a relative 1e-9; ±∞ when a force is unbounded or M
+// box of f, padded by kRelativeBoxPadding; ±∞ when a force is unbounded or M
 // has rank < 2 (then the forces do not fix the CoM).
 Eigen::Vector2d CoMBox(const LiftedSystem& system, const AffineWrench& map, double side) {
   const Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix<double, 6, 2>> M_decomposition(map.M);
@@ -59,7 +60,7 @@ Eigen::Vector2d CoMBox(const LiftedSystem& system, const AffineWrench& map, doub
   const Eigen::VectorXd half_width = 0.5 * (system.upper - system.lower);
   const Eigen::Vector2d mid = KG * centre - K * map.w0;
   const Eigen::Vector2d radius = KG.cwiseAbs() * half_width;
-  const double pad = 1e-9 * std::max(1.0, mid.cwiseAbs().maxCoeff() + radius.maxCoeff());
+  const double pad = kRelativeBoxPadding * std::max(1.0, mid.cwiseAbs().maxCoeff() + radius.maxCoeff());
   return mid + side * (radius + Eigen::Vector2d::Constant(pad));
 }
 
@@ -77,48 +78,13 @@ DualSimplex CoMProgram(const LiftedSystem& system, const AffineWrench& map) {
   return DualSimplex(std::move(A), std::move(C), std::move(lower), std::move(upper));
 }
 
-/** Counter-clockwise order about the centroid, repeated and collinear points
- * dropped (within tol, m), and the area. */
+// The region of the polygon with these vertices (any order).
 Region Polygon(const Eigen::Matrix2Xd& points, double tol) {
+  ConvexPolygon polygon = OrderConvexPolygon(points, tol);
   Region region;
   region.status = Region::Status::kOk;
-  std::vector<Eigen::Vector2d> p;
-  for (Eigen::Index c = 0; c < points.cols(); ++c) {
-    bool repeated = false;
-    for (const Eigen::Vector2d& q : p) repeated = repeated || (q - points.col(c)).norm() <= tol;
-    if (!repeated) p.push_back(points.col(c));
-  }
-  if (p.size() > 2) {
-    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-    for (const Eigen::Vector2d& q : p) centre += q;
-    centre /= static_cast<double>(p.size());
-    std::sort(p.begin(), p.end(), [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-      return std::atan2(a.y() - centre.y(), a.x() - centre.x()) < std::atan2(b.y() - centre.y(), b.x() - centre.x());
-    });
-    // Drop a point within tol of the segment joining its neighbours.
-    for (bool changed = true; changed && p.size() > 2;) {
-      changed = false;
-      for (size_t i = 0; i < p.size() && p.size() > 2; ++i) {
-        const Eigen::Vector2d& a = p[(i + p.size() - 1) % p.size()];
-        const Eigen::Vector2d& c = p[(i + 1) % p.size()];
-        const Eigen::Vector2d edge = c - a;
-        const double off = std::abs(edge.x() * (p[i].y() - a.y()) - edge.y() * (p[i].x() - a.x())) /
-                           std::max(edge.norm(), 1e-300);
-        if (off <= tol) {
-          p.erase(p.begin() + static_cast<std::ptrdiff_t>(i));
-          changed = true;
-          break;
-        }
-      }
-    }
-  }
-  region.vertices.resize(2, static_cast<Eigen::Index>(p.size()));
-  for (size_t i = 0; i < p.size(); ++i) region.vertices.col(static_cast<Eigen::Index>(i)) = p[i];
-  for (size_t i = 0; p.size() > 2 && i < p.size(); ++i) {
-    const Eigen::Vector2d& a = p[i];
-    const Eigen::Vector2d& b = p[(i + 1) % p.size()];
-    region.area += 0.5 * (a.x() * b.y() - b.x() * a.y());
-  }
+  region.vertices = std::move(polygon.vertices);
+  region.area = polygon.area;
   return region;
 }
 
@@ -180,7 +146,7 @@ Region RegionByPreimage(const HPolytope& wrench_set, const Eigen::Vector3d& p_WO
   if (polygon.status != ConversionStatus::kOk) {
     return Outcome(Region::Status::kFailed, "the half-plane intersection failed: " + polygon.diagnostics.message);
   }
-  return Polygon(polygon.v_rep->vertices(), 1e-9);
+  return Polygon(polygon.v_rep->vertices(), kRelativeQueryTolerance);
 }
 
 Region RegionByPreimage(const Stance& stance, ContactLimits limits, const RegionQuery& query,
@@ -219,7 +185,7 @@ Region RegionByPreimage(const Stance& stance, ContactLimits limits, const Region
       internal::StanceSummands(stance, actuation ? &ContactSets::actuation : &ContactSets::feasible), map.w0, map.M,
       -y);
   if (section.status != ConversionStatus::kOk) return whole(section.message);
-  return Polygon(section.corners, 1e-9);
+  return Polygon(section.corners, kRelativeQueryTolerance);
 }
 
 Region RegionByProjection(const Stance& stance, ContactLimits limits, const RegionQuery& query, double tol) {
