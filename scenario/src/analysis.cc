@@ -168,12 +168,7 @@ Analysis Analyze(const Scenario& scenario, const Progress& progress) {
   if (scenario.queries.optimise_stance) {
     start = Clock::now();
     StandingRobot standing{*scenario.robot, {}, FrictionCone{}, scenario.include_leg_gravity};
-    for (const ScenarioContact& c : scenario.contacts) {
-      FootContact foot(c.leg, *c.position, c.friction);
-      foot.tau_min = c.torque_min;
-      foot.tau_max = c.torque_max;
-      standing.feet.push_back(std::move(foot));
-    }
+    for (const ScenarioContact& c : scenario.contacts) standing.feet.push_back(FootOf(c));
     standing.mass = *scenario.mass;
     standing.p_WCoM = scenario.com;
     standing.p_WO = scenario.reference_point;

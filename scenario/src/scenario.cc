@@ -453,6 +453,14 @@ Scenario LoadScenario(const std::string& path) {
                        std::filesystem::path(path).parent_path().string());
 }
 
+FootContact FootOf(const ScenarioContact& c) {
+  FootContact foot = c.joint_positions ? FootContact::AtJointAngles(c.leg, *c.joint_positions, c.friction)
+                                       : FootContact(c.leg, *c.position, c.friction);
+  foot.tau_min = c.torque_min;
+  foot.tau_max = c.torque_max;
+  return foot;
+}
+
 std::vector<ResolvedContact> ResolveContacts(const Scenario& scenario) {
   std::vector<ResolvedContact> resolved;
   for (std::size_t i = 0; i < scenario.contacts.size(); ++i) {
@@ -461,53 +469,23 @@ std::vector<ResolvedContact> ResolveContacts(const Scenario& scenario) {
     for (const ResolvedContact& r : resolved) {
       if (r.contact.name == c.leg) throw std::invalid_argument(where + "the leg is in the stance twice");
     }
-    ResolvedContact r;
-    Eigen::VectorXd g, tau_min, tau_max;
-    Eigen::Vector3d p;
-    if (scenario.robot) {
-      const LegModel* leg = nullptr;
-      std::string known;
-      for (const auto& l : scenario.robot->legs()) {
-        if (l->name() == c.leg) leg = l.get();
-        known += (known.empty() ? "" : ", ") + l->name();
-      }
-      if (leg == nullptr) {
-        throw std::invalid_argument(where + "robot '" + scenario.robot->name() + "' has no such leg (legs: " + known +
-                                    ")");
-      }
-      if (c.joint_positions) {
-        if (c.joint_positions->size() != leg->num_joints() || !leg->WithinJointLimits(*c.joint_positions)) {
-          std::ostringstream message;
-          message << where << "joint_positions (" << c.joint_positions->transpose() << ") must be " << leg->num_joints()
-                  << " angles within [" << leg->q_min().transpose() << "] … [" << leg->q_max().transpose() << "]";
-          throw std::invalid_argument(message.str());
-        }
-        r.q = *c.joint_positions;
-      } else {
-        const IkResult ik = leg->InverseKinematics(*c.position);
-        if (!ik.ok()) throw std::invalid_argument(where + ik.message);
-        r.q = ik.q;
-      }
-      LegKinematics k = leg->MakeKinematics();
-      leg->Compute(r.q, k);
-      p = k.p_WF;
-      r.jacobian = k.J_WF;
-      g = scenario.include_leg_gravity ? k.g : Eigen::VectorXd::Zero(leg->num_joints());
-      tau_min = c.torque_min.value_or(leg->tau_min());
-      tau_max = c.torque_max.value_or(leg->tau_max());
-      if (tau_min.size() != leg->num_joints() || tau_max.size() != leg->num_joints()) {
-        throw std::invalid_argument(where + "torque limits must have " + std::to_string(leg->num_joints()) +
-                                    " entries");
-      }
-    } else {
-      p = *c.position;
-      r.jacobian = *c.jacobian;
-      g = c.gravity_torques.value_or(Eigen::VectorXd::Zero(r.jacobian.cols()));
-      tau_min = *c.torque_min;
-      tau_max = *c.torque_max;
+    if (!scenario.robot) {
+      const Eigen::VectorXd g = c.gravity_torques.value_or(Eigen::VectorXd::Zero(c.jacobian->cols()));
+      resolved.push_back(ResolvedContact{
+          Contact{c.leg, *c.position, ActuationHRepresentation(*c.jacobian, g, *c.torque_min, *c.torque_max),
+                  c.friction},
+          Eigen::VectorXd(), *c.jacobian});
+      continue;
     }
-    r.contact = Contact{c.leg, p, ActuationHRepresentation(r.jacobian, g, tau_min, tau_max), c.friction};
-    resolved.push_back(std::move(r));
+    std::string why;
+    std::optional<RobotContact> contact;
+    try {
+      contact = MakeLegContact(scenario.robot->leg(c.leg), FootOf(c), c.friction, scenario.include_leg_gravity, &why);
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument(where + error.what());
+    }
+    if (!contact) throw std::invalid_argument(where + why);
+    resolved.push_back(ResolvedContact{std::move(contact->contact), std::move(contact->q), contact->kinematics.J_WF});
   }
   return resolved;
 }

@@ -235,7 +235,7 @@ TEST(ScenarioTest, UnreachableFeetAndUnknownLegsAreErrors) {
   expect_error(R"({"robot": "hyq", "contacts": [{"leg": "LF", "position": [0.35, 0.25, -1.5]}]})",
                "test.json: contacts[0] (leg 'LF'): ");
   expect_error(R"({"robot": "hyq", "contacts": [{"leg": "XX", "position": [0.35, 0.25, -0.5]}]})",
-               "robot 'hyq' has no such leg (legs: LF, RF, LH, RH)");
+               "test.json: contacts[0] (leg 'XX'): robot 'hyq' has no leg 'XX' (legs: LF, RF, LH, RH)");
   expect_error(R"({"robot": "hyq", "contacts": [{"leg": "LF", "joint_positions": [0, 0, 0]}]})",
                "contacts[0] (leg 'LF'): joint_positions");
 }

@@ -1,9 +1,43 @@
 #include "actpoly/wrench/robot_stance.h"
 
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace actpoly {
+
+std::optional<RobotContact> MakeLegContact(const LegModel& leg, const FootContact& foot, const FrictionCone& friction,
+                                           bool include_leg_gravity, std::string* why) {
+  Eigen::VectorXd q;
+  if (foot.q) {
+    if (foot.q->size() != leg.num_joints() || !leg.WithinJointLimits(*foot.q)) {
+      std::ostringstream message;
+      message << "joint_positions (" << foot.q->transpose() << ") must be " << leg.num_joints() << " angles within ["
+              << leg.q_min().transpose() << "] … [" << leg.q_max().transpose() << "]";
+      throw std::invalid_argument(message.str());
+    }
+    q = *foot.q;
+  } else {
+    IkResult ik = leg.InverseKinematics(foot.p_WF);
+    if (!ik.ok()) {
+      if (why != nullptr) *why = std::move(ik.message);
+      return std::nullopt;
+    }
+    q = std::move(ik.q);
+  }
+  LegKinematics kinematics = leg.MakeKinematics();
+  leg.Compute(q, kinematics);
+  const Eigen::VectorXd g = include_leg_gravity ? kinematics.g : Eigen::VectorXd::Zero(leg.num_joints());
+  const Eigen::VectorXd tau_min = foot.tau_min.value_or(leg.tau_min());
+  const Eigen::VectorXd tau_max = foot.tau_max.value_or(leg.tau_max());
+  if (tau_min.size() != leg.num_joints() || tau_max.size() != leg.num_joints()) {
+    throw std::invalid_argument("leg '" + foot.leg + "': torque limits must have " + std::to_string(leg.num_joints()) +
+                                " entries");
+  }
+  Contact contact{foot.leg, kinematics.p_WF, ActuationHRepresentation(kinematics.J_WF, g, tau_min, tau_max),
+                  foot.friction.value_or(friction)};
+  return RobotContact{std::move(contact), std::move(q), std::move(kinematics)};
+}
 
 std::optional<std::vector<RobotContact>> MaybeRobotContacts(const Robot& robot, const std::vector<FootContact>& feet,
                                                             const FrictionCone& friction, bool include_leg_gravity,
@@ -13,24 +47,10 @@ std::optional<std::vector<RobotContact>> MaybeRobotContacts(const Robot& robot, 
     for (const RobotContact& c : contacts) {
       if (c.contact.name == foot.leg) throw std::invalid_argument("leg '" + foot.leg + "' is in the stance twice");
     }
-    const LegModel& leg = robot.leg(foot.leg);
-    IkResult ik = leg.InverseKinematics(foot.p_WF);
-    if (!ik.ok()) {
-      if (why != nullptr) *why = std::move(ik.message);
-      return std::nullopt;
-    }
-    LegKinematics kinematics = leg.MakeKinematics();
-    leg.Compute(ik.q, kinematics);
-    const Eigen::VectorXd g = include_leg_gravity ? kinematics.g : Eigen::VectorXd::Zero(leg.num_joints());
-    const Eigen::VectorXd tau_min = foot.tau_min.value_or(leg.tau_min());
-    const Eigen::VectorXd tau_max = foot.tau_max.value_or(leg.tau_max());
-    if (tau_min.size() != leg.num_joints() || tau_max.size() != leg.num_joints()) {
-      throw std::invalid_argument("leg '" + foot.leg + "': torque limits must have " +
-                                  std::to_string(leg.num_joints()) + " entries");
-    }
-    Contact contact{foot.leg, kinematics.p_WF, ActuationHRepresentation(kinematics.J_WF, g, tau_min, tau_max),
-                    foot.friction.value_or(friction)};
-    contacts.push_back(RobotContact{std::move(contact), ik.q, std::move(kinematics)});
+    std::optional<RobotContact> contact =
+        MakeLegContact(robot.leg(foot.leg), foot, friction, include_leg_gravity, why);
+    if (!contact) return std::nullopt;
+    contacts.push_back(std::move(*contact));
   }
   return contacts;
 }

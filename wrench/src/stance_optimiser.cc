@@ -98,6 +98,12 @@ double StaticMargin(const StandingRobot& standing, const Eigen::Vector3d& shift,
 StanceOptimum OptimiseStance(const StandingRobot& standing, const ConversionBackend& backend,
                              const StanceOptimiserOptions& options) {
   CheckOptions(options);
+  for (const FootContact& foot : standing.feet) {
+    if (foot.q) {
+      throw std::invalid_argument("leg '" + foot.leg +
+                                  "': the optimiser moves the body over feet fixed by position, not by joint angles");
+    }
+  }
   // The start: its feet must be reachable, and every argument error throws
   // here — candidates differ only in the shift, so no exception can cross
   // NLopt's C frames from Evaluate.

@@ -10,6 +10,7 @@
 #include "actpoly/legs/robot.h"
 #include "actpoly/wrench/feasibility.h"
 #include "actpoly/wrench/friction_cone.h"
+#include "actpoly/wrench/robot_stance.h"
 #include "actpoly/wrench/stance.h"
 
 namespace actpoly {
@@ -97,5 +98,10 @@ struct ResolvedContact {
  * @throws std::invalid_argument naming the contact for an unknown leg, an
  * unreachable foot or joint angles outside the limits. */
 std::vector<ResolvedContact> ResolveContacts(const Scenario& scenario);
+
+/** A robot's contact of the scenario as a foot (position or joint angles,
+ * friction and torque overrides): what MakeLegContact and the stance
+ * optimiser take. */
+FootContact FootOf(const ScenarioContact& contact);
 
 }  // namespace actpoly

@@ -11,14 +11,23 @@
 
 namespace actpoly {
 
-/** A foot of a robot on the ground: which leg, where (base frame W, m), its
- * friction cone when it differs from the stance's default, and its joint-
- * torque limits (N·m) when they differ from the leg model's. */
+/** A foot of a robot on the ground: which leg, where (base frame W, m) or
+ * at which measured joint angles q (rad), its friction cone when it differs
+ * from the stance's default, and its joint-torque limits (N·m) when they
+ * differ from the leg model's. */
 struct FootContact {
   FootContact(std::string leg_name, const Eigen::Vector3d& position, std::optional<FrictionCone> cone = std::nullopt)
       : leg(std::move(leg_name)), p_WF(position), friction(std::move(cone)) {}
+  /** The foot where joint angles q put it (forward kinematics, no IK). */
+  static FootContact AtJointAngles(std::string leg_name, Eigen::VectorXd q,
+                                   std::optional<FrictionCone> cone = std::nullopt) {
+    FootContact foot(std::move(leg_name), Eigen::Vector3d::Zero(), std::move(cone));
+    foot.q = std::move(q);
+    return foot;
+  }
   std::string leg;
-  Eigen::Vector3d p_WF;
+  Eigen::Vector3d p_WF;              ///< ignored when q is given
+  std::optional<Eigen::VectorXd> q;  ///< joint angles instead of the foot position
   std::optional<FrictionCone> friction;
   std::optional<Eigen::VectorXd> tau_min, tau_max;
 };
@@ -32,7 +41,20 @@ struct RobotContact {
 };
 
 /**
- * The contacts of `robot` standing on `feet`: inverse kinematics for each
+ * The contact of `leg` at `foot` (its name is the contact's): the joint
+ * angles (inverse kinematics, or foot.q), the Jacobian and gravity torques
+ * there, and the exact actuation H-rep τ_min ≤ g(q) − Jᵀ f ≤ τ_max (g(q)
+ * only when include_leg_gravity). std::nullopt when the IK finds no
+ * configuration within the joint limits, with its message in *why when why
+ * is not null.
+ * @throws std::invalid_argument for joint angles of the wrong size or
+ * outside the joint limits, or torque limits of the wrong size.
+ */
+std::optional<RobotContact> MakeLegContact(const LegModel& leg, const FootContact& foot, const FrictionCone& friction,
+                                           bool include_leg_gravity, std::string* why = nullptr);
+
+/**
+ * The contacts of `robot` standing on `feet`, each by MakeLegContact: inverse kinematics for each
  * foot, the Jacobian there, and the exact actuation H-rep
  * τ_min ≤ g(q) − Jᵀ f ≤ τ_max (g(q) only when include_leg_gravity).
  * @throws std::invalid_argument for an unknown leg, a leg used twice, torque
