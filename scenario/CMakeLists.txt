@@ -2,7 +2,9 @@
 find_package(nlohmann_json 3 REQUIRED)
 actpoly_add_module(actpoly_scenario scenario
   src/analysis.cc
-  src/scenario.cc
+  src/contacts.cc
+  src/scenario_reader.cc
+  src/scenario_writer.cc
 )
 target_link_libraries(actpoly_scenario PUBLIC actpoly::wrench actpoly::legs PRIVATE actpoly::backends
   nlohmann_json::nlohmann_json)

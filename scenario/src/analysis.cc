@@ -8,12 +8,16 @@
 #include "actpoly/backends/backend.h"
 #include "actpoly/geometry/tolerances.h"
 #include "actpoly/wrench/wrench_polytopes.h"
+#include "eigen_json.h"
 
 namespace actpoly {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using Json = nlohmann::ordered_json;
+using internal::Json;
+using internal::JsonList;
+using internal::JsonPoints;
+using internal::JsonRows;
 
 double MicrosecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
@@ -41,29 +45,9 @@ WrenchQueryResult Answer(const Analysis& analysis, LiftedLp& lifted_lp, const Wr
   return result;
 }
 
-Json Rows(const Eigen::MatrixXd& M) {
-  Json rows = Json::array();
-  for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    Json row = Json::array();
-    for (Eigen::Index j = 0; j < M.cols(); ++j) row.push_back(M(i, j));
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
-template <typename Vector>
-Json List(const Vector& v) {
-  Json list = Json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) list.push_back(v[i]);
-  return list;
-}
-
-// Vertices as a list of points (one row per vertex).
-Json Points(const Eigen::MatrixXd& columns) { return Rows(columns.transpose()); }
-
 Json Polytope(const Conversion& c) {
   if (!c.succeeded()) return Json{{"status", std::string(ToString(c.status))}, {"message", c.diagnostics.message}};
-  return Json{{"vertices", Points(c.v_rep->vertices())}, {"A", Rows(c.h_rep->A())}, {"b", List(c.h_rep->b())}};
+  return Json{{"vertices", JsonPoints(c.v_rep->vertices())}, {"A", JsonRows(c.h_rep->A())}, {"b", JsonList(c.h_rep->b())}};
 }
 
 Json WrenchSet(const Conversion& c) {
@@ -72,10 +56,10 @@ Json WrenchSet(const Conversion& c) {
     set["message"] = c.diagnostics.message;
     return set;
   }
-  set["A"] = Rows(c.h_rep->A());
-  set["b"] = List(c.h_rep->b());
-  set["C"] = Rows(c.h_rep->C());
-  set["d"] = List(c.h_rep->d());
+  set["A"] = JsonRows(c.h_rep->A());
+  set["b"] = JsonList(c.h_rep->b());
+  set["C"] = JsonRows(c.h_rep->C());
+  set["d"] = JsonList(c.h_rep->d());
   set["dimension"] = c.dimension();
   set["n_facets"] = c.h_rep->num_inequalities();
   return set;
@@ -83,14 +67,14 @@ Json WrenchSet(const Conversion& c) {
 
 Json RegionJson(const Region& r) {
   static const char* kStatus[] = {"ok", "empty", "unbounded", "failed"};
-  Json region{{"status", kStatus[static_cast<int>(r.status)]}, {"vertices", Points(r.vertices)}, {"area", r.area}};
+  Json region{{"status", kStatus[static_cast<int>(r.status)]}, {"vertices", JsonPoints(r.vertices)}, {"area", r.area}};
   if (!r.message.empty()) region["message"] = r.message;
   return region;
 }
 
 Json Query(const WrenchQueryResult& q) {
   Json forces = Json::array();
-  for (const Eigen::Vector3d& f : q.contact_forces) forces.push_back(List(f));
+  for (const Eigen::Vector3d& f : q.contact_forces) forces.push_back(JsonList(f));
   // JSON has no infinity: an empty FWP's margin is null, and so are the
   // H-rep's answer and margin when the FWP failed.
   return Json{{"feasible", q.feasible ? Json(*q.feasible) : Json(nullptr)},
@@ -188,9 +172,9 @@ std::string AnalysisJson(const Analysis& analysis) {
     const ResolvedContact& r = analysis.contacts[i];
     const ContactSets& sets = analysis.stance.contacts()[i];
     contacts.push_back(Json{{"leg", r.contact.name},
-                            {"position", List(r.contact.p_WC)},
-                            {"joint_positions", List(r.q)},
-                            {"jacobian", Rows(r.jacobian)},
+                            {"position", JsonList(r.contact.p_WC)},
+                            {"joint_positions", JsonList(r.q)},
+                            {"jacobian", JsonRows(r.jacobian)},
                             {"actuation_polytope", Polytope(sets.actuation)},
                             {"force_polytope", Polytope(sets.feasible)}});
   }
@@ -200,14 +184,14 @@ std::string AnalysisJson(const Analysis& analysis) {
   result["cwc"] = WrenchSet(analysis.cwc);
   Json wrench_queries = Json::array();
   for (const WrenchQueryResult& q : analysis.wrench_queries) {
-    Json entry{{"wrench", List(q.wrench)}};
+    Json entry{{"wrench", JsonList(q.wrench)}};
     entry.update(Query(q));
     wrench_queries.push_back(std::move(entry));
   }
   result["wrench_queries"] = std::move(wrench_queries);
   Json com_queries = Json::array();
   for (const ComQueryResult& q : analysis.com_queries) {
-    Json entry{{"com", List(q.com)}, {"wrench", List(q.answer.wrench)}};
+    Json entry{{"com", JsonList(q.com)}, {"wrench", JsonList(q.answer.wrench)}};
     entry.update(Query(q.answer));
     com_queries.push_back(std::move(entry));
   }
@@ -222,9 +206,9 @@ std::string AnalysisJson(const Analysis& analysis) {
   if (analysis.stance_optimum) {
     const StanceOptimum& o = *analysis.stance_optimum;
     Json q = Json::array();
-    for (const Eigen::VectorXd& angles : o.q) q.push_back(List(angles));
+    for (const Eigen::VectorXd& angles : o.q) q.push_back(JsonList(angles));
     const auto finite = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
-    result["stance_optimisation"] = Json{{"com", List(o.p_WCoM)},
+    result["stance_optimisation"] = Json{{"com", JsonList(o.p_WCoM)},
                                          {"margin", finite(o.margin)},
                                          {"initial_margin", finite(o.initial_margin)},
                                          {"margin_gain", finite(o.margin_gain())},

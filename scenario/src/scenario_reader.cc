@@ -1,12 +1,6 @@
-#include "actpoly/scenario/scenario.h"
-
 #include <Eigen/Geometry>
 #include <cmath>
-#include <cstdint>
 #include <filesystem>
-#include <fstream>
-#include <initializer_list>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -14,133 +8,14 @@
 #include "actpoly/geometry/internal/validation.h"
 #include "actpoly/legs/hyq.h"
 #include "actpoly/legs/urdf_leg.h"
-#include "actpoly/wrench/actuation_polytope.h"
+#include "actpoly/scenario/scenario.h"
+#include "json_node.h"
 
 namespace actpoly {
 namespace {
 
-using Json = nlohmann::ordered_json;  // keeps the file's order (of the feet, say)
-
-// A JSON value with its path in the document, for messages that name both.
-class Node {
- public:
-  Node(const Json& value, std::string path, const std::string& source)
-      : value_(&value), path_(std::move(path)), source_(&source) {}
-
-  [[noreturn]] void Fail(const std::string& what) const {
-    throw std::invalid_argument(*source_ + ": " + (path_.empty() ? "the document" : path_) + ": " + what);
-  }
-
-  bool Has(const std::string& key) const { return value_->contains(key); }
-
-  Node operator[](const std::string& key) const {
-    Require(key);
-    return Node(value_->at(key), Join(key), *source_);
-  }
-
-  // Fails when `key` is missing, saying why it is required.
-  void Require(const std::string& key, const std::string& why = "required") const {
-    if (!Has(key)) Node(*value_, Join(key), *source_).Fail("missing (" + why + ")");
-  }
-
-  std::optional<Node> Find(const char* key) const {
-    if (!Has(key)) return std::nullopt;
-    return Node(value_->at(key), Join(key), *source_);
-  }
-
-  // An object with no keys outside `known`.
-  void ExpectObject(std::initializer_list<const char*> known) const {
-    if (!value_->is_object()) Fail("must be an object");
-    for (const auto& [key, value] : value_->items()) {
-      bool listed = false;
-      for (const char* k : known) listed = listed || key == k;
-      if (!listed) {
-        std::string names;
-        for (const char* k : known) names += (names.empty() ? "" : ", ") + std::string(k);
-        Node(value, Join(key), *source_).Fail("unknown key (known here: " + names + ")");
-      }
-    }
-  }
-
-  bool IsObject() const { return value_->is_object(); }
-  bool IsBool() const { return value_->is_boolean(); }
-  bool IsArray() const { return value_->is_array(); }
-
-  double Number() const {
-    if (!value_->is_number()) Fail("must be a number, got " + value_->dump());
-    const double x = value_->get<double>();
-    if (!std::isfinite(x)) Fail("must be finite");
-    return x;
-  }
-  double Positive() const {
-    const double x = Number();
-    if (!(x > 0.0)) Fail("must be > 0, got " + value_->dump());
-    return x;
-  }
-  // An integer in [minimum, maximum], compared before any narrowing.
-  int Integer(int minimum, int maximum) const {
-    if (!value_->is_number_integer()) Fail("must be an integer, got " + value_->dump());
-    // Compared as a signed 64-bit integer, unless above its range.
-    const bool huge =
-        value_->is_number_unsigned() && value_->get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX);
-    const bool in_range = !huge && value_->get<std::int64_t>() >= minimum && value_->get<std::int64_t>() <= maximum;
-    if (!in_range) {
-      Fail("must be in [" + std::to_string(minimum) + ", " + std::to_string(maximum) + "], got " + value_->dump());
-    }
-    return value_->get<int>();
-  }
-  bool Bool() const {
-    if (!value_->is_boolean()) Fail("must be true or false, got " + value_->dump());
-    return value_->get<bool>();
-  }
-  std::string String() const {
-    if (!value_->is_string()) Fail("must be a string, got " + value_->dump());
-    return value_->get<std::string>();
-  }
-
-  std::vector<Node> Items() const {
-    if (!value_->is_array()) Fail("must be a list");
-    std::vector<Node> items;
-    for (std::size_t i = 0; i < value_->size(); ++i) {
-      items.emplace_back((*value_)[i], path_ + "[" + std::to_string(i) + "]", *source_);
-    }
-    return items;
-  }
-
-  // A list of `size` finite numbers (any length ≥ 1 when size < 0).
-  Eigen::VectorXd Vector(int size = -1) const {
-    const std::vector<Node> items = Items();
-    if (size >= 0 && static_cast<int>(items.size()) != size) {
-      Fail("must have " + std::to_string(size) + " entries, got " + std::to_string(items.size()));
-    }
-    if (items.empty()) Fail("must not be empty");
-    Eigen::VectorXd v(static_cast<Eigen::Index>(items.size()));
-    for (std::size_t i = 0; i < items.size(); ++i) v[static_cast<Eigen::Index>(i)] = items[i].Number();
-    return v;
-  }
-
-  // A list of `rows` rows of equal length.
-  Eigen::MatrixXd Matrix(int rows) const {
-    const std::vector<Node> items = Items();
-    if (static_cast<int>(items.size()) != rows) {
-      Fail("must have " + std::to_string(rows) + " rows, got " + std::to_string(items.size()));
-    }
-    const Eigen::VectorXd first = items[0].Vector();
-    Eigen::MatrixXd M(rows, first.size());
-    for (int r = 0; r < rows; ++r) M.row(r) = items[r].Vector(static_cast<int>(first.size())).transpose();
-    return M;
-  }
-
-  const std::string& path() const { return path_; }
-  const Json& json() const { return *value_; }
-
- private:
-  std::string Join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-
-  const Json* value_;
-  std::string path_;
-  const std::string* source_;
-};
+using internal::Json;
+using internal::Node;
 
 // The friction keys of the scenario's "friction" object or of a contact,
 // over `cone` (the defaults).
@@ -378,116 +253,9 @@ Scenario ParseScenario(const std::string& json_text, const std::string& source, 
   return scenario;
 }
 
-namespace {
-
-Json ToJson(const Eigen::Ref<const Eigen::MatrixXd>& M, bool as_rows) {
-  if (!as_rows) return Json(std::vector<double>(M.data(), M.data() + M.size()));
-  Json rows = Json::array();
-  for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    const Eigen::RowVectorXd row = M.row(i);
-    rows.push_back(std::vector<double>(row.data(), row.data() + row.size()));
-  }
-  return rows;
-}
-
-Json Vector(const Eigen::Ref<const Eigen::VectorXd>& v) { return ToJson(v, false); }
-
-}  // namespace
-
-std::string ScenarioJson(const Scenario& scenario) {
-  Json out;
-  if (scenario.robot) out["robot"] = Json::parse(scenario.robot_json);
-  if (scenario.mass) out["mass"] = *scenario.mass;
-  out["com"] = Vector(scenario.com);
-  out["gravity"] = Vector(scenario.gravity);
-  out["reference_point"] = Vector(scenario.reference_point);
-  out["include_leg_gravity"] = scenario.include_leg_gravity;
-  out["backend"] = scenario.backend;
-  Json contacts = Json::array();
-  for (const ScenarioContact& c : scenario.contacts) {
-    Json contact{{"leg", c.leg}};
-    if (c.position) contact["position"] = Vector(*c.position);
-    if (c.joint_positions) contact["joint_positions"] = Vector(*c.joint_positions);
-    if (c.jacobian) contact["jacobian"] = ToJson(*c.jacobian, true);
-    if (c.gravity_torques) contact["gravity_torques"] = Vector(*c.gravity_torques);
-    Eigen::VectorXd tau_min, tau_max;
-    if (scenario.robot) {
-      const LegModel& leg = scenario.robot->leg(c.leg);
-      tau_min = c.torque_min.value_or(leg.tau_min());
-      tau_max = c.torque_max.value_or(leg.tau_max());
-    } else {
-      tau_min = *c.torque_min;
-      tau_max = *c.torque_max;
-    }
-    contact["torque_min"] = Vector(tau_min);
-    contact["torque_max"] = Vector(tau_max);
-    contact["normal"] = Vector(c.friction.normal);
-    contact["mu"] = c.friction.mu;
-    contact["cone_edges"] = c.friction.edges;
-    contact["approximation"] = std::string(ToString(c.friction.approximation));
-    contact["f_min"] = c.friction.f_min;
-    if (std::isfinite(c.friction.f_max)) contact["f_max"] = c.friction.f_max;
-    contacts.push_back(std::move(contact));
-  }
-  out["contacts"] = std::move(contacts);
-  Json queries{{"optimise_stance", scenario.queries.optimise_stance}};
-  Json wrenches = Json::array(), coms = Json::array();
-  for (const Wrench& w : scenario.queries.wrenches) wrenches.push_back(Vector(w));
-  for (const Eigen::Vector3d& com : scenario.queries.com_positions) coms.push_back(Vector(com));
-  queries["wrenches"] = std::move(wrenches);
-  queries["com_positions"] = std::move(coms);
-  if (scenario.queries.region_height) queries["feasible_region"] = Json{{"height", *scenario.queries.region_height}};
-  out["queries"] = std::move(queries);
-  return out.dump(2) + "\n";
-}
-
-void SaveScenario(const std::string& json_text, const std::string& path) {
-  (void)ParseScenario(json_text, path, std::filesystem::path(path).parent_path().string());
-  std::ofstream file(path);
-  file << json_text;
-  if (!file) throw std::invalid_argument("scenario file '" + path + "' cannot be written");
-}
-
 Scenario LoadScenario(const std::string& path) {
   return ParseScenario(internal::ReadBoundedFile(path, kMaxScenarioBytes, "scenario file"), path,
                        std::filesystem::path(path).parent_path().string());
-}
-
-FootContact FootOf(const ScenarioContact& c) {
-  FootContact foot = c.joint_positions ? FootContact::AtJointAngles(c.leg, *c.joint_positions, c.friction)
-                                       : FootContact(c.leg, *c.position, c.friction);
-  foot.tau_min = c.torque_min;
-  foot.tau_max = c.torque_max;
-  return foot;
-}
-
-std::vector<ResolvedContact> ResolveContacts(const Scenario& scenario) {
-  std::vector<ResolvedContact> resolved;
-  for (std::size_t i = 0; i < scenario.contacts.size(); ++i) {
-    const ScenarioContact& c = scenario.contacts[i];
-    const std::string where = scenario.source + ": contacts[" + std::to_string(i) + "] (leg '" + c.leg + "'): ";
-    for (const ResolvedContact& r : resolved) {
-      if (r.contact.name == c.leg) throw std::invalid_argument(where + "the leg is in the stance twice");
-    }
-    if (!scenario.robot) {
-      const Eigen::VectorXd g = c.gravity_torques.value_or(Eigen::VectorXd::Zero(c.jacobian->cols()));
-      resolved.push_back(ResolvedContact{
-          Contact{c.leg, *c.position, ActuationHRepresentation(*c.jacobian, g, *c.torque_min, *c.torque_max),
-                  c.friction},
-          Eigen::VectorXd(), *c.jacobian});
-      continue;
-    }
-    std::string why;
-    std::optional<RobotContact> contact;
-    try {
-      contact = MakeLegContact(scenario.robot->leg(c.leg), FootOf(c), c.friction, scenario.include_leg_gravity, &why);
-    } catch (const std::invalid_argument& error) {
-      throw std::invalid_argument(where + error.what());
-    }
-    if (!contact) throw std::invalid_argument(where + why);
-    resolved.push_back(ResolvedContact{std::move(contact->contact), std::move(contact->q), contact->kinematics.J_WF});
-  }
-  return resolved;
 }
 
 }  // namespace actpoly
