@@ -96,6 +96,16 @@ def test_three_leg_fwp_matches_the_generic_hull_and_queries_agree():
             assert np.allclose(total, W[:, j], atol=1e-6)
 
 
+def test_binding_limits_name_the_tight_rows_of_every_contact():
+    stance = actpoly.robot_stance(actpoly.make_hyq(), FEET[:3])
+    fwp = actpoly.compute_fwp(stance)
+    top = int(np.argmax(fwp.h_rep.A[:, 2]))  # the facet of the largest upward force
+    limits = actpoly.binding_limits_on_facet(stance, fwp.h_rep.A[top])
+    assert [b["contact"] for b in limits] == ["LF", "RF", "LH"]
+    # Each contact's face on that facet lies on the boundary of its force set.
+    assert all(b["torque_limits"] + b["friction_faces"] >= 1 for b in limits)
+
+
 def test_regions_are_nested_and_plots_are_drawn(tmp_path):
     import matplotlib.pyplot as plt
 
