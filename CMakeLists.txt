@@ -78,6 +78,14 @@ add_subdirectory(legs)
 add_subdirectory(wrench)
 add_subdirectory(plot)
 add_subdirectory(scenario)
+
+# actpoly::actpoly: every library of actpoly, for a project that wants all.
+add_library(actpoly_all INTERFACE)
+add_library(actpoly::actpoly ALIAS actpoly_all)
+target_link_libraries(actpoly_all INTERFACE actpoly::geometry actpoly::backends actpoly::legs actpoly::wrench
+  actpoly::scenario actpoly::plot)
+actpoly_install(actpoly_all actpoly)
+
 add_subdirectory(cli)
 if(ACTPOLY_BUILD_PYTHON)
   add_subdirectory(python)

@@ -1,6 +1,9 @@
 # The `actpoly` command.
 find_package(CLI11 CONFIG REQUIRED)
-add_executable(actpoly main.cc analyze.cc demo.cc output_files.cc)
-target_link_libraries(actpoly PRIVATE actpoly::scenario actpoly::wrench actpoly::backends actpoly::plot CLI11::CLI11)
-actpoly_target_warnings(actpoly)
-install(TARGETS actpoly RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The target is actpoly_cli (actpoly::actpoly is the umbrella library); the
+# executable is `actpoly`.
+add_executable(actpoly_cli main.cc analyze.cc demo.cc output_files.cc)
+set_target_properties(actpoly_cli PROPERTIES OUTPUT_NAME actpoly)
+target_link_libraries(actpoly_cli PRIVATE actpoly::actpoly CLI11::CLI11)
+actpoly_target_warnings(actpoly_cli)
+install(TARGETS actpoly_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -17,19 +17,19 @@ target_compile_definitions(scenario_test PRIVATE
 set(scenarios ${PROJECT_SOURCE_DIR}/examples/scenarios)
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME Cli.AnalyzeWritesTheResultAndTheFigure
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;analyze;${scenarios}/hyq_stance.json;-o;${out}/hyq_result.json;--plot;${out}/hyq_regions.svg;--plot-forces;${out}/hyq_forces_"
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;analyze;${scenarios}/hyq_stance.json;-o;${out}/hyq_result.json;--plot;${out}/hyq_regions.svg;--plot-forces;${out}/hyq_forces_"
           -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/hyq_result.json;${out}/hyq_regions.svg;${out}/hyq_forces_LF.png;${out}/hyq_forces_RH.png"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 add_test(NAME Cli.AnalyzeReadsAUrdfRobot
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;analyze;${scenarios}/solo12_urdf.json;-o;${out}/solo_result.json"
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;analyze;${scenarios}/solo12_urdf.json;-o;${out}/solo_result.json"
           -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/solo_result.json" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-add_test(NAME Cli.CheckPrintsTheQueryTable COMMAND actpoly check ${scenarios}/jacobians.json --quiet)
+add_test(NAME Cli.CheckPrintsTheQueryTable COMMAND actpoly_cli check ${scenarios}/jacobians.json --quiet)
 set_tests_properties(Cli.CheckPrintsTheQueryTable PROPERTIES PASS_REGULAR_EXPRESSION "CoM \\[m\\] +FWP +LP")
 add_test(NAME Cli.OptimiserOnTwoFeetSaysInfeasibleEverywhere
-  COMMAND actpoly check ${CMAKE_CURRENT_SOURCE_DIR}/data/two_feet_optimise.json --quiet)
+  COMMAND actpoly_cli check ${CMAKE_CURRENT_SOURCE_DIR}/data/two_feet_optimise.json --quiet)
 set_tests_properties(Cli.OptimiserOnTwoFeetSaysInfeasibleEverywhere PROPERTIES
   PASS_REGULAR_EXPRESSION "infeasible everywhere searched: no CoM within the search box can stand")
-add_test(NAME Cli.CheckRunsTheStanceOptimiser COMMAND actpoly check ${scenarios}/hyq_optimise.json --quiet)
+add_test(NAME Cli.CheckRunsTheStanceOptimiser COMMAND actpoly_cli check ${scenarios}/hyq_optimise.json --quiet)
 set_tests_properties(Cli.CheckRunsTheStanceOptimiser PROPERTIES
   PASS_REGULAR_EXPRESSION "best CoM \\([-0-9. ]+\\) m: margin [-0-9.]+ N \\(from [-0-9.]+ N at the start\\), [0-9]+ evaluations")
 # Bad scenarios (data/bad/FILE): exit code 2, a message that names the file,
@@ -51,7 +51,7 @@ foreach(entry IN LISTS bad_scenarios)
   list(GET parts 0 file)
   list(GET parts 1 fragment)
   add_test(NAME Cli.BadScenario.${file}
-    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;analyze;${CMAKE_CURRENT_SOURCE_DIR}/data/bad/${file};-o;${out}/bad_${file}"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;analyze;${CMAKE_CURRENT_SOURCE_DIR}/data/bad/${file};-o;${out}/bad_${file}"
             -DEXPECT_EXIT=2 "-DEXPECT_STDERR=${file}: ${fragment}"
             -DEXPECT_NO_FILE=${out}/bad_${file} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 endforeach()
@@ -59,19 +59,19 @@ endforeach()
 # folder that does not exist, and a scenario that never ends are refused
 # with exit code 2, leaving no file behind.
 add_test(NAME Cli.ResultFileThatIsTheScenarioIsRefused
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;analyze;${scenarios}/jacobians.json;-o;${scenarios}/jacobians.json;--quiet"
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;analyze;${scenarios}/jacobians.json;-o;${scenarios}/jacobians.json;--quiet"
           -DEXPECT_EXIT=2 "-DEXPECT_STDERR=is the scenario file itself" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 add_test(NAME Cli.FigureInAMissingFolderLeavesNoResult
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;analyze;${scenarios}/hyq_stance.json;-o;${out}/no_folder_result.json;--plot;${out}/no/such/folder/regions.png;--quiet"
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;analyze;${scenarios}/hyq_stance.json;-o;${out}/no_folder_result.json;--plot;${out}/no/such/folder/regions.png;--quiet"
           -DEXPECT_EXIT=2 "-DEXPECT_STDERR=--plot .*does not exist" -DEXPECT_NO_FILE=${out}/no_folder_result.json
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 add_test(NAME Cli.LegThatCannotNameAFileIsRefused
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;analyze;${CMAKE_CURRENT_SOURCE_DIR}/data/bad/leg_escape.json;-o;${out}/escape_result.json;--plot-forces;${out}/escape_;--quiet"
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;analyze;${CMAKE_CURRENT_SOURCE_DIR}/data/bad/leg_escape.json;-o;${out}/escape_result.json;--plot-forces;${out}/escape_;--quiet"
           -DEXPECT_EXIT=2 "-DEXPECT_STDERR=leg '../escape' cannot name a file" -DEXPECT_NO_FILE=${out}/escape_result.json
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 add_test(NAME Cli.EndlessScenarioIsRefused
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;check;/dev/zero"
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;check;/dev/zero"
           -DEXPECT_EXIT=2 "-DEXPECT_STDERR=is larger than 67108864 bytes" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 add_test(NAME Cli.MissingScenarioFileIsExitCodeTwo
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly>;check;${out}/no_such_scenario.json"
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;check;${out}/no_such_scenario.json"
           -DEXPECT_EXIT=2 "-DEXPECT_STDERR=cannot be read" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
