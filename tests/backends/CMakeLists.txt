@@ -1,5 +1,6 @@
 actpoly_add_test(backends_test
   SOURCES
+    canonical_form_test.cc
     conformance_test.cc
     dd_backend_test.cc
     regression_test.cc

@@ -146,7 +146,7 @@ namespace {
 // The generic route to a 3-leg actuation wrench polytope (512 vertex sums in
 // R⁶) must find exactly the zonotope's facets: floating cddlib returns 172 of
 // the 222 here with status ok, which is what this guards dd and qhull against.
-TEST(WrenchSumsTest, MatchTheZonotopeFormula) {
+TEST(ConversionBackendTest, ThreeLegWrenchSumsGiveExactlyTheZonotopeFacets) {
   Eigen::MatrixXd generators;
   const VPolytope sums(testing::WrenchSums(3, 7, &generators));
   const Eigen::MatrixXd normals = testing::ZonotopeFacetNormals(generators);

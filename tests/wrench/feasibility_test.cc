@@ -83,7 +83,7 @@ TEST(FeasibilityTest, ContainsBatchAgreesWithContains) {
   for (Eigen::Index j = 0; j < W.cols(); ++j) EXPECT_EQ(inside[j], box.Contains(W.col(j), 1e-12));
 }
 
-class HyQContainmentTest : public ::testing::Test {
+class LiftedLpTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dd_ = MakeBackend("dd").release();
@@ -99,11 +99,11 @@ class HyQContainmentTest : public ::testing::Test {
   static Stance* stance_;
   static HPolytope* fwp_;
 };
-ConversionBackend* HyQContainmentTest::dd_ = nullptr;
-Stance* HyQContainmentTest::stance_ = nullptr;
-HPolytope* HyQContainmentTest::fwp_ = nullptr;
+ConversionBackend* LiftedLpTest::dd_ = nullptr;
+Stance* LiftedLpTest::stance_ = nullptr;
+HPolytope* LiftedLpTest::fwp_ = nullptr;
 
-TEST_F(HyQContainmentTest, HRepLiftedLpAndGlpkAgreeOnThousandsOfWrenches) {
+TEST_F(LiftedLpTest, HRepLiftedLpAndGlpkAgreeOnThousandsOfWrenches) {
   const Wrench standing = RequiredWrench(kHyQMass, Eigen::Vector3d(0.0, 0.0, 0.0), stance_->p_WO());
   const LiftedSystem system = MakeLiftedSystem(*stance_);
   std::mt19937 rng(11);
@@ -136,7 +136,7 @@ TEST_F(HyQContainmentTest, HRepLiftedLpAndGlpkAgreeOnThousandsOfWrenches) {
   EXPECT_GT(outside, 300);
 }
 
-TEST_F(HyQContainmentTest, BoundaryWrenchesAreDecidedWithinAnExplicitTolerance) {
+TEST_F(LiftedLpTest, BoundaryWrenchesAreDecidedWithinAnExplicitTolerance) {
   const Wrench standing = RequiredWrench(kHyQMass, Eigen::Vector3d(0.02, -0.01, 0.0), stance_->p_WO());
   ASSERT_GT(Margin(*fwp_, standing).margin, 0.0);
   std::mt19937 rng(12);
@@ -161,7 +161,7 @@ TEST_F(HyQContainmentTest, BoundaryWrenchesAreDecidedWithinAnExplicitTolerance) 
   }
 }
 
-TEST_F(HyQContainmentTest, ContactForcesRealiseTheWrenchWithinEveryLimit) {
+TEST_F(LiftedLpTest, ContactForcesRealiseTheWrenchWithinEveryLimit) {
   const Wrench w = RequiredWrench(kHyQMass, Eigen::Vector3d(0.05, 0.02, 0.0), stance_->p_WO());
   const LiftedContainment lifted = ContainsLifted(*stance_, w);
   ASSERT_TRUE(lifted.feasible);
@@ -176,7 +176,7 @@ TEST_F(HyQContainmentTest, ContactForcesRealiseTheWrenchWithinEveryLimit) {
   EXPECT_GT(lifted.slack, 0.0);
 }
 
-TEST_F(HyQContainmentTest, TheClosestFacetNamesTheLimitsThatBind) {
+TEST_F(LiftedLpTest, TheClosestFacetNamesTheLimitsThatBind) {
   const Wrench w = RequiredWrench(kHyQMass, Eigen::Vector3d(0.0, 0.0, 0.0), stance_->p_WO());
   const WrenchMargin m = Margin(*fwp_, w);
   ASSERT_GE(m.closest_facet, 0);

@@ -100,12 +100,12 @@ bool InsidePolygon(const Region& region, const Eigen::Vector2d& p, double tol) {
   return true;
 }
 
-class HyQRegionTest : public ::testing::Test {
+class FeasibleRegionTest : public ::testing::Test {
  protected:
   std::unique_ptr<ConversionBackend> dd_ = MakeBackend("dd");
 };
 
-TEST_F(HyQRegionTest, PreimageAndProjectionGiveTheSamePolygon) {
+TEST_F(FeasibleRegionTest, PreimageAndProjectionGiveTheSamePolygon) {
   const Stance stance = testing::HyQStance(4, *dd_);
   struct Kind {
     const char* name;
@@ -130,7 +130,7 @@ TEST_F(HyQRegionTest, PreimageAndProjectionGiveTheSamePolygon) {
 // The stance's preimage walks only the facets the CoM plane crosses: the
 // same polygon as the whole H-rep's preimage and the projection, from facets
 // that are rows of the whole FWP, one per edge.
-TEST_F(HyQRegionTest, PreimageFromTheStanceWalksTheSectionToTheSamePolygon) {
+TEST_F(FeasibleRegionTest, PreimageFromTheStanceWalksTheSectionToTheSamePolygon) {
   for (const int legs : {3, 4}) {
     const Stance stance = testing::HyQStance(legs, *dd_);
     const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *dd_);
@@ -171,7 +171,7 @@ TEST_F(HyQRegionTest, PreimageFromTheStanceWalksTheSectionToTheSamePolygon) {
   }
 }
 
-TEST_F(HyQRegionTest, VerticesAreFeasibleAndAMillimetreOutIsNot) {
+TEST_F(FeasibleRegionTest, VerticesAreFeasibleAndAMillimetreOutIsNot) {
   const Stance stance = testing::HyQStance(4, *dd_);
   const Region region = RegionByProjection(stance, ContactLimits::kFrictionAndActuation, HyQQuery());
   ASSERT_EQ(region.status, Region::Status::kOk);
@@ -183,7 +183,7 @@ TEST_F(HyQRegionTest, VerticesAreFeasibleAndAMillimetreOutIsNot) {
   }
 }
 
-TEST_F(HyQRegionTest, SupportRegionContainsTheFeasibleRegion) {
+TEST_F(FeasibleRegionTest, SupportRegionContainsTheFeasibleRegion) {
   const Stance stance = testing::HyQStance(4, *dd_);
   const Region feasible = RegionByProjection(stance, ContactLimits::kFrictionAndActuation, HyQQuery());
   const Region support = RegionByProjection(stance, ContactLimits::kFrictionOnly, HyQQuery());
@@ -195,7 +195,7 @@ TEST_F(HyQRegionTest, SupportRegionContainsTheFeasibleRegion) {
   EXPECT_LT(feasible.area, support.area);
 }
 
-TEST_F(HyQRegionTest, LargeTorqueLimitsGiveTheSupportRegion) {
+TEST_F(FeasibleRegionTest, LargeTorqueLimitsGiveTheSupportRegion) {
   const Robot strong = MakeHyQ(Eigen::Vector3d(1e5, 1e5, 1e5));
   std::vector<FootContact> feet;
   const char* names[] = {"LF", "RF", "LH", "RH"};
@@ -207,7 +207,7 @@ TEST_F(HyQRegionTest, LargeTorqueLimitsGiveTheSupportRegion) {
   EXPECT_TRUE(SamePolygon(feasible, support, 1e-6));
 }
 
-TEST_F(HyQRegionTest, LargeFrictionConvergesInsideTheActuationRegion) {
+TEST_F(FeasibleRegionTest, LargeFrictionConvergesInsideTheActuationRegion) {
   // With μ → ∞ only the actuation limits and f·n ≥ 0 remain. The cone still
   // asks for pushing feet, which the actuation region does not (its CoM may
   // lie beyond the feet, held by pulling legs): the limit lies inside it.
@@ -229,7 +229,7 @@ TEST_F(HyQRegionTest, LargeFrictionConvergesInsideTheActuationRegion) {
   }
 }
 
-TEST_F(HyQRegionTest, TooHeavyARobotHasAnEmptyRegion) {
+TEST_F(FeasibleRegionTest, TooHeavyARobotHasAnEmptyRegion) {
   const Stance stance = testing::HyQStance(4, *dd_);
   RegionQuery heavy = HyQQuery();
   heavy.mass = 5000.0;
@@ -247,7 +247,7 @@ TEST_F(HyQRegionTest, TooHeavyARobotHasAnEmptyRegion) {
   EXPECT_THROW((void)RegionByPreimage(stance, ContactLimits::kFrictionOnly, bad, *dd_), std::invalid_argument);
 }
 
-TEST_F(HyQRegionTest, TwoFeetGiveASegmentOrLess) {
+TEST_F(FeasibleRegionTest, TwoFeetGiveASegmentOrLess) {
   // On two feet the CoM must lie over the line between them: the region is a
   // segment (both routes).
   const Stance stance = testing::HyQStance(2, *dd_);
@@ -276,7 +276,7 @@ TEST_F(HyQRegionTest, TwoFeetGiveASegmentOrLess) {
 // gives a third count). (Seed 193's actuation region once caught the
 // projection re-inserting a vertex it had already found, 1.3e-9 off its
 // edge, until it gave up with part of the polygon missing.)
-TEST(FeasibleRegionRoutesTest, SectionPreimageAndProjectionAgreeOnRandomStances) {
+TEST(FeasibleRegionPropertyTest, SectionPreimageAndProjectionAgreeOnRandomStances) {
   const auto dd = MakeBackend("dd");
   int walked = 0, nonempty = 0, same_vertices = 0;
   for (std::uint64_t seed = 1; seed <= 300; ++seed) {

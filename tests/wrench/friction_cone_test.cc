@@ -5,8 +5,6 @@
 #include <Eigen/Geometry>
 #include <numbers>
 
-#include "actpoly/wrench/stance.h"
-
 namespace actpoly {
 namespace {
 
@@ -116,13 +114,6 @@ TEST(FrictionConeTest, InvalidConesNameTheField) {
   cone.f_max = 5;
   EXPECT_NE(message(cone).find("f_max"), std::string::npos);
   EXPECT_THROW(ParseConeApproximation("middle"), std::invalid_argument);
-}
-
-TEST(WrenchMapTest, GivesForceAndMomentAboutTheReferencePoint) {
-  const Eigen::Vector3d p(0.3, 0.2, -0.5), o(0.1, 0.0, 0.2), f(10, -20, 300);
-  const Eigen::Matrix<double, 6, 1> w = WrenchMap(p, o) * f;
-  EXPECT_TRUE(w.head<3>().isApprox(f));
-  EXPECT_TRUE(w.tail<3>().isApprox((p - o).cross(f)));
 }
 
 }  // namespace

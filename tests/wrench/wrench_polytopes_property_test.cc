@@ -57,14 +57,15 @@ RC_GTEST_PROP(WrenchPolytopesPropertyTest, StructuredFwpIsValidTightCompleteAndM
   const int contacts = *rc::gen::inRange(1, 4);
   static const auto dd = MakeBackend("dd");
   const Stance stance = testing::RandomQuadrupedStance(contacts, *rc::gen::arbitrary<std::uint64_t>(), *dd);
-  // qhull is the fallback should the walk meet a tie it cannot settle.
+  // Strict: a walk that fails fails the test (no fallback to qhull's hull,
+  // which would compare qhull with qhull).
   static const auto qhull = MakeBackend("qhull");
   if (!stance.EmptyContacts().empty()) {
     RC_TAG("a contact's force set is empty");
-    RC_ASSERT(ComputeFWP(stance, SumMethod::kStructured, *qhull).status == ConversionStatus::kEmpty);
+    RC_ASSERT(ComputeFWP(stance, SumMethod::kStructuredStrict, *qhull).status == ConversionStatus::kEmpty);
     return;
   }
-  CheckStructuredFwp(stance, ComputeFWP(stance, SumMethod::kStructured, *qhull, true), *qhull);
+  CheckStructuredFwp(stance, ComputeFWP(stance, SumMethod::kStructuredStrict, *qhull, true), *qhull);
 }
 
 // Mirror-symmetric legs (a pair, or a pair and a third leg; four legs are
@@ -78,7 +79,7 @@ TEST(WrenchPolytopesPropertyTest, StructuredFwpOfMirroredLegsIsValidTightComplet
   for (std::uint64_t seed = 1; seed <= 300; ++seed) {
     const Stance stance = testing::MirroredQuadrupedStance(2 + static_cast<int>(seed % 2), seed, *dd);
     if (!stance.EmptyContacts().empty()) continue;
-    const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *qhull, true);
+    const Conversion fwp = ComputeFWP(stance, SumMethod::kStructuredStrict, *qhull, true);
     // CheckStructuredFwp asserts with RC_ASSERT, which throws on failure.
     EXPECT_NO_THROW(CheckStructuredFwp(stance, fwp, *qhull)) << "seed " << seed << ": " << fwp.diagnostics.message;
     ++checked;

@@ -1,0 +1,104 @@
+#include "actpoly/wrench/robot_stance.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "actpoly/legs/hyq.h"
+#include "actpoly/legs/robot.h"
+#include "actpoly/legs/urdf_leg.h"
+
+namespace actpoly {
+namespace {
+
+const Robot& HyQ() {
+  static const Robot robot = MakeHyQ(HyQDefaultTorqueLimits());
+  return robot;
+}
+
+std::string Message(const auto& call) {
+  try {
+    call();
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  return "accepted";
+}
+
+TEST(RobotStanceTest, AFootAndTheJointAnglesThatPutItThereGiveOneContact) {
+  const LegModel& leg = HyQ().leg("LF");
+  const Eigen::Vector3d foot(0.35, 0.25, -0.55);
+  const std::optional<RobotContact> by_position = MakeLegContact(leg, FootContact("LF", foot), FrictionCone{}, true);
+  ASSERT_TRUE(by_position);
+  EXPECT_TRUE(by_position->kinematics.p_WF.isApprox(foot, 1e-9));
+  const std::optional<RobotContact> by_angles =
+      MakeLegContact(leg, FootContact::AtJointAngles("LF", by_position->q), FrictionCone{}, true);
+  ASSERT_TRUE(by_angles);
+  EXPECT_TRUE(by_angles->contact.p_WC.isApprox(by_position->contact.p_WC, 1e-12));
+  EXPECT_TRUE(by_angles->kinematics.J_WF.isApprox(by_position->kinematics.J_WF, 1e-12));
+  EXPECT_TRUE(by_angles->contact.actuation.A().isApprox(by_position->contact.actuation.A(), 1e-12));
+  EXPECT_TRUE(by_angles->contact.actuation.b().isApprox(by_position->contact.actuation.b(), 1e-12));
+}
+
+TEST(RobotStanceTest, LegGravityAndTorqueOverridesShiftTheActuationSet) {
+  // The URDF HyQ has leg masses: g(q) moves the rows τ_min ≤ g − Jᵀ f ≤ τ_max.
+  const Robot urdf = MakeUrdfRobot(UrdfDescription::FromFile(std::string(ACTPOLY_ROBOTS_DIR) + "/hyq.urdf"), "trunk",
+                                   {{"RH", "rh_foot"}});
+  const LegModel& leg = urdf.leg("RH");
+  FootContact foot("RH", Eigen::Vector3d(-0.35, -0.25, -0.55));
+  const RobotContact without = *MakeLegContact(leg, foot, FrictionCone{}, false);
+  const RobotContact with = *MakeLegContact(leg, foot, FrictionCone{}, true);
+  ASSERT_GT(with.kinematics.g.norm(), 0.1);
+  EXPECT_TRUE(with.contact.actuation.A().isApprox(without.contact.actuation.A()));
+  EXPECT_FALSE(with.contact.actuation.b().isApprox(without.contact.actuation.b()));
+  foot.tau_max = 2.0 * leg.tau_max();
+  foot.tau_min = 2.0 * leg.tau_min();
+  const RobotContact doubled = *MakeLegContact(leg, foot, FrictionCone{}, false);
+  EXPECT_TRUE(doubled.contact.actuation.b().isApprox(2.0 * without.contact.actuation.b(), 1e-9));
+}
+
+TEST(RobotStanceTest, OutOfReachIsAnOutcomeAndBadArgumentsThrow) {
+  const LegModel& leg = HyQ().leg("LF");
+  std::string why;
+  EXPECT_FALSE(MakeLegContact(leg, FootContact("LF", Eigen::Vector3d(0.35, 0.25, -1.5)), FrictionCone{}, true, &why));
+  EXPECT_FALSE(why.empty());
+  EXPECT_NE(Message([&] {
+              (void)MakeLegContact(leg, FootContact::AtJointAngles("LF", Eigen::Vector2d(0, 0)), FrictionCone{}, true);
+            }).find("joint_positions"),
+            std::string::npos);
+  EXPECT_NE(Message([&] {
+              (void)MakeLegContact(leg, FootContact::AtJointAngles("LF", Eigen::Vector3d(0, 0, 9)), FrictionCone{},
+                                   true);
+            }).find("within"),
+            std::string::npos);
+  FootContact short_limits("LF", Eigen::Vector3d(0.35, 0.25, -0.55));
+  short_limits.tau_max = Eigen::Vector2d(1, 1);
+  EXPECT_NE(Message([&] { (void)MakeLegContact(leg, short_limits, FrictionCone{}, true); }).find("3 entries"),
+            std::string::npos);
+}
+
+TEST(RobotStanceTest, RobotContactsRefuseRepeatedAndUnknownLegs) {
+  const std::vector<FootContact> twice{FootContact("LF", Eigen::Vector3d(0.35, 0.25, -0.55)),
+                                       FootContact("LF", Eigen::Vector3d(0.35, 0.25, -0.5))};
+  EXPECT_NE(Message([&] { (void)MakeRobotContacts(HyQ(), twice, FrictionCone{}, true); }).find("twice"),
+            std::string::npos);
+  const std::vector<FootContact> unknown{FootContact("XX", Eigen::Vector3d(0.35, 0.25, -0.55))};
+  EXPECT_NE(Message([&] { (void)MakeRobotContacts(HyQ(), unknown, FrictionCone{}, true); }).find("no leg 'XX'"),
+            std::string::npos);
+  const std::vector<FootContact> far{FootContact("LF", Eigen::Vector3d(0.35, 0.25, -1.5))};
+  EXPECT_FALSE(MaybeRobotContacts(HyQ(), far, FrictionCone{}, true));
+  EXPECT_THROW((void)MakeRobotContacts(HyQ(), far, FrictionCone{}, true), std::invalid_argument);
+  EXPECT_EQ(Contacts(MakeRobotContacts(HyQ(), {twice[0]}, FrictionCone{}, true)).size(), 1u);
+}
+
+TEST(RobotStanceTest, ACopyOfTheKinematicsDoesNotShareTheLegsScratch) {
+  const RobotContact contact = *MakeLegContact(HyQ().leg("LF"), FootContact("LF", Eigen::Vector3d(0.35, 0.25, -0.55)),
+                                               FrictionCone{}, true);
+  const LegKinematics copy = contact.kinematics;
+  EXPECT_TRUE(copy.J_WF.isApprox(contact.kinematics.J_WF));
+  EXPECT_EQ(copy.workspace, nullptr);
+}
+
+}  // namespace
+}  // namespace actpoly
