@@ -7,8 +7,11 @@ actpoly_add_module(actpoly_wrench wrench
   src/lifted_lp.cc
   src/margin.cc
   src/minkowski/facet_walk.cc
-  src/minkowski/ridge_enumeration.cc
+  src/minkowski/ridge_enumerator.cc
+  src/minkowski/ridge_table.cc
+  src/minkowski/rotation.cc
   src/minkowski/section_walk.cc
+  src/minkowski/summand_faces.cc
   src/minkowski/zonotope.cc
   src/minkowski_sum.cc
   src/required_wrench.cc

@@ -8,3 +8,12 @@ target_compile_definitions(wrench_test PRIVATE ACTPOLY_ROBOTS_DIR="${PROJECT_SOU
 actpoly_add_test(wrench_property_test
   SOURCES actuation_polytope_property_test.cc wrench_polytopes_property_test.cc
   LIBS actpoly::wrench actpoly::backends actpoly_wrench_cases actpoly_test_checks rapidcheck rapidcheck_gtest)
+
+# The structured sum's internal parts (wrench/src/minkowski), each on small
+# summands whose sums are known by hand.
+actpoly_add_test(minkowski_test
+  SOURCES minkowski/facet_walk_test.cc minkowski/hash_table_test.cc minkowski/ridge_enumerator_test.cc
+    minkowski/ridge_table_test.cc minkowski/rotation_test.cc minkowski/section_walk_test.cc
+    minkowski/summand_faces_test.cc
+  LIBS actpoly::wrench)
+target_include_directories(minkowski_test PRIVATE ${PROJECT_SOURCE_DIR}/wrench/src)

@@ -7,6 +7,7 @@
 
 #include "actpoly/geometry/demand.h"
 #include "minkowski/facet_walk.h"
+#include "minkowski/section_walk.h"
 
 namespace actpoly::internal {
 namespace {
@@ -15,6 +16,7 @@ using minkowski::Basis6;
 using minkowski::FacetWalk;
 using minkowski::Mask;
 using minkowski::PointSummand;
+using minkowski::SectionWalk;
 using minkowski::Vec6;
 using minkowski::VertexKey;
 using minkowski::VertexKeyHash;
@@ -128,12 +130,17 @@ PlaneSection StructuredPlaneSection(const std::vector<Summand>& summands, const 
   FacetWalk walk(workspace, PointSummands(summands));
   // A sum of full dimension: its basis is 6 × 6 and orthonormal.
   const Basis6& B = walk.basis();
+  if (walk.dimension() != 6) {
+    out.status = ConversionStatus::kNumericalFailure;
+    out.message = "the sum is not of full dimension";
+    return out;
+  }
   std::vector<int> facets;
   std::vector<Eigen::Vector2d> corners;
-  if (walk.dimension() != 6 || !walk.WalkSection(Vec6(B.transpose() * (w0 - walk.offset())), B.transpose() * M,
-                                                 Vec6(B.transpose() * normal), facets, corners)) {
+  SectionWalk section(walk, Vec6(B.transpose() * (w0 - walk.offset())), B.transpose() * M);
+  if (!section.Walk(Vec6(B.transpose() * normal), facets, corners)) {
     out.status = ConversionStatus::kNumericalFailure;
-    out.message = walk.dimension() != 6 ? "the sum is not of full dimension" : walk.message();
+    out.message = section.message();
     return out;
   }
   const Eigen::Index m = static_cast<Eigen::Index>(facets.size());

@@ -1,6 +1,6 @@
 #include "actpoly/wrench/sum_workspace.h"
 
-#include "minkowski/walk_tables.h"
+#include "minkowski/facet_walk.h"
 
 namespace actpoly {
 

@@ -6,7 +6,8 @@
 
 #include "actpoly/geometry/demand.h"
 #include "actpoly/geometry/tolerances.h"
-#include "facet_walk.h"
+#include "face_key.h"
+#include "linear_hull.h"
 
 namespace actpoly::internal {
 namespace {
