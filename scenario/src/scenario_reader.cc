@@ -134,6 +134,7 @@ Scenario ParseScenario(const std::string& json_text, const std::string& source, 
                        "f_max", "jacobian", "torque_min", "torque_max", "gravity_torques"});
     ScenarioContact contact;
     contact.leg = node["leg"].String();
+    if (contact.leg.empty()) node["leg"].Fail("must name the leg or the contact, got \"\"");
     contact.friction = ReadFriction(node, defaults);
     if (auto p = node.Find("position")) contact.position = p->Vector(3);
     if (auto q = node.Find("joint_positions")) contact.joint_positions = q->Vector();

@@ -45,7 +45,8 @@ set(bad_scenarios
   "nul_after_json.json|not a JSON text: a NUL byte at offset"
   "deep_nesting.json|not a scenario: nested deeper than 32 levels"
   "mass_overflowing.json|queries.com_positions\\[0\\]: the required wrench of mass 1e\\+308 kg here overflows"
-  "torque_min_above_max.json|torque_limits.LF: min\\[0\\] = 10.0 exceeds max\\[0\\] = -10.0")
+  "torque_min_above_max.json|torque_limits.LF: min\\[0\\] = 10.0 exceeds max\\[0\\] = -10.0"
+  "leg_empty.json|contacts\\[1\\].leg: must name the leg or the contact, got \"\"")
 foreach(entry IN LISTS bad_scenarios)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 file)

@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <tuple>
 #include <nlohmann/json.hpp>
 
 #include "actpoly/backends/backend.h"
@@ -64,6 +66,70 @@ TEST(ScenarioTest, UnboundedAndHugeForceSetsNeverGiveTwoAnswers) {
       EXPECT_NE(analysis.fwp.diagnostics.message.find("unbounded at A"), std::string::npos)
           << analysis.fwp.diagnostics.message;
     }
+  }
+}
+
+// The shipped HyQ URDF changed as a user's robot might be: a continuous
+// knee, two legs ending on one foot link, effort limits of 1e300 N·m, a
+// joint that loops back to the base. Each either answers (the H-rep and the
+// lifted LP agreeing wherever the H-rep decides) or is refused naming the
+// contact and the reason; none runs for long.
+TEST(ScenarioTest, UrdfRobotsAtTheEdgesAnswerOrSayWhy) {
+  std::ifstream file(std::string(ACTPOLY_ROBOTS_DIR) + "/hyq.urdf");
+  const std::string hyq((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const std::string folder = ::testing::TempDir();
+  const auto scenario = [&](const std::string& name, std::string urdf, const std::string& rf_foot) {
+    const std::string path = folder + "/" + name + ".urdf";
+    std::ofstream(path) << urdf;
+    nlohmann::json j = {{"robot", {{"urdf", path}, {"base", "trunk"},
+                                   {"feet", {{"LF", "lf_foot"}, {"RF", rf_foot}, {"LH", "lh_foot"}, {"RH", "rh_foot"}}}}},
+                        {"mass", 85.0},
+                        {"contacts", {{{"leg", "LF"}, {"position", {0.35, 0.25, -0.55}}},
+                                      {{"leg", "RF"}, {"position", {0.35, rf_foot == "lf_foot" ? 0.25 : -0.25, -0.55}}},
+                                      {{"leg", "LH"}, {"position", {-0.35, 0.25, -0.55}}},
+                                      {{"leg", "RH"}, {"position", {-0.35, -0.25, -0.55}}}}},
+                        {"queries", {{"com_positions", {{-0.1, 0.1, 0.0}, {0.0, 0.3, 0.0}}}}}};
+    return ParseScenario(j.dump(), name + ".json");
+  };
+  const auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string text = hyq;
+    for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+      text.replace(at, from.size(), to);
+    }
+    return text;
+  };
+  for (const auto& [name, urdf, rf_foot] :
+       {std::tuple<std::string, std::string, std::string>{"continuous_knee",
+                                                          replaced(R"(name="lf_kfe_joint" type="revolute")",
+                                                                   R"(name="lf_kfe_joint" type="continuous")"),
+                                                          "rf_foot"},
+        {"two_legs_one_foot", hyq, "lf_foot"}}) {
+    SCOPED_TRACE(name);
+    const Analysis analysis = Analyze(scenario(name, urdf, rf_foot));
+    ASSERT_EQ(analysis.com_queries.size(), 2u);
+    for (const ComQueryResult& q : analysis.com_queries) {
+      if (q.answer.feasible) {
+        EXPECT_EQ(*q.answer.feasible, q.answer.lp_feasible);
+      }
+    }
+    EXPECT_TRUE(analysis.com_queries[0].answer.lp_feasible);   // inside the support triangle or square
+    EXPECT_FALSE(analysis.com_queries[1].answer.lp_feasible);  // beyond the feet
+  }
+  try {
+    (void)Analyze(scenario("huge_effort", replaced(R"(effort="100")", R"(effort="1e300")"), "rf_foot"));
+    ADD_FAILURE() << "effort limits of 1e300 N·m accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("huge_effort.json: contacts[0] (leg 'LF'): "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("beyond the largest torque handled"), std::string::npos) << e.what();
+  }
+  const std::string loop = replaced(R"(<link name="rf_hipassembly">)", R"(<joint name="loop" type="fixed">
+    <parent link="lf_foot"/><child link="trunk"/></joint>
+  <link name="rf_hipassembly">)");
+  try {
+    (void)scenario("loop_back", loop, "rf_foot");
+    ADD_FAILURE() << "a joint looping back to the base accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("not a valid URDF"), std::string::npos) << e.what();
   }
 }
 

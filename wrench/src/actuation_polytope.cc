@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -28,6 +29,18 @@ void CheckLegArguments(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::
   internal::CheckFinite("tau_min", tau_min);
   internal::CheckFinite("tau_max", tau_max);
   internal::CheckOrdered("tau_min", tau_min, "tau_max", tau_max);
+  const auto check_magnitude = [](const char* name, const Eigen::Ref<const Eigen::VectorXd>& v) {
+    for (Eigen::Index j = 0; j < v.size(); ++j) {
+      if (std::abs(v[j]) <= kMaxTorque) continue;
+      std::ostringstream message;
+      message << name << "[" << j << "] = " << v[j] << " N·m is beyond the largest torque handled, " << kMaxTorque
+              << " N·m";
+      throw std::invalid_argument(message.str());
+    }
+  };
+  check_magnitude("g", g);
+  check_magnitude("tau_min", tau_min);
+  check_magnitude("tau_max", tau_max);
 }
 
 /** The points M (g − τ_k) over the 2ⁿ vertices τ_k of the torque box. */

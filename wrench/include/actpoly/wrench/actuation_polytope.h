@@ -52,13 +52,18 @@ struct ActuationPolytope {
  * vertices J⁻ᵀ(g − τ_k) lose about log10(κ) of the 16 digits. */
 inline constexpr double kMaxConditionNumber = 1e8;
 
+/** The largest torque (and gravity torque) a leg may have, in N·m: beyond
+ * any actuator, and far enough from overflow that J⁻ᵀτ and the conversions'
+ * products of it stay finite. */
+inline constexpr double kMaxTorque = 1e12;
+
 /**
  * The actuation (force) polytope of a leg with foot Jacobian J (3×n), gravity
  * torques g (n; pass zeros to ignore the leg's weight, as the Python
  * reference does) and torque limits τ_min ≤ τ_max (n), by `method`.
  *
  * @throws std::invalid_argument naming the argument for wrong sizes,
- * non-finite entries or τ_min > τ_max.
+ * non-finite entries, τ_min > τ_max or a torque beyond ±kMaxTorque.
  */
 [[nodiscard]] ActuationPolytope ComputeActuationPolytope(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                                          const Eigen::Ref<const Eigen::VectorXd>& g,
