@@ -27,11 +27,12 @@ void DemandCallbackResult(const Eigen::MatrixBase<Derived>& value, Eigen::Index 
 
 CallbackLeg::CallbackLeg(std::string name, Position foot_position, Jacobian foot_jacobian, Eigen::VectorXd q_min,
                          Eigen::VectorXd q_max, Eigen::VectorXd tau_min, Eigen::VectorXd tau_max,
-                         Torques gravity_torques)
+                         Torques gravity_torques, InertialTorques inertial_torques)
     : LegModel(std::move(name), std::move(q_min), std::move(q_max), std::move(tau_min), std::move(tau_max)),
       foot_position_(std::move(foot_position)),
       foot_jacobian_(std::move(foot_jacobian)),
-      gravity_torques_(std::move(gravity_torques)) {
+      gravity_torques_(std::move(gravity_torques)),
+      inertial_torques_(std::move(inertial_torques)) {
   if (!foot_position_ || !foot_jacobian_) {
     throw std::invalid_argument("leg '" + this->name() + "': foot_position and foot_jacobian must be given");
   }
@@ -39,6 +40,14 @@ CallbackLeg::CallbackLeg(std::string name, Position foot_position, Jacobian foot
   for (Eigen::Index i = 0; i < ik_seed_.size(); ++i) {
     if (!std::isfinite(ik_seed_[i])) ik_seed_[i] = 0.0;  // an unlimited joint starts at zero
   }
+}
+
+Eigen::VectorXd CallbackLeg::DoInertialTorques(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                               const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                               const Eigen::Ref<const Eigen::VectorXd>& qdd, LegKinematics&) const {
+  Eigen::VectorXd torques = inertial_torques_(q, qd, qdd);
+  DemandCallbackResult(torques, num_joints(), 1, name(), "inertial_torques");
+  return torques;
 }
 
 void CallbackLeg::set_ik_seed(Eigen::VectorXd q) {

@@ -49,6 +49,38 @@ void LegModel::Compute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics
   DoCompute(q, out);
 }
 
+void LegModel::ComputeDynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                               const Eigen::Ref<const Eigen::VectorXd>& qdd, LegKinematics& out) const {
+  const auto check = [&](const char* label, const Eigen::Ref<const Eigen::VectorXd>& v) {
+    if (v.size() != num_joints()) {
+      std::ostringstream message;
+      message << "leg '" << name_ << "': " << label << " has " << v.size() << " entries, the leg has "
+              << num_joints() << " joints";
+      throw std::invalid_argument(message.str());
+    }
+    internal::CheckFinite(label, v);
+  };
+  check("qd", qd);
+  check("qdd", qdd);
+  Compute(q, out);
+  if (qd.isZero(0.0) && qdd.isZero(0.0)) {
+    out.h = out.g;
+    return;
+  }
+  if (!has_inertia()) {
+    throw std::invalid_argument("leg '" + name_ +
+                                "': the model has no link inertias, so only q̇ = q̈ = 0 (static) is known; a URDF "
+                                "with the links' masses and inertias gives M(q) and c(q, q̇)");
+  }
+  out.h = DoInertialTorques(q, qd, qdd, out) + out.g;
+}
+
+Eigen::VectorXd LegModel::DoInertialTorques(const Eigen::Ref<const Eigen::VectorXd>&,
+                                            const Eigen::Ref<const Eigen::VectorXd>&,
+                                            const Eigen::Ref<const Eigen::VectorXd>&, LegKinematics&) const {
+  return Eigen::VectorXd::Zero(num_joints());
+}
+
 IkResult LegModel::InverseKinematics(const Eigen::Vector3d& p_WF) const {
   internal::CheckFinite("p_WF", p_WF);
   return DoInverseKinematics(p_WF);

@@ -20,6 +20,7 @@
 
 #include "actpoly/geometry/internal/validation.h"
 #include "actpoly/geometry/tolerances.h"
+#include "urdf_chain.h"
 
 namespace actpoly {
 
@@ -27,15 +28,6 @@ struct UrdfDescription::Model {
   urdf::ModelInterfaceSharedPtr urdf;
   std::string source;
   double total_mass = 0.0;
-};
-
-struct UrdfLeg::Chain {
-  std::uint64_t id = 0;  // never reused: tells a workspace which chain it was made for
-  KDL::Chain kdl;
-  KDL::Vector gravity;
-  std::vector<std::string> joint_names;
-  Eigen::VectorXd q_min, q_max, tau_min, tau_max;
-  double mass = 0.0;
 };
 
 namespace {
@@ -210,6 +202,9 @@ struct Workspace final : LegWorkspace {
         q(chain.kdl.getNrOfJoints()),
         jacobian(chain.kdl.getNrOfJoints()),
         gravity_torques(chain.kdl.getNrOfJoints()),
+        qd(chain.kdl.getNrOfJoints()),
+        coriolis(chain.kdl.getNrOfJoints()),
+        mass(chain.kdl.getNrOfJoints()),
         fk(chain.kdl),
         jac(chain.kdl),
         dynamics(chain.kdl, chain.gravity) {}
@@ -218,6 +213,8 @@ struct Workspace final : LegWorkspace {
   KDL::Frame foot;
   KDL::Jacobian jacobian;
   KDL::JntArray gravity_torques;
+  KDL::JntArray qd, coriolis;
+  KDL::JntSpaceInertiaMatrix mass;
   KDL::ChainFkSolverPos_recursive fk;
   KDL::ChainJntToJacSolver jac;
   KDL::ChainDynParam dynamics;
@@ -295,6 +292,23 @@ void UrdfLeg::DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematic
   }
   const Eigen::VectorXd q_copy = q;  // contiguous
   Evaluate(*chain_, *ws, q_copy.data(), out, true);
+}
+
+bool UrdfLeg::DoHasInertia() const { return chain_->mass > 0.0; }
+
+Eigen::VectorXd UrdfLeg::DoInertialTorques(const Eigen::Ref<const Eigen::VectorXd>&,
+                                           const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                           const Eigen::Ref<const Eigen::VectorXd>& qdd, LegKinematics& out) const {
+  // DoCompute has just put q into the workspace's KDL arrays.
+  auto& ws = static_cast<Workspace&>(*out.workspace);
+  for (Eigen::Index j = 0; j < qd.size(); ++j) ws.qd(static_cast<unsigned>(j)) = qd[j];
+  const int mass = ws.dynamics.JntToMass(ws.q, ws.mass);
+  const int coriolis = ws.dynamics.JntToCoriolis(ws.q, ws.qd, ws.coriolis);
+  if (mass < 0 || coriolis < 0) {
+    throw std::logic_error("KDL's dynamics failed (mass status " + std::to_string(mass) + ", Coriolis status " +
+                           std::to_string(coriolis) + ")");
+  }
+  return ws.mass.data * qdd + ws.coriolis.data;
 }
 
 IkResult UrdfLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF) const {

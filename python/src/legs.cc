@@ -36,6 +36,17 @@ void BindLegs(py::module_& m) {
           },
           "q"_a, "(p_WF, J_WF, g) at q")
       .def(
+          "compute_dynamics",
+          [](const LegModel& leg, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
+            LegKinematics k = leg.MakeKinematics();
+            leg.ComputeDynamics(q, qd, qdd, k);
+            return Eigen::VectorXd(k.h);
+          },
+          "q"_a, "qd"_a, "qdd"_a,
+          "h = M(q) qdd + c(q, qd) + g(q) (N m): the joint torques the leg's motion needs without contact forces; "
+          "ValueError for a moving leg whose model has no inertias")
+      .def_property_readonly("has_inertia", &LegModel::has_inertia)
+      .def(
           "inverse_kinematics",
           [](const LegModel& leg, const Eigen::Vector3d& p) {
             const IkResult ik = leg.InverseKinematics(p);

@@ -61,6 +61,19 @@ def test_callback_leg_of_python_functions_matches_the_analytic_hyq_leg():
         assert np.all(g == 0)
 
 
+def test_urdf_leg_dynamics_reduce_to_gravity_at_rest():
+    robot = actpoly.load_urdf_robot(os.path.join(SOURCE, "robots", "hyq.urdf"), "trunk", [("LF", "lf_foot")])
+    leg = robot.leg("LF")
+    q = np.array([0.0, 0.7, -1.4])
+    _, _, g = leg.compute(q)
+    assert np.array_equal(leg.compute_dynamics(q, np.zeros(3), np.zeros(3)), g)
+    assert leg.has_inertia
+    moving = leg.compute_dynamics(q, np.zeros(3), np.array([0.0, 10.0, 0.0]))
+    assert not np.allclose(moving, g)
+    with pytest.raises(ValueError, match="no link inertias"):
+        actpoly.make_hyq().leg("LF").compute_dynamics(q, np.ones(3), np.zeros(3))
+
+
 def test_urdf_robot_loads_with_leg_gravity():
     robot = actpoly.load_urdf_robot(os.path.join(SOURCE, "robots", "hyq.urdf"), "trunk",
                                     [("LF", "lf_foot"), ("RF", "rf_foot"), ("LH", "lh_foot"), ("RH", "rh_foot")])

@@ -58,6 +58,29 @@ TEST(RobotStanceTest, LegGravityAndTorqueOverridesShiftTheActuationSet) {
   EXPECT_TRUE(doubled.contact.actuation.b().isApprox(2.0 * without.contact.actuation.b(), 1e-9));
 }
 
+TEST(RobotStanceTest, AMovingLegCarriesItsInertialTorques) {
+  const Robot urdf = MakeUrdfRobot(UrdfDescription::FromFile(std::string(ACTPOLY_ROBOTS_DIR) + "/hyq.urdf"), "trunk",
+                                   {{"LF", "lf_foot"}});
+  const LegModel& leg = urdf.leg("LF");
+  FootContact foot("LF", Eigen::Vector3d(0.35, 0.25, -0.55));
+  const RobotContact still = *MakeLegContact(leg, foot, FrictionCone{}, true);
+  foot.qd = Eigen::Vector3d::Zero();
+  foot.qdd = Eigen::Vector3d::Zero();
+  const RobotContact at_rest = *MakeLegContact(leg, foot, FrictionCone{}, true);
+  EXPECT_EQ(at_rest.contact.actuation.b(), still.contact.actuation.b());  // the static analysis, bit for bit
+  foot.qd = Eigen::Vector3d(1.0, -2.0, 3.0);
+  foot.qdd = Eigen::Vector3d(20.0, 10.0, -30.0);
+  const RobotContact moving = *MakeLegContact(leg, foot, FrictionCone{}, true);
+  EXPECT_TRUE(moving.contact.actuation.A().isApprox(still.contact.actuation.A()));
+  // Rows [−J_jᵀ; J_jᵀ] f ≤ [τ_max − h; h − τ_min]_j: the pair of joint j
+  // moves by ∓(h − g)_j, and keeps its width.
+  const Eigen::VectorXd shift = moving.kinematics.h - moving.kinematics.g;
+  ASSERT_GT(shift.norm(), 1e-3);
+  const Eigen::VectorXd db = moving.contact.actuation.b() - still.contact.actuation.b();
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(db[2 * j] + db[2 * j + 1], 0.0, 1e-9);
+  EXPECT_GT(db.cwiseAbs().maxCoeff(), 1e-3);
+}
+
 TEST(RobotStanceTest, OutOfReachIsAnOutcomeAndBadArgumentsThrow) {
   const LegModel& leg = HyQ().leg("LF");
   std::string why;

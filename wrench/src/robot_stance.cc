@@ -26,15 +26,16 @@ std::optional<RobotContact> MakeLegContact(const LegModel& leg, const FootContac
     q = std::move(ik.q);
   }
   LegKinematics kinematics = leg.MakeKinematics();
-  leg.Compute(q, kinematics);
-  const Eigen::VectorXd g = include_leg_gravity ? kinematics.g : Eigen::VectorXd::Zero(leg.num_joints());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(leg.num_joints());
+  leg.ComputeDynamics(q, foot.qd.value_or(zero), foot.qdd.value_or(zero), kinematics);
+  const Eigen::VectorXd h = include_leg_gravity ? kinematics.h : Eigen::VectorXd(kinematics.h - kinematics.g);
   const Eigen::VectorXd tau_min = foot.tau_min.value_or(leg.tau_min());
   const Eigen::VectorXd tau_max = foot.tau_max.value_or(leg.tau_max());
   if (tau_min.size() != leg.num_joints() || tau_max.size() != leg.num_joints()) {
     throw std::invalid_argument("leg '" + foot.leg + "': torque limits must have " + std::to_string(leg.num_joints()) +
                                 " entries");
   }
-  Contact contact{foot.leg, kinematics.p_WF, ActuationHRepresentation(kinematics.J_WF, g, tau_min, tau_max),
+  Contact contact{foot.leg, kinematics.p_WF, ActuationHRepresentation(kinematics.J_WF, h, tau_min, tau_max),
                   foot.friction.value_or(friction)};
   return RobotContact{std::move(contact), std::move(q), std::move(kinematics)};
 }

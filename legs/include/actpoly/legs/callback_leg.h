@@ -13,7 +13,9 @@ namespace actpoly {
  *
  * foot_position(q) returns p_WF (base frame, m); foot_jacobian(q) the 3×n
  * J_WF = ∂p_WF/∂q; gravity_torques(q), optional, the leg's own gravity
- * torques g(q) (N·m, zero if not given). Inverse kinematics is numerical: a
+ * torques g(q) (N·m, zero if not given); inertial_torques(q, q̇, q̈),
+ * optional, M(q)q̈ + c(q, q̇) (N·m; without it only the static h = g is
+ * known). Inverse kinematics is numerical: a
  * Levenberg–Marquardt iteration on ‖p(q) − p_WF‖² projected onto the joint
  * limits, started from the middle of the joint range (or from `ik_seed` when
  * one is given); it reports kNotConverged with the residual when it stalls
@@ -24,11 +26,13 @@ class CallbackLeg final : public LegModel {
   using Position = std::function<Eigen::Vector3d(const Eigen::VectorXd& q)>;
   using Jacobian = std::function<Eigen::MatrixXd(const Eigen::VectorXd& q)>;
   using Torques = std::function<Eigen::VectorXd(const Eigen::VectorXd& q)>;
+  using InertialTorques =
+      std::function<Eigen::VectorXd(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd)>;
 
   /** @throws std::invalid_argument for empty functions or bad limits. */
   CallbackLeg(std::string name, Position foot_position, Jacobian foot_jacobian, Eigen::VectorXd q_min,
               Eigen::VectorXd q_max, Eigen::VectorXd tau_min, Eigen::VectorXd tau_max,
-              Torques gravity_torques = nullptr);
+              Torques gravity_torques = nullptr, InertialTorques inertial_torques = nullptr);
 
   /** Where the numerical IK starts; defaults to the middle of the joint range. */
   void set_ik_seed(Eigen::VectorXd q);
@@ -38,11 +42,16 @@ class CallbackLeg final : public LegModel {
    * non-finite value (naming the callback). */
   void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const final;
   IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF) const final;
+  bool DoHasInertia() const final { return static_cast<bool>(inertial_torques_); }
+  Eigen::VectorXd DoInertialTorques(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                    const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                    const Eigen::Ref<const Eigen::VectorXd>& qdd, LegKinematics& out) const final;
 
  private:
   Position foot_position_;
   Jacobian foot_jacobian_;
   Torques gravity_torques_;
+  InertialTorques inertial_torques_;
   Eigen::VectorXd ik_seed_;
 };
 

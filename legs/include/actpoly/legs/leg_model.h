@@ -16,9 +16,11 @@ struct LegWorkspace {
 
 /**
  * What one leg's kinematics give at a configuration q, in caller storage: the
- * foot position p_WF, the 3×n linear foot Jacobian J_WF = ∂p_WF/∂q, and the
+ * foot position p_WF, the 3×n linear foot Jacobian J_WF = ∂p_WF/∂q, the
  * gravity torques g(q) of the leg's own links (zero when the model has no
- * masses). All in the base frame W; m, rad, N·m.
+ * masses) and, from ComputeDynamics, the torques its motion needs without
+ * contact forces, h = M(q)q̈ + c(q, q̇) + g(q) (the seed's Eq. 3 with the
+ * base held fixed). All in the base frame W; m, rad, N·m.
  *
  * Make one with LegModel::MakeKinematics() and reuse it: LegModel::Compute
  * writes into it without allocating.
@@ -27,12 +29,13 @@ struct LegKinematics {
   LegKinematics() = default;
   /** A copy holds the results, not the scratch: the copy's first Compute
    * makes its own, so that two copies never share it. */
-  LegKinematics(const LegKinematics& other) : p_WF(other.p_WF), J_WF(other.J_WF), g(other.g) {}
+  LegKinematics(const LegKinematics& other) : p_WF(other.p_WF), J_WF(other.J_WF), g(other.g), h(other.h) {}
   LegKinematics& operator=(const LegKinematics& other) {
     if (this != &other) {
       p_WF = other.p_WF;
       J_WF = other.J_WF;
       g = other.g;
+      h = other.h;
       workspace.reset();
     }
     return *this;
@@ -44,6 +47,7 @@ struct LegKinematics {
   Eigen::Vector3d p_WF = Eigen::Vector3d::Zero();
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_WF;
   Eigen::VectorXd g;
+  Eigen::VectorXd h;  ///< M(q)q̈ + c(q, q̇) + g(q), set by ComputeDynamics
   /// The model's own scratch (a URDF leg's KDL solvers, say), or null: made
   /// by MakeKinematics() so that Compute does not allocate.
   std::unique_ptr<LegWorkspace> workspace;
@@ -96,6 +100,18 @@ class LegModel {
    * or if out was not made by MakeKinematics() of a leg with n joints. */
   void Compute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const;
 
+  /** Compute at q, and h = M(q)q̈ + c(q, q̇) + g(q) at the joint speeds q̇
+   * (rad/s) and accelerations q̈ (rad/s²). At q̇ = q̈ = 0, h = g exactly
+   * (the static analysis).
+   * @throws std::invalid_argument for wrong sizes or non-finite entries, and
+   * for q̇ or q̈ ≠ 0 on a model without link inertias (has_inertia()). */
+  void ComputeDynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                       const Eigen::Ref<const Eigen::VectorXd>& qdd, LegKinematics& out) const;
+
+  /** Whether the model knows M(q) and c(q, q̇) (a URDF leg with masses, a
+   * CallbackLeg given them); without, only the static h = g is known. */
+  bool has_inertia() const { return DoHasInertia(); }
+
   /** Joint angles within the joint limits that put the foot at p_WF (the
    * branch a model uses is documented on the model).
    * @throws std::invalid_argument for a non-finite p_WF. */
@@ -115,6 +131,12 @@ class LegModel {
   virtual std::unique_ptr<LegWorkspace> DoMakeWorkspace() const { return nullptr; }
   virtual void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const = 0;
   virtual IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF) const = 0;
+  virtual bool DoHasInertia() const { return false; }
+  /** M(q)q̈ + c(q, q̇) (without g) after DoCompute(q, out); only called when
+   * DoHasInertia(). */
+  virtual Eigen::VectorXd DoInertialTorques(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                            const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                            const Eigen::Ref<const Eigen::VectorXd>& qdd, LegKinematics& out) const;
 
  private:
   std::string name_;

@@ -85,12 +85,19 @@ class UrdfLeg final : public LegModel {
    * joint (kg). */
   double mass() const;
 
-  struct Chain;  ///< KDL's chain, kept out of this header
+  struct Chain;  ///< KDL's chain, kept out of this header (legs/src/urdf_chain.h)
+  const Chain& chain() const { return *chain_; }
 
  protected:
   std::unique_ptr<LegWorkspace> DoMakeWorkspace() const final;
   void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const final;
   IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF) const final;
+  bool DoHasInertia() const final;
+  /** KDL's joint-space inertia M(q) (ChainDynParam::JntToMass) times q̈,
+   * plus its Coriolis and centrifugal torques c(q, q̇) (JntToCoriolis). */
+  Eigen::VectorXd DoInertialTorques(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                    const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                    const Eigen::Ref<const Eigen::VectorXd>& qdd, LegKinematics& out) const final;
 
  private:
   UrdfLeg(std::shared_ptr<const Chain> chain, std::string name);

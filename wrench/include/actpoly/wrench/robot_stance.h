@@ -28,6 +28,10 @@ struct FootContact {
   std::string leg;
   Eigen::Vector3d p_WF;              ///< ignored when q is given
   std::optional<Eigen::VectorXd> q;  ///< joint angles instead of the foot position
+  /** Joint speeds q̇ (rad/s) and accelerations q̈ (rad/s²), when the leg
+   * moves: its torques then carry h = M(q)q̈ + c(q, q̇) + g(q) (the seed's
+   * Eq. 3) instead of g(q). Static (both zero) when not given. */
+  std::optional<Eigen::VectorXd> qd, qdd;
   std::optional<FrictionCone> friction;
   std::optional<Eigen::VectorXd> tau_min, tau_max;
 };
@@ -43,12 +47,14 @@ struct RobotContact {
 /**
  * The contact of `leg` at `foot` (its name is the contact's): the joint
  * angles (inverse kinematics, or foot.q), the Jacobian and gravity torques
- * there, and the exact actuation H-rep τ_min ≤ g(q) − Jᵀ f ≤ τ_max (g(q)
- * only when include_leg_gravity). std::nullopt when the IK finds no
+ * there, and the exact actuation H-rep τ_min ≤ h − Jᵀ f ≤ τ_max, h = g(q)
+ * for a static leg and M(q)q̈ + c(q, q̇) + g(q) for a moving one (foot.qd,
+ * foot.qdd); g(q) only when include_leg_gravity. std::nullopt when the IK finds no
  * configuration within the joint limits, with its message in *why when why
  * is not null.
  * @throws std::invalid_argument for joint angles of the wrong size or
- * outside the joint limits, or torque limits of the wrong size.
+ * outside the joint limits, torque limits of the wrong size, or a moving
+ * leg whose model has no inertias (LegModel::ComputeDynamics).
  */
 std::optional<RobotContact> MakeLegContact(const LegModel& leg, const FootContact& foot, const FrictionCone& friction,
                                            bool include_leg_gravity, std::string* why = nullptr);
