@@ -5,10 +5,11 @@ that a change to the code is compared by these counts, before and after.
 
     bench/instructions.py [build/bench/actpoly_bench]
 
-Each case runs one benchmark under `valgrind --tool=callgrind`, collecting
-only inside the named function, and divides the instructions by the calls
-callgrind counted. A benchmark that reuses a workspace runs a few
-iterations, so its count is close to the steady state's.
+Each case runs one benchmark under `valgrind --tool=callgrind` twice,
+collecting only inside the named function: once for a single call (the
+first, which allocates whatever workspace the benchmark reuses) and once
+for many. The table gives the first call's instructions and the steady
+state's: (many − first) / (calls − 1), calls as callgrind counted them.
 """
 import os
 import re
@@ -18,6 +19,7 @@ import tempfile
 
 # (benchmark, function collected, --benchmark_min_time under valgrind)
 CASES = [
+    ("BM_HToV_LegCone/dd", "actpoly::ConversionBackend::ToVRepresentation(", "0.5"),
     ("BM_FWP/structured/hyq", "actpoly::ComputeFWP(", "0.5"),
     ("BM_FWP/structured/hyq_symmetric", "actpoly::ComputeFWP(", "0.5"),
     ("BM_FWP/structured/random", "actpoly::ComputeFWP(", "0.5"),
@@ -29,6 +31,7 @@ CASES = [
 
 
 def count(binary, benchmark, function, min_time):
+    """The instructions inside `function`, and its calls."""
     with tempfile.TemporaryDirectory() as folder:
         out = os.path.join(folder, "callgrind.out")
         subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}",
@@ -47,12 +50,17 @@ def count(binary, benchmark, function, min_time):
 
 
 def main(binary):
-    print("| benchmark | function | calls | instructions per call |")
+    print("| benchmark | function | first call | steady state (calls) |")
     print("|---|---|---:|---:|")
     for benchmark, function, min_time in CASES:
+        first, one = count(binary, benchmark, function, "1e-9")
         total, calls = count(binary, benchmark, function, min_time)
-        per_call = f"{total / calls / 1e6:.2f} M" if calls else "no call"
-        print(f"| `{benchmark}` | `{function.rstrip('(')}` | {calls} | {per_call} |", flush=True)
+        if one != 1 or calls < 2:
+            print(f"| `{benchmark}` | `{function.rstrip('(')}` | {one} calls | {calls} calls |", flush=True)
+            continue
+        steady = (total - first) / (calls - 1)
+        print(f"| `{benchmark}` | `{function.rstrip('(')}` | {first / 1e6:.4g} M | {steady / 1e6:.4g} M ({calls}) |",
+              flush=True)
 
 
 if __name__ == "__main__":

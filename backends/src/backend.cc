@@ -84,7 +84,7 @@ Conversion ConversionBackend::ToVRepresentation(const HPolytope& P) const {
 
 void ConversionBackend::FillHRepresentation(const VPolytope& P, Conversion& out) const {
   const int dim = P.ambient_dimension();
-  if (!internal::CheckCapabilities(*this, dim, P.num_rays() > 0, out)) return;
+  if (!internal::CheckCapabilities(*this, dim, [&P] { return P.num_rays() > 0; }, out)) return;
   if (P.IsEmpty()) {
     internal::SetEmpty(out, dim);
     return;
@@ -144,7 +144,7 @@ void ConversionBackend::FillHRepresentation(const VPolytope& P, Conversion& out)
 
 void ConversionBackend::FillVRepresentation(const HPolytope& P, Conversion& out) const {
   const int dim = P.ambient_dimension();
-  if (!internal::CheckCapabilities(*this, dim, !P.IsEmpty() && !P.IsBounded(), out)) return;
+  if (!internal::CheckCapabilities(*this, dim, [&P] { return !P.IsEmpty() && !P.IsBounded(); }, out)) return;
   const double scale = std::max(DataScale(P.b()), DataScale(P.d()));
   const double tol = kRelativeIncidenceTolerance * scale;
 

@@ -101,21 +101,6 @@ void SetEmpty(Conversion& out, int dimension) {
   out.diagnostics.verified = true;
 }
 
-bool CheckCapabilities(const ConversionBackend& backend, int dimension, bool unbounded, Conversion& out) {
-  const BackendCapabilities& can = backend.capabilities();
-  if (can.max_dimension > 0 && dimension > can.max_dimension) {
-    out.status = ConversionStatus::kUnsupported;
-    out.diagnostics.message = backend.name() + " handles ambient dimension <= " + std::to_string(can.max_dimension);
-    return false;
-  }
-  if (!can.unbounded && unbounded) {
-    out.status = ConversionStatus::kUnsupported;
-    out.diagnostics.message = backend.name() + " handles bounded sets only (no rays), and this one is unbounded";
-    return false;
-  }
-  return true;
-}
-
 double MaxViolation(const HPolytope& H, const Eigen::MatrixXd& points, const Eigen::MatrixXd& rays, double scale) {
   return std::max({WorstRow(H.A(), H.b(), points, false, scale, false), WorstRow(H.A(), H.b(), rays, true, scale, false),
                    WorstRow(H.C(), H.d(), points, false, scale, true), WorstRow(H.C(), H.d(), rays, true, scale, true)});

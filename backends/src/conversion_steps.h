@@ -33,9 +33,24 @@ std::vector<int> PivotCoordinates(const Eigen::MatrixXd& basis);
 /** `out` becomes the empty set of R^dimension (verified). */
 void SetEmpty(Conversion& out, int dimension);
 
-/** Whether `backend` takes a set of this ambient dimension (and with rays,
- * or unbounded, when `unbounded`); if not, `out` says why (kUnsupported). */
-bool CheckCapabilities(const ConversionBackend& backend, int dimension, bool unbounded, Conversion& out);
+/** Whether `backend` takes a set of this ambient dimension, and, when it
+ * takes bounded sets only, one for which unbounded() (called only then: it
+ * may cost LPs) is false; if not, `out` says why (kUnsupported). */
+template <typename Unbounded>
+bool CheckCapabilities(const ConversionBackend& backend, int dimension, const Unbounded& unbounded, Conversion& out) {
+  const BackendCapabilities& can = backend.capabilities();
+  if (can.max_dimension > 0 && dimension > can.max_dimension) {
+    out.status = ConversionStatus::kUnsupported;
+    out.diagnostics.message = backend.name() + " handles ambient dimension <= " + std::to_string(can.max_dimension);
+    return false;
+  }
+  if (!can.unbounded && unbounded()) {
+    out.status = ConversionStatus::kUnsupported;
+    out.diagnostics.message = backend.name() + " handles bounded sets only (no rays), and this one is unbounded";
+    return false;
+  }
+  return true;
+}
 
 /** Largest violation of A x ≤ b, C x = d by the points (A r ≤ 0, C r = 0 by
  * the rays); rays are unit and their violation is scaled to `scale`. */
