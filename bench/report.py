@@ -1,18 +1,33 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Turns actpoly_bench JSON (run with --benchmark_repetitions) into the
-markdown tables of docs/benchmarks.md: one table per case, one row per
-backend, the median time, its ratio to dd, and the correctness counter.
+markdown tables of docs/benchmarks.md, and draws the backend comparison.
 
-    build/bench/actpoly_bench --benchmark_repetitions=5 \\
-        --benchmark_enable_random_interleaving=true \\
-        --benchmark_report_aggregates_only=true --benchmark_format=json > bench.json
-    bench/report.py bench.json
+    bench/report.py [--figure docs/benchmarks.png] run.json [more.json ...]
+
+Conversions (BM_HToV_*, BM_VToH_*): one table per case, one row per
+backend, the median time, its ratio to dd and the correctness counters.
+Wrench families (BM_FWP, BM_AWP, BM_ContainsLP, ...): one table per family,
+one row per benchmark, the median CPU time and, where the family has a
+baseline run in the same JSON (qhull's generic hull, GLPK, every row, the
+projection), how many times faster than it. Only medians are read.
 """
+import argparse
 import json
-import sys
 from collections import OrderedDict
 
 UNITS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+
+# Per wrench family: the baseline's name part, which replaces ours at the
+# same position of the benchmark's name.
+BASELINES = OrderedDict([
+    ("BM_FWP", ("structured", "generic_qhull")),
+    ("BM_AWP", ("zonotope", "generic_qhull")),
+    ("BM_ContainsLP", ("ours", "glpk")),
+    ("BM_ContainsHRep", ("indexed", "plain")),
+    ("BM_ContainsBatch", ("indexed", "plain")),
+    ("BM_FeasibleRegion", ("preimage", "projection")),
+    ("BM_CWC", ("dd", "cdd")),
+])
 
 
 def pretty(seconds):
@@ -22,32 +37,103 @@ def pretty(seconds):
     return f"{seconds / 1e-9:.3g} ns"
 
 
-def main(path):
-    data = json.load(open(path))
+def medians(paths):
+    runs, context = OrderedDict(), None
+    for path in paths:
+        data = json.load(open(path))
+        context = context or data["context"]
+        for run in data["benchmarks"]:
+            if run.get("run_type") == "aggregate" and run.get("aggregate_name") != "median":
+                continue
+            name = run.get("run_name", run["name"]).replace("/iterations:1", "").replace("/iterations:3", "")
+            runs[name] = run
+    return runs, context
+
+
+def seconds(run, key="real_time"):
+    return run[key] * UNITS[run["time_unit"]]
+
+
+def conversion_tables(runs):
     cases = OrderedDict()
-    for run in data["benchmarks"]:
-        if run.get("aggregate_name", "median") != "median":
-            continue
-        name = run.get("run_name", run["name"]).replace("/iterations:1", "")
-        case, backend = name.rsplit("/", 1)
-        seconds = run["real_time"] * UNITS[run["time_unit"]]
-        cases.setdefault(case, {})[backend] = (seconds, run)
-    context = data["context"]
-    print(f"Machine: {context['num_cpus']} CPUs at {context['mhz_per_cpu']} MHz, "
-          f"load average {', '.join(f'{x:.2f}' for x in context.get('load_avg', []))}; "
-          f"{context['date']}.\n")
-    for case, backends in sorted(cases.items()):
+    for name, run in runs.items():
+        if name.startswith(("BM_HToV_", "BM_VToH_")):
+            case, backend = name.rsplit("/", 1)
+            cases.setdefault(case, {})[backend] = (seconds(run), run)
+    for case, backends in cases.items():
         baseline = backends.get("dd", (None,))[0]
         print(f"### {case}\n")
         print("| backend | median | time / dd time | vertices | facets | correct | exact fallback |")
         print("| --- | ---: | ---: | ---: | ---: | :---: | :---: |")
-        for backend, (seconds, run) in sorted(backends.items(), key=lambda item: item[1][0]):
-            ratio = f"{seconds / baseline:.1f}×" if baseline else "—"
-            print(f"| {backend} | {pretty(seconds)} | {ratio} | {int(run.get('vertices', 0))} | "
+        for backend, (time, run) in sorted(backends.items(), key=lambda item: item[1][0]):
+            ratio = f"{time / baseline:.1f}×" if baseline else "—"
+            print(f"| {backend} | {pretty(time)} | {ratio} | {int(run.get('vertices', 0))} | "
                   f"{int(run.get('facets', 0))} | {'yes' if run.get('correct') == 1 else '**no**'} | "
                   f"{'yes' if run.get('exact_fallback') == 1 else 'no'} |")
         print()
+    return cases
+
+
+def wrench_tables(runs):
+    for family, (ours, baseline) in BASELINES.items():
+        names = [n for n in runs if n.split("/", 1)[0] == family]
+        if not names:
+            continue
+        print(f"### {family}\n")
+        print(f"| benchmark | median CPU time | baseline ({baseline}) | times faster |")
+        print("| --- | ---: | ---: | ---: |")
+        for name in names:
+            parts = name.split("/")
+            if baseline in parts:
+                continue
+            time = seconds(runs[name], "cpu_time")
+            counters = ", ".join(f"{key} {runs[name][key]:.4g}" for key in ("facets", "vertices", "pivots")
+                                 if key in runs[name])
+            label = f"`{name}`" + (f" ({counters})" if counters else "")
+            other = "/".join(baseline if p == ours else p for p in parts)
+            if ours in parts and other in runs:
+                base = seconds(runs[other], "cpu_time")
+                print(f"| {label} | {pretty(time)} | {pretty(base)} | {base / time:.1f}× |")
+            else:
+                print(f"| {label} | {pretty(time)} | — | — |")
+        print()
+
+
+def figure(cases, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    backends = sorted({b for backends in cases.values() for b in backends})
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    width = 0.8 / max(1, len(backends))
+    for k, backend in enumerate(backends):
+        xs = [c + k * width for c, case in enumerate(cases) if backend in cases[case]]
+        ys = [cases[case][backend][0] for case in cases if backend in cases[case]]
+        ax.bar(xs, ys, width, label=backend)
+    ax.set_yscale("log")
+    ax.set_ylabel("median time (s)")
+    ax.set_xticks([c + 0.4 - width / 2 for c in range(len(cases))])
+    ax.set_xticklabels([case.replace("BM_", "") for case in cases], rotation=20, ha="right", fontsize=8)
+    ax.legend(fontsize=8, ncol=3)
+    ax.set_title("H/V conversions by backend, same run (lower is faster)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("json", nargs="+")
+    parser.add_argument("--figure", help="draw the conversion comparison to this PNG")
+    args = parser.parse_args()
+    runs, context = medians(args.json)
+    print(f"Machine: {context['num_cpus']} CPUs at {context['mhz_per_cpu']} MHz, "
+          f"load average {', '.join(f'{x:.2f}' for x in context.get('load_avg', []))}; "
+          f"{context['date']}.\n")
+    cases = conversion_tables(runs)
+    wrench_tables(runs)
+    if args.figure and cases:
+        figure(cases, args.figure)
 
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    main()

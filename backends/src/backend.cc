@@ -16,7 +16,16 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double SecondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+// A conversion by `fill`, named after the backend and timed.
+template <typename Fill>
+Conversion Timed(const std::string& backend, const Fill& fill) {
+  const Clock::time_point start = Clock::now();
+  Conversion out;
+  out.diagnostics.backend = backend;
+  fill(out);
+  out.diagnostics.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return out;
+}
 
 // Incidence gathered from a CanonicalForm, plus `lines` rays (indices after
 // the form's own rays) that lie on every facet.
@@ -65,21 +74,11 @@ ConversionBackend::CoreOutcome& ConversionBackend::CoreOutcome::operator=(CoreOu
 ConversionBackend::CoreOutcome::~CoreOutcome() = default;
 
 Conversion ConversionBackend::ToHRepresentation(const VPolytope& P) const {
-  const Clock::time_point start = Clock::now();
-  Conversion out;
-  out.diagnostics.backend = name_;
-  FillHRepresentation(P, out);
-  out.diagnostics.seconds = SecondsSince(start);
-  return out;
+  return Timed(name_, [&](Conversion& out) { FillHRepresentation(P, out); });
 }
 
 Conversion ConversionBackend::ToVRepresentation(const HPolytope& P) const {
-  const Clock::time_point start = Clock::now();
-  Conversion out;
-  out.diagnostics.backend = name_;
-  FillVRepresentation(P, out);
-  out.diagnostics.seconds = SecondsSince(start);
-  return out;
+  return Timed(name_, [&](Conversion& out) { FillVRepresentation(P, out); });
 }
 
 void ConversionBackend::FillHRepresentation(const VPolytope& P, Conversion& out) const {

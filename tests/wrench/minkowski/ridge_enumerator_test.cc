@@ -11,13 +11,8 @@ namespace {
 // edge has two summand faces along e₁ (not independent: a degenerate
 // facet), and its ridges are the corners (0, 0) and (2, 0).
 TEST(RidgeEnumeratorTest, ADegenerateEdgeHasItsTwoEndsAsRidges) {
-  SummandSet set;
-  set.Resize(3);
   const PointSummand x = testing::Segment(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0));
-  const PointSummand y = testing::Segment(Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 1));
-  set[0].Reset(x.points, x.facets, 2, nullptr);
-  set[1].Reset(x.points, x.facets, 2, nullptr);
-  set[2].Reset(y.points, y.facets, 2, nullptr);
+  SummandSet set = testing::Set({x, x, testing::Segment(Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 1))}, 2);
   const Vec6 down = -Vec6::Unit(1);
   const FaceKey bottom = set.Support(down);
   ASSERT_EQ(set.FaceDimensionSum(bottom), 2);  // more than k − 1 = 1

@@ -9,13 +9,9 @@ namespace {
 
 // The unit square as the sum of two segments, in the plane.
 SummandSet Square() {
-  SummandSet set;
-  set.Resize(2);
-  const PointSummand x = testing::Segment(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0));
-  const PointSummand y = testing::Segment(Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 1));
-  set[0].Reset(x.points, x.facets, 2, nullptr);
-  set[1].Reset(y.points, y.facets, 2, nullptr);
-  return set;
+  return testing::Set({testing::Segment(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0)),
+                       testing::Segment(Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 1))},
+                      2);
 }
 
 TEST(RotationTest, RotatingAboutACornerReachesTheNextEdge) {

@@ -11,12 +11,8 @@ namespace {
 // through the point (0, 0, ½, 0, 0, 0): the square [−1, 1]², its edges on
 // the facets x₁ = ±1, x₂ = ±1.
 TEST(SectionWalkTest, APlaneThroughACubeCutsASquare) {
-  std::vector<PointSummand> segments;
-  for (int axis = 0; axis < 6; ++axis) {
-    segments.push_back(testing::Segment(-Eigen::VectorXd::Unit(6, axis), Eigen::VectorXd::Unit(6, axis)));
-  }
   WalkWorkspace workspace;
-  FacetWalk walk(workspace, segments);
+  FacetWalk walk(workspace, testing::CubeSegments());
   ASSERT_EQ(walk.dimension(), 6);
   ASSERT_TRUE(walk.basis().isIdentity(1e-12) || (walk.basis().transpose() * walk.basis()).isIdentity(1e-12));
   const Eigen::Matrix<double, 6, 6> B = walk.basis();
@@ -40,12 +36,8 @@ TEST(SectionWalkTest, APlaneThroughACubeCutsASquare) {
 }
 
 TEST(SectionWalkTest, APlaneThatMissesTheSumIsNoPolygon) {
-  std::vector<PointSummand> segments;
-  for (int axis = 0; axis < 6; ++axis) {
-    segments.push_back(testing::Segment(-Eigen::VectorXd::Unit(6, axis), Eigen::VectorXd::Unit(6, axis)));
-  }
   WalkWorkspace workspace;
-  FacetWalk walk(workspace, segments);
+  FacetWalk walk(workspace, testing::CubeSegments());
   const Eigen::Matrix<double, 6, 6> B = walk.basis();
   Eigen::Matrix<double, 6, 2> D = Eigen::Matrix<double, 6, 2>::Zero();
   D(0, 0) = D(1, 1) = 1.0;

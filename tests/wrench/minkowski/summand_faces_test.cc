@@ -44,11 +44,8 @@ TEST(SummandFacesTest, SupportClosureAndNeighbours) {
 }
 
 TEST(SummandFacesTest, ASetOfSummandsSupportsAndSpansTogether) {
-  SummandSet set;
-  set.Resize(2);
-  const PointSummand triangle = testing::Triangle(), segment = testing::Segment(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1));
-  set[0].Reset(triangle.points, triangle.facets, 2, nullptr);
-  set[1].Reset(segment.points, segment.facets, 2, nullptr);
+  SummandSet set =
+      testing::Set({testing::Triangle(), testing::Segment(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1))}, 2);
   double value = 0.0;
   const FaceKey S = set.Support(Vec6(1, 1, 0, 0, 0, 0), &value);  // the hypotenuse plus the segment's top
   EXPECT_EQ(S.masks[0], Mask{0b110});

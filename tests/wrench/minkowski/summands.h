@@ -10,6 +10,15 @@
 
 namespace actpoly::internal::minkowski::testing {
 
+/** The summands of a walk in R^dimension, as FacetWalk sets them up (the
+ * points as given, not centred). */
+inline SummandSet Set(const std::vector<PointSummand>& summands, int dimension) {
+  SummandSet set;
+  set.Resize(static_cast<int>(summands.size()));
+  for (int i = 0; i < set.size(); ++i) set[i].Reset(summands[i].points, summands[i].facets, dimension, nullptr);
+  return set;
+}
+
 /** The segment from a to b. */
 inline PointSummand Segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   PointSummand s;
@@ -41,6 +50,15 @@ inline PointSummand Cube(double side) {
     s.facets.push_back(high);
   }
   return s;
+}
+
+/** The segments [−e_i, e_i] of R⁶: their sum is the cube [−1, 1]⁶. */
+inline std::vector<PointSummand> CubeSegments() {
+  std::vector<PointSummand> segments;
+  for (int axis = 0; axis < 6; ++axis) {
+    segments.push_back(Segment(-Eigen::VectorXd::Unit(6, axis), Eigen::VectorXd::Unit(6, axis)));
+  }
+  return segments;
 }
 
 }  // namespace actpoly::internal::minkowski::testing
