@@ -7,6 +7,7 @@ actpoly_add_module(actpoly_legs legs
   src/hyq.cc
   src/leg_model.cc
   src/robot.cc
+  src/torque_speed.cc
   src/urdf_leg.cc
 )
 target_link_libraries(actpoly_legs PUBLIC actpoly::geometry)

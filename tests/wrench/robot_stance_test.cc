@@ -7,7 +7,9 @@
 
 #include "actpoly/legs/hyq.h"
 #include "actpoly/legs/robot.h"
+#include "actpoly/legs/torque_speed.h"
 #include "actpoly/legs/urdf_leg.h"
+#include "actpoly/wrench/actuation_polytope.h"
 
 namespace actpoly {
 namespace {
@@ -79,6 +81,42 @@ TEST(RobotStanceTest, AMovingLegCarriesItsInertialTorques) {
   const Eigen::VectorXd db = moving.contact.actuation.b() - still.contact.actuation.b();
   for (int j = 0; j < 3; ++j) EXPECT_NEAR(db[2 * j] + db[2 * j + 1], 0.0, 1e-9);
   EXPECT_GT(db.cwiseAbs().maxCoeff(), 1e-3);
+}
+
+TEST(RobotStanceTest, TorqueSpeedCurvesGiveTheLimitsAtTheJointsSpeeds) {
+  const LegModel& leg = HyQ().leg("LF");
+  const Eigen::Vector3d p(0.35, 0.25, -0.55);
+  const RobotContact still = *MakeLegContact(leg, FootContact("LF", p), FrictionCone{}, true);
+  // Curves whose static limit is the leg's own (HyQ's limits are symmetric).
+  std::vector<TorqueSpeedCurve> curves;
+  for (int j = 0; j < 3; ++j) curves.push_back(TorqueSpeedCurve::MotorLine(2.0 * leg.tau_max()[j], 12.0, leg.tau_max()[j]));
+  FootContact foot = FootContact::AtJointAngles("LF", still.q);
+  foot.torque_speed = curves;
+  const RobotContact at_rest = *MakeLegContact(leg, foot, FrictionCone{}, true);
+  EXPECT_EQ(at_rest.contact.actuation.b(), still.contact.actuation.b());
+  // The force polytope only shrinks as the joints turn faster: same rows,
+  // right-hand sides no larger (the leg's h held at g, so that only the
+  // limits move).
+  Eigen::VectorXd last = at_rest.contact.actuation.b();
+  for (const double speed : {2.0, 7.0, 11.0}) {
+    Eigen::VectorXd tau_min, tau_max;
+    TorqueLimitsAtSpeed(curves, Eigen::Vector3d(speed, -speed, speed), tau_min, tau_max);
+    const HPolytope P = ActuationHRepresentation(still.kinematics.J_WF, still.kinematics.g, tau_min, tau_max);
+    EXPECT_TRUE(P.A().isApprox(at_rest.contact.actuation.A()));
+    EXPECT_TRUE((P.b().array() <= last.array() + 1e-12).all()) << speed;
+    last = P.b();
+  }
+  EXPECT_LT(last.sum(), at_rest.contact.actuation.b().sum());
+  // Faster than the motors can hold: no contact, and why.
+  const Robot urdf = MakeUrdfRobot(UrdfDescription::FromFile(std::string(ACTPOLY_ROBOTS_DIR) + "/hyq.urdf"), "trunk",
+                                   {{"LF", "lf_foot"}});
+  FootContact racing = FootContact::AtJointAngles("LF", still.q);
+  racing.torque_speed = curves;
+  racing.qd = Eigen::Vector3d(0.0, 40.0, 0.0);
+  racing.qdd = Eigen::Vector3d::Zero();
+  std::string why;
+  EXPECT_FALSE(MakeLegContact(urdf.leg("LF"), racing, FrictionCone{}, true, &why));
+  EXPECT_NE(why.find("joint 1 at 40 rad/s turns faster than its motor holds"), std::string::npos) << why;
 }
 
 TEST(RobotStanceTest, OutOfReachIsAnOutcomeAndBadArgumentsThrow) {

@@ -29,8 +29,27 @@ std::optional<RobotContact> MakeLegContact(const LegModel& leg, const FootContac
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(leg.num_joints());
   leg.ComputeDynamics(q, foot.qd.value_or(zero), foot.qdd.value_or(zero), kinematics);
   const Eigen::VectorXd h = include_leg_gravity ? kinematics.h : Eigen::VectorXd(kinematics.h - kinematics.g);
-  const Eigen::VectorXd tau_min = foot.tau_min.value_or(leg.tau_min());
-  const Eigen::VectorXd tau_max = foot.tau_max.value_or(leg.tau_max());
+  Eigen::VectorXd tau_min = foot.tau_min.value_or(leg.tau_min());
+  Eigen::VectorXd tau_max = foot.tau_max.value_or(leg.tau_max());
+  if (foot.torque_speed) {
+    if (static_cast<int>(foot.torque_speed->size()) != leg.num_joints()) {
+      throw std::invalid_argument("leg '" + foot.leg + "': torque_speed must have a curve per joint, " +
+                                  std::to_string(leg.num_joints()) + ", not " +
+                                  std::to_string(foot.torque_speed->size()));
+    }
+    TorqueLimitsAtSpeed(*foot.torque_speed, foot.qd.value_or(zero), tau_min, tau_max);
+    for (int j = 0; j < leg.num_joints(); ++j) {
+      if (tau_max[j] >= tau_min[j]) continue;
+      if (why != nullptr) {
+        std::ostringstream message;
+        message << "leg '" << foot.leg << "': joint " << j << " at " << foot.qd.value_or(zero)[j]
+                << " rad/s turns faster than its motor holds (tau_max = " << tau_max[j] << " < tau_min = " << tau_min[j]
+                << " N·m)";
+        *why = message.str();
+      }
+      return std::nullopt;
+    }
+  }
   if (tau_min.size() != leg.num_joints() || tau_max.size() != leg.num_joints()) {
     throw std::invalid_argument("leg '" + foot.leg + "': torque limits must have " + std::to_string(leg.num_joints()) +
                                 " entries");

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "actpoly/legs/robot.h"
+#include "actpoly/legs/torque_speed.h"
 #include "actpoly/wrench/actuation_polytope.h"
 #include "actpoly/wrench/stance.h"
 
@@ -32,6 +33,9 @@ struct FootContact {
    * moves: its torques then carry h = M(q)q̈ + c(q, q̇) + g(q) (the seed's
    * Eq. 3) instead of g(q). Static (both zero) when not given. */
   std::optional<Eigen::VectorXd> qd, qdd;
+  /** Per joint, torque limits that depend on the joint's speed: the limits
+   * at qd replace tau_min and tau_max (the leg model's otherwise). */
+  std::optional<std::vector<TorqueSpeedCurve>> torque_speed;
   std::optional<FrictionCone> friction;
   std::optional<Eigen::VectorXd> tau_min, tau_max;
 };
@@ -49,9 +53,11 @@ struct RobotContact {
  * angles (inverse kinematics, or foot.q), the Jacobian and gravity torques
  * there, and the exact actuation H-rep τ_min ≤ h − Jᵀ f ≤ τ_max, h = g(q)
  * for a static leg and M(q)q̈ + c(q, q̇) + g(q) for a moving one (foot.qd,
- * foot.qdd); g(q) only when include_leg_gravity. std::nullopt when the IK finds no
- * configuration within the joint limits, with its message in *why when why
- * is not null.
+ * foot.qdd); g(q) only when include_leg_gravity. The torque limits are
+ * foot.torque_speed's at foot.qd when given. std::nullopt when the IK finds
+ * no configuration within the joint limits, or a joint turns faster than its
+ * torque-speed curve can hold (its τ_max(q̇) < τ_min(q̇)), with the reason
+ * in *why when why is not null.
  * @throws std::invalid_argument for joint angles of the wrong size or
  * outside the joint limits, torque limits of the wrong size, or a moving
  * leg whose model has no inertias (LegModel::ComputeDynamics).
