@@ -76,6 +76,7 @@ add_subdirectory(geometry)
 add_subdirectory(backends)
 add_subdirectory(legs)
 add_subdirectory(wrench)
+add_subdirectory(motion)
 add_subdirectory(plot)
 add_subdirectory(scenario)
 
@@ -83,7 +84,7 @@ add_subdirectory(scenario)
 add_library(actpoly_all INTERFACE)
 add_library(actpoly::actpoly ALIAS actpoly_all)
 target_link_libraries(actpoly_all INTERFACE actpoly::geometry actpoly::backends actpoly::legs actpoly::wrench
-  actpoly::scenario actpoly::plot)
+  actpoly::motion actpoly::scenario actpoly::plot)
 actpoly_install(actpoly_all actpoly)
 
 add_subdirectory(cli)

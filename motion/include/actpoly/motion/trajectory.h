@@ -1,0 +1,82 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "actpoly/legs/robot.h"
+#include "actpoly/wrench/friction_cone.h"
+#include "actpoly/wrench/required_wrench.h"
+
+namespace actpoly {
+
+/** One sample of a motion, in the world frame (m, s): the CoM, optionally
+ * its acceleration and the angular-momentum rate about it (else the
+ * acceleration by finite differences and L̇ = 0), the base pose, and the
+ * feet in contact with their world positions (the other legs swing and
+ * take no force). */
+struct TrajectorySample {
+  double t = 0.0;
+  Eigen::Vector3d p_WCoM = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Vector3d> a_WCoM;
+  Eigen::Vector3d angular_momentum_rate = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond R_WB = Eigen::Quaterniond::Identity();
+  std::vector<std::pair<std::string, Eigen::Vector3d>> feet;  ///< (leg, p_WF) of each foot in contact
+};
+
+struct TrajectoryOptions {
+  double mass = 0.0;                                 ///< kg
+  Eigen::Vector3d gravity = kDefaultGravity;         ///< world frame
+  FrictionCone friction;                             ///< its normal in the world frame
+  bool include_leg_gravity = true;
+  /** The legs' M(q)q̈ + c(q, q̇) at q̇, q̈ by finite differences of the
+   * joint angles (legs whose model has inertias; the others are static). */
+  bool leg_dynamics = true;
+};
+
+/** One sample's verdict. `margin` is the largest slack (N) that every
+ * torque and friction row of every contact keeps at once (the lifted LP
+ * with an unbounded slack): positive inside, negative by how much the worst
+ * row must give; −∞ when no forces within the bounding boxes of the legs'
+ * force sets make the wrench, or the sample could not be set up (then
+ * `reason` says why). */
+struct SampleVerdict {
+  double t = 0.0;
+  bool feasible = false;
+  double margin = 0.0;
+  std::string binding;                   ///< the limit that sets the margin, named for a person
+  std::string reason;                    ///< why the sample is infeasible, when it is
+  std::vector<std::string> contacts;     ///< the legs in contact
+  std::vector<Eigen::Vector3d> forces;   ///< per contact, base frame (N), when the LP solved
+  std::vector<Eigen::VectorXd> torques;  ///< per contact, τ = h − Jᵀ f (N·m), when the LP solved
+  std::vector<Eigen::VectorXd> q, qd;    ///< per contact, the joint angles and speeds used
+};
+
+/** The whole motion's verdict. */
+struct TrajectoryVerdict {
+  std::vector<SampleVerdict> samples;
+  std::optional<double> first_infeasible;  ///< the first infeasible sample's time
+  std::string first_reason;                ///< and why (with the limit that bound the sample before)
+  double min_margin = 0.0, min_margin_time = 0.0;
+  std::vector<std::pair<double, double>> infeasible_intervals;  ///< [first, last] sample times of each run
+};
+
+/**
+ * Checks a motion sample by sample (DESIGN.md §1 with the seed's Eq. 3): the
+ * feet into the base frame, the joint angles by inverse kinematics, q̇ and q̈
+ * by finite differences of them (central where both neighbours have the leg
+ * in contact, one-sided at a contact's ends: first-order q̇ and q̈ = 0), each
+ * leg's force set with h = M q̈ + c + g (or g), the wrench the CoM motion
+ * requires about the base origin, and the lifted LP's largest common slack.
+ * A static motion (nothing moves) gives, sample for sample, the stance
+ * analysis' answers.
+ * @throws std::invalid_argument for no samples, times that do not increase,
+ * a non-finite value, m ≤ 0, or an unknown leg (naming the sample).
+ */
+TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<TrajectorySample>& samples,
+                                  const TrajectoryOptions& options);
+
+}  // namespace actpoly
