@@ -6,10 +6,11 @@ that a change to the code is compared by these counts, before and after.
     bench/instructions.py [build/bench/actpoly_bench]
 
 Each case runs one benchmark under `valgrind --tool=callgrind` twice,
-collecting only inside the named function: once for a single call (the
-first, which allocates whatever workspace the benchmark reuses) and once
-for many. The table gives the first call's instructions and the steady
-state's: (many − first) / (calls − 1), calls as callgrind counted them.
+collecting only inside the named function: once for a single iteration
+(the first calls, which allocate whatever workspace the benchmark reuses)
+and once for many. The table gives the first run's instructions per call
+and the steady state's: (many − few) / (their calls' difference), calls as
+callgrind counted them.
 """
 import os
 import re
@@ -53,14 +54,14 @@ def main(binary):
     print("| benchmark | function | first call | steady state (calls) |")
     print("|---|---|---:|---:|")
     for benchmark, function, min_time in CASES:
-        first, one = count(binary, benchmark, function, "1e-9")
-        total, calls = count(binary, benchmark, function, min_time)
-        if one != 1 or calls < 2:
-            print(f"| `{benchmark}` | `{function.rstrip('(')}` | {one} calls | {calls} calls |", flush=True)
+        few, few_calls = count(binary, benchmark, function, "1e-9")
+        many, calls = count(binary, benchmark, function, min_time)
+        if few_calls < 1 or calls <= few_calls:
+            print(f"| `{benchmark}` | `{function.rstrip('(')}` | {few_calls} calls | {calls} calls |", flush=True)
             continue
-        steady = (total - first) / (calls - 1)
-        print(f"| `{benchmark}` | `{function.rstrip('(')}` | {first / 1e6:.4g} M | {steady / 1e6:.4g} M ({calls}) |",
-              flush=True)
+        steady = (many - few) / (calls - few_calls)
+        print(f"| `{benchmark}` | `{function.rstrip('(')}` | {few / few_calls / 1e6:.4g} M | {steady / 1e6:.4g} M "
+              f"({calls}) |", flush=True)
 
 
 if __name__ == "__main__":

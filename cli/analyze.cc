@@ -19,6 +19,7 @@
 #include "actpoly/plot/region_plot.h"
 #include "actpoly/scenario/analysis.h"
 #include "output_files.h"
+#include "progress.h"
 
 namespace actpoly::cli {
 namespace {
@@ -30,22 +31,6 @@ Scenario Load(const AnalyzeRequest& request) {
     scenario.backend = *request.backend;
   }
   return scenario;
-}
-
-// A progress line on stderr once a batch has run for a second, redrawn at
-// most four times a second; only on a terminal unless asked for.
-Progress ProgressLine(const AnalyzeRequest& request) {
-  if (request.quiet || (!request.progress && !isatty(STDERR_FILENO))) return nullptr;
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point start = Clock::now();
-  auto shown = std::make_shared<Clock::time_point>(start);
-  return [start, shown](std::size_t done, std::size_t total) {
-    const Clock::time_point now = Clock::now();
-    if (now - start < std::chrono::seconds(1)) return;
-    if (done < total && now - *shown < std::chrono::milliseconds(250)) return;
-    *shown = now;
-    std::fprintf(stderr, "\ractpoly: %zu of %zu queries%s", done, total, done == total ? "\n" : "");
-  };
 }
 
 std::string Row(const char* format, ...) __attribute__((format(printf, 1, 2)));
@@ -154,7 +139,7 @@ std::vector<std::string> DrawForces(const Analysis& analysis, const std::string&
 
 int RunAnalyze(const AnalyzeRequest& request, std::ostream& out) {
   const Scenario scenario = Load(request);
-  const Analysis analysis = Analyze(scenario, ProgressLine(request));
+  const Analysis analysis = Analyze(scenario, ProgressLine(request.quiet, request.progress, "queries"));
   const std::string json = AnalysisJson(analysis);  // complete before anything is written
   OutputFiles files(request.scenario);
   if (!request.plot.empty()) DrawRegions(analysis, scenario, files.Add(request.plot, "--plot"));
@@ -198,7 +183,7 @@ int RunCheck(const AnalyzeRequest& request, std::ostream& out) {
       !scenario.queries.optimise_stance) {
     throw std::invalid_argument(scenario.source + ": queries: no wrenches, com_positions or optimise_stance to check");
   }
-  const Analysis analysis = Analyze(scenario, ProgressLine(request));
+  const Analysis analysis = Analyze(scenario, ProgressLine(request.quiet, request.progress, "queries"));
   PrintQueries(analysis, out);
   return QueriesAgree(analysis) ? 0 : 1;
 }

@@ -5,6 +5,7 @@
 
 #include "analyze.h"
 #include "demo.h"
+#include "trajectory.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"actpoly: what a legged robot's motors and contacts can do, as exact polytopes"};
@@ -29,11 +30,18 @@ int main(int argc, char** argv) {
   analyze->add_option("--plot", request.plot, "the regions figure to write (.png or .svg)");
   analyze->add_option("--plot-forces", request.force_plots,
                       "per-leg force polytope figures, written to PREFIX<leg>.png");
+  actpoly::cli::TrajectoryRequest motion;
+  CLI::App* trajectory = app.add_subcommand("trajectory", "a motion checked sample by sample, as JSON");
+  trajectory->add_option("trajectory", motion.trajectory, "the trajectory (docs/trajectory.md)")->required();
+  trajectory->add_option("-o,--output", motion.result, "RESULT.json to write");
+  trajectory->add_flag("--quiet", motion.quiet, "no progress line on stderr");
+  trajectory->add_flag("--progress", motion.progress, "a progress line even when stderr is not a terminal");
   CLI11_PARSE(app, argc, argv);
   try {
     if (demo->parsed()) return actpoly::cli::RunDemo(figure, demo_backend, std::cout);
     if (analyze->parsed()) return actpoly::cli::RunAnalyze(request, std::cout);
     if (check->parsed()) return actpoly::cli::RunCheck(request, std::cout);
+    if (trajectory->parsed()) return actpoly::cli::RunTrajectory(motion, std::cout);
   } catch (const std::invalid_argument& e) {
     std::cerr << "actpoly: " << e.what() << "\n";
     return 2;

@@ -6,7 +6,7 @@ find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
 pybind11_add_module(actpoly_python src/module.cc src/backends.cc src/feasibility.cc src/geometry.cc src/legs.cc
-  src/regions.cc src/scenario.cc src/wrench.cc)
+  src/motion.cc src/regions.cc src/scenario.cc src/wrench.cc)
 set_target_properties(actpoly_python PROPERTIES OUTPUT_NAME _actpoly
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/actpoly)
 target_link_libraries(actpoly_python PRIVATE actpoly::scenario actpoly::wrench actpoly::backends actpoly::legs)

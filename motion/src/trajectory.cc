@@ -97,7 +97,8 @@ std::string Binding(const Robot& robot, const Stance& stance, const std::vector<
 }  // namespace
 
 TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<TrajectorySample>& samples,
-                                  const TrajectoryOptions& options) {
+                                  const TrajectoryOptions& options,
+                                  const std::function<void(std::size_t done, std::size_t total)>& progress) {
   CheckSamples(samples, options);
   options.friction.Validate();
   const std::size_t n = samples.size();
@@ -142,6 +143,7 @@ TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<Trajecto
   const std::unique_ptr<ConversionBackend> dd = MakeBackend("dd");
   TrajectoryVerdict verdict;
   for (std::size_t k = 0; k < n; ++k) {
+    if (progress) progress(k, n);
     const TrajectorySample& s = samples[k];
     SampleVerdict& out = verdict.samples.emplace_back();
     out.t = s.t;
@@ -200,6 +202,7 @@ TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<Trajecto
     if (!out.feasible) out.reason = out.binding + " beyond its limit";
   }
 
+  if (progress) progress(n, n);
   verdict.min_margin = kInfinity;
   for (const SampleVerdict& s : verdict.samples) {
     if (s.margin < verdict.min_margin) verdict.min_margin = s.margin, verdict.min_margin_time = s.t;

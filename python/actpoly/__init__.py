@@ -7,6 +7,7 @@ import json as _json
 
 from ._actpoly import *  # noqa: F401,F403
 from ._actpoly import analyze_scenario_json as _analyze_scenario_json
+from ._actpoly import check_trajectory_file_json as _check_trajectory_file_json
 from ._actpoly import save_scenario_json as _save_scenario_json
 from ._actpoly import scenario_json as _scenario_json
 
@@ -14,6 +15,11 @@ from ._actpoly import scenario_json as _scenario_json
 def analyze_scenario(path):
     """What `actpoly analyze PATH` writes (docs/scenario.md), as a dict."""
     return _json.loads(_analyze_scenario_json(path))
+
+
+def check_trajectory_file(path):
+    """What `actpoly trajectory PATH` writes (docs/trajectory.md), as a dict."""
+    return _json.loads(_check_trajectory_file_json(path))
 
 
 def load_scenario(path):

@@ -4,6 +4,7 @@
 // library; module.cc calls them in dependency order.
 
 #include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
 #include <pybind11/functional.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -19,6 +20,7 @@ void BindLegs(py::module_& m);
 void BindWrench(py::module_& m);
 void BindFeasibility(py::module_& m);
 void BindRegions(py::module_& m);
+void BindMotion(py::module_& m);
 void BindScenario(py::module_& m);
 
 }  // namespace actpoly::python

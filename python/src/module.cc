@@ -12,5 +12,6 @@ PYBIND11_MODULE(_actpoly, m) {
   BindWrench(m);
   BindFeasibility(m);
   BindRegions(m);
+  BindMotion(m);
   BindScenario(m);
 }

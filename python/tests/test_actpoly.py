@@ -74,6 +74,23 @@ def test_urdf_leg_dynamics_reduce_to_gravity_at_rest():
         actpoly.make_hyq().leg("LF").compute_dynamics(q, np.ones(3), np.zeros(3))
 
 
+def test_trajectories_from_arrays_and_files_agree():
+    path = os.path.join(SOURCE, "examples", "trajectories", "hyq_crawl_pushed_out.json")
+    result = actpoly.check_trajectory_file(path)
+    assert result["first_infeasible"] == 0.35
+    n = len(result["samples"])
+    t = np.array([s["t"] for s in result["samples"]])
+    c = 0.1 - 0.015 * np.arange(n)
+    com = np.vstack([c, c, np.zeros(n)])
+    feet = {leg: np.tile(np.array(p)[:, None], (1, n)) for leg, p in FEET[:3]}
+    arrays = actpoly.check_trajectory(actpoly.make_hyq(), t, com, feet, 85.0)
+    assert arrays["first_infeasible"] == 0.35
+    assert arrays["feasible"].dtype == bool and arrays["feasible"][0] and not arrays["feasible"][-1]
+    finite = np.isfinite(arrays["margin"])
+    expected = np.array([s["margin"] if s["margin"] is not None else np.inf for s in result["samples"]])
+    assert np.allclose(arrays["margin"][finite], expected[finite])
+
+
 def test_urdf_robot_loads_with_leg_gravity():
     robot = actpoly.load_urdf_robot(os.path.join(SOURCE, "robots", "hyq.urdf"), "trunk",
                                     [("LF", "lf_foot"), ("RF", "rf_foot"), ("LH", "lh_foot"), ("RH", "rh_foot")])

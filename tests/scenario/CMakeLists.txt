@@ -32,6 +32,26 @@ set_tests_properties(Cli.OptimiserOnTwoFeetSaysInfeasibleEverywhere PROPERTIES
 add_test(NAME Cli.CheckRunsTheStanceOptimiser COMMAND actpoly_cli check ${scenarios}/hyq_optimise.json --quiet)
 set_tests_properties(Cli.CheckRunsTheStanceOptimiser PROPERTIES
   PASS_REGULAR_EXPRESSION "best CoM \\([-0-9. ]+\\) m: margin [-0-9.]+ N \\(from [-0-9.]+ N at the start\\), [0-9]+ evaluations")
+# Trajectories: the crawl pushed out of its support says when and why it
+# fails and writes its result; bad files are exit code 2 with the path.
+set(trajectories ${PROJECT_SOURCE_DIR}/examples/trajectories)
+add_test(NAME Cli.TrajectorySaysWhenAndWhyTheCrawlFails
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;trajectory;${trajectories}/hyq_crawl_pushed_out.json;-o;${out}/crawl_result.json;--quiet"
+          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/crawl_result.json" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+set_tests_properties(Cli.TrajectorySaysWhenAndWhyTheCrawlFails PROPERTIES
+  PASS_REGULAR_EXPRESSION "infeasible from t = 0.35 s: .*was bound by L[FH] ")
+foreach(entry IN ITEMS
+    "trajectory_time_backwards.json|samples\\[1\\].t: must be later than the sample before's, got 0.0"
+    "trajectory_unknown_leg.json|samples\\[0\\].feet.XX: robot 'hyq' has no leg 'XX'")
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 file)
+  list(GET parts 1 fragment)
+  add_test(NAME Cli.BadTrajectory.${file}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;trajectory;${CMAKE_CURRENT_SOURCE_DIR}/data/bad/${file};-o;${out}/bad_${file}"
+            -DEXPECT_EXIT=2 "-DEXPECT_STDERR=${file}: ${fragment}"
+            -DEXPECT_NO_FILE=${out}/bad_${file} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+endforeach()
+
 # Bad scenarios (data/bad/FILE): exit code 2, a message that names the file,
 # the JSON path and the value (the fragment after "|"), and no result file.
 set(bad_scenarios

@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,6 +79,7 @@ struct TrajectoryVerdict {
  * a non-finite value, m ≤ 0, or an unknown leg (naming the sample).
  */
 TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<TrajectorySample>& samples,
-                                  const TrajectoryOptions& options);
+                                  const TrajectoryOptions& options,
+                                  const std::function<void(std::size_t done, std::size_t total)>& progress = nullptr);
 
 }  // namespace actpoly

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "actpoly/legs/robot.h"
+#include "actpoly/motion/trajectory.h"
+
+namespace actpoly {
+
+/** A trajectory file (docs/trajectory.md): the robot and the limits, as in
+ * a scenario file, and the samples. */
+struct TrajectoryFile {
+  std::string source;  ///< the file, for messages
+  std::shared_ptr<const Robot> robot;
+  TrajectoryOptions options;
+  std::vector<TrajectorySample> samples;
+};
+
+/** The largest trajectory file read: a sample is a few hundred bytes. */
+inline constexpr std::size_t kMaxTrajectoryBytes = std::size_t{256} << 20;
+
+/**
+ * Reads a trajectory file: unknown keys, sizes, finiteness and monotone
+ * times checked, each error naming the file, the JSON path and the value.
+ * @throws std::invalid_argument for bad input.
+ */
+TrajectoryFile ParseTrajectory(const std::string& json_text, const std::string& source,
+                               const std::string& directory = ".");
+TrajectoryFile LoadTrajectory(const std::string& path);
+
+/** The verdict as the RESULT.json of `actpoly trajectory` (docs/trajectory.md). */
+std::string TrajectoryVerdictJson(const TrajectoryFile& file, const TrajectoryVerdict& verdict);
+
+}  // namespace actpoly
