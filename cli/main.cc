@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   CLI::App* trajectory = app.add_subcommand("trajectory", "a motion checked sample by sample, as JSON");
   trajectory->add_option("trajectory", motion.trajectory, "the trajectory (docs/trajectory.md)")->required();
   trajectory->add_option("-o,--output", motion.result, "RESULT.json to write");
+  trajectory->add_option("--plot", motion.plot, "the margin figure to write (.png or .svg)");
   trajectory->add_flag("--quiet", motion.quiet, "no progress line on stderr");
   trajectory->add_flag("--progress", motion.progress, "a progress line even when stderr is not a terminal");
   CLI11_PARSE(app, argc, argv);

@@ -1,14 +1,44 @@
 #include "trajectory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
 
+#include "actpoly/plot/margin_plot.h"
 #include "actpoly/scenario/trajectory_file.h"
 #include "output_files.h"
 #include "progress.h"
 
 namespace actpoly::cli {
+namespace {
+
+// The margin against time over the gait; each infeasible interval labelled
+// with the limit that bound the sample before it (or its own reason).
+MarginPlot Plot(const TrajectoryFile& file, const TrajectoryVerdict& verdict) {
+  MarginPlot plot;
+  plot.title = file.source;
+  for (const auto& leg : file.robot->legs()) plot.legs.push_back(leg->name());
+  plot.in_contact.assign(plot.legs.size(), {});
+  for (std::size_t k = 0; k < verdict.samples.size(); ++k) {
+    const SampleVerdict& s = verdict.samples[k];
+    plot.t.push_back(s.t);
+    plot.margin.push_back(s.margin);
+    for (std::size_t l = 0; l < plot.legs.size(); ++l) {
+      plot.in_contact[l].push_back(std::find(s.contacts.begin(), s.contacts.end(), plot.legs[l]) != s.contacts.end());
+    }
+  }
+  for (const auto& [first, last] : verdict.infeasible_intervals) {
+    std::size_t k = 0;
+    while (verdict.samples[k].t != first) ++k;
+    const SampleVerdict& s = verdict.samples[k];
+    const bool before = k > 0 && verdict.samples[k - 1].feasible && s.binding.empty();
+    plot.infeasible.push_back({{first, last}, before ? verdict.samples[k - 1].binding : s.reason});
+  }
+  return plot;
+}
+
+}  // namespace
 
 int RunTrajectory(const TrajectoryRequest& request, std::ostream& out) {
   const TrajectoryFile file = LoadTrajectory(request.trajectory);
@@ -16,6 +46,7 @@ int RunTrajectory(const TrajectoryRequest& request, std::ostream& out) {
                                                     ProgressLine(request.quiet, request.progress, "samples"));
   const std::string json = TrajectoryVerdictJson(file, verdict);  // complete before anything is written
   OutputFiles files(request.trajectory);
+  if (!request.plot.empty()) DrawMarginPlot(Plot(file, verdict), files.Add(request.plot, "--plot"));
   if (!request.result.empty()) {
     const std::string temporary = files.Add(request.result, "the result file");
     std::ofstream result(temporary);

@@ -9,6 +9,7 @@ namespace actpoly::cli {
 struct TrajectoryRequest {
   std::string trajectory;  ///< the trajectory file (docs/trajectory.md)
   std::string result;      ///< RESULT.json to write (empty: none)
+  std::string plot;        ///< the margin figure (.png/.svg; empty: none)
   bool quiet = false;      ///< no progress line on stderr
   bool progress = false;   ///< a progress line also when stderr is not a terminal
 };

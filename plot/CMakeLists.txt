@@ -2,5 +2,6 @@
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 actpoly_add_module(actpoly_plot plot
   src/force_polytope_plot.cc
+  src/margin_plot.cc
   src/region_plot.cc)
 target_link_libraries(actpoly_plot PUBLIC Eigen3::Eigen PRIVATE PkgConfig::CAIRO)
