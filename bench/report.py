@@ -27,6 +27,7 @@ BASELINES = OrderedDict([
     ("BM_ContainsBatch", ("indexed", "plain")),
     ("BM_FeasibleRegion", ("preimage", "projection")),
     ("BM_CWC", ("dd", "cdd")),
+    ("BM_Trajectory", ("ours", "glpk")),
 ])
 
 

@@ -2,3 +2,7 @@ actpoly_add_test(motion_test
   SOURCES trajectory_test.cc
   LIBS actpoly::motion actpoly::backends actpoly_wrench_cases)
 target_compile_definitions(motion_test PRIVATE ACTPOLY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
+
+actpoly_add_test(motion_property_test
+  SOURCES trajectory_property_test.cc
+  LIBS actpoly::motion actpoly::backends actpoly_wrench_cases rapidcheck rapidcheck_gtest)

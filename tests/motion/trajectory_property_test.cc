@@ -1,0 +1,77 @@
+// Random HyQ motions (the base wandering and rolling over three or four
+// fixed feet, the CoM swinging): every 10th sample's verdict agrees with
+// the exact FWP H-rep of that sample's stance.
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "actpoly/backends/backend.h"
+#include "actpoly/legs/hyq.h"
+#include "actpoly/motion/trajectory.h"
+#include "actpoly/wrench/margin.h"
+#include "actpoly/wrench/robot_stance.h"
+#include "actpoly/wrench/wrench_polytopes.h"
+#include "wrench_cases.h"
+
+namespace actpoly {
+namespace {
+
+RC_GTEST_PROP(TrajectoryPropertyTest, EveryTenthSampleAgreesWithTheExactFwp, ()) {
+  static const Robot hyq = MakeHyQ(HyQDefaultTorqueLimits());
+  static const auto dd = MakeBackend("dd");
+  const int feet_down = *rc::gen::inRange(3, 5);
+  const double roll = *rc::gen::inRange(-10, 11) * 0.01, swing = *rc::gen::inRange(0, 21) * 0.01;
+  const double frequency = *rc::gen::inRange(1, 4) * 0.5;
+  const std::vector<Eigen::Vector3d> feet = testing::HyQFeet();
+  const char* names[] = {"LF", "RF", "LH", "RH"};
+  std::vector<TrajectorySample> samples(41);
+  for (int k = 0; k <= 40; ++k) {
+    TrajectorySample& s = samples[k];
+    s.t = 0.01 * k;
+    const double phase = 2.0 * std::numbers::pi * frequency * s.t;
+    s.p_WB = Eigen::Vector3d(0.02 * std::sin(phase), 0.0, 0.01 * std::cos(phase));
+    s.R_WB = Eigen::AngleAxisd(roll * std::sin(phase), Eigen::Vector3d::UnitX());
+    s.p_WCoM = s.p_WB + Eigen::Vector3d(swing * std::sin(phase), 0.5 * swing * std::cos(phase), 0.0);
+    for (int i = 0; i < feet_down; ++i) s.feet.emplace_back(names[i], feet[i]);
+  }
+  TrajectoryOptions options;
+  options.mass = 85.0;
+  const TrajectoryVerdict verdict = CheckTrajectory(hyq, samples, options);
+  for (int k = 0; k <= 40; k += 10) {
+    const TrajectorySample& s = samples[k];
+    const SampleVerdict& v = verdict.samples[k];
+    RC_ASSERT(v.reason.empty() || !v.feasible);
+    if (v.q.empty()) continue;  // a foot out of reach: no stance to compare
+    // The same stance, from the joint angles the check used, and its FWP.
+    const Eigen::Matrix3d Rt = s.R_WB.toRotationMatrix().transpose();
+    FrictionCone cone = options.friction;
+    cone.normal = Rt * options.friction.normal;
+    std::vector<FootContact> stance_feet;
+    for (std::size_t i = 0; i < v.contacts.size(); ++i) {
+      stance_feet.push_back(FootContact::AtJointAngles(v.contacts[i], v.q[i], cone));
+    }
+    const Stance stance(Contacts(MakeRobotContacts(hyq, stance_feet, cone, true)), Eigen::Vector3d::Zero(), *dd);
+    const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *dd);
+    if (!fwp.succeeded()) {
+      RC_TAG("FWP not computed");
+      continue;
+    }
+    // The check's CoM acceleration is by finite differences (central inside,
+    // zero at the ends): the wrench it used, rebuilt from the CoM path.
+    const double h = 0.01;
+    const Eigen::Vector3d a = k > 0 && k < 40
+                                  ? Eigen::Vector3d((samples[k + 1].p_WCoM - 2.0 * s.p_WCoM + samples[k - 1].p_WCoM) / (h * h))
+                                  : Eigen::Vector3d::Zero();
+    const Wrench used =
+        RequiredWrench(options.mass, Rt * (s.p_WCoM - s.p_WB), Eigen::Vector3d::Zero(), Rt * options.gravity, Rt * a);
+    const double margin = Margin(*fwp.h_rep, used).margin;
+    if (std::abs(margin) < 1e-3) continue;  // on the boundary either answer is right
+    RC_ASSERT((margin > 0.0) == v.feasible);
+  }
+}
+
+}  // namespace
+}  // namespace actpoly
