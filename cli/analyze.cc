@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -145,13 +144,7 @@ int RunAnalyze(const AnalyzeRequest& request, std::ostream& out) {
   if (!request.plot.empty()) DrawRegions(analysis, scenario, files.Add(request.plot, "--plot"));
   const std::vector<std::string> force_plots =
       request.force_plots.empty() ? std::vector<std::string>() : DrawForces(analysis, request.force_plots, files);
-  if (!request.result.empty()) {
-    const std::string temporary = files.Add(request.result, "the result file");
-    std::ofstream file(temporary);
-    if (!file || !(file << json) || !file.flush()) {
-      throw std::invalid_argument("cannot write the result file '" + request.result + "'");
-    }
-  }
+  if (!request.result.empty()) files.Write(request.result, "the result file", json);
   files.Commit();
   out << scenario.source << ": " << analysis.stance.num_contacts() << " contacts, backend " << analysis.backend << "\n"
       << Row("AWP %s, %d facets (%.0f us); FWP %s, %d facets (%.0f us); CWC %s, %d facets (%.0f us)\n",

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <fstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -37,6 +38,13 @@ std::string OutputFiles::Add(const std::string& path, const char* what) {
   name.append(target.extension().string());
   files_.emplace_back((folder / name).string(), path);
   return files_.back().first;
+}
+
+void OutputFiles::Write(const std::string& path, const char* what, const std::string& text) {
+  std::ofstream file(Add(path, what));
+  if (!file || !(file << text) || !file.flush()) {
+    throw std::invalid_argument(std::string("cannot write ") + what + " '" + path + "'");
+  }
 }
 
 void OutputFiles::Commit() {

@@ -25,6 +25,11 @@ class OutputFiles {
    * the input. */
   std::string Add(const std::string& path, const char* what);
 
+  /** Writes `text` to the temporary of `path` (Add).
+   * @throws std::invalid_argument as Add, or naming the path when the text
+   * cannot be written. */
+  void Write(const std::string& path, const char* what, const std::string& text);
+
   /** Renames every temporary over its path.
    * @throws std::invalid_argument naming a path that could not be written. */
   void Commit();

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 
 #include "actpoly/plot/margin_plot.h"
@@ -47,13 +46,7 @@ int RunTrajectory(const TrajectoryRequest& request, std::ostream& out) {
   const std::string json = TrajectoryVerdictJson(file, verdict);  // complete before anything is written
   OutputFiles files(request.trajectory);
   if (!request.plot.empty()) DrawMarginPlot(Plot(file, verdict), files.Add(request.plot, "--plot"));
-  if (!request.result.empty()) {
-    const std::string temporary = files.Add(request.result, "the result file");
-    std::ofstream result(temporary);
-    if (!result || !(result << json) || !result.flush()) {
-      throw std::invalid_argument("cannot write the result file '" + request.result + "'");
-    }
-  }
+  if (!request.result.empty()) files.Write(request.result, "the result file", json);
   files.Commit();
   out << file.samples.size() << " samples, t = " << file.samples.front().t << " … " << file.samples.back().t
       << " s: ";

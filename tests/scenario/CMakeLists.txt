@@ -33,46 +33,39 @@ add_test(NAME Cli.CheckRunsTheStanceOptimiser COMMAND actpoly_cli check ${scenar
 set_tests_properties(Cli.CheckRunsTheStanceOptimiser PROPERTIES
   PASS_REGULAR_EXPRESSION "best CoM \\([-0-9. ]+\\) m: margin [-0-9.]+ N \\(from [-0-9.]+ N at the start\\), [0-9]+ evaluations")
 # Trajectories: the crawl pushed out of its support says when and why it
-# fails and writes its result; bad files are exit code 2 with the path.
+# fails, and writes its result and its figure.
 set(trajectories ${PROJECT_SOURCE_DIR}/examples/trajectories)
 add_test(NAME Cli.TrajectorySaysWhenAndWhyTheCrawlFails
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;trajectory;${trajectories}/hyq_crawl_pushed_out.json;-o;${out}/crawl_result.json;--plot;${out}/crawl_margin.png;--quiet"
           -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/crawl_result.json;${out}/crawl_margin.png" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 set_tests_properties(Cli.TrajectorySaysWhenAndWhyTheCrawlFails PROPERTIES
   PASS_REGULAR_EXPRESSION "infeasible from t = 0.35 s: .*was bound by L[FH] ")
-foreach(entry IN ITEMS
-    "trajectory_time_backwards.json|samples\\[1\\].t: must be later than the sample before's, got 0.0"
-    "trajectory_unknown_leg.json|samples\\[0\\].feet.XX: robot 'hyq' has no leg 'XX'")
-  string(REPLACE "|" ";" parts "${entry}")
-  list(GET parts 0 file)
-  list(GET parts 1 fragment)
-  add_test(NAME Cli.BadTrajectory.${file}
-    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;trajectory;${CMAKE_CURRENT_SOURCE_DIR}/data/bad/${file};-o;${out}/bad_${file}"
-            -DEXPECT_EXIT=2 "-DEXPECT_STDERR=${file}: ${fragment}"
-            -DEXPECT_NO_FILE=${out}/bad_${file} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-endforeach()
 
-# Bad scenarios (data/bad/FILE): exit code 2, a message that names the file,
-# the JSON path and the value (the fragment after "|"), and no result file.
-set(bad_scenarios
-  "mu_negative.json|contacts\\[0\\].mu: must be > 0, got -0.5"
-  "mu_huge.json|contacts\\[2\\].mu: must be ≤ 1000000.0, got 1e\\+300"
-  "cone_edges_wrapping.json|contacts\\[0\\].cone_edges: must be in \\[3, 16\\], got 4294967299"
-  "cone_edges_negative.json|contacts\\[0\\].cone_edges: must be in \\[3, 16\\], got -2147483649"
-  "cone_edges_too_many.json|contacts\\[1\\].cone_edges: must be in \\[3, 16\\], got 64"
-  "nested_com_query.json|queries.com_positions\\[0\\]: must have 3 entries"
-  "number_overflow.json|not valid JSON: .*number overflow parsing '1e400'"
-  "nul_after_json.json|not a JSON text: a NUL byte at offset"
-  "deep_nesting.json|not a scenario: nested deeper than 32 levels"
-  "mass_overflowing.json|queries.com_positions\\[0\\]: the required wrench of mass 1e\\+308 kg here overflows"
-  "torque_min_above_max.json|torque_limits.LF: min\\[0\\] = 10.0 exceeds max\\[0\\] = -10.0"
-  "leg_empty.json|contacts\\[1\\].leg: must name the leg or the contact, got \"\"")
-foreach(entry IN LISTS bad_scenarios)
+# Bad inputs (data/bad/FILE): exit code 2, a message that names the file,
+# the JSON path and the value (the fragment after the file), and no result
+# file. Each entry: the command, the file, the fragment.
+set(bad_inputs
+  "analyze|mu_negative.json|contacts\\[0\\].mu: must be > 0, got -0.5"
+  "analyze|mu_huge.json|contacts\\[2\\].mu: must be ≤ 1000000.0, got 1e\\+300"
+  "analyze|cone_edges_wrapping.json|contacts\\[0\\].cone_edges: must be in \\[3, 16\\], got 4294967299"
+  "analyze|cone_edges_negative.json|contacts\\[0\\].cone_edges: must be in \\[3, 16\\], got -2147483649"
+  "analyze|cone_edges_too_many.json|contacts\\[1\\].cone_edges: must be in \\[3, 16\\], got 64"
+  "analyze|nested_com_query.json|queries.com_positions\\[0\\]: must have 3 entries"
+  "analyze|number_overflow.json|not valid JSON: .*number overflow parsing '1e400'"
+  "analyze|nul_after_json.json|not a JSON text: a NUL byte at offset"
+  "analyze|deep_nesting.json|not a scenario: nested deeper than 32 levels"
+  "analyze|mass_overflowing.json|queries.com_positions\\[0\\]: the required wrench of mass 1e\\+308 kg here overflows"
+  "analyze|torque_min_above_max.json|torque_limits.LF: min\\[0\\] = 10.0 exceeds max\\[0\\] = -10.0"
+  "analyze|leg_empty.json|contacts\\[1\\].leg: must name the leg or the contact, got \"\""
+  "trajectory|trajectory_time_backwards.json|samples\\[1\\].t: must be later than the sample before's, got 0.0"
+  "trajectory|trajectory_unknown_leg.json|samples\\[0\\].feet.XX: robot 'hyq' has no leg 'XX'")
+foreach(entry IN LISTS bad_inputs)
   string(REPLACE "|" ";" parts "${entry}")
-  list(GET parts 0 file)
-  list(GET parts 1 fragment)
-  add_test(NAME Cli.BadScenario.${file}
-    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;analyze;${CMAKE_CURRENT_SOURCE_DIR}/data/bad/${file};-o;${out}/bad_${file}"
+  list(GET parts 0 command)
+  list(GET parts 1 file)
+  list(GET parts 2 fragment)
+  add_test(NAME Cli.Bad.${command}.${file}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;${command};${CMAKE_CURRENT_SOURCE_DIR}/data/bad/${file};-o;${out}/bad_${file}"
             -DEXPECT_EXIT=2 "-DEXPECT_STDERR=${file}: ${fragment}"
             -DEXPECT_NO_FILE=${out}/bad_${file} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 endforeach()
