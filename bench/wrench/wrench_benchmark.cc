@@ -1,4 +1,4 @@
-// Wrench polytopes and feasibility queries (issues 5 and 6), with the
+// Wrench polytopes and feasibility queries, with the
 // generic routes and GLPK as baselines in the same run.
 //   build/bench/actpoly_bench --benchmark_filter='BM_AWP|BM_FWP|BM_CWC|BM_Contains|BM_Margin|BM_FeasibleRegion|BM_Stance'
 // Fixtures: `hyq` (HyQ, feet near (±0.3, ±0.2, −0.5) m, slightly uneven),
