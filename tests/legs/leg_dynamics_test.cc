@@ -41,9 +41,13 @@ TEST(LegDynamicsTest, UrdfLegsMatchKdlsRecursiveNewtonEuler) {
       KDL::Wrenches no_contact(chain.kdl.getNrOfSegments(), KDL::Wrench::Zero());
       LegKinematics k = leg.MakeKinematics();
       for (int trial = 0; trial < 20; ++trial) {
-        q.data = testing::RandomConfiguration(leg, rng);
-        qd.data = Random(n, 10.0, rng);   // rad/s
-        qdd.data = Random(n, 100.0, rng);  // rad/s²
+        // Copied into KDL's own storage (a move would hand KDL's buffer to
+        // this file's Eigen, which frees it differently under the sanitizers).
+        const Eigen::VectorXd angles = testing::RandomConfiguration(leg, rng), speeds = Random(n, 10.0, rng),
+                              accelerations = Random(n, 100.0, rng);  // rad, rad/s, rad/s²
+        q.data = angles;
+        qd.data = speeds;
+        qdd.data = accelerations;
         ASSERT_GE(rne.CartToJnt(q, qd, qdd, no_contact, torques), 0);
         leg.ComputeDynamics(q.data, qd.data, qdd.data, k);
         const double scale = std::max(1.0, torques.data.cwiseAbs().maxCoeff());
