@@ -88,8 +88,8 @@ def wrench_tables(runs):
             if baseline in parts:
                 continue
             time = seconds(runs[name], "cpu_time")
-            counters = ", ".join(f"{key} {runs[name][key]:.4g}" for key in ("facets", "vertices", "pivots")
-                                 if key in runs[name])
+            counters = ", ".join(f"{key} {runs[name][key]:.4g}"
+                                 for key in ("facets", "vertices", "pivots", "samples_per_s") if key in runs[name])
             label = f"`{name}`" + (f" ({counters})" if counters else "")
             other = "/".join(baseline if p == ours else p for p in parts)
             if ours in parts and other in runs:
