@@ -1,3 +1,4 @@
+find_package(orocos_kdl REQUIRED)  # the dynamics test compares with KDL's own solvers
 actpoly_add_test(legs_test
   SOURCES hyq_test.cc callback_leg_test.cc leg_dynamics_test.cc robot_test.cc torque_speed_test.cc urdf_leg_test.cc
   LIBS actpoly::legs actpoly_wrench_cases ${orocos_kdl_LIBRARIES} rapidcheck rapidcheck_gtest)
