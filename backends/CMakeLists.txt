@@ -5,6 +5,7 @@ actpoly_add_module(actpoly_backend_interface backend_interface
   src/canonical_form.cc
   src/conversion_steps.cc
   src/generator_form.cc
+  src/lift.cc
   src/pointed_reduction.cc
   src/polarity.cc
   src/rational.cc

@@ -36,11 +36,6 @@ Incidence WithLines(Incidence incidence, int first_line, int lines) {
   return incidence;
 }
 
-// Whether `columns` lists all n columns in order.
-bool AllOf(const std::vector<int>& columns, Eigen::Index n) {
-  return static_cast<Eigen::Index>(columns.size()) == n && (columns.empty() || columns.back() == static_cast<int>(n) - 1);
-}
-
 }  // namespace
 
 std::string_view ToString(ConversionStatus status) {
@@ -161,25 +156,13 @@ void ConversionBackend::FillVRepresentation(const HPolytope& P, Conversion& out)
   // 2. A core that needs an interior point: without one, re-enter with the
   // implicit equalities as equalities.
   if (capabilities_.needs_interior_point && core_dimension > 0) {
-    const HPolytope pointed(A_y, b_y);
-    const InscribedBall ball = LargestInscribedBall(pointed);
-    if (ball.status == LpStatus::kOptimal && ball.radius < -tol) {
-      internal::SetEmpty(out, dim);
+    bool empty = false;
+    if (std::optional<HPolytope> flat = internal::WithImplicitEqualities(P, reduction, tol, empty)) {
+      FillVRepresentation(*flat, out);
       return;
     }
-    const std::vector<int> implicit =
-        ball.status == LpStatus::kOptimal && ball.radius <= tol ? ImplicitEqualities(pointed, tol) : std::vector<int>();
-    if (!implicit.empty()) {
-      std::vector<bool> is_implicit(P.num_inequalities(), false);
-      for (const int i : implicit) is_implicit[reduce ? reduction.rows[i] : i] = true;
-      std::vector<int> inequalities;
-      std::vector<int> equalities;
-      for (int i = 0; i < P.num_inequalities(); ++i) (is_implicit[i] ? equalities : inequalities).push_back(i);
-      Eigen::MatrixXd C(P.num_equalities() + static_cast<Eigen::Index>(equalities.size()), dim);
-      C << P.C(), P.A()(equalities, Eigen::all);
-      Eigen::VectorXd d(C.rows());
-      d << P.d(), P.b()(equalities);
-      FillVRepresentation(HPolytope(P.A()(inequalities, Eigen::all), P.b()(inequalities), C, d), out);
+    if (empty) {
+      internal::SetEmpty(out, dim);
       return;
     }
   }
@@ -209,22 +192,9 @@ void ConversionBackend::FillVRepresentation(const HPolytope& P, Conversion& out)
     form = internal::CanonicaliseGenerators(A_y, b_y, Py, Ry, std::move(core.form), tol, lower_dimensional);
   }
 
-  // 4. Back to x: points x0 + N Q y, rays N Q r, and the lines ± N L. A core
-  // that returns its form lists every generator it returns, in order.
-  Eigen::MatrixXd vertices =
-      AllOf(form.vertex_columns, Py.cols()) ? std::move(Py) : Eigen::MatrixXd(Py(Eigen::all, form.vertex_columns));
+  // 4. Back to x.
+  auto [vertices, rays] = internal::LiftGenerators(reduction, std::move(Py), std::move(Ry), form, dim);
   const Eigen::Index lines = reduction.L.cols();
-  Eigen::MatrixXd rays(dim, static_cast<Eigen::Index>(form.ray_columns.size()) + 2 * lines);
-  if (reduce) {
-    const Eigen::MatrixXd NQ = reduction.N * reduction.Q;
-    vertices = (NQ * vertices).colwise() + reduction.x0;
-    rays << NQ * Ry(Eigen::all, form.ray_columns), reduction.N * reduction.L, -reduction.N * reduction.L;
-    for (int& f : form.facet_rows) f = reduction.rows[f];
-  } else if (AllOf(form.ray_columns, Ry.cols())) {
-    rays = std::move(Ry);
-  } else {
-    rays = Ry(Eigen::all, form.ray_columns);
-  }
   out.v_rep = VPolytope(std::move(vertices), std::move(rays));
   Eigen::MatrixXd C(0, dim);
   Eigen::VectorXd d(0);

@@ -5,6 +5,7 @@
 // the verification of a result against its input.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -104,5 +105,18 @@ PointedReduction ReduceToPointed(const HPolytope& P, double tol);
 CanonicalForm CanonicaliseGenerators(const Eigen::MatrixXd& A_y, const Eigen::VectorXd& b_y, const Eigen::MatrixXd& Py,
                                      const Eigen::MatrixXd& Ry, std::unique_ptr<CanonicalForm> core_form, double tol,
                                      bool& lower_dimensional);
+
+/** For a core that needs an interior point: P with the implicit equalities
+ * of its pointed system (found by LP when its inscribed ball has radius 0)
+ * moved into its equalities, or std::nullopt when it has an interior (or is
+ * empty: then `empty` is set). */
+std::optional<HPolytope> WithImplicitEqualities(const HPolytope& P, const PointedReduction& reduction, double tol,
+                                                bool& empty);
+
+/** The core's generators back in x, as `form` keeps them: points x0 + N Q y,
+ * rays N Q r, and the lines ± N L (a core that returns its form lists every
+ * generator it returns, in order); `form`'s facet rows become P's. */
+std::pair<Eigen::MatrixXd, Eigen::MatrixXd> LiftGenerators(const PointedReduction& reduction, Eigen::MatrixXd Py,
+                                                           Eigen::MatrixXd Ry, CanonicalForm& form, int dimension);
 
 }  // namespace actpoly::internal

@@ -94,6 +94,128 @@ std::string Binding(const Robot& robot, const Stance& stance, const std::vector<
                              contacts[contact].kinematics.J_WF, row);
 }
 
+// The joint angles of every foot in contact, by inverse kinematics in the
+// base frame: q[leg][sample] (empty where the leg swings or IK failed, and
+// then the first failure's message in ik_failure[sample]).
+struct JointAngles {
+  std::vector<std::vector<std::optional<Eigen::VectorXd>>> q;
+  std::vector<std::string> ik_failure;
+};
+
+std::size_t LegIndex(const Robot& robot, const std::string& name) {
+  std::size_t l = 0;
+  while (l < robot.legs().size() && robot.legs()[l]->name() != name) ++l;
+  return l;
+}
+
+JointAngles SolveJointAngles(const Robot& robot, const std::vector<TrajectorySample>& samples,
+                             const std::vector<Eigen::Matrix3d>& R) {
+  const std::size_t n = samples.size();
+  JointAngles angles{std::vector<std::vector<std::optional<Eigen::VectorXd>>>(
+                         robot.legs().size(), std::vector<std::optional<Eigen::VectorXd>>(n)),
+                     std::vector<std::string>(n)};
+  for (std::size_t k = 0; k < n; ++k) {
+    for (const auto& [name, p_WF] : samples[k].feet) {
+      const std::size_t l = LegIndex(robot, name);
+      if (l == robot.legs().size()) {
+        try {
+          (void)robot.leg(name);  // throws, listing the legs
+        } catch (const std::invalid_argument& e) {
+          throw std::invalid_argument(Where(k, samples[k].t) + e.what());
+        }
+      }
+      const IkResult ik = robot.legs()[l]->InverseKinematics(R[k].transpose() * (p_WF - samples[k].p_WB));
+      if (ik.ok()) {
+        angles.q[l][k] = ik.q;
+      } else if (angles.ik_failure[k].empty()) {
+        angles.ik_failure[k] = ik.message;
+      }
+    }
+  }
+  return angles;
+}
+
+// One sample's verdict, from its joint angles, speeds and accelerations
+// (per leg) and the CoM's acceleration in the world frame.
+SampleVerdict CheckSample(const Robot& robot, const TrajectorySample& s, const Eigen::Matrix3d& R,
+                          const std::vector<const Eigen::VectorXd*>& q, const std::vector<const Eigen::VectorXd*>& qd,
+                          const std::vector<const Eigen::VectorXd*>& qdd, const Eigen::Vector3d& a_W,
+                          const TrajectoryOptions& options, const ConversionBackend& dd) {
+  SampleVerdict out;
+  out.t = s.t;
+  out.margin = -kInfinity;
+  for (const auto& foot : s.feet) out.contacts.push_back(foot.first);
+  const Eigen::Matrix3d Rt = R.transpose();
+  FrictionCone cone = options.friction;
+  cone.normal = Rt * options.friction.normal;
+  std::vector<RobotContact> contacts;
+  for (std::size_t i = 0; i < s.feet.size(); ++i) {
+    const LegModel& leg = robot.leg(s.feet[i].first);
+    FootContact foot = FootContact::AtJointAngles(s.feet[i].first, *q[i], cone);
+    if (options.leg_dynamics && leg.has_inertia()) {
+      foot.qd = *qd[i];
+      foot.qdd = *qdd[i];
+    }
+    std::optional<RobotContact> contact = MakeLegContact(leg, foot, cone, options.include_leg_gravity, &out.reason);
+    if (!contact) return out;
+    out.q.push_back(*q[i]);
+    out.qd.push_back(foot.qd.value_or(Eigen::VectorXd::Zero(leg.num_joints())));
+    contacts.push_back(std::move(*contact));
+  }
+  if (contacts.empty()) {
+    out.reason = "no foot is in contact (a flight phase)";
+    return out;
+  }
+  const Stance stance(Contacts(contacts), Eigen::Vector3d::Zero(), dd);
+  const Wrench w = RequiredWrench(options.mass, Rt * (s.p_WCoM - s.p_WB), Eigen::Vector3d::Zero(),
+                                  Rt * options.gravity, Rt * a_W, Rt * s.angular_momentum_rate);
+  LiftedLp lp(stance, kSlackCap);
+  const LiftedContainment lifted = lp.Contains(w);
+  if (lifted.status != LpStatus::kOptimal) {
+    out.reason = "no contact forces within the legs' force sets make the required wrench";
+    return out;
+  }
+  out.feasible = lifted.feasible;
+  out.margin = lifted.slack;
+  out.forces = lifted.forces;
+  out.binding = Binding(robot, stance, contacts, lifted.forces);
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const LegKinematics& kin = contacts[i].kinematics;
+    const Eigen::VectorXd h = options.include_leg_gravity ? kin.h : Eigen::VectorXd(kin.h - kin.g);
+    out.torques.push_back(h - kin.J_WF.transpose() * lifted.forces[i]);
+  }
+  if (!out.feasible) out.reason = out.binding + " beyond its limit";
+  return out;
+}
+
+// The whole motion's verdict from its samples'.
+void Summarise(TrajectoryVerdict& verdict) {
+  const std::vector<SampleVerdict>& samples = verdict.samples;
+  verdict.min_margin = kInfinity;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const SampleVerdict& s = samples[k];
+    if (s.margin < verdict.min_margin) verdict.min_margin = s.margin, verdict.min_margin_time = s.t;
+    if (!s.feasible) {
+      if (k > 0 && !samples[k - 1].feasible) {
+        verdict.infeasible_intervals.back().second = s.t;
+      } else {
+        verdict.infeasible_intervals.emplace_back(s.t, s.t);
+      }
+    }
+    if (s.feasible || verdict.first_infeasible) continue;
+    verdict.first_infeasible = s.t;
+    verdict.first_reason = s.reason;
+    // A sample whose wrench no forces make names no limit: say which bound
+    // the sample before, when that one was feasible.
+    if (s.binding.empty() && k > 0 && samples[k - 1].feasible && !samples[k - 1].binding.empty()) {
+      std::ostringstream reason;
+      reason << s.reason << " (the last feasible sample, t = " << samples[k - 1].t << " s, was bound by "
+             << samples[k - 1].binding << ")";
+      verdict.first_reason = reason.str();
+    }
+  }
+}
+
 }  // namespace
 
 TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<TrajectorySample>& samples,
@@ -108,33 +230,11 @@ TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<Trajecto
     times[k] = samples[k].t;
     R[k] = samples[k].R_WB.normalized().toRotationMatrix();
   }
-  // The joint angles of every foot in contact (inverse kinematics in the
-  // base frame), leg by leg, then their finite differences.
-  std::vector<std::string> legs;
-  for (const auto& leg : robot.legs()) legs.push_back(leg->name());
-  std::vector<std::vector<std::optional<Eigen::VectorXd>>> q(legs.size(), std::vector<std::optional<Eigen::VectorXd>>(n));
-  std::vector<std::string> ik_failure(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    for (const auto& [name, p_WF] : samples[k].feet) {
-      std::size_t l = 0;
-      while (l < legs.size() && legs[l] != name) ++l;
-      if (l == legs.size()) {
-        try {
-          (void)robot.leg(name);
-        } catch (const std::invalid_argument& e) {
-          throw std::invalid_argument(Where(k, samples[k].t) + e.what());
-        }
-      }
-      const IkResult ik = robot.legs()[l]->InverseKinematics(R[k].transpose() * (p_WF - samples[k].p_WB));
-      if (ik.ok()) {
-        q[l][k] = ik.q;
-      } else if (ik_failure[k].empty()) {
-        ik_failure[k] = ik.message;
-      }
-    }
-  }
-  std::vector<std::vector<Eigen::VectorXd>> qd(legs.size()), qdd(legs.size());
-  for (std::size_t l = 0; l < legs.size(); ++l) Differentiate(times, q[l], qd[l], qdd[l]);
+  // Joint angles leg by leg, then their finite differences, and the CoM's.
+  const JointAngles angles = SolveJointAngles(robot, samples, R);
+  const std::size_t legs = robot.legs().size();
+  std::vector<std::vector<Eigen::VectorXd>> qd(legs), qdd(legs);
+  for (std::size_t l = 0; l < legs; ++l) Differentiate(times, angles.q[l], qd[l], qdd[l]);
   std::vector<std::optional<Eigen::VectorXd>> com(n);
   for (std::size_t k = 0; k < n; ++k) com[k] = samples[k].p_WCoM;
   std::vector<Eigen::VectorXd> com_d, com_dd;
@@ -145,92 +245,26 @@ TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<Trajecto
   for (std::size_t k = 0; k < n; ++k) {
     if (progress) progress(k, n);
     const TrajectorySample& s = samples[k];
-    SampleVerdict& out = verdict.samples.emplace_back();
-    out.t = s.t;
-    out.margin = -kInfinity;
-    for (const auto& foot : s.feet) out.contacts.push_back(foot.first);
-    if (!ik_failure[k].empty()) {
-      out.reason = ik_failure[k];
+    if (!angles.ik_failure[k].empty()) {
+      SampleVerdict& out = verdict.samples.emplace_back();
+      out.t = s.t;
+      out.margin = -kInfinity;
+      for (const auto& foot : s.feet) out.contacts.push_back(foot.first);
+      out.reason = angles.ik_failure[k];
       continue;
     }
-    const Eigen::Matrix3d Rt = R[k].transpose();
-    FrictionCone cone = options.friction;
-    cone.normal = Rt * options.friction.normal;
-    std::vector<RobotContact> contacts;
-    for (const auto& [name, p_WF] : s.feet) {
-      const std::size_t l = static_cast<std::size_t>(std::find(legs.begin(), legs.end(), name) - legs.begin());
-      const LegModel& leg = *robot.legs()[l];
-      FootContact foot = FootContact::AtJointAngles(name, *q[l][k], cone);
-      if (options.leg_dynamics && leg.has_inertia()) {
-        foot.qd = qd[l][k];
-        foot.qdd = qdd[l][k];
-      }
-      std::string why;
-      std::optional<RobotContact> contact = MakeLegContact(leg, foot, cone, options.include_leg_gravity, &why);
-      if (!contact) {
-        out.reason = why;
-        break;
-      }
-      out.q.push_back(*q[l][k]);
-      out.qd.push_back(foot.qd.value_or(Eigen::VectorXd::Zero(leg.num_joints())));
-      contacts.push_back(std::move(*contact));
+    std::vector<const Eigen::VectorXd*> q, speed, acceleration;
+    for (const auto& foot : s.feet) {
+      const std::size_t l = LegIndex(robot, foot.first);
+      q.push_back(&*angles.q[l][k]);
+      speed.push_back(&qd[l][k]);
+      acceleration.push_back(&qdd[l][k]);
     }
-    if (!out.reason.empty()) continue;
-    if (contacts.empty()) {
-      out.reason = "no foot is in contact (a flight phase)";
-      continue;
-    }
-    const Stance stance(Contacts(contacts), Eigen::Vector3d::Zero(), *dd);
     const Eigen::Vector3d a_W = s.a_WCoM.value_or(Eigen::Vector3d(com_dd[k]));
-    const Wrench w = RequiredWrench(options.mass, Rt * (s.p_WCoM - s.p_WB), Eigen::Vector3d::Zero(),
-                                    Rt * options.gravity, Rt * a_W, Rt * s.angular_momentum_rate);
-    LiftedLp lp(stance, kSlackCap);
-    const LiftedContainment lifted = lp.Contains(w);
-    if (lifted.status != LpStatus::kOptimal) {
-      out.reason = "no contact forces within the legs' force sets make the required wrench";
-      continue;
-    }
-    out.feasible = lifted.feasible;
-    out.margin = lifted.slack;
-    out.forces = lifted.forces;
-    out.binding = Binding(robot, stance, contacts, lifted.forces);
-    for (std::size_t i = 0; i < contacts.size(); ++i) {
-      const LegKinematics& kin = contacts[i].kinematics;
-      const Eigen::VectorXd h = options.include_leg_gravity ? kin.h : Eigen::VectorXd(kin.h - kin.g);
-      out.torques.push_back(h - kin.J_WF.transpose() * lifted.forces[i]);
-    }
-    if (!out.feasible) out.reason = out.binding + " beyond its limit";
+    verdict.samples.push_back(CheckSample(robot, s, R[k], q, speed, acceleration, a_W, options, *dd));
   }
-
   if (progress) progress(n, n);
-  verdict.min_margin = kInfinity;
-  for (const SampleVerdict& s : verdict.samples) {
-    if (s.margin < verdict.min_margin) verdict.min_margin = s.margin, verdict.min_margin_time = s.t;
-    if (!s.feasible && !verdict.first_infeasible) {
-      verdict.first_infeasible = s.t;
-      verdict.first_reason = s.reason;
-    }
-  }
-  // A sample whose wrench no forces make names no limit: say which bound
-  // the sample before, when that one was feasible.
-  for (std::size_t k = 1; k < n && verdict.first_infeasible; ++k) {
-    const SampleVerdict &before = verdict.samples[k - 1], &now = verdict.samples[k];
-    if (now.t != *verdict.first_infeasible) continue;
-    if (now.binding.empty() && before.feasible && !before.binding.empty()) {
-      std::ostringstream reason;
-      reason << now.reason << " (the last feasible sample, t = " << before.t << " s, was bound by " << before.binding
-             << ")";
-      verdict.first_reason = reason.str();
-    }
-  }
-  for (std::size_t k = 0; k < n; ++k) {
-    if (verdict.samples[k].feasible) continue;
-    if (k > 0 && !verdict.samples[k - 1].feasible) {
-      verdict.infeasible_intervals.back().second = verdict.samples[k].t;
-    } else {
-      verdict.infeasible_intervals.emplace_back(verdict.samples[k].t, verdict.samples[k].t);
-    }
-  }
+  Summarise(verdict);
   return verdict;
 }
 

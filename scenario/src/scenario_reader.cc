@@ -19,6 +19,140 @@ using internal::Node;
 using internal::ReadFriction;
 using internal::ReadRobot;
 
+namespace {
+
+// One contact, its torque limits from the top-level list when a robotless
+// contact does not give its own.
+ScenarioContact ReadContact(const Node& node, const Scenario& scenario, const FrictionCone& defaults,
+                            const std::optional<Node>& torque_limits) {
+  node.ExpectObject({"leg", "position", "joint_positions", "normal", "mu", "cone_edges", "approximation", "f_min",
+                     "f_max", "jacobian", "torque_min", "torque_max", "gravity_torques"});
+  ScenarioContact contact;
+  contact.leg = node["leg"].String();
+  if (contact.leg.empty()) node["leg"].Fail("must name the leg or the contact, got \"\"");
+  contact.friction = ReadFriction(node, defaults);
+  if (auto p = node.Find("position")) contact.position = p->Vector(3);
+  if (auto q = node.Find("joint_positions")) contact.joint_positions = q->Vector();
+  if (auto J = node.Find("jacobian")) contact.jacobian = J->Matrix(3);
+  if (auto lo = node.Find("torque_min")) contact.torque_min = lo->Vector();
+  if (auto hi = node.Find("torque_max")) contact.torque_max = hi->Vector();
+  if (auto g = node.Find("gravity_torques")) contact.gravity_torques = g->Vector();
+  if (scenario.robot) {
+    if (contact.jacobian || contact.gravity_torques) {
+      node.Fail("a robot's contact takes position or joint_positions, not jacobian or gravity_torques");
+    }
+    if (contact.position.has_value() == contact.joint_positions.has_value()) {
+      node.Fail("give exactly one of position (for IK) and joint_positions");
+    }
+  } else {
+    node.Require("jacobian", "required without a robot");
+    node.Require("position", "required without a robot");
+    if (contact.joint_positions) node.Fail("joint_positions needs a robot");
+    const int n = static_cast<int>(contact.jacobian->cols());
+    // Symmetric torque limits from the top-level list when not given here.
+    if (torque_limits && torque_limits->IsArray()) {
+      const Eigen::VectorXd tau = torque_limits->Vector(n);
+      if (!contact.torque_max) contact.torque_max = tau;
+      if (!contact.torque_min) contact.torque_min = -tau;
+    }
+    if (!contact.torque_min) node.Require("torque_min", "required without a robot or a torque_limits list");
+    if (!contact.torque_max) node.Require("torque_max", "required without a robot or a torque_limits list");
+    for (const auto& [name, v] :
+         {std::pair{"torque_min", contact.torque_min}, std::pair{"torque_max", contact.torque_max},
+          std::pair{"gravity_torques", contact.gravity_torques}}) {
+      if (v && v->size() != n) {
+        node[name].Fail("must have " + std::to_string(n) + " entries (the Jacobian's columns)");
+      }
+    }
+  }
+  if (contact.torque_min && contact.torque_max && (contact.torque_min->array() > contact.torque_max->array()).any()) {
+    node.Fail("torque_min exceeds torque_max");
+  }
+  return contact;
+}
+
+// Per-leg torque limits {"LF": {"min": […], "max": […]}} for a robot, or a
+// list for every contact of a URDF robot.
+void ApplyTorqueLimits(const std::optional<Node>& torque_limits, Scenario& scenario) {
+  if (torque_limits && torque_limits->IsObject()) {
+    if (!scenario.robot) torque_limits->Fail("per-leg limits need a robot; give torque_min/torque_max per contact");
+    for (const auto& item : torque_limits->json().items()) {
+      const std::string& leg = item.key();
+      const Node entry = (*torque_limits)[leg];
+      entry.ExpectObject({"min", "max"});
+      bool used = false;
+      for (ScenarioContact& contact : scenario.contacts) {
+        if (contact.leg != leg) continue;
+        contact.torque_min = entry["min"].Vector();
+        contact.torque_max = entry["max"].Vector();
+        if (contact.torque_min->size() != contact.torque_max->size()) entry.Fail("min and max differ in length");
+        for (Eigen::Index j = 0; j < contact.torque_min->size(); ++j) {
+          if ((*contact.torque_min)[j] > (*contact.torque_max)[j]) {
+            entry.Fail("min[" + std::to_string(j) + "] = " + Json((*contact.torque_min)[j]).dump() + " exceeds max[" +
+                       std::to_string(j) + "] = " + Json((*contact.torque_max)[j]).dump());
+          }
+        }
+        used = true;
+      }
+      if (!used) entry.Fail("no contact uses leg '" + leg + "'");
+    }
+  } else if (torque_limits && scenario.robot && scenario.robot->name() != "hyq") {
+    const Eigen::VectorXd tau = torque_limits->Vector();
+    for (ScenarioContact& contact : scenario.contacts) {
+      contact.torque_max = tau;
+      contact.torque_min = -tau;
+    }
+  }
+}
+
+// The queries, each checked against what it needs (a mass, a robot).
+void ReadQueries(const Node& queries, const Node& root, Scenario& scenario) {
+  queries.ExpectObject({"wrenches", "com_positions", "feasible_region", "optimise_stance"});
+  if (auto wrenches = queries.Find("wrenches")) {
+    for (const Node& w : wrenches->Items()) scenario.queries.wrenches.push_back(w.Vector(6));
+  }
+  if (auto coms = queries.Find("com_positions")) {
+    for (const Node& c : coms->Items()) {
+      scenario.queries.com_positions.push_back(c.Vector(3));
+      // The required wrench m(a − g⃗) and its moment must be numbers.
+      if (scenario.mass) {
+        const Eigen::Vector3d force = -*scenario.mass * scenario.gravity;
+        const Eigen::Vector3d moment = (scenario.queries.com_positions.back() - scenario.reference_point).cross(force);
+        if (!force.allFinite() || !moment.allFinite()) {
+          c.Fail("the required wrench of mass " + Json(*scenario.mass).dump() + " kg here overflows");
+        }
+      }
+    }
+    if (!scenario.queries.com_positions.empty()) root.Require("mass", "required by queries.com_positions");
+  }
+  if (auto region = queries.Find("feasible_region")) {
+    if (region->IsBool()) {
+      if (region->Bool()) scenario.queries.region_height = scenario.com.z();
+    } else {
+      region->ExpectObject({"height"});
+      scenario.queries.region_height = (*region)["height"].Number();
+    }
+    if (scenario.queries.region_height) root.Require("mass", "required by queries.feasible_region");
+  }
+  if (auto optimise = queries.Find("optimise_stance")) {
+    scenario.queries.optimise_stance = optimise->Bool();
+    if (scenario.queries.optimise_stance) {
+      // The optimiser moves the body over feet fixed in the world, placing
+      // them by IK at every candidate.
+      if (!scenario.robot) optimise->Fail("needs a robot (the feet are placed by inverse kinematics)");
+      root.Require("mass", "required by queries.optimise_stance");
+      for (std::size_t i = 0; i < scenario.contacts.size(); ++i) {
+        if (!scenario.contacts[i].position || scenario.contacts[i].joint_positions) {
+          optimise->Fail("needs every contact placed by \"position\"; contacts[" + std::to_string(i) +
+                         "] gives joint_positions");
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
 Scenario ParseScenario(const std::string& json_text, const std::string& source, const std::string& directory) {
   const Json document = internal::ParseDocument(json_text, source, "scenario");
   const Node root(document, "", source);
@@ -56,127 +190,11 @@ Scenario ParseScenario(const std::string& json_text, const std::string& source, 
   const std::vector<Node> contacts = root["contacts"].Items();
   if (contacts.empty()) root["contacts"].Fail("must list at least one contact");
   for (const Node& node : contacts) {
-    node.ExpectObject({"leg", "position", "joint_positions", "normal", "mu", "cone_edges", "approximation", "f_min",
-                       "f_max", "jacobian", "torque_min", "torque_max", "gravity_torques"});
-    ScenarioContact contact;
-    contact.leg = node["leg"].String();
-    if (contact.leg.empty()) node["leg"].Fail("must name the leg or the contact, got \"\"");
-    contact.friction = ReadFriction(node, defaults);
-    if (auto p = node.Find("position")) contact.position = p->Vector(3);
-    if (auto q = node.Find("joint_positions")) contact.joint_positions = q->Vector();
-    if (auto J = node.Find("jacobian")) contact.jacobian = J->Matrix(3);
-    if (auto lo = node.Find("torque_min")) contact.torque_min = lo->Vector();
-    if (auto hi = node.Find("torque_max")) contact.torque_max = hi->Vector();
-    if (auto g = node.Find("gravity_torques")) contact.gravity_torques = g->Vector();
-    if (scenario.robot) {
-      if (contact.jacobian || contact.gravity_torques) {
-        node.Fail("a robot's contact takes position or joint_positions, not jacobian or gravity_torques");
-      }
-      if (contact.position.has_value() == contact.joint_positions.has_value()) {
-        node.Fail("give exactly one of position (for IK) and joint_positions");
-      }
-    } else {
-      node.Require("jacobian", "required without a robot");
-      node.Require("position", "required without a robot");
-      if (contact.joint_positions) node.Fail("joint_positions needs a robot");
-      const int n = static_cast<int>(contact.jacobian->cols());
-      // Symmetric torque limits from the top-level list when not given here.
-      if (torque_limits && torque_limits->IsArray()) {
-        const Eigen::VectorXd tau = torque_limits->Vector(n);
-        if (!contact.torque_max) contact.torque_max = tau;
-        if (!contact.torque_min) contact.torque_min = -tau;
-      }
-      if (!contact.torque_min) node.Require("torque_min", "required without a robot or a torque_limits list");
-      if (!contact.torque_max) node.Require("torque_max", "required without a robot or a torque_limits list");
-      for (const auto& [name, v] :
-           {std::pair{"torque_min", contact.torque_min}, std::pair{"torque_max", contact.torque_max},
-            std::pair{"gravity_torques", contact.gravity_torques}}) {
-        if (v && v->size() != n) {
-          node[name].Fail("must have " + std::to_string(n) + " entries (the Jacobian's columns)");
-        }
-      }
-    }
-    if (contact.torque_min && contact.torque_max && (contact.torque_min->array() > contact.torque_max->array()).any()) {
-      node.Fail("torque_min exceeds torque_max");
-    }
-    scenario.contacts.push_back(std::move(contact));
+    scenario.contacts.push_back(ReadContact(node, scenario, defaults, torque_limits));
   }
-  // Per-leg torque limits {"LF": {"min": […], "max": […]}} for a robot.
-  if (torque_limits && torque_limits->IsObject()) {
-    if (!scenario.robot) torque_limits->Fail("per-leg limits need a robot; give torque_min/torque_max per contact");
-    for (const auto& item : torque_limits->json().items()) {
-      const std::string& leg = item.key();
-      const Node entry = (*torque_limits)[leg];
-      entry.ExpectObject({"min", "max"});
-      bool used = false;
-      for (ScenarioContact& contact : scenario.contacts) {
-        if (contact.leg != leg) continue;
-        contact.torque_min = entry["min"].Vector();
-        contact.torque_max = entry["max"].Vector();
-        if (contact.torque_min->size() != contact.torque_max->size()) entry.Fail("min and max differ in length");
-        for (Eigen::Index j = 0; j < contact.torque_min->size(); ++j) {
-          if ((*contact.torque_min)[j] > (*contact.torque_max)[j]) {
-            entry.Fail("min[" + std::to_string(j) + "] = " + Json((*contact.torque_min)[j]).dump() + " exceeds max[" +
-                       std::to_string(j) + "] = " + Json((*contact.torque_max)[j]).dump());
-          }
-        }
-        used = true;
-      }
-      if (!used) entry.Fail("no contact uses leg '" + leg + "'");
-    }
-  } else if (torque_limits && scenario.robot && scenario.robot->name() != "hyq") {
-    const Eigen::VectorXd tau = torque_limits->Vector();
-    for (ScenarioContact& contact : scenario.contacts) {
-      contact.torque_max = tau;
-      contact.torque_min = -tau;
-    }
-  }
+  ApplyTorqueLimits(torque_limits, scenario);
 
-  if (auto queries = root.Find("queries")) {
-    queries->ExpectObject({"wrenches", "com_positions", "feasible_region", "optimise_stance"});
-    if (auto wrenches = queries->Find("wrenches")) {
-      for (const Node& w : wrenches->Items()) scenario.queries.wrenches.push_back(w.Vector(6));
-    }
-    if (auto coms = queries->Find("com_positions")) {
-      for (const Node& c : coms->Items()) {
-        scenario.queries.com_positions.push_back(c.Vector(3));
-        // The required wrench m(a − g⃗) and its moment must be numbers.
-        if (scenario.mass) {
-          const Eigen::Vector3d force = -*scenario.mass * scenario.gravity;
-          const Eigen::Vector3d moment =
-              (scenario.queries.com_positions.back() - scenario.reference_point).cross(force);
-          if (!force.allFinite() || !moment.allFinite()) {
-            c.Fail("the required wrench of mass " + Json(*scenario.mass).dump() + " kg here overflows");
-          }
-        }
-      }
-      if (!scenario.queries.com_positions.empty()) root.Require("mass", "required by queries.com_positions");
-    }
-    if (auto region = queries->Find("feasible_region")) {
-      if (region->IsBool()) {
-        if (region->Bool()) scenario.queries.region_height = scenario.com.z();
-      } else {
-        region->ExpectObject({"height"});
-        scenario.queries.region_height = (*region)["height"].Number();
-      }
-      if (scenario.queries.region_height) root.Require("mass", "required by queries.feasible_region");
-    }
-    if (auto optimise = queries->Find("optimise_stance")) {
-      scenario.queries.optimise_stance = optimise->Bool();
-      if (scenario.queries.optimise_stance) {
-        // The optimiser moves the body over feet fixed in the world, placing
-        // them by IK at every candidate.
-        if (!scenario.robot) optimise->Fail("needs a robot (the feet are placed by inverse kinematics)");
-        root.Require("mass", "required by queries.optimise_stance");
-        for (std::size_t i = 0; i < scenario.contacts.size(); ++i) {
-          if (!scenario.contacts[i].position || scenario.contacts[i].joint_positions) {
-            optimise->Fail("needs every contact placed by \"position\"; contacts[" + std::to_string(i) +
-                           "] gives joint_positions");
-          }
-        }
-      }
-    }
-  }
+  if (auto queries = root.Find("queries")) ReadQueries(*queries, root, scenario);
   return scenario;
 }
 
