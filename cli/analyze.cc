@@ -90,13 +90,12 @@ void DrawRegions(const Analysis& analysis, const Scenario& scenario, const std::
   RegionPlot plot;
   plot.title =
       "feasible, support and actuation regions of the CoM (z = " + Row("%.3f", *scenario.queries.region_height) + " m)";
-  const std::pair<const char*, const Region*> regions[] = {{"support region", &*analysis.support_region},
-                                                           {"actuation region", &*analysis.actuation_region},
-                                                           {"feasible region", &*analysis.feasible_region}};
-  const std::array<double, 3> colours[] = {{0.1, 0.45, 0.85}, {0.55, 0.55, 0.55}, {0.1, 0.65, 0.2}};
-  for (int i = 0; i < 3; ++i) {
-    if (regions[i].second->status == Region::Status::kOk) {
-      plot.regions.push_back({regions[i].first, regions[i].second->vertices, colours[i]});
+  const std::pair<std::string, const Region*> regions[] = {{"support", &*analysis.support_region},
+                                                            {"actuation", &*analysis.actuation_region},
+                                                            {"feasible", &*analysis.feasible_region}};
+  for (const auto& [kind, region] : regions) {
+    if (region->status == Region::Status::kOk) {
+      plot.regions.push_back({kind + " region", region->vertices, RegionColour(kind)});
     }
   }
   plot.feet.resize(2, analysis.stance.num_contacts());

@@ -151,11 +151,10 @@ int RunDemo(const std::string& figure_path, const std::string& backend_name, std
     const char* name;
     const Conversion* set;
     ContactLimits limits;
-    std::array<double, 3> rgb;
   };
-  const Kind kinds[] = {{"support", &cwc, ContactLimits::kFrictionOnly, {0.1, 0.45, 0.85}},
-                        {"actuation", &awp, ContactLimits::kActuationOnly, {0.55, 0.55, 0.55}},
-                        {"feasible", &fwp, ContactLimits::kFrictionAndActuation, {0.1, 0.65, 0.2}}};
+  const Kind kinds[] = {{"support", &cwc, ContactLimits::kFrictionOnly},
+                        {"actuation", &awp, ContactLimits::kActuationOnly},
+                        {"feasible", &fwp, ContactLimits::kFrictionAndActuation}};
   RegionPlot plot;
   plot.title = "HyQ: feasible, support and actuation regions of the CoM (z = 0 m)";
   bool regions_ok = true;
@@ -179,7 +178,7 @@ int RunDemo(const std::string& figure_path, const std::string& backend_name, std
                   Time(section_us).c_str(), Deviation(preimage, section), static_cast<int>(projection.vertices.cols()),
                   Deviation(preimage, projection), Time(proj_us).c_str(), agree ? "ok" : "MISMATCH");
     out << line;
-    plot.regions.push_back({std::string(kind.name) + " region", preimage.vertices, kind.rgb});
+    plot.regions.push_back({std::string(kind.name) + " region", preimage.vertices, RegionColour(kind.name)});
     if (std::string(kind.name) == "feasible") feasible = preimage;
   }
   out << "\n";

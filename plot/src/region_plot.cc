@@ -75,6 +75,13 @@ void Draw(cairo_t* cr, const RegionPlot& plot) {
 
 }  // namespace
 
+std::array<double, 3> RegionColour(std::string_view kind) {
+  if (kind == "support") return {0.1, 0.45, 0.85};
+  if (kind == "actuation") return {0.55, 0.55, 0.55};
+  if (kind == "feasible") return {0.1, 0.65, 0.2};
+  return PlotPolygon{}.rgb;
+}
+
 void DrawRegionPlot(const RegionPlot& plot, const std::string& path) {
   if (plot.regions.empty() && plot.feet.cols() == 0) throw std::invalid_argument("the plot has nothing to draw");
   internal::WriteFigure(path, plot.width, plot.height, [&plot](cairo_t* cr) { Draw(cr, plot); });

@@ -4,6 +4,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace actpoly {
@@ -15,15 +16,19 @@ struct PlotPolygon {
   std::array<double, 3> rgb = {0.2, 0.4, 0.8};
 };
 
+/** The colour of a region kind in every figure: "support" blue,
+ * "actuation" grey, "feasible" green; any other kind PlotPolygon's default. */
+std::array<double, 3> RegionColour(std::string_view kind);
+
 /** A top view (x forward, y left, m) of CoM regions with the feet and the CoM. */
 struct RegionPlot {
   std::string title;
-  std::vector<PlotPolygon> regions;   ///< drawn in order, filled translucent, edged
-  Eigen::Matrix2Xd feet;              ///< foot positions
+  std::vector<PlotPolygon> regions;  ///< drawn in order, filled translucent, edged
+  Eigen::Matrix2Xd feet;             ///< foot positions
   std::vector<std::string> foot_names;
   std::optional<Eigen::Vector2d> com;
-  std::string com_label;              ///< e.g. "CoM, margin 12.3 N"
-  int width = 960;                    ///< pixels (PNG) or points (SVG)
+  std::string com_label;  ///< e.g. "CoM, margin 12.3 N"
+  int width = 960;        ///< pixels (PNG) or points (SVG)
   int height = 720;
 };
 
