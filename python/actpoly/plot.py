@@ -5,14 +5,28 @@ _REGION_COLOURS = {"support": "tab:blue", "actuation": "tab:gray", "feasible": "
 
 
 def regions(ax, regions, feet=None, com=None):
-    """Draws CoM regions on a 2-D axes.
+    """Draws CoM regions on a 2-D axes, the feet and the CoM.
 
-    regions: {name: region} with region a dict of actpoly.region (or of
-    analyze_scenario's "*_region" entries: vertices as a list of points);
-    feet: 2 x n or n x 2 positions; com: (x, y).
+    Parameters
+    ----------
+    ax : matplotlib Axes
+        Where to draw.
+    regions : dict
+        {label: region}, a region an actpoly.Region or a "*_region" entry of
+        analyze_scenario's result; a label starting with "support",
+        "actuation" or "feasible" takes that region's colour.
+    feet : (2, n) or (n, 2) array, optional
+        Foot positions (x, y), m.
+    com : (2,) array, optional
+        The CoM (x, y), m.
+
+    Returns
+    -------
+    matplotlib Axes
+        ax.
     """
     for name, region in regions.items():
-        vertices = np.asarray(region["vertices"], dtype=float)
+        vertices = np.asarray(region["vertices"] if isinstance(region, dict) else region.vertices, dtype=float)
         if vertices.size == 0:
             continue
         if vertices.shape[0] == 2 and vertices.shape[1] != 2:
@@ -37,10 +51,30 @@ def regions(ax, regions, feet=None, com=None):
 
 
 def force_polytope(ax, conversion, cone_edges=None, cone_length=None, colour="tab:green"):
-    """Draws a leg's force polytope on a 3-D axes (N): each facet of the
-    Conversion (actuation or feasible force set) as a translucent polygon,
-    its vertices ordered around the facet's centroid; with the friction
-    cone's edge rays (3 x k unit columns) when given."""
+    """Draws a leg's force polytope on a 3-D axes (N).
+
+    Each facet as a translucent polygon, its vertices ordered around the
+    facet's centroid, with the friction cone's edge rays when given.
+
+    Parameters
+    ----------
+    ax : matplotlib 3-D Axes
+        Where to draw (projection="3d").
+    conversion : Conversion
+        A 3-D force set with its vertices (`Stance.feasible_forces`,
+        `Stance.actuation`, `actuation_polytope`).
+    cone_edges : (3, k) array, optional
+        The friction pyramid's unit edges (`Stance.cone_edges`).
+    cone_length : float, optional
+        Length of the drawn edges, N (default: the polytope's extent).
+    colour : str, default "tab:green"
+        The facets' colour.
+
+    Returns
+    -------
+    matplotlib Axes
+        ax.
+    """
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
     vertices = np.asarray(conversion.v_rep.vertices, dtype=float)

@@ -9,9 +9,11 @@ PYBIND11_MODULE(_actpoly, m) {
   BindGeometry(m);
   BindBackends(m);
   BindLegs(m);
+  BindStance(m);
   BindWrench(m);
   BindFeasibility(m);
   BindRegions(m);
   BindMotion(m);
   BindScenario(m);
+  BindPlot(m);
 }

@@ -1,65 +1,149 @@
 // Motions checked sample by sample.
 
+#include <algorithm>
+#include <optional>
+
 #include "actpoly/motion/trajectory.h"
 #include "actpoly/scenario/trajectory_file.h"
 #include "bindings.h"
 
 namespace actpoly::python {
+namespace {
+
+/** A TrajectoryVerdict as arrays over the samples. */
+struct TrajectoryCheck {
+  Eigen::VectorXd t, margin;
+  std::vector<bool> feasible;
+  std::vector<std::string> binding, reason;
+  std::optional<double> first_infeasible;
+  std::string first_reason;
+  double min_margin = 0.0, min_margin_time = 0.0;
+};
+
+std::vector<TrajectorySample> Samples(const Eigen::VectorXd& t, const Eigen::MatrixXd& com_points,
+                                      const std::map<std::string, Eigen::MatrixXd>& feet,
+                                      const std::map<std::string, std::vector<bool>>& contact) {
+  const Eigen::Index n = t.size();
+  const Eigen::MatrixXd com = ColumnsArgument(com_points, 3, "com");
+  if (com.cols() != n) throw std::invalid_argument("com must be 3 x n, n = len(t) = " + std::to_string(n));
+  std::vector<TrajectorySample> samples(static_cast<std::size_t>(n));
+  for (Eigen::Index k = 0; k < n; ++k) {
+    samples[static_cast<std::size_t>(k)].t = t[k];
+    samples[static_cast<std::size_t>(k)].p_WCoM = com.col(k);
+  }
+  for (const auto& [leg, points] : feet) {
+    const Eigen::MatrixXd positions = ColumnsArgument(points, 3, "feet['" + leg + "']");
+    if (positions.cols() != n) throw std::invalid_argument("feet['" + leg + "'] must be 3 x n, n = len(t)");
+    const auto down = contact.find(leg);
+    if (down != contact.end() && static_cast<Eigen::Index>(down->second.size()) != n) {
+      throw std::invalid_argument("contact['" + leg + "'] must have n = len(t) entries");
+    }
+    for (Eigen::Index k = 0; k < n; ++k) {
+      if (down == contact.end() || down->second[static_cast<std::size_t>(k)]) {
+        samples[static_cast<std::size_t>(k)].feet.emplace_back(leg, positions.col(k));
+      }
+    }
+  }
+  for (const auto& [leg, flags] : contact) {
+    if (feet.find(leg) == feet.end()) throw std::invalid_argument("contact['" + leg + "'] names no foot of `feet`");
+  }
+  return samples;
+}
+
+TrajectoryCheck Arrays(const Eigen::VectorXd& t, const TrajectoryVerdict& verdict) {
+  TrajectoryCheck check{t,
+                        Eigen::VectorXd(t.size()),
+                        {},
+                        {},
+                        {},
+                        verdict.first_infeasible,
+                        verdict.first_reason,
+                        verdict.min_margin,
+                        verdict.min_margin_time};
+  for (std::size_t k = 0; k < verdict.samples.size(); ++k) {
+    const SampleVerdict& s = verdict.samples[k];
+    check.margin[static_cast<Eigen::Index>(k)] = s.margin;
+    check.feasible.push_back(s.feasible);
+    check.binding.push_back(s.binding);
+    check.reason.push_back(s.reason);
+  }
+  return check;
+}
+
+void BindTrajectoryCheck(py::module_& m) {
+  py::class_<TrajectoryCheck>(m, "TrajectoryCheck", "A motion's verdict, sample by sample (docs/trajectory.md).")
+      .def_readonly("t", &TrajectoryCheck::t, "(n,) array: the sample times, s")
+      .def_property_readonly(
+          "feasible", [](const TrajectoryCheck& c) { return BoolArray(c.feasible); },
+          "(n,) bool array: whether each sample's wrench is feasible")
+      .def_readonly("margin", &TrajectoryCheck::margin,
+                    "(n,) array: the force margin of the lifted LP, N (-inf where no forces make the wrench)")
+      .def_readonly("binding", &TrajectoryCheck::binding,
+                    "list of str: per sample, the binding limit named for a person (\"RH knee torque at its maximum\")")
+      .def_readonly("reason", &TrajectoryCheck::reason, "list of str: per sample, why it is infeasible (or empty)")
+      .def_readonly("first_infeasible", &TrajectoryCheck::first_infeasible,
+                    "float or None: the first infeasible sample's time, s")
+      .def_readonly("first_reason", &TrajectoryCheck::first_reason, "str: why that sample is infeasible")
+      .def_readonly("min_margin", &TrajectoryCheck::min_margin, "float: the smallest margin, N")
+      .def_readonly("min_margin_time", &TrajectoryCheck::min_margin_time, "float: where it is, s")
+      .def("__repr__", [](const TrajectoryCheck& c) {
+        const auto feasible = std::count(c.feasible.begin(), c.feasible.end(), true);
+        return "TrajectoryCheck(samples=" + std::to_string(c.t.size()) + ", feasible=" + std::to_string(feasible) +
+               ", first_infeasible=" + std::string(py::repr(py::cast(c.first_infeasible))) +
+               ", min_margin=" + std::string(py::repr(py::float_(c.min_margin))) + ")";
+      });
+}
+
+}  // namespace
 
 void BindMotion(py::module_& m) {
+  BindTrajectoryCheck(m);
   m.def(
       "check_trajectory",
-      [](const Robot& robot, const Eigen::VectorXd& t, const Eigen::Matrix3Xd& com,
-         const std::map<std::string, Eigen::Matrix3Xd>& feet, double mass,
+      [](const Robot& robot, const Eigen::VectorXd& t, const Eigen::MatrixXd& com,
+         const std::map<std::string, Eigen::MatrixXd>& feet, double mass,
          const std::map<std::string, std::vector<bool>>& contact, const FrictionCone& friction,
          bool include_leg_gravity, bool leg_dynamics) {
-        const Eigen::Index n = t.size();
-        if (com.cols() != n) throw std::invalid_argument("com must be 3 x n, n = len(t) = " + std::to_string(n));
-        std::vector<TrajectorySample> samples(static_cast<std::size_t>(n));
-        for (Eigen::Index k = 0; k < n; ++k) {
-          TrajectorySample& s = samples[static_cast<std::size_t>(k)];
-          s.t = t[k];
-          s.p_WCoM = com.col(k);
-          for (const auto& [leg, positions] : feet) {
-            if (positions.cols() != n) throw std::invalid_argument("feet['" + leg + "'] must be 3 x n");
-            const auto down = contact.find(leg);
-            if (down != contact.end() && static_cast<Eigen::Index>(down->second.size()) != n) {
-              throw std::invalid_argument("contact['" + leg + "'] must have n entries");
-            }
-            if (down == contact.end() || down->second[static_cast<std::size_t>(k)]) s.feet.emplace_back(leg, positions.col(k));
-          }
-        }
         TrajectoryOptions options;
         options.mass = mass;
         options.friction = friction;
         options.include_leg_gravity = include_leg_gravity;
         options.leg_dynamics = leg_dynamics;
-        const TrajectoryVerdict verdict = CheckTrajectory(robot, samples, options);
-        Eigen::VectorXd margin(n);
-        std::vector<bool> feasible;
-        std::vector<std::string> binding, reason;
-        for (Eigen::Index k = 0; k < n; ++k) {
-          const SampleVerdict& s = verdict.samples[static_cast<std::size_t>(k)];
-          margin[k] = s.margin;
-          feasible.push_back(s.feasible);
-          binding.push_back(s.binding);
-          reason.push_back(s.reason);
-        }
-        return py::dict("t"_a = t, "feasible"_a = py::array(py::cast(feasible)), "margin"_a = margin,
-                        "binding"_a = binding, "reason"_a = reason,
-                        "first_infeasible"_a = verdict.first_infeasible ? py::object(py::float_(*verdict.first_infeasible))
-                                                                        : py::object(py::none()),
-                        "first_reason"_a = verdict.first_reason, "min_margin"_a = verdict.min_margin,
-                        "min_margin_time"_a = verdict.min_margin_time);
+        return Arrays(t, CheckTrajectory(robot, Samples(t, com, feet, contact), options));
       },
       "robot"_a, "t"_a, "com"_a, "feet"_a, "mass"_a, "contact"_a = std::map<std::string, std::vector<bool>>{},
       "friction"_a = FrictionCone{}, "include_leg_gravity"_a = true, "leg_dynamics"_a = true,
-      "a motion checked sample by sample (docs/trajectory.md): t (n,) s, com (3, n) m in the world frame, feet "
-      "{leg: (3, n) world positions}, contact {leg: (n,) bools, default all True}; the base at the origin. Returns "
-      "a dict of numpy arrays: feasible, margin (N, -inf where no forces make the wrench), binding and reason per "
-      "sample, and first_infeasible, first_reason, min_margin, min_margin_time");
+      Doc(R"doc(A motion checked sample by sample (docs/trajectory.md), the base at the origin.
+
+Joint angles by IK from the previous sample's, velocities and accelerations
+by finite differences.
+
+Parameters
+----------
+{robot}
+t : (n,) array
+    Sample times, s, increasing.
+com : (3, n) array
+    The CoM per sample (world frame), m.
+feet : dict
+    {leg: (3, n) array} world foot positions per sample, m.
+{mass}
+contact : dict, default all in contact
+    {leg: (n,) bools}: whether the foot is in contact at each sample.
+{friction}
+{include_leg_gravity}
+leg_dynamics : bool, default True
+    Whether the legs' M(q) qdd + c(q, qd) take part (for legs with inertias).
+
+Returns
+-------
+TrajectoryCheck
+    feasible, margin, binding and reason per sample; first_infeasible,
+    first_reason, min_margin, min_margin_time.
+)doc")
+          .c_str());
   m.def(
-      "check_trajectory_file_json",
+      "_check_trajectory_file_json",
       [](const std::string& path) {
         const TrajectoryFile file = LoadTrajectory(path);
         return TrajectoryVerdictJson(file, CheckTrajectory(*file.robot, file.samples, file.options));

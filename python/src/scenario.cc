@@ -1,22 +1,19 @@
-// Scenario files: the RESULT.json document as text (actpoly.analyze_scenario parses it).
+// Scenario files as JSON text; the package's scenario functions parse it.
 
-#include "bindings.h"
+#include "actpoly/scenario/scenario.h"
 
 #include "actpoly/scenario/analysis.h"
-#include "actpoly/scenario/scenario.h"
+#include "bindings.h"
 
 namespace actpoly::python {
 
 void BindScenario(py::module_& m) {
-  // Scenario files: the RESULT.json document as text (actpoly.analyze_scenario parses it).
   m.def(
-      "analyze_scenario_json", [](const std::string& path) { return AnalysisJson(Analyze(LoadScenario(path))); },
+      "_analyze_scenario_json", [](const std::string& path) { return AnalysisJson(Analyze(LoadScenario(path))); },
       "path"_a);
   m.def(
-      "scenario_json", [](const std::string& path) { return ScenarioJson(LoadScenario(path)); }, "path"_a,
-      "the scenario file with every default written out");
-  m.def("save_scenario_json", &SaveScenario, "json_text"_a, "path"_a,
-        "validates the scenario text, then writes it (nothing is written when it is invalid)");
+      "_scenario_json", [](const std::string& path) { return ScenarioJson(LoadScenario(path)); }, "path"_a);
+  m.def("_save_scenario_json", &SaveScenario, "json_text"_a, "path"_a);
 }
 
 }  // namespace actpoly::python

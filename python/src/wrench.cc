@@ -1,12 +1,9 @@
-// Friction cones, stances, force polytopes and the wrench polytopes.
-
-#include "bindings.h"
+// Force polytopes of one leg and the wrench polytopes of a stance.
 
 #include "actpoly/backends/backend.h"
 #include "actpoly/wrench/actuation_polytope.h"
-#include "actpoly/wrench/robot_stance.h"
-#include "actpoly/wrench/stance.h"
 #include "actpoly/wrench/wrench_polytopes.h"
+#include "bindings.h"
 
 namespace actpoly::python {
 namespace {
@@ -20,57 +17,54 @@ SumMethod ParseSum(const std::string& name) {
                               "\": expected \"structured\", \"structured_strict\", \"zonotope\" or \"generic\"");
 }
 
-}  // namespace
+constexpr const char* kLegParameters = R"doc(J : (3, n) array
+    The foot's linear Jacobian, m/rad.
+g : (n,) array
+    The leg's gravity (or h, dynamic) torques, N m.
+tau_min, tau_max : (n,) array
+    Joint-torque limits, N m.)doc";
 
-void BindWrench(py::module_& m) {
-  py::class_<FrictionCone>(m, "FrictionCone")
-      .def(py::init([](double mu, int edges, const std::string& approximation, const Eigen::Vector3d& normal,
-                       double f_min, double f_max) {
-             FrictionCone cone{normal, mu, edges, ParseConeApproximation(approximation), f_min, f_max};
-             cone.Validate();
-             return cone;
-           }),
-           "mu"_a = 0.8, "edges"_a = 4, "approximation"_a = "inner", "normal"_a = Eigen::Vector3d::UnitZ(),
-           "f_min"_a = 0.0, "f_max"_a = std::numeric_limits<double>::infinity())
-      .def_readonly("mu", &FrictionCone::mu)
-      .def_readonly("edges", &FrictionCone::edges)
-      .def("to_h_polytope", &FrictionCone::ToHPolytope)
-      .def("edge_rays", [](const FrictionCone& c) { return Eigen::MatrixXd(c.EdgeRays()); });
-  py::class_<Stance>(m, "Stance")
-      .def(py::init([](const std::vector<std::tuple<std::string, Eigen::Vector3d, HPolytope, FrictionCone>>& contacts,
-                       const Eigen::Vector3d& p_WO, const std::string& backend) {
-             std::vector<Contact> list;
-             for (const auto& [name, p, actuation, cone] : contacts) list.push_back({name, p, actuation, cone});
-             return Stance(list, p_WO, *MakeBackend(backend));
-           }),
-           "contacts"_a, "reference_point"_a = Eigen::Vector3d::Zero(), "backend"_a = "dd",
-           "contacts: a list of (name, position, actuation HPolytope, FrictionCone)")
-      .def_property_readonly("num_contacts", &Stance::num_contacts)
-      .def_property_readonly("reference_point", &Stance::p_WO)
-      .def_property_readonly("contact_names", [](const Stance& s) {
-        std::vector<std::string> names;
-        for (const ContactSets& c : s.contacts()) names.push_back(c.name);
-        return names;
-      })
-      .def("position", [](const Stance& s, int i) { return Eigen::Vector3d(s.contacts().at(i).p_WC); })
-      .def("actuation", [](const Stance& s, int i) { return s.contacts().at(i).actuation; })
-      .def("feasible_forces", [](const Stance& s, int i) { return s.contacts().at(i).feasible; })
-      .def("cone_edges", [](const Stance& s, int i) { return Eigen::MatrixXd(s.contacts().at(i).cone_edges); })
-      .def("wrench_map", [](const Stance& s, int i) { return Eigen::MatrixXd(s.G(i)); });
-  m.def(
-      "robot_stance",
-      [](const Robot& robot, const std::vector<std::pair<std::string, Eigen::Vector3d>>& feet,
-         const FrictionCone& friction, bool include_leg_gravity, const Eigen::Vector3d& p_WO,
-         const std::string& backend) {
-        std::vector<FootContact> foot_contacts;
-        for (const auto& [leg, p] : feet) foot_contacts.emplace_back(leg, p);
-        return Stance(Contacts(MakeRobotContacts(robot, foot_contacts, friction, include_leg_gravity)), p_WO,
-                      *MakeBackend(backend));
-      },
-      "robot"_a, "feet"_a, "friction"_a = FrictionCone{}, "include_leg_gravity"_a = true,
-      "reference_point"_a = Eigen::Vector3d::Zero(), "backend"_a = "dd",
-      "the stance of `robot` on `feet` (a list of (leg, foot position)): IK, Jacobians, force sets");
-  m.def("actuation_h_representation", &ActuationHRepresentation, "J"_a, "g"_a, "tau_min"_a, "tau_max"_a);
+constexpr const char* kSumMethodDoc = R"doc(    "structured" (the Minkowski walk over the summands' faces, with the
+    generic hull as fallback on a tie it cannot settle), "structured_strict"
+    (the walk, no fallback), "zonotope" (the closed form for
+    parallelepipeds: the AWP of 3-joint legs) or "generic" (the hull of all
+    vertex sums by `backend`).)doc";
+
+std::string SumDoc(const char* summary, const char* method_default) {
+  return Doc(std::string(summary) + R"doc(
+
+Parameters
+----------
+{stance}
+method : str, default ")doc" +
+             method_default + "\"\n" + kSumMethodDoc + R"doc(
+{backend}
+with_vertices : bool, default False
+    Whether v_rep and facet_vertices are filled too.
+
+Returns
+-------
+Conversion
+    The H-rep in [force (N); moment about O (N m)], status "empty" when a
+    contact has no feasible force.
+)doc");
+}
+
+void BindLegPolytopes(py::module_& m) {
+  m.def("actuation_h_representation", &ActuationHRepresentation, "J"_a, "g"_a, "tau_min"_a, "tau_max"_a,
+        (std::string(R"doc(The rows of a leg's force polytope P = {f : tau_min <= g - J^T f <= tau_max}.
+
+Parameters
+----------
+)doc") + kLegParameters +
+         R"doc(
+
+Returns
+-------
+HPolytope
+    [-J^T; J^T] f <= [tau_max - g; g - tau_min], in N.
+)doc")
+            .c_str());
   m.def(
       "actuation_vertices",
       [](const Eigen::MatrixXd& J, const Eigen::VectorXd& g, const Eigen::VectorXd& tau_min,
@@ -82,8 +76,25 @@ void BindWrench(py::module_& m) {
         return V;
       },
       "J"_a, "g"_a, "tau_min"_a, "tau_max"_a, "method"_a = "chiacchio",
-      "the vertices (3 x k) of the leg's force polytope by \"vertex_mapping\", \"pseudo_inverse\" or "
-      "\"chiacchio\" (seed Eqs. 4-5, Chiacchio et al. 1997); ValueError when the method does not apply");
+      (std::string(R"doc(The vertices of a leg's force polytope by a vertex method (seed Eqs. 4-5).
+
+Raises ValueError when the method does not apply (e.g. a singular J).
+
+Parameters
+----------
+)doc") +
+       kLegParameters + R"doc(
+method : str, default "chiacchio"
+    "vertex_mapping" (J^-T of the torque box's corners, n = 3),
+    "pseudo_inverse" ((J^T)^+ of the corners; a superset for n > 3) or
+    "chiacchio" (Chiacchio et al. 1997: exact for n >= 3).
+
+Returns
+-------
+(3, k) array
+    The vertices, N, as columns.
+)doc")
+          .c_str());
   m.def(
       "actuation_polytope",
       [](const Eigen::MatrixXd& J, const Eigen::VectorXd& g, const Eigen::VectorXd& tau_min,
@@ -94,22 +105,61 @@ void BindWrench(py::module_& m) {
         return P.polytope;
       },
       "J"_a, "g"_a, "tau_min"_a, "tau_max"_a, "method"_a = "hrep", "backend"_a = "dd",
-      "the leg's force polytope as a Conversion, by any of the four methods");
+      Doc(std::string(R"doc(A leg's force polytope in both representations.
+
+Parameters
+----------
+)doc") + kLegParameters +
+          R"doc(
+method : str, default "hrep"
+    "hrep" (the rows, converted by `backend`), or one of actuation_vertices'
+    methods (the vertices, whose hull `backend` forms).
+{backend}
+
+Returns
+-------
+Conversion
+    In N.
+)doc")
+          .c_str());
+}
+
+}  // namespace
+
+void BindWrench(py::module_& m) {
+  BindLegPolytopes(m);
   m.def(
       "compute_awp",
       [](const Stance& s, const std::string& method, const std::string& backend, bool with_vertices) {
         return ComputeAWP(s, ParseSum(method), *MakeBackend(backend), with_vertices);
       },
-      "stance"_a, "method"_a = "zonotope", "backend"_a = "dd", "with_vertices"_a = false);
+      "stance"_a, "method"_a = "zonotope", "backend"_a = "dd", "with_vertices"_a = false,
+      SumDoc("The actuation wrench polytope AWP = sum_i G_i P_i (torque limits only).", "zonotope").c_str());
   m.def(
       "compute_fwp",
       [](const Stance& s, const std::string& method, const std::string& backend, bool with_vertices) {
         return ComputeFWP(s, ParseSum(method), *MakeBackend(backend), with_vertices);
       },
-      "stance"_a, "method"_a = "structured", "backend"_a = "dd", "with_vertices"_a = false);
+      "stance"_a, "method"_a = "structured", "backend"_a = "dd", "with_vertices"_a = false,
+      SumDoc("The feasible wrench polytope FWP = sum_i G_i (P_i ∩ C_i): torque and friction limits.", "structured")
+          .c_str());
   m.def(
       "compute_cwc", [](const Stance& s, const std::string& backend) { return ComputeCWC(s, *MakeBackend(backend)); },
-      "stance"_a, "backend"_a = "dd");
+      "stance"_a, "backend"_a = "dd",
+      Doc(R"doc(The contact wrench cone CWC = sum_i G_i C_i (friction only).
+
+Parameters
+----------
+{stance}
+{backend}
+
+Returns
+-------
+Conversion
+    A cone with apex at the origin: its facets through 0 (status
+    "unbounded": it has rays).
+)doc")
+          .c_str());
 }
 
 }  // namespace actpoly::python

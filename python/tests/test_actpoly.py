@@ -83,12 +83,16 @@ def test_trajectories_from_arrays_and_files_agree():
     c = 0.1 - 0.015 * np.arange(n)
     com = np.vstack([c, c, np.zeros(n)])
     feet = {leg: np.tile(np.array(p)[:, None], (1, n)) for leg, p in FEET[:3]}
-    arrays = actpoly.check_trajectory(actpoly.make_hyq(), t, com, feet, 85.0)
-    assert arrays["first_infeasible"] == 0.35
-    assert arrays["feasible"].dtype == bool and arrays["feasible"][0] and not arrays["feasible"][-1]
-    finite = np.isfinite(arrays["margin"])
+    check = actpoly.check_trajectory(actpoly.make_hyq(), t, com, feet, 85.0)
+    assert check.first_infeasible == 0.35
+    assert check.feasible.dtype == bool and check.feasible[0] and not check.feasible[-1]
+    finite = np.isfinite(check.margin)
     expected = np.array([s["margin"] if s["margin"] is not None else np.inf for s in result["samples"]])
-    assert np.allclose(arrays["margin"][finite], expected[finite])
+    assert np.allclose(check.margin[finite], expected[finite])
+    # Points as rows are read as columns when that is the only reading.
+    rows = actpoly.check_trajectory(actpoly.make_hyq(), t, com.T, {leg: p.T for leg, p in feet.items()}, 85.0)
+    assert np.array_equal(rows.margin, check.margin)
+    assert "TrajectoryCheck(samples=%d" % n in repr(check)
 
 
 def test_urdf_robot_loads_with_leg_gravity():
@@ -114,15 +118,17 @@ def test_three_leg_fwp_matches_the_generic_hull_and_queries_agree():
     inside = actpoly.contains_batch(fwp.h_rep, W)
     assert 0 < sum(inside) < W.shape[1]
     index = actpoly.ContainmentIndex(fwp.h_rep, np.array([0, 0, 600.0, 0, 0, 0]))
-    assert index.contains_batch(W) == inside
+    assert inside.dtype == bool and inside.shape == (60,)
+    assert np.array_equal(index.contains_batch(W), inside)
+    assert np.array_equal(actpoly.contains_batch(fwp.h_rep, W.T), inside)  # rows: the only reading of 60 x 6
     for j in range(W.shape[1]):
-        margin, _ = actpoly.margin(fwp.h_rep, W[:, j])
-        if abs(margin) < 1e-6:
+        if abs(actpoly.margin(fwp.h_rep, W[:, j]).value) < 1e-6:
             continue  # on the boundary either answer is right
-        feasible, forces = actpoly.contains_lifted(stance, W[:, j])
-        assert feasible == inside[j]
-        if feasible:
-            total = sum(stance.wrench_map(i) @ f for i, f in enumerate(forces))
+        answer = actpoly.contains_lifted(stance, W[:, j])
+        assert answer.feasible == inside[j]
+        if answer.feasible:
+            assert answer.forces.shape == (3, 3)
+            total = sum(stance.wrench_map(i) @ answer.forces[:, i] for i in range(3))
             assert np.allclose(total, W[:, j], atol=1e-6)
 
 
@@ -131,9 +137,18 @@ def test_binding_limits_name_the_tight_rows_of_every_contact():
     fwp = actpoly.compute_fwp(stance)
     top = int(np.argmax(fwp.h_rep.A[:, 2]))  # the facet of the largest upward force
     limits = actpoly.binding_limits_on_facet(stance, fwp.h_rep.A[top])
-    assert [b["contact"] for b in limits] == ["LF", "RF", "LH"]
+    assert [b.contact for b in limits] == ["LF", "RF", "LH"]
     # Each contact's face on that facet lies on the boundary of its force set.
-    assert all(b["torque_limits"] + b["friction_faces"] >= 1 for b in limits)
+    assert all(b.torque_limits + b.friction_faces >= 1 for b in limits)
+    # margin names the same limits for the facet it finds closest.
+    w = actpoly.required_wrench(85.0, [0.05, 0.0, 0.0])
+    margin = actpoly.margin(fwp.h_rep, w, stance=stance)
+    closest = fwp.h_rep.b - fwp.h_rep.A @ w
+    assert margin.facet == int(np.argmin(closest)) and margin.value == pytest.approx(closest.min())
+    on_facet = actpoly.binding_limits_on_facet(stance, fwp.h_rep.A[margin.facet])
+    assert [(b.contact, b.torque_limits, b.friction_faces) for b in margin.binding] == \
+        [(b.contact, b.torque_limits, b.friction_faces) for b in on_facet]
+    assert actpoly.margin(fwp.h_rep, w).binding == []
 
 
 def test_regions_are_nested_and_plots_are_drawn(tmp_path):
@@ -142,15 +157,15 @@ def test_regions_are_nested_and_plots_are_drawn(tmp_path):
     stance = actpoly.robot_stance(actpoly.make_hyq(), FEET)
     sets = {"feasible": actpoly.compute_fwp(stance), "support": actpoly.compute_cwc(stance),
             "actuation": actpoly.compute_awp(stance)}
-    regions = {name: actpoly.region(s.h_rep, stance.reference_point, 85.0) for name, s in sets.items()}
-    assert all(r["status"] == "ok" for r in regions.values())
-    assert regions["feasible"]["area"] <= regions["support"]["area"] + 1e-12
-    assert regions["feasible"]["area"] <= regions["actuation"]["area"] + 1e-12
+    regions = {name: actpoly.region(s.h_rep, 85.0) for name, s in sets.items()}
+    assert all(r.status == "ok" for r in regions.values())
+    assert regions["feasible"].area <= regions["support"].area + 1e-12
+    assert regions["feasible"].area <= regions["actuation"].area + 1e-12
     fig = plt.figure(figsize=(10, 5))
     actpoly.plot.regions(fig.add_subplot(1, 2, 1), {n + " region": r for n, r in regions.items()},
                          feet=np.array([p for _, p in FEET])[:, :2], com=(0, 0))
-    actpoly.plot.force_polytope(fig.add_subplot(1, 2, 2, projection="3d"), stance.feasible_forces(0),
-                                stance.cone_edges(0))
+    actpoly.plot.force_polytope(fig.add_subplot(1, 2, 2, projection="3d"), stance.feasible_forces("LF"),
+                                stance.cone_edges("LF"))
     path = tmp_path / "plots.png"
     fig.savefig(path)
     image = plt.imread(path)
@@ -186,20 +201,21 @@ def test_warm_lifted_lp_and_projection_regions_agree_with_the_h_rep_routes():
     lp = actpoly.LiftedLp(stance)
     for com in ([0, 0, 0], [0.1, 0.05, 0], [0.3, 0.0, 0], [-0.2, 0.1, 0]):
         w = actpoly.required_wrench(85.0, com)
-        feasible, forces, slack = lp.contains(w)
-        assert feasible == actpoly.contains_batch(fwp.h_rep, w[:, None])[0]
-        assert feasible == actpoly.contains_lifted(stance, w)[0]
-    by_projection = actpoly.region_by_projection(stance, mass=85.0)
-    by_preimage = actpoly.region(fwp.h_rep, stance.reference_point, 85.0)
-    assert by_projection["status"] == by_preimage["status"] == "ok"
-    assert by_projection["vertices"].shape == by_preimage["vertices"].shape
-    assert abs(by_projection["area"] - by_preimage["area"]) < 1e-6 * by_preimage["area"]
-    from_stance = actpoly.region_from_stance(stance, mass=85.0)
-    assert from_stance["status"] == "ok" and from_stance["message"] == ""
-    assert from_stance["vertices"].shape == by_preimage["vertices"].shape
-    assert abs(from_stance["area"] - by_preimage["area"]) < 1e-9 * by_preimage["area"]
+        warm = lp.contains(w)
+        assert warm.feasible == actpoly.contains_batch(fwp.h_rep, w[:, None])[0]
+        assert warm.feasible == actpoly.contains_lifted(stance, w).feasible
+        assert type(warm) is type(actpoly.contains_lifted(stance, w))
+    by_projection = actpoly.region_by_projection(stance, 85.0)
+    by_preimage = actpoly.region(fwp.h_rep, 85.0, stance.reference_point)
+    assert by_projection.status == by_preimage.status == "ok"
+    assert by_projection.vertices.shape == by_preimage.vertices.shape
+    assert abs(by_projection.area - by_preimage.area) < 1e-6 * by_preimage.area
+    from_stance = actpoly.region_from_stance(stance, 85.0)
+    assert from_stance.status == "ok" and from_stance.message == ""
+    assert from_stance.vertices.shape == by_preimage.vertices.shape
+    assert abs(from_stance.area - by_preimage.area) < 1e-9 * by_preimage.area
     with pytest.raises(ValueError, match="limits"):
-        actpoly.region_by_projection(stance, limits="torque", mass=85.0)
+        actpoly.region_by_projection(stance, 85.0, limits="torque")
 
 
 def test_stance_optimiser_improves_the_margin_and_reports_it():
@@ -208,10 +224,10 @@ def test_stance_optimiser_improves_the_margin_and_reports_it():
             ("RH", [-0.3, -0.22, -0.51])]
     start = np.array([0.12, 0.08, 0.0])
     result = actpoly.optimise_stance(hyq, feet, 85.0, start, max_evaluations=15, tolerance=1e-3)
-    assert result["margin"] >= result["initial_margin"]
-    assert result["evaluations"] <= 15 and len(result["joint_positions"]) == 4
-    again = actpoly.static_margin(hyq, feet, 85.0, start, shift=result["com"] - start)
-    assert abs(again - result["margin"]) < 1e-9
+    assert result.margin >= result.initial_margin
+    assert result.evaluations <= 15 and len(result.joint_positions) == 4
+    again = actpoly.static_margin(hyq, dict(feet), 85.0, start, shift=result.com - start)
+    assert abs(again - result.margin) < 1e-9
     assert actpoly.static_margin(hyq, feet, 85.0, start, shift=[0, 0, 0.6]) == -np.inf
 
 
