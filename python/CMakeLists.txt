@@ -1,18 +1,20 @@
-# The Python package `actpoly` for Debian's /usr/bin/python3: the pybind11
-# extension and the pure-Python files, assembled in build/python/actpoly so
-# that PYTHONPATH=build/python imports it; installed into dist-packages.
-set(Python3_EXECUTABLE /usr/bin/python3)
+# The Python package `actpoly`: the pybind11 extension and the pure-Python
+# files, assembled in build/python/actpoly so that PYTHONPATH=build/python
+# imports it; installed into dist-packages by `cmake --install`, or built by
+# `pip install .` (setup.py), which sets Python3_EXECUTABLE to its own
+# interpreter. The default is Debian's, which has numpy and matplotlib.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the extension is built for")
 find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
-pybind11_add_module(actpoly_python src/module.cc src/backends.cc src/feasibility.cc src/geometry.cc src/legs.cc
-  src/motion.cc src/regions.cc src/scenario.cc src/wrench.cc)
+pybind11_add_module(actpoly_python src/module.cc src/arguments.cc src/backends.cc src/feasibility.cc src/geometry.cc
+  src/legs.cc src/motion.cc src/plot.cc src/regions.cc src/scenario.cc src/shared_docs.cc src/stance.cc src/wrench.cc)
 set_target_properties(actpoly_python PROPERTIES OUTPUT_NAME _actpoly
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/actpoly)
-target_link_libraries(actpoly_python PRIVATE actpoly::scenario actpoly::wrench actpoly::backends actpoly::legs)
+target_link_libraries(actpoly_python PRIVATE actpoly::scenario actpoly::plot actpoly::wrench actpoly::backends actpoly::legs)
 actpoly_target_warnings(actpoly_python)
 
-set(package_files actpoly/__init__.py actpoly/plot.py)
+file(GLOB package_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS actpoly/*.py)
 foreach(f IN LISTS package_files)
   configure_file(${f} ${CMAKE_CURRENT_BINARY_DIR}/${f} COPYONLY)
 endforeach()
@@ -38,4 +40,11 @@ if(ACTPOLY_BUILD_TESTS)
   add_test(NAME Python.HyQDemoExample COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/hyq_demo.py
            ${CMAKE_CURRENT_BINARY_DIR}/hyq_demo_python.png)
   set_tests_properties(Python.Pytest Python.HyQDemoExample PROPERTIES ENVIRONMENT "${python_environment}")
+  if(NOT ACTPOLY_SANITIZE)
+    # The package as `pip install .` builds it: a Release build of its own
+    # (minutes; not instrumented, so not part of the sanitized suite).
+    add_test(NAME Python.PipInstall COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip_install.py
+             ${PROJECT_SOURCE_DIR})
+    set_tests_properties(Python.PipInstall PROPERTIES TIMEOUT 1800 ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2")
+  endif()
 endif()
