@@ -195,20 +195,27 @@ std::shared_ptr<const UrdfLeg::Chain> BuildChain(const UrdfDescription::Model& m
   return chain;
 }
 
-// KDL's solvers keep state, so each LegKinematics owns a set.
+// KDL's solvers keep state, and so do its joints (KDL::Joint::pose caches
+// its last angle and frame in mutable members): each LegKinematics owns a
+// copy of the chain and a set of solvers on it, so that legs shared between
+// threads compute the same bits on every thread.
 struct Workspace final : LegWorkspace {
   explicit Workspace(const UrdfLeg::Chain& chain)
       : chain_id(chain.id),
+        kdl(chain.kdl),
         q(chain.kdl.getNrOfJoints()),
         jacobian(chain.kdl.getNrOfJoints()),
         gravity_torques(chain.kdl.getNrOfJoints()),
         qd(chain.kdl.getNrOfJoints()),
         coriolis(chain.kdl.getNrOfJoints()),
         mass(chain.kdl.getNrOfJoints()),
-        fk(chain.kdl),
-        jac(chain.kdl),
-        dynamics(chain.kdl, chain.gravity) {}
+        fk(kdl),
+        jac(kdl),
+        dynamics(kdl, chain.gravity) {}
+  Workspace(const Workspace&) = delete;
+  Workspace& operator=(const Workspace&) = delete;
   std::uint64_t chain_id;
+  KDL::Chain kdl;  // before the solvers, which refer to it
   KDL::JntArray q;
   KDL::Frame foot;
   KDL::Jacobian jacobian;
