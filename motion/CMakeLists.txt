@@ -1,6 +1,8 @@
-# Motions: trajectories checked sample by sample (leg dynamics, the lifted LP).
+# Stances and motions checked by the lifted LP: one stance, and trajectories sample
+# by sample (leg dynamics).
 actpoly_add_module(actpoly_motion motion
   src/binding_limit.cc
+  src/stance_check.cc
   src/trajectory.cc
 )
 target_link_libraries(actpoly_motion PUBLIC actpoly::wrench actpoly::legs PRIVATE actpoly::backends)

@@ -9,8 +9,7 @@ namespace actpoly::internal {
 
 std::string NameLimit(const LegModel& leg, const ContactSets& c, const Eigen::Matrix<double, 3, Eigen::Dynamic>& J,
                       int row) {
-  const HPolytope& F = *c.feasible.h_rep;
-  const Eigen::Vector3d a = F.A().row(row).transpose();
+  const Eigen::Vector3d a = c.limits.A().row(row).transpose();
   const auto* urdf = dynamic_cast<const UrdfLeg*>(&leg);
   for (Eigen::Index j = 0; j < J.cols(); ++j) {
     const double length = J.col(j).norm();

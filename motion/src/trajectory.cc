@@ -8,16 +8,11 @@
 
 #include "actpoly/backends/backend.h"
 #include "actpoly/geometry/internal/validation.h"
-#include "actpoly/wrench/lifted_lp.h"
-#include "actpoly/wrench/robot_stance.h"
-#include "binding_limit.h"
 
 namespace actpoly {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-// The lifted LP's slack is capped; high enough that no real margin meets it.
-constexpr double kSlackCap = 1e9;  // N
 
 std::string Where(std::size_t k, double t) {
   std::ostringstream where;
@@ -75,25 +70,6 @@ void Differentiate(const std::vector<double>& t, const std::vector<std::optional
   }
 }
 
-// The row of the stance's contacts with the least slack at the LP's forces.
-std::string Binding(const Robot& robot, const Stance& stance, const std::vector<RobotContact>& contacts,
-                    const std::vector<Eigen::Vector3d>& forces) {
-  double least = kInfinity;
-  int contact = -1, row = -1;
-  for (int i = 0; i < stance.num_contacts(); ++i) {
-    const ContactSets& c = stance.contacts()[i];
-    if (!c.feasible.h_rep) continue;
-    const HPolytope& F = *c.feasible.h_rep;
-    for (int r = 0; r < F.num_inequalities(); ++r) {
-      const double slack = F.b()[r] - F.A().row(r).dot(forces[i]);
-      if (slack < least) least = slack, contact = i, row = r;
-    }
-  }
-  if (contact < 0) return "";
-  return internal::NameLimit(robot.leg(stance.contacts()[contact].name), stance.contacts()[contact],
-                             contacts[contact].kinematics.J_WF, row);
-}
-
 // The joint angles of every foot in contact, by inverse kinematics in the
 // base frame: q[leg][sample] (empty where the leg swings or IK failed, and
 // then the first failure's message in ik_failure[sample]).
@@ -136,55 +112,27 @@ JointAngles SolveJointAngles(const Robot& robot, const std::vector<TrajectorySam
 }
 
 // One sample's verdict, from its joint angles, speeds and accelerations
-// (per leg) and the CoM's acceleration in the world frame.
+// (per leg) and the CoM's acceleration in the world frame: CheckStance in
+// the base frame.
 SampleVerdict CheckSample(const Robot& robot, const TrajectorySample& s, const Eigen::Matrix3d& R,
                           const std::vector<const Eigen::VectorXd*>& q, const std::vector<const Eigen::VectorXd*>& qd,
                           const std::vector<const Eigen::VectorXd*>& qdd, const Eigen::Vector3d& a_W,
                           const TrajectoryOptions& options, const ConversionBackend& dd) {
-  SampleVerdict out;
-  out.t = s.t;
-  out.margin = -kInfinity;
-  for (const auto& foot : s.feet) out.contacts.push_back(foot.first);
   const Eigen::Matrix3d Rt = R.transpose();
   FrictionCone cone = options.friction;
   cone.normal = Rt * options.friction.normal;
-  std::vector<RobotContact> contacts;
+  std::vector<FootContact> feet;
   for (std::size_t i = 0; i < s.feet.size(); ++i) {
-    const LegModel& leg = robot.leg(s.feet[i].first);
-    FootContact foot = FootContact::AtJointAngles(s.feet[i].first, *q[i], cone);
-    if (options.leg_dynamics && leg.has_inertia()) {
+    FootContact& foot = feet.emplace_back(FootContact::AtJointAngles(s.feet[i].first, *q[i], cone));
+    if (options.leg_dynamics && robot.leg(s.feet[i].first).has_inertia()) {
       foot.qd = *qd[i];
       foot.qdd = *qdd[i];
     }
-    std::optional<RobotContact> contact = MakeLegContact(leg, foot, cone, options.include_leg_gravity, &out.reason);
-    if (!contact) return out;
-    out.q.push_back(*q[i]);
-    out.qd.push_back(foot.qd.value_or(Eigen::VectorXd::Zero(leg.num_joints())));
-    contacts.push_back(std::move(*contact));
   }
-  if (contacts.empty()) {
-    out.reason = "no foot is in contact (a flight phase)";
-    return out;
-  }
-  const Stance stance(Contacts(contacts), Eigen::Vector3d::Zero(), dd);
   const Wrench w = RequiredWrench(options.mass, Rt * (s.p_WCoM - s.p_WB), Eigen::Vector3d::Zero(),
                                   Rt * options.gravity, Rt * a_W, Rt * s.angular_momentum_rate);
-  LiftedLp lp(stance, kSlackCap);
-  const LiftedContainment lifted = lp.Contains(w);
-  if (lifted.status != LpStatus::kOptimal) {
-    out.reason = "no contact forces within the legs' force sets make the required wrench";
-    return out;
-  }
-  out.feasible = lifted.feasible;
-  out.margin = lifted.slack;
-  out.forces = lifted.forces;
-  out.binding = Binding(robot, stance, contacts, lifted.forces);
-  for (std::size_t i = 0; i < contacts.size(); ++i) {
-    const LegKinematics& kin = contacts[i].kinematics;
-    const Eigen::VectorXd h = options.include_leg_gravity ? kin.h : Eigen::VectorXd(kin.h - kin.g);
-    out.torques.push_back(h - kin.J_WF.transpose() * lifted.forces[i]);
-  }
-  if (!out.feasible) out.reason = out.binding + " beyond its limit";
+  SampleVerdict out = CheckStance(robot, feet, w, cone, options, dd);
+  out.t = s.t;
   return out;
 }
 
@@ -251,6 +199,7 @@ TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<Trajecto
       out.margin = -kInfinity;
       for (const auto& foot : s.feet) out.contacts.push_back(foot.first);
       out.reason = angles.ik_failure[k];
+      if (options.exact_margin) out.exact_margin = -kInfinity;
       continue;
     }
     std::vector<const Eigen::VectorXd*> q, speed, acceleration;

@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "actpoly/geometry/internal/validation.h"
-#include "actpoly/geometry/operations.h"
 #include "actpoly/geometry/tolerances.h"
 
 namespace actpoly {
@@ -46,8 +45,9 @@ LiftedSystem MakeLiftedSystem(const Stance& stance, ContactLimits limits) {
     const HPolytope& actuation = *c.actuation.h_rep;
     switch (limits) {
       case ContactLimits::kFrictionAndActuation:
-        // F's irredundant H-rep when the stance has it: fewer rows per solve.
-        sets.push_back(c.feasible.status == ConversionStatus::kOk ? *c.feasible.h_rep : Intersection(actuation, c.cone));
+        // Every limit, redundant ones kept: the slack t* is then the margin
+        // of every torque and friction row, continuous in the stance.
+        sets.push_back(c.limits);
         break;
       case ContactLimits::kFrictionOnly: sets.push_back(c.cone); break;
       case ContactLimits::kActuationOnly: sets.push_back(actuation); break;
@@ -108,11 +108,19 @@ Eigen::VectorXd Appended(const Eigen::VectorXd& v, double last) {
   return out;
 }
 
-double CheckedSlackCap(double slack_cap) {
+// The cap on t the LP uses: slack_cap, lowered to a bound of the system's
+// own that no slack can pass — t ≤ b_r − a_r·f on every row, so t* is at
+// most the inradius of each contact's set, below its box's largest
+// half-width — when every box is finite. The answer is the same, min(t*,
+// slack_cap); a needlessly large cap (1e9 for "unbounded") would only cost
+// the dual simplex precision, its bound entering every basic value.
+double SlackBound(const LiftedSystem& system, double slack_cap) {
   if (!(slack_cap > 0.0) || !std::isfinite(slack_cap)) {
     throw std::invalid_argument("slack_cap must be finite and > 0, got " + std::to_string(slack_cap));
   }
-  return slack_cap;
+  if (system.lower.size() == 0 || !system.lower.allFinite() || !system.upper.allFinite()) return slack_cap;
+  const double half_width = 0.5 * (system.upper - system.lower).maxCoeff();
+  return std::min(slack_cap, 2.0 * half_width + 1.0);
 }
 
 }  // namespace
@@ -126,7 +134,7 @@ LiftedLp::LiftedLp(const LiftedSystem& system, double slack_cap)
       b_scale_(std::max(1.0, system.b.size() > 0 ? system.b.cwiseAbs().maxCoeff() : 0.0)),
       lp_(WithSlackColumn(system.A), WithZeroColumn(system.G),
           Appended(system.lower, -std::numeric_limits<double>::infinity()),
-          Appended(system.upper, CheckedSlackCap(slack_cap))) {}
+          Appended(system.upper, SlackBound(system, slack_cap))) {}
 
 LiftedContainment LiftedLp::Contains(const Wrench& w, double tol) {
   internal::CheckFinite("w", w);

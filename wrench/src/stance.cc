@@ -32,9 +32,9 @@ Stance::Stance(const std::vector<Contact>& contacts, const Eigen::Vector3d& p_WO
       throw std::invalid_argument("contact '" + c.name + "': " + e.what());
     }
     const HPolytope cone = c.friction.ToHPolytope();
+    HPolytope limits = Intersection(c.actuation, cone);
     contacts_.push_back(ContactSets{c.name, c.p_WC, c.friction, backend.ToVRepresentation(c.actuation),
-                                    backend.ToVRepresentation(Intersection(c.actuation, cone)), cone,
-                                    c.friction.EdgeRays()});
+                                    backend.ToVRepresentation(limits), cone, c.friction.EdgeRays(), limits});
   }
 }
 

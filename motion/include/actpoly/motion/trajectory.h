@@ -9,8 +9,7 @@
 #include <vector>
 
 #include "actpoly/legs/robot.h"
-#include "actpoly/wrench/friction_cone.h"
-#include "actpoly/wrench/required_wrench.h"
+#include "actpoly/motion/stance_check.h"
 
 namespace actpoly {
 
@@ -29,32 +28,11 @@ struct TrajectorySample {
   std::vector<std::pair<std::string, Eigen::Vector3d>> feet;  ///< (leg, p_WF) of each foot in contact
 };
 
-struct TrajectoryOptions {
-  double mass = 0.0;                                 ///< kg
-  Eigen::Vector3d gravity = kDefaultGravity;         ///< world frame
-  FrictionCone friction;                             ///< its normal in the world frame
-  bool include_leg_gravity = true;
+/** A stance's options, and whether the legs' own motion counts. */
+struct TrajectoryOptions : StanceCheckOptions {
   /** The legs' M(q)q̈ + c(q, q̇) at q̇, q̈ by finite differences of the
    * joint angles (legs whose model has inertias; the others are static). */
   bool leg_dynamics = true;
-};
-
-/** One sample's verdict. `margin` is the largest slack (N) that every
- * torque and friction row of every contact keeps at once (the lifted LP
- * with an unbounded slack): positive inside, negative by how much the worst
- * row must give; −∞ when no forces within the bounding boxes of the legs'
- * force sets make the wrench, or the sample could not be set up (then
- * `reason` says why). */
-struct SampleVerdict {
-  double t = 0.0;
-  bool feasible = false;
-  double margin = 0.0;
-  std::string binding;                   ///< the limit that sets the margin, named for a person
-  std::string reason;                    ///< why the sample is infeasible, when it is
-  std::vector<std::string> contacts;     ///< the legs in contact
-  std::vector<Eigen::Vector3d> forces;   ///< per contact, base frame (N), when the LP solved
-  std::vector<Eigen::VectorXd> torques;  ///< per contact, τ = h − Jᵀ f (N·m), when the LP solved
-  std::vector<Eigen::VectorXd> q, qd;    ///< per contact, the joint angles and speeds used
 };
 
 /** The whole motion's verdict. */
@@ -73,8 +51,8 @@ struct TrajectoryVerdict {
  * in contact, one-sided at a contact's ends: first-order q̇ and q̈ = 0), each
  * leg's force set with h = M q̈ + c + g (or g), the wrench the CoM motion
  * requires about the base origin, and the lifted LP's largest common slack.
- * A static motion (nothing moves) gives, sample for sample, the stance
- * analysis' answers.
+ * Each sample is then CheckStance's verdict. A static motion (nothing moves)
+ * gives, sample for sample, the stance analysis' answers.
  * @throws std::invalid_argument for no samples, times that do not increase,
  * a non-finite value, m ≤ 0, or an unknown leg (naming the sample).
  */

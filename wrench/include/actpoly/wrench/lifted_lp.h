@@ -14,7 +14,8 @@
 
 namespace actpoly {
 
-/** The rows of P_i ∩ C_i of every contact (the LP's constraints), stacked
+/** The rows of P_i ∩ C_i of every contact (ContactSets::limits: every
+ * limit, redundant ones kept; the LP's constraints), stacked
  * block-diagonally: A (m × 3L), b (m), and the wrench map [G_1 … G_L];
  * lower ≤ f ≤ upper the bounding box of each contact's set (padded by a
  * relative kRelativeBoxPadding; ±∞ where the set is unbounded, e.g. friction only). */

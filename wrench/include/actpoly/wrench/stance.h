@@ -35,6 +35,12 @@ struct ContactSets {
   Conversion feasible;         ///< F = P ∩ C; status kEmpty when the leg cannot push within its limits
   HPolytope cone;              ///< C
   Eigen::Matrix3Xd cone_edges;  ///< the edge rays of C (unit columns)
+  /** Every limit of the contact as unit rows: P's rows as given (the torque
+   * limits) and C's (the friction faces, the normal-force bounds), redundant
+   * ones kept. A margin measured against these changes continuously with
+   * the stance; against F's irredundant rows it would jump where a limit
+   * turns redundant. */
+  HPolytope limits;
 };
 
 /**

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "actpoly/backends/backend.h"
+#include "actpoly/legs/robot.h"
+#include "actpoly/wrench/friction_cone.h"
+#include "actpoly/wrench/required_wrench.h"
+#include "actpoly/wrench/robot_stance.h"
+
+namespace actpoly {
+
+/** What a stance must hold: the robot's mass and gravity (world frame), the
+ * feet's friction, and what to compute beyond the lifted LP. */
+struct StanceCheckOptions {
+  double mass = 0.0;                          ///< kg
+  Eigen::Vector3d gravity = kDefaultGravity;  ///< world frame
+  FrictionCone friction;                      ///< its normal in the world frame
+  bool include_leg_gravity = true;
+  /** Also the exact FWP margin (the structured Minkowski sum's H-rep and
+   * Margin, DESIGN.md §4): SampleVerdict::exact_margin. */
+  bool exact_margin = false;
+};
+
+/** One stance's (or one motion sample's) verdict. `margin` is the largest
+ * slack (N) that every torque and friction row of every contact keeps at
+ * once (the lifted LP with an unbounded slack): positive inside, negative by
+ * how much the worst row must give; −∞ when no forces within the bounding
+ * boxes of the legs' force sets make the wrench, or the stance could not be
+ * set up (then `reason` says why). */
+struct SampleVerdict {
+  double t = 0.0;  ///< the sample's time (0 for a stance)
+  bool feasible = false;
+  double margin = 0.0;
+  std::string binding;                   ///< the limit that sets the margin, named for a person
+  std::string reason;                    ///< why the stance is infeasible, when it is
+  std::vector<std::string> contacts;     ///< the legs in contact
+  std::vector<Eigen::Vector3d> forces;   ///< per contact, base frame (N), when the LP solved
+  std::vector<Eigen::VectorXd> torques;  ///< per contact, τ = h − Jᵀ f (N·m), when the LP solved
+  std::vector<Eigen::VectorXd> q, qd;    ///< per contact, the joint angles and speeds used
+  /** Per contact, the largest force along its normal that its feasible set
+   * F = P ∩ C allows (N; 0 when F is empty), when the contacts were set up. */
+  std::vector<double> max_normal_force;
+  /** Margin(FWP, w) in N when StanceCheckOptions::exact_margin (NaN when the
+   * FWP could not be formed, −∞ when the stance could not be set up). */
+  std::optional<double> exact_margin;
+};
+
+/**
+ * The verdict of one stance about the base origin: each foot of `feet`
+ * (base frame; by inverse kinematics, or at given joint angles with their
+ * speeds and accelerations for a moving leg) becomes a contact with its
+ * force sets (MakeLegContact, friction in the base frame), then the lifted
+ * LP decides whether forces within every limit make the wrench `w` (about
+ * the base origin, base frame), with the largest common slack, the limit
+ * that binds, the forces and the torques τ = h − Jᵀ f that realise them.
+ * Never throws for a stance that cannot be set up (a foot out of reach, a
+ * flight phase): the verdict says why.
+ */
+SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& feet, const Wrench& w,
+                          const FrictionCone& friction, const StanceCheckOptions& options,
+                          const ConversionBackend& dd);
+
+}  // namespace actpoly
