@@ -77,6 +77,7 @@ add_subdirectory(backends)
 add_subdirectory(legs)
 add_subdirectory(wrench)
 add_subdirectory(motion)
+add_subdirectory(batch)
 add_subdirectory(plot)
 add_subdirectory(scenario)
 
@@ -84,7 +85,7 @@ add_subdirectory(scenario)
 add_library(actpoly_all INTERFACE)
 add_library(actpoly::actpoly ALIAS actpoly_all)
 target_link_libraries(actpoly_all INTERFACE actpoly::geometry actpoly::backends actpoly::legs actpoly::wrench
-  actpoly::motion actpoly::scenario actpoly::plot)
+  actpoly::motion actpoly::batch actpoly::scenario actpoly::plot)
 actpoly_install(actpoly_all actpoly)
 
 add_subdirectory(cli)
