@@ -5,6 +5,7 @@
 
 #include "analyze.h"
 #include "demo.h"
+#include "sample.h"
 #include "trajectory.h"
 
 int main(int argc, char** argv) {
@@ -37,12 +38,23 @@ int main(int argc, char** argv) {
   trajectory->add_option("--plot", motion.plot, "the margin figure to write (.png or .svg)");
   trajectory->add_flag("--quiet", motion.quiet, "no progress line on stderr");
   trajectory->add_flag("--progress", motion.progress, "a progress line even when stderr is not a terminal");
+  actpoly::cli::SampleRequest sampling;
+  CLI::App* sample = app.add_subcommand("sample", "stances drawn from a spec's distribution, labelled, as HDF5");
+  sample->add_option("spec", sampling.spec, "the sampling spec (docs/scale.md)")->required();
+  sample->add_option("-o,--output", sampling.output, "the HDF5 file to write")->required();
+  sample->add_option("--count", sampling.count, "how many stances (overrides the spec's count)");
+  sample->add_option("--seed", sampling.seed, "the distribution's seed (overrides the spec's)");
+  sample->add_option("--first", sampling.first, "the first stance's index (a shard's start)");
+  sample->add_option("--threads", sampling.threads, "threads to label on (1: serial)");
+  sample->add_flag("--quiet", sampling.quiet, "no progress line on stderr");
+  sample->add_flag("--progress", sampling.progress, "a progress line even when stderr is not a terminal");
   CLI11_PARSE(app, argc, argv);
   try {
     if (demo->parsed()) return actpoly::cli::RunDemo(figure, demo_backend, std::cout);
     if (analyze->parsed()) return actpoly::cli::RunAnalyze(request, std::cout);
     if (check->parsed()) return actpoly::cli::RunCheck(request, std::cout);
     if (trajectory->parsed()) return actpoly::cli::RunTrajectory(motion, std::cout);
+    if (sample->parsed()) return actpoly::cli::RunSample(sampling, std::cout);
   } catch (const std::invalid_argument& e) {
     std::cerr << "actpoly: " << e.what() << "\n";
     return 2;

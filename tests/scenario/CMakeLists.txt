@@ -41,6 +41,17 @@ add_test(NAME Cli.TrajectorySaysWhenAndWhyTheCrawlFails
 set_tests_properties(Cli.TrajectorySaysWhenAndWhyTheCrawlFails PROPERTIES
   PASS_REGULAR_EXPRESSION "infeasible from t = 0.35 s: .*was bound by L[FH] ")
 
+# `actpoly sample`: the example spec's stances labelled on two threads, as HDF5.
+set(datasets ${PROJECT_SOURCE_DIR}/examples/datasets)
+add_test(NAME Cli.SampleWritesALabelledDataset
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;sample;${datasets}/hyq_stances.json;-o;${out}/stances.h5;--count;500;--threads;2;--quiet"
+          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/stances.h5" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+set_tests_properties(Cli.SampleWritesALabelledDataset PROPERTIES
+  PASS_REGULAR_EXPRESSION "500 stances \\(0 … 499, seed 20261218\\): [0-9]+ feasible")
+add_test(NAME Cli.SampleIntoAMissingFolderLeavesNothing
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;sample;${datasets}/hyq_stances.json;-o;${out}/no/such/folder/stances.h5;--count;5;--quiet"
+          -DEXPECT_EXIT=2 "-DEXPECT_STDERR=could not write .*no directory" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+
 # Bad inputs (data/bad/FILE): exit code 2, a message that names the file,
 # the JSON path and the value (the fragment after the file), and no result
 # file. Each entry: the command, the file, the fragment.
@@ -58,7 +69,10 @@ set(bad_inputs
   "analyze|torque_min_above_max.json|torque_limits.LF: min\\[0\\] = 10.0 exceeds max\\[0\\] = -10.0"
   "analyze|leg_empty.json|contacts\\[1\\].leg: must name the leg or the contact, got \"\""
   "trajectory|trajectory_time_backwards.json|samples\\[1\\].t: must be later than the sample before's, got 0.0"
-  "trajectory|trajectory_unknown_leg.json|samples\\[0\\].feet.XX: robot 'hyq' has no leg 'XX'")
+  "trajectory|trajectory_unknown_leg.json|samples\\[0\\].feet.XX: robot 'hyq' has no leg 'XX'"
+  "sample|sample_mu_inverted.json|mu: must be \\[min, max\\] with min <= max"
+  "sample|sample_unknown_leg.json|feet.XX: robot 'hyq' has no leg 'XX'"
+  "sample|sample_negative_box.json|foot_box: half-widths must be >= 0")
 foreach(entry IN LISTS bad_inputs)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 command)
