@@ -7,11 +7,11 @@ set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the extension
 find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
-pybind11_add_module(actpoly_python src/module.cc src/arguments.cc src/backends.cc src/feasibility.cc src/geometry.cc
+pybind11_add_module(actpoly_python src/module.cc src/arguments.cc src/backends.cc src/batch.cc src/feasibility.cc src/geometry.cc
   src/legs.cc src/motion.cc src/plot.cc src/regions.cc src/scenario.cc src/shared_docs.cc src/stance.cc src/wrench.cc)
 set_target_properties(actpoly_python PROPERTIES OUTPUT_NAME _actpoly
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/actpoly)
-target_link_libraries(actpoly_python PRIVATE actpoly::scenario actpoly::plot actpoly::wrench actpoly::backends actpoly::legs)
+target_link_libraries(actpoly_python PRIVATE actpoly::scenario actpoly::batch actpoly::plot actpoly::wrench actpoly::backends actpoly::legs)
 actpoly_target_warnings(actpoly_python)
 
 file(GLOB package_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS actpoly/*.py)

@@ -58,5 +58,6 @@ void BindRegions(py::module_& m);
 void BindMotion(py::module_& m);
 void BindScenario(py::module_& m);
 void BindPlot(py::module_& m);
+void BindBatch(py::module_& m);
 
 }  // namespace actpoly::python

@@ -16,4 +16,5 @@ PYBIND11_MODULE(_actpoly, m) {
   BindMotion(m);
   BindScenario(m);
   BindPlot(m);
+  BindBatch(m);
 }

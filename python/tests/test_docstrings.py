@@ -7,6 +7,7 @@ import re
 import pytest
 
 import actpoly
+import actpoly.distributed
 import actpoly.plot
 from actpoly import _arguments
 
@@ -38,7 +39,7 @@ def parameters_of(function):
 
 
 def callables():
-    for module in (actpoly, actpoly.plot):
+    for module in (actpoly, actpoly.plot, actpoly.distributed):
         for name, value in public_names(module):
             if isinstance(value, type):
                 for attribute, member in vars(value).items():

@@ -11,6 +11,7 @@ import re
 import sys
 
 import actpoly
+import actpoly.distributed
 import actpoly.plot
 
 _TYPES = [(re.compile(r", flags\.\w+\]"), "]"),
@@ -94,10 +95,11 @@ def reference():
         for attribute, member in sorted(vars(cls).items()):
             if not attribute.startswith("_") and callable(member):
                 lines += _entry(f"{name}.{attribute}", member, 4)
-    lines += ["## actpoly.plot (matplotlib)", ""]
-    for name, value in _public(actpoly.plot):
-        if callable(value):
-            lines += _entry(f"actpoly.plot.{name}", value, 3)
+    for module, title in ((actpoly.plot, "actpoly.plot (matplotlib)"), (actpoly.distributed, "actpoly.distributed (Dask)")):
+        lines += [f"## {title}", ""]
+        for name, value in _public(module):
+            if callable(value) and getattr(value, "__module__", "") == module.__name__:
+                lines += _entry(f"{module.__name__}.{name}", value, 3)
     return re.sub(r"\n{3,}", "\n\n", "\n".join(lines)).rstrip() + "\n"
 
 
