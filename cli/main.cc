@@ -3,10 +3,12 @@
 #include <exception>
 #include <iostream>
 
+#include "actpoly/plot/scene_view.h"
 #include "analyze.h"
 #include "demo.h"
 #include "sample.h"
 #include "trajectory.h"
+#include "view.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"actpoly: what a legged robot's motors and contacts can do, as exact polytopes"};
@@ -48,6 +50,11 @@ int main(int argc, char** argv) {
   sample->add_option("--threads", sampling.threads, "threads to label on (1: serial)");
   sample->add_flag("--quiet", sampling.quiet, "no progress line on stderr");
   sample->add_flag("--progress", sampling.progress, "a progress line even when stderr is not a terminal");
+  actpoly::cli::ViewRequest viewing{"", "", actpoly::kDebianThreeJsDir};
+  CLI::App* view = app.add_subcommand("view", "a scenario drawn in 3-D as one self-contained HTML page");
+  view->add_option("scenario", viewing.scenario, "the scenario (docs/scenario.md)")->required();
+  view->add_option("-o,--output", viewing.page, "the HTML page to write")->required();
+  view->add_option("--three-js", viewing.three_js, "the folder with three.min.js (Debian's libjs-three by default)");
   CLI11_PARSE(app, argc, argv);
   try {
     if (demo->parsed()) return actpoly::cli::RunDemo(figure, demo_backend, std::cout);
@@ -55,6 +62,7 @@ int main(int argc, char** argv) {
     if (check->parsed()) return actpoly::cli::RunCheck(request, std::cout);
     if (trajectory->parsed()) return actpoly::cli::RunTrajectory(motion, std::cout);
     if (sample->parsed()) return actpoly::cli::RunSample(sampling, std::cout);
+    if (view->parsed()) return actpoly::cli::RunView(viewing, std::cout);
   } catch (const std::invalid_argument& e) {
     std::cerr << "actpoly: " << e.what() << "\n";
     return 2;

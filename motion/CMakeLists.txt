@@ -1,7 +1,7 @@
 # Stances and motions checked by the lifted LP: one stance, and trajectories sample
 # by sample (leg dynamics).
 actpoly_add_module(actpoly_motion motion
-  src/binding_limit.cc
+  src/limit_names.cc
   src/stance_check.cc
   src/trajectory.cc
 )

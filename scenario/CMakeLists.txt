@@ -10,8 +10,9 @@ actpoly_add_module(actpoly_scenario scenario
   src/scenario_reader.cc
   src/scenario_writer.cc
   src/stance_dataset.cc
+  src/stance_view.cc
   src/trajectory_reader.cc
   src/trajectory_writer.cc
 )
-target_link_libraries(actpoly_scenario PUBLIC actpoly::batch actpoly::motion actpoly::wrench actpoly::legs PRIVATE actpoly::backends
+target_link_libraries(actpoly_scenario PUBLIC actpoly::batch actpoly::motion actpoly::plot actpoly::wrench actpoly::legs PRIVATE actpoly::backends
   nlohmann_json::nlohmann_json PkgConfig::HDF5)

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <limits>
 
+#include "actpoly/motion/limit_names.h"
 #include "actpoly/wrench/lifted_lp.h"
 #include "actpoly/wrench/margin.h"
 #include "actpoly/wrench/wrench_polytopes.h"
-#include "binding_limit.h"
 
 namespace actpoly {
 namespace {
@@ -28,8 +28,9 @@ std::string Binding(const Robot& robot, const Stance& stance, const std::vector<
     }
   }
   if (contact < 0) return "";
-  return internal::NameLimit(robot.leg(stance.contacts()[contact].name), stance.contacts()[contact],
-                             contacts[contact].kinematics.J_WF, row);
+  const ContactSets& c = stance.contacts()[contact];
+  return LimitName(c, contacts[contact].kinematics.J_WF, c.limits.A().row(row).transpose(),
+                   JointNames(robot.leg(c.name)));
 }
 
 // The largest n·f over F's vertices (0 for an empty F).
@@ -50,8 +51,7 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
   std::vector<RobotContact> contacts;
   for (const FootContact& foot : feet) {
     const LegModel& leg = robot.leg(foot.leg);
-    std::optional<RobotContact> contact =
-        MakeLegContact(leg, foot, friction, options.include_leg_gravity, &out.reason);
+    std::optional<RobotContact> contact = MakeLegContact(leg, foot, friction, options.include_leg_gravity, &out.reason);
     if (!contact) return out;
     out.q.push_back(contact->q);
     out.qd.push_back(foot.qd.value_or(Eigen::VectorXd::Zero(leg.num_joints())));

@@ -129,8 +129,8 @@ SampleVerdict CheckSample(const Robot& robot, const TrajectorySample& s, const E
       foot.qdd = *qdd[i];
     }
   }
-  const Wrench w = RequiredWrench(options.mass, Rt * (s.p_WCoM - s.p_WB), Eigen::Vector3d::Zero(),
-                                  Rt * options.gravity, Rt * a_W, Rt * s.angular_momentum_rate);
+  const Wrench w = RequiredWrench(options.mass, Rt * (s.p_WCoM - s.p_WB), Eigen::Vector3d::Zero(), Rt * options.gravity,
+                                  Rt * a_W, Rt * s.angular_momentum_rate);
   SampleVerdict out = CheckStance(robot, feet, w, cone, options, dd);
   out.t = s.t;
   return out;

@@ -52,6 +52,15 @@ add_test(NAME Cli.SampleIntoAMissingFolderLeavesNothing
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;sample;${datasets}/hyq_stances.json;-o;${out}/no/such/folder/stances.h5;--count;5;--quiet"
           -DEXPECT_EXIT=2 "-DEXPECT_STDERR=could not write .*no directory" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 
+# `actpoly view`: the HyQ stance as one HTML page; without three.js, a clear error and no page.
+add_test(NAME Cli.ViewWritesTheStancePage
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;view;${scenarios}/hyq_stance.json;-o;${out}/stance.html"
+          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/stance.html" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+add_test(NAME Cli.ViewWithoutThreeJsLeavesNoPage
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;view;${scenarios}/hyq_stance.json;-o;${out}/no_three.html;--three-js;${out}/no_such_folder"
+          -DEXPECT_EXIT=2 "-DEXPECT_STDERR=three.js is not at .*libjs-three" -DEXPECT_NO_FILE=${out}/no_three.html
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+
 # Bad inputs (data/bad/FILE): exit code 2, a message that names the file,
 # the JSON path and the value (the fragment after the file), and no result
 # file. Each entry: the command, the file, the fragment.

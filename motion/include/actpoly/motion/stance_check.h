@@ -61,7 +61,6 @@ struct SampleVerdict {
  * flight phase): the verdict says why.
  */
 SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& feet, const Wrench& w,
-                          const FrictionCone& friction, const StanceCheckOptions& options,
-                          const ConversionBackend& dd);
+                          const FrictionCone& friction, const StanceCheckOptions& options, const ConversionBackend& dd);
 
 }  // namespace actpoly

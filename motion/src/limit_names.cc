@@ -1,16 +1,17 @@
-#include "binding_limit.h"
-
-#include <cmath>
+#include "actpoly/motion/limit_names.h"
 
 #include "actpoly/geometry/tolerances.h"
 #include "actpoly/legs/urdf_leg.h"
 
-namespace actpoly::internal {
+namespace actpoly {
 
-std::string NameLimit(const LegModel& leg, const ContactSets& c, const Eigen::Matrix<double, 3, Eigen::Dynamic>& J,
-                      int row) {
-  const Eigen::Vector3d a = c.limits.A().row(row).transpose();
+std::vector<std::string> JointNames(const LegModel& leg) {
   const auto* urdf = dynamic_cast<const UrdfLeg*>(&leg);
+  return urdf ? urdf->joint_names() : std::vector<std::string>{};
+}
+
+std::string LimitName(const ContactSets& c, const Eigen::Matrix<double, 3, Eigen::Dynamic>& J, const Eigen::Vector3d& a,
+                      const std::vector<std::string>& joint_names) {
   for (Eigen::Index j = 0; j < J.cols(); ++j) {
     const double length = J.col(j).norm();
     if (!(length > 0.0)) continue;
@@ -18,8 +19,9 @@ std::string NameLimit(const LegModel& leg, const ContactSets& c, const Eigen::Ma
     // τ_j = h_j − J_jᵀ f: the row −J_jᵀ f ≤ τ_max − h bounds it above.
     const bool at_max = (a + u).norm() <= kUnitNormalTolerance, at_min = (a - u).norm() <= kUnitNormalTolerance;
     if (!at_max && !at_min) continue;
-    std::string joint = urdf ? urdf->joint_names()[j] : std::string("joint ");
-    if (!urdf) joint += std::to_string(j);
+    const std::string joint = static_cast<std::size_t>(j) < joint_names.size()
+                                  ? joint_names[static_cast<std::size_t>(j)]
+                                  : "joint " + std::to_string(j);
     return c.name + " " + joint + " torque at its " + (at_max ? "maximum" : "minimum");
   }
   const HPolytope& C = c.cone;
@@ -28,7 +30,7 @@ std::string NameLimit(const LegModel& leg, const ContactSets& c, const Eigen::Ma
     if (k < c.friction.edges) return c.name + " friction face " + std::to_string(k);
     return c.name + " normal force at its " + (a.dot(c.friction.normal) < 0.0 ? "minimum" : "maximum");
   }
-  return c.name + " force limit (row " + std::to_string(row) + ")";
+  return c.name + " force limit";
 }
 
-}  // namespace actpoly::internal
+}  // namespace actpoly

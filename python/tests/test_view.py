@@ -1,0 +1,63 @@
+"""The 3-D view in a real browser: headless Chromium opens the HyQ stance's
+page from file://, which must draw without an error, with every layer, and
+look like what it shows (pixel colours in the screenshot)."""
+import os
+import re
+import shutil
+import subprocess
+
+import matplotlib.image
+import numpy as np
+import pytest
+
+import actpoly
+
+SOURCE = os.environ.get("ACTPOLY_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+CHROMIUM = shutil.which("chromium-headless-shell") or shutil.which("chromium")
+FLAGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--window-size=900,650",
+         "--virtual-time-budget=8000", "--hide-scrollbars"]
+
+
+def browser(*arguments):
+    assert CHROMIUM, "chromium-headless-shell is missing (scripts/install-deps installs it)"
+    return subprocess.run([CHROMIUM, *FLAGS, *arguments], capture_output=True, text=True, timeout=120)
+
+
+@pytest.fixture(scope="module")
+def page(tmp_path_factory):
+    path = str(tmp_path_factory.mktemp("view") / "hyq_stance.html")
+    actpoly.view(os.path.join(SOURCE, "examples", "scenarios", "hyq_stance.json"), path)
+    return path
+
+
+def test_the_page_is_self_contained_and_small(page):
+    html = open(page, encoding="utf-8").read()
+    assert os.path.getsize(page) < 2_000_000
+    assert not re.search(r"""(src|href)=["']?(https?:|//)""", html), "the page must not load anything"
+    scene = html[html.index("const SCENE = "):]
+    for layer in ("feasible forces F", "actuation P", "friction cones", "regions", "CoM", "feet", "robot"):
+        assert f'"layer":"{layer}"' in scene, layer
+    assert "LF friction face" in scene and "torque at its" in scene  # facets named by their limits
+
+
+def test_the_page_draws_in_a_browser_without_errors(page):
+    dom = browser("--dump-dom", "file://" + page)
+    assert dom.returncode == 0, dom.stderr[-2000:]
+    status = re.search(r'<div id="actpoly-status">([^<]*)</div>', dom.stdout)
+    assert status and status.group(1) == "ready", (status.group(1) if status else dom.stdout[-2000:])
+    for layer in ("feasible forces F", "actuation P", "friction cones", "regions"):
+        assert f'data-layer="{layer}"' in dom.stdout, layer
+
+
+def test_the_screenshot_shows_the_force_sets_and_the_regions(page, tmp_path):
+    shot = str(tmp_path / "view.png")
+    result = browser(f"--screenshot={shot}", "file://" + page)
+    assert result.returncode == 0 and os.path.exists(shot), result.stderr[-2000:]
+    image = matplotlib.image.imread(shot)[..., :3]
+    assert image.shape[:2] == (650, 900)
+    assert image.std() > 0.05, "a blank canvas"
+    r, g, b = image[..., 0], image[..., 1], image[..., 2]
+    greenish = (g > r + 0.1) & (g > b + 0.1)  # F (green) and the feasible region
+    bluish = (b > r + 0.2) & (b > g + 0.1)    # the friction pyramids
+    assert greenish.sum() > 2000, greenish.sum()
+    assert bluish.sum() > 200, bluish.sum()

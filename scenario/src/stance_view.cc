@@ -1,0 +1,137 @@
+#include "actpoly/scenario/stance_view.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "actpoly/motion/limit_names.h"
+#include "actpoly/plot/region_plot.h"
+#include "actpoly/wrench/required_wrench.h"
+
+namespace actpoly {
+namespace {
+
+constexpr double kPolytopeSize = 0.25;  // m, the largest force set's extent drawn
+constexpr double kConeLength = 0.15;    // m
+
+// A convex facet's vertex columns in counter-clockwise order seen along +a.
+std::vector<int> AroundFacet(const Eigen::Matrix3Xd& V, std::vector<int> members, const Eigen::Vector3d& a) {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const int j : members) centre += V.col(j) / static_cast<double>(members.size());
+  const Eigen::Vector3d u = a.unitOrthogonal(), v = a.cross(u);
+  std::sort(members.begin(), members.end(), [&](int i, int j) {
+    const Eigen::Vector3d di = V.col(i) - centre, dj = V.col(j) - centre;
+    return std::atan2(di.dot(v), di.dot(u)) < std::atan2(dj.dot(v), dj.dot(u));
+  });
+  return members;
+}
+
+// The facets of a 3-D force set as a mesh at `origin`, `scale` m per N, each
+// triangle named by the limit of its facet.
+SceneMesh ForceMesh(const Conversion& set, const ContactSets& c, const Eigen::MatrixXd& J,
+                    const std::vector<std::string>& joints, const Eigen::Vector3d& origin, double scale) {
+  SceneMesh mesh;
+  const Eigen::Matrix3Xd V = set.v_rep->vertices();
+  mesh.vertices = (scale * V).colwise() + origin;
+  for (int r = 0; r < set.h_rep->num_inequalities(); ++r) {
+    const Eigen::Vector3d a = set.h_rep->A().row(r).transpose();
+    const std::vector<int> ring = AroundFacet(V, set.incidence.facet_vertices[r], a);
+    const std::string label = LimitName(c, J, a, joints);
+    for (std::size_t k = 1; k + 1 < ring.size(); ++k) {
+      mesh.triangles.push_back({ring[0], ring[k], ring[k + 1]});
+      mesh.labels.push_back(label);
+    }
+  }
+  return mesh;
+}
+
+bool Drawable(const Conversion& set) {
+  return set.status == ConversionStatus::kOk && set.v_rep && set.h_rep && set.v_rep->vertices().cols() >= 4 &&
+         set.dimension() == 3;
+}
+
+void AddRegions(const Scenario& scenario, const Analysis& analysis, SceneView& scene) {
+  const double z = scenario.queries.region_height.value_or(scenario.com.z());
+  const std::pair<const char*, const std::optional<Region>*> regions[] = {{"support", &analysis.support_region},
+                                                                          {"actuation", &analysis.actuation_region},
+                                                                          {"feasible", &analysis.feasible_region}};
+  for (const auto& [kind, region] : regions) {
+    if (!*region || (*region)->status != Region::Status::kOk) continue;
+    const Eigen::Matrix2Xd& xy = (*region)->vertices;
+    SceneLine line{"regions", std::string(kind) + " region", Eigen::Matrix3Xd(3, xy.cols()), RegionColour(kind), true};
+    line.points.topRows<2>() = xy;
+    line.points.row(2).setConstant(z);
+    scene.lines.push_back(line);
+    if (std::string(kind) != "feasible" || xy.cols() < 3) continue;
+    SceneMesh fill{"regions", line.points, {}, {}, RegionColour(kind), 0.25};
+    for (int k = 1; k + 1 < xy.cols(); ++k) {
+      fill.triangles.push_back({0, k, k + 1});
+      fill.labels.push_back("feasible region (CoM at z = " + std::to_string(z) + " m)");
+    }
+    scene.meshes.push_back(fill);
+  }
+}
+
+}  // namespace
+
+SceneView StanceScene(const Scenario& scenario, const Analysis& analysis) {
+  const Stance& stance = analysis.stance;
+  double extent = 0.0;
+  for (const ContactSets& c : stance.contacts()) {
+    for (const Conversion* set : {&c.feasible, &c.actuation}) {
+      if (Drawable(*set)) extent = std::max(extent, set->v_rep->vertices().cwiseAbs().maxCoeff());
+    }
+  }
+  const double scale = extent > 0.0 ? kPolytopeSize / extent : 1e-3;  // m per N
+  SceneView scene;
+  scene.title = scenario.source;
+  char legend[96];
+  std::snprintf(legend, sizeof legend, "forces at %.0f N per m (the largest set %.0f N across)", 1.0 / scale, extent);
+  scene.legend.push_back(legend);
+  scene.points.push_back({"robot", "base origin", Eigen::Vector3d::Zero(), {0.2, 0.2, 0.2}, 0.02});
+  for (std::size_t i = 0; i < analysis.contacts.size(); ++i) {
+    const ContactSets& c = stance.contacts()[i];
+    const std::vector<std::string> joints =
+        scenario.robot ? JointNames(scenario.robot->leg(c.name)) : std::vector<std::string>{};
+    const Eigen::MatrixXd& J = analysis.contacts[i].jacobian;
+    scene.points.push_back({"feet", c.name + " foot", c.p_WC, {0.05, 0.05, 0.05}, 0.015});
+    SceneLine leg{"robot", c.name + " leg", Eigen::Matrix3Xd(3, 2), {0.45, 0.45, 0.45}, false};
+    leg.points << Eigen::Vector3d::Zero(), c.p_WC;
+    scene.lines.push_back(leg);
+    SceneLine ring{"friction cones", c.name + " friction pyramid", Eigen::Matrix3Xd(3, c.cone_edges.cols()),
+                   RegionColour("support"), true};
+    for (Eigen::Index k = 0; k < c.cone_edges.cols(); ++k) {
+      const Eigen::Vector3d tip = c.p_WC + kConeLength * c.cone_edges.col(k);
+      ring.points.col(k) = tip;
+      SceneLine edge{"friction cones", c.name + " friction edge", Eigen::Matrix3Xd(3, 2), RegionColour("support"),
+                     false};
+      edge.points << c.p_WC, tip;
+      scene.lines.push_back(edge);
+    }
+    scene.lines.push_back(ring);
+    if (Drawable(c.actuation)) {
+      SceneMesh P = ForceMesh(c.actuation, c, J, joints, c.p_WC, scale);
+      P.layer = "actuation P";
+      P.rgb = RegionColour("actuation");
+      P.opacity = 0.15;
+      scene.meshes.push_back(P);
+    }
+    if (Drawable(c.feasible)) {
+      SceneMesh F = ForceMesh(c.feasible, c, J, joints, c.p_WC, scale);
+      F.layer = "feasible forces F";
+      scene.meshes.push_back(F);
+    }
+  }
+  if (scenario.mass) {
+    const Wrench w = RequiredWrench(*scenario.mass, scenario.com, scenario.reference_point, scenario.gravity);
+    scene.points.push_back({"CoM", "CoM", scenario.com, {0.8, 0.1, 0.1}, 0.025});
+    SceneLine arrow{"CoM", "the force the contacts must produce", Eigen::Matrix3Xd(3, 2), {0.8, 0.1, 0.1}, false};
+    arrow.points << scenario.com, scenario.com + scale * w.head<3>();
+    scene.lines.push_back(arrow);
+  }
+  AddRegions(scenario, analysis, scene);
+  return scene;
+}
+
+}  // namespace actpoly
