@@ -7,9 +7,10 @@ markdown tables of docs/benchmarks.md, and draws the backend comparison.
 Conversions (BM_HToV_*, BM_VToH_*): one table per case, one row per
 backend, the median time, its ratio to dd and the correctness counters.
 Wrench families (BM_FWP, BM_AWP, BM_ContainsLP, ...): one table per family,
-one row per benchmark, the median CPU time and, where the family has a
-baseline run in the same JSON (qhull's generic hull, GLPK, every row, the
-projection), how many times faster than it. Only medians are read.
+one row per benchmark, the median CPU time (wall-clock for the threaded
+batches) and, where the family has a baseline run in the same JSON (qhull's
+generic hull, GLPK, every row, the projection, one thread), how many times
+faster than it. Only medians are read.
 """
 import argparse
 import json
@@ -28,7 +29,12 @@ BASELINES = OrderedDict([
     ("BM_FeasibleRegion", ("preimage", "projection")),
     ("BM_CWC", ("dd", "cdd")),
     ("BM_Trajectory", ("ours", "glpk")),
+    ("BM_StanceBatch", ("2", "1")),
+    ("BM_TrajectoryBatch", ("2", "1")),
 ])
+# Families that run on several threads: their wall-clock time, not the
+# calling thread's CPU time (the baseline is the same work on one thread).
+WALL_CLOCK = {"BM_StanceBatch", "BM_TrajectoryBatch"}
 
 
 def pretty(seconds):
@@ -80,20 +86,23 @@ def wrench_tables(runs):
         names = [n for n in runs if n.split("/", 1)[0] == family]
         if not names:
             continue
+        key = "real_time" if family in WALL_CLOCK else "cpu_time"
         print(f"### {family}\n")
-        print(f"| benchmark | median CPU time | baseline ({baseline}) | times faster |")
+        print(f"| benchmark | median {'wall-clock' if key == 'real_time' else 'CPU'} time | baseline ({baseline}) "
+              f"| times faster |")
         print("| --- | ---: | ---: | ---: |")
         for name in names:
             parts = name.split("/")
             if baseline in parts:
                 continue
-            time = seconds(runs[name], "cpu_time")
-            counters = ", ".join(f"{key} {runs[name][key]:.4g}"
-                                 for key in ("facets", "vertices", "pivots", "samples_per_s") if key in runs[name])
+            time = seconds(runs[name], key)
+            counters = ", ".join(f"{counter} {runs[name][counter]:.4g}"
+                                 for counter in ("facets", "vertices", "pivots", "samples_per_s", "stances_per_s")
+                                 if counter in runs[name])
             label = f"`{name}`" + (f" ({counters})" if counters else "")
             other = "/".join(baseline if p == ours else p for p in parts)
             if ours in parts and other in runs:
-                base = seconds(runs[other], "cpu_time")
+                base = seconds(runs[other], key)
                 print(f"| {label} | {pretty(time)} | {pretty(base)} | {base / time:.1f}× |")
             else:
                 print(f"| {label} | {pretty(time)} | — | — |")

@@ -14,7 +14,8 @@ int RunSample(const SampleRequest& request, std::ostream& out) {
   if (request.count) spec.count = *request.count;
   if (request.seed) spec.distribution.seed = *request.seed;
   if (spec.count == 0) throw std::invalid_argument(request.spec + ": count: no stances to sample (give --count)");
-  if (request.threads < 1) throw std::invalid_argument("--threads " + std::to_string(request.threads) + ": must be >= 1");
+  if (request.threads < 1)
+    throw std::invalid_argument("--threads " + std::to_string(request.threads) + ": must be >= 1");
   BatchOptions batch;
   batch.threads = request.threads;
   batch.progress = ProgressLine(request.quiet, request.progress, "stances");

@@ -39,7 +39,11 @@ if(ACTPOLY_BUILD_TESTS)
            ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   add_test(NAME Python.HyQDemoExample COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/hyq_demo.py
            ${CMAKE_CURRENT_BINARY_DIR}/hyq_demo_python.png)
-  set_tests_properties(Python.Pytest Python.HyQDemoExample PROPERTIES ENVIRONMENT "${python_environment}")
+  # The learned-versus-exact example at a small size (docs/scale.md has the full one).
+  add_test(NAME Python.DaskDatasetExample COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/dataset_dask.py
+           --count 20000 --shard-size 5000)
+  set_tests_properties(Python.Pytest Python.HyQDemoExample Python.DaskDatasetExample PROPERTIES
+                       ENVIRONMENT "${python_environment}")
   if(NOT ACTPOLY_SANITIZE)
     # The package as `pip install .` builds it: a Release build of its own
     # (minutes; not instrumented, so not part of the sanitized suite).

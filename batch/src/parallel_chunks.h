@@ -40,9 +40,9 @@ void ParallelChunks(std::size_t n, const BatchOptions& batch, Body&& body) {
   }
   // More threads than cores are allowed for this call only (oneTBB caps an
   // arena at the machine's concurrency otherwise).
-  oneapi::tbb::global_control allowed(oneapi::tbb::global_control::max_allowed_parallelism,
-                                      std::max<std::size_t>(static_cast<std::size_t>(batch.threads),
-                                                            oneapi::tbb::this_task_arena::max_concurrency()));
+  oneapi::tbb::global_control allowed(
+      oneapi::tbb::global_control::max_allowed_parallelism,
+      std::max<std::size_t>(static_cast<std::size_t>(batch.threads), oneapi::tbb::this_task_arena::max_concurrency()));
   oneapi::tbb::task_arena arena(batch.threads);
   const std::size_t chunks = (n + batch.chunk - 1) / batch.chunk;
   arena.execute([&] {

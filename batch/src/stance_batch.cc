@@ -50,7 +50,8 @@ SampleVerdict LabelStance(const Robot& robot, const StanceCase& s, const StanceC
       foot.tau_max = s.torque_scale * robot.leg(leg).tau_max();
     }
   }
-  const Wrench w = RequiredWrench(options.mass, Rt * (s.p_WCoM - s.p_WB), Eigen::Vector3d::Zero(), Rt * options.gravity);
+  const Wrench w =
+      RequiredWrench(options.mass, Rt * (s.p_WCoM - s.p_WB), Eigen::Vector3d::Zero(), Rt * options.gravity);
   return CheckStance(robot, feet, w, cone, options, dd);
 }
 

@@ -80,7 +80,11 @@ void BM_TrajectoryBatch(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations() * 16 * 200), benchmark::Counter::kIsRate);
 }
 
-BENCHMARK_CAPTURE(BM_StanceBatch, hyq, std::string("hyq"))->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_StanceBatch, hyq, std::string("hyq"))
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_StanceBatch, urdf_hyq, std::string("urdf_hyq"))
     ->Arg(1)
     ->Arg(2)

@@ -23,8 +23,12 @@ struct StanceLabels {
 StanceLabels Labels(const std::vector<SampleVerdict>& verdicts, std::size_t legs) {
   const auto n = static_cast<Eigen::Index>(verdicts.size());
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  StanceLabels out{{}, Eigen::VectorXd(n), Eigen::VectorXd::Constant(n, nan),
-                   Eigen::MatrixXd::Constant(n, static_cast<Eigen::Index>(legs), nan), {}, {}};
+  StanceLabels out{{},
+                   Eigen::VectorXd(n),
+                   Eigen::VectorXd::Constant(n, nan),
+                   Eigen::MatrixXd::Constant(n, static_cast<Eigen::Index>(legs), nan),
+                   {},
+                   {}};
   for (Eigen::Index k = 0; k < n; ++k) {
     const SampleVerdict& v = verdicts[static_cast<std::size_t>(k)];
     out.feasible.push_back(v.feasible);
@@ -87,13 +91,13 @@ py::dict TableDict(const StanceTable& t, const SampleSpec& spec) {
   const auto array = [](const std::vector<double>& v, std::vector<py::ssize_t> shape) {
     return py::array_t<double>(shape, v.data());
   };
-  py::dict out("index"_a = py::array_t<std::uint64_t>({rows}, t.index.data()), "feet"_a = array(t.feet, {rows, legs, 3}),
-               "com"_a = array(t.com, {rows, 3}), "roll"_a = array(t.roll, {rows}), "pitch"_a = array(t.pitch, {rows}),
-               "mu"_a = array(t.mu, {rows}), "torque_scale"_a = array(t.torque_scale, {rows}),
+  py::dict out("index"_a = py::array_t<std::uint64_t>({rows}, t.index.data()),
+               "feet"_a = array(t.feet, {rows, legs, 3}), "com"_a = array(t.com, {rows, 3}),
+               "roll"_a = array(t.roll, {rows}), "pitch"_a = array(t.pitch, {rows}), "mu"_a = array(t.mu, {rows}),
+               "torque_scale"_a = array(t.torque_scale, {rows}),
                "feasible"_a = py::array_t<std::int8_t>({rows}, t.feasible.data()).attr("astype")("bool"),
                "margin"_a = array(t.margin, {rows}), "max_normal_force"_a = array(t.max_normal_force, {rows, legs}),
-               "binding"_a = t.binding, "reason"_a = t.reason, "legs"_a = t.leg_names,
-               "spec"_a = SampleSpecJson(spec));
+               "binding"_a = t.binding, "reason"_a = t.reason, "legs"_a = t.leg_names, "spec"_a = SampleSpecJson(spec));
   if (spec.options.exact_margin) out["exact_margin"] = array(t.exact_margin, {rows});
   return out;
 }
@@ -133,7 +137,8 @@ generator keyed by its index).
 
 Parameters
 ----------
-)doc") + kSpecParameters + R"doc(
+)doc") +
+       kSpecParameters + R"doc(
 
 Returns
 -------
@@ -163,7 +168,8 @@ Parameters
 ----------
 path : str
     The HDF5 file to write.
-)doc") + kSpecParameters + R"doc(
+)doc") +
+       kSpecParameters + R"doc(
 
 Returns
 -------

@@ -1,9 +1,10 @@
+#include "actpoly/scenario/sample_spec.h"
+
 #include <cmath>
 #include <filesystem>
 #include <limits>
 
 #include "actpoly/geometry/internal/validation.h"
-#include "actpoly/scenario/sample_spec.h"
 #include "eigen_json.h"
 #include "json_node.h"
 #include "reader_parts.h"

@@ -69,7 +69,7 @@ TEST(StanceBatchTest, VerdictsAreTheSameBitsOnOneTwoAndSevenThreads) {
     feasible += v.feasible;
     unreachable += v.max_normal_force.empty();
   }
-  EXPECT_GT(feasible, 50);     // the distribution has both kinds
+  EXPECT_GT(feasible, 50);  // the distribution has both kinds
   EXPECT_LT(feasible, 290);
   EXPECT_LT(unreachable, 300);
   for (const int threads : {2, 7}) {
@@ -93,9 +93,8 @@ TEST(StanceBatchTest, VerdictsAreTheSameBitsOnOneTwoAndSevenThreads) {
 
 // URDF legs are shared between the threads: their KDL chains must not be.
 TEST(StanceBatchTest, UrdfLegsGiveTheSameBitsOnEveryThread) {
-  const Robot urdf =
-      MakeUrdfRobot(UrdfDescription::FromFile(std::string(ACTPOLY_ROBOTS_DIR) + "/hyq.urdf"), "trunk",
-                    {{"LF", "lf_foot"}, {"RF", "rf_foot"}, {"LH", "lh_foot"}, {"RH", "rh_foot"}});
+  const Robot urdf = MakeUrdfRobot(UrdfDescription::FromFile(std::string(ACTPOLY_ROBOTS_DIR) + "/hyq.urdf"), "trunk",
+                                   {{"LF", "lf_foot"}, {"RF", "rf_foot"}, {"LH", "lh_foot"}, {"RH", "rh_foot"}});
   const std::vector<StanceCase> stances = Sampled(0, 400);
   const std::vector<SampleVerdict> serial = LabelStances(urdf, stances, Options());
   for (const int threads : {2, 7}) {

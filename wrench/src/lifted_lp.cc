@@ -49,8 +49,12 @@ LiftedSystem MakeLiftedSystem(const Stance& stance, ContactLimits limits) {
         // of every torque and friction row, continuous in the stance.
         sets.push_back(c.limits);
         break;
-      case ContactLimits::kFrictionOnly: sets.push_back(c.cone); break;
-      case ContactLimits::kActuationOnly: sets.push_back(actuation); break;
+      case ContactLimits::kFrictionOnly:
+        sets.push_back(c.cone);
+        break;
+      case ContactLimits::kActuationOnly:
+        sets.push_back(actuation);
+        break;
     }
     rows += sets.back().num_inequalities() + 2 * sets.back().num_equalities();
   }
@@ -68,8 +72,8 @@ LiftedSystem MakeLiftedSystem(const Stance& stance, ContactLimits limits) {
       system.lower.segment<3>(3 * i).setConstant(-std::numeric_limits<double>::infinity());
       system.upper.segment<3>(3 * i).setConstant(std::numeric_limits<double>::infinity());
     } else {
-      BoundingBox(limits == ContactLimits::kActuationOnly ? c.actuation : c.feasible,
-                  system.lower.segment<3>(3 * i), system.upper.segment<3>(3 * i));
+      BoundingBox(limits == ContactLimits::kActuationOnly ? c.actuation : c.feasible, system.lower.segment<3>(3 * i),
+                  system.upper.segment<3>(3 * i));
     }
     system.first_row.push_back(static_cast<int>(row));
     system.A.block(row, 3 * i, S.num_inequalities(), 3) = S.A();

@@ -23,8 +23,8 @@ struct StanceCase {
   Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
   Eigen::Quaterniond R_WB = Eigen::Quaterniond::Identity();
   std::vector<std::pair<std::string, Eigen::Vector3d>> feet;  ///< (leg, p_WF)
-  double mu = 0.8;            ///< replaces StanceCheckOptions::friction's
-  double torque_scale = 1.0;  ///< τ_min, τ_max of every joint times this (> 0)
+  double mu = 0.8;                                            ///< replaces StanceCheckOptions::friction's
+  double torque_scale = 1.0;                                  ///< τ_min, τ_max of every joint times this (> 0)
 };
 
 /** How a batch is split over threads. Results do not depend on either. */

@@ -25,10 +25,10 @@ struct UniformRange {
  */
 struct StanceDistribution {
   std::vector<std::pair<std::string, Eigen::Vector3d>> nominal_feet;  ///< (leg, nominal p_WF), m
-  Eigen::Vector3d foot_box = Eigen::Vector3d::Zero();                  ///< half-widths, m
-  Eigen::Vector3d com_nominal = Eigen::Vector3d::Zero();               ///< m
-  Eigen::Vector3d com_box = Eigen::Vector3d::Zero();                   ///< half-widths, m
-  UniformRange roll, pitch;                                            ///< rad
+  Eigen::Vector3d foot_box = Eigen::Vector3d::Zero();                 ///< half-widths, m
+  Eigen::Vector3d com_nominal = Eigen::Vector3d::Zero();              ///< m
+  Eigen::Vector3d com_box = Eigen::Vector3d::Zero();                  ///< half-widths, m
+  UniformRange roll, pitch;                                           ///< rad
   UniformRange mu{0.8, 0.8};
   UniformRange torque_scale{1.0, 1.0};
   std::uint64_t seed = 0;

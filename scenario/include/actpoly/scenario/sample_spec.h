@@ -30,8 +30,7 @@ inline constexpr std::size_t kMaxSampleSpecBytes = std::size_t{1} << 20;
  * each error naming the file, the JSON path and the value.
  * @throws std::invalid_argument for bad input.
  */
-SampleSpec ParseSampleSpec(const std::string& json_text, const std::string& source,
-                           const std::string& directory = ".");
+SampleSpec ParseSampleSpec(const std::string& json_text, const std::string& source, const std::string& directory = ".");
 SampleSpec LoadSampleSpec(const std::string& path);
 
 /** The spec with every default written out (what a dataset stores with its
