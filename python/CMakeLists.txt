@@ -13,6 +13,10 @@ set_target_properties(actpoly_python PROPERTIES OUTPUT_NAME _actpoly
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/actpoly)
 target_link_libraries(actpoly_python PRIVATE actpoly::scenario actpoly::batch actpoly::plot actpoly::wrench actpoly::backends actpoly::legs)
 actpoly_target_warnings(actpoly_python)
+# GCC 12 at -O2 with the sanitizers warns that pybind11's Eigen caster (a
+# header of Debian's pybind11-dev, inlined here) moves an uninitialised
+# fixed-size vector; it assigns every entry first. Not our code to change.
+target_compile_options(actpoly_python PRIVATE -Wno-maybe-uninitialized)
 
 file(GLOB package_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS actpoly/*.py)
 foreach(f IN LISTS package_files)

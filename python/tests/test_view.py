@@ -20,7 +20,9 @@ FLAGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader
 
 def browser(*arguments):
     assert CHROMIUM, "chromium-headless-shell is missing (scripts/install-deps installs it)"
-    return subprocess.run([CHROMIUM, *FLAGS, *arguments], capture_output=True, text=True, timeout=120)
+    # The browser is not ours to instrument: no sanitizer runtime preloaded into it.
+    env = {k: v for k, v in os.environ.items() if k not in ("LD_PRELOAD", "ASAN_OPTIONS")}
+    return subprocess.run([CHROMIUM, *FLAGS, *arguments], capture_output=True, text=True, timeout=120, env=env)
 
 
 @pytest.fixture(scope="module")
