@@ -40,7 +40,8 @@ MarginPlot Plot(const TrajectoryFile& file, const TrajectoryVerdict& verdict) {
 }  // namespace
 
 int RunTrajectory(const TrajectoryRequest& request, std::ostream& out) {
-  const TrajectoryFile file = LoadTrajectory(request.trajectory);
+  TrajectoryFile file = LoadTrajectory(request.trajectory);
+  if (request.exact) file.options.exact_margin = true;
   const TrajectoryVerdict verdict = CheckTrajectory(*file.robot, file.samples, file.options,
                                                     ProgressLine(request.quiet, request.progress, "samples"));
   const std::string json = TrajectoryVerdictJson(file, verdict);  // complete before anything is written
@@ -48,8 +49,7 @@ int RunTrajectory(const TrajectoryRequest& request, std::ostream& out) {
   if (!request.plot.empty()) DrawMarginPlot(Plot(file, verdict), files.Add(request.plot, "--plot"));
   if (!request.result.empty()) files.Write(request.result, "the result file", json);
   files.Commit();
-  out << file.samples.size() << " samples, t = " << file.samples.front().t << " … " << file.samples.back().t
-      << " s: ";
+  out << file.samples.size() << " samples, t = " << file.samples.front().t << " … " << file.samples.back().t << " s: ";
   if (verdict.first_infeasible) {
     out << "infeasible from t = " << *verdict.first_infeasible << " s: " << verdict.first_reason << "\n";
   } else {

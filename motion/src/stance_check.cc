@@ -39,11 +39,38 @@ double MaxNormalForce(const ContactSets& c) {
   return (c.friction.Frame().col(0).transpose() * c.feasible.v_rep->vertices()).maxCoeff();
 }
 
+// What the FWP of `stance` depends on: each contact's limit rows and its
+// wrench map, stacked.
+Eigen::VectorXd FwpKey(const Stance& stance) {
+  std::vector<double> key;
+  for (int i = 0; i < stance.num_contacts(); ++i) {
+    const HPolytope& limits = stance.contacts()[i].limits;
+    key.insert(key.end(), limits.A().data(), limits.A().data() + limits.A().size());
+    key.insert(key.end(), limits.b().data(), limits.b().data() + limits.b().size());
+    const Eigen::Matrix<double, 6, 3> G = stance.G(i);
+    key.insert(key.end(), G.data(), G.data() + G.size());
+  }
+  return Eigen::Map<const Eigen::VectorXd>(key.data(), static_cast<Eigen::Index>(key.size()));
+}
+
+// The FWP's margin of w, from the cache when the stance is the cached one.
+double ExactMargin(const Stance& stance, const Wrench& w, const ConversionBackend& dd, ExactMarginCache& cache) {
+  const Eigen::VectorXd key = FwpKey(stance);
+  if (cache.computed == 0 || key.size() != cache.key.size() || key != cache.key) {
+    const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, dd);
+    cache.key = key;
+    cache.fwp.reset();
+    if (fwp.h_rep && fwp.status == ConversionStatus::kOk) cache.fwp = *fwp.h_rep;
+    ++cache.computed;
+  }
+  return cache.fwp ? Margin(*cache.fwp, w).margin : std::numeric_limits<double>::quiet_NaN();
+}
+
 }  // namespace
 
 SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& feet, const Wrench& w,
-                          const FrictionCone& friction, const StanceCheckOptions& options,
-                          const ConversionBackend& dd) {
+                          const FrictionCone& friction, const StanceCheckOptions& options, const ConversionBackend& dd,
+                          ExactMarginCache* cache) {
   SampleVerdict out;
   out.margin = -kInfinity;
   if (options.exact_margin) out.exact_margin = -kInfinity;
@@ -64,9 +91,8 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
   const Stance stance(Contacts(contacts), Eigen::Vector3d::Zero(), dd);
   for (const ContactSets& c : stance.contacts()) out.max_normal_force.push_back(MaxNormalForce(c));
   if (options.exact_margin) {
-    const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, dd);
-    out.exact_margin = fwp.h_rep && fwp.status == ConversionStatus::kOk ? Margin(*fwp.h_rep, w).margin
-                                                                        : std::numeric_limits<double>::quiet_NaN();
+    ExactMarginCache own;
+    out.exact_margin = ExactMargin(stance, w, dd, cache ? *cache : own);
   }
   LiftedLp lp(stance, kSlackCap);
   const LiftedContainment lifted = lp.Contains(w);

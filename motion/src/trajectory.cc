@@ -117,7 +117,7 @@ JointAngles SolveJointAngles(const Robot& robot, const std::vector<TrajectorySam
 SampleVerdict CheckSample(const Robot& robot, const TrajectorySample& s, const Eigen::Matrix3d& R,
                           const std::vector<const Eigen::VectorXd*>& q, const std::vector<const Eigen::VectorXd*>& qd,
                           const std::vector<const Eigen::VectorXd*>& qdd, const Eigen::Vector3d& a_W,
-                          const TrajectoryOptions& options, const ConversionBackend& dd) {
+                          const TrajectoryOptions& options, const ConversionBackend& dd, ExactMarginCache& cache) {
   const Eigen::Matrix3d Rt = R.transpose();
   FrictionCone cone = options.friction;
   cone.normal = Rt * options.friction.normal;
@@ -131,7 +131,7 @@ SampleVerdict CheckSample(const Robot& robot, const TrajectorySample& s, const E
   }
   const Wrench w = RequiredWrench(options.mass, Rt * (s.p_WCoM - s.p_WB), Eigen::Vector3d::Zero(), Rt * options.gravity,
                                   Rt * a_W, Rt * s.angular_momentum_rate);
-  SampleVerdict out = CheckStance(robot, feet, w, cone, options, dd);
+  SampleVerdict out = CheckStance(robot, feet, w, cone, options, dd, &cache);
   out.t = s.t;
   return out;
 }
@@ -189,6 +189,7 @@ TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<Trajecto
   Differentiate(times, com, com_d, com_dd);
 
   const std::unique_ptr<ConversionBackend> dd = MakeBackend("dd");
+  ExactMarginCache cache;
   TrajectoryVerdict verdict;
   for (std::size_t k = 0; k < n; ++k) {
     if (progress) progress(k, n);
@@ -210,9 +211,10 @@ TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<Trajecto
       acceleration.push_back(&qdd[l][k]);
     }
     const Eigen::Vector3d a_W = s.a_WCoM.value_or(Eigen::Vector3d(com_dd[k]));
-    verdict.samples.push_back(CheckSample(robot, s, R[k], q, speed, acceleration, a_W, options, *dd));
+    verdict.samples.push_back(CheckSample(robot, s, R[k], q, speed, acceleration, a_W, options, *dd, cache));
   }
   if (progress) progress(n, n);
+  verdict.fwp_computations = cache.computed;
   Summarise(verdict);
   return verdict;
 }

@@ -1,6 +1,7 @@
 // Motions checked sample by sample.
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 
 #include "actpoly/motion/trajectory.h"
@@ -18,6 +19,8 @@ struct TrajectoryCheck {
   std::optional<double> first_infeasible;
   std::string first_reason;
   double min_margin = 0.0, min_margin_time = 0.0;
+  Eigen::VectorXd exact_margin;
+  int fwp_computations = 0;
 };
 
 std::vector<TrajectorySample> Samples(const Eigen::VectorXd& t, const Eigen::MatrixXd& com_points,
@@ -59,13 +62,16 @@ TrajectoryCheck Arrays(const Eigen::VectorXd& t, const TrajectoryVerdict& verdic
                         verdict.first_infeasible,
                         verdict.first_reason,
                         verdict.min_margin,
-                        verdict.min_margin_time};
+                        verdict.min_margin_time,
+                        Eigen::VectorXd::Constant(t.size(), std::numeric_limits<double>::quiet_NaN()),
+                        verdict.fwp_computations};
   for (std::size_t k = 0; k < verdict.samples.size(); ++k) {
     const SampleVerdict& s = verdict.samples[k];
     check.margin[static_cast<Eigen::Index>(k)] = s.margin;
     check.feasible.push_back(s.feasible);
     check.binding.push_back(s.binding);
     check.reason.push_back(s.reason);
+    if (s.exact_margin) check.exact_margin[static_cast<Eigen::Index>(k)] = *s.exact_margin;
   }
   return check;
 }
@@ -86,6 +92,10 @@ void BindTrajectoryCheck(py::module_& m) {
       .def_readonly("first_reason", &TrajectoryCheck::first_reason, "str: why that sample is infeasible")
       .def_readonly("min_margin", &TrajectoryCheck::min_margin, "float: the smallest margin, N")
       .def_readonly("min_margin_time", &TrajectoryCheck::min_margin_time, "float: where it is, s")
+      .def_readonly("exact_margin", &TrajectoryCheck::exact_margin,
+                    "(n,) array: each sample's margin in the exact FWP, N (NaN unless asked for)")
+      .def_readonly("fwp_computations", &TrajectoryCheck::fwp_computations,
+                    "int: FWPs summed for the exact margins (one per change of stance)")
       .def("__repr__", [](const TrajectoryCheck& c) {
         const auto feasible = std::count(c.feasible.begin(), c.feasible.end(), true);
         return "TrajectoryCheck(samples=" + std::to_string(c.t.size()) + ", feasible=" + std::to_string(feasible) +
@@ -103,8 +113,9 @@ void BindMotion(py::module_& m) {
       [](const Robot& robot, const Eigen::VectorXd& t, const Eigen::MatrixXd& com,
          const std::map<std::string, Eigen::MatrixXd>& feet, double mass,
          const std::map<std::string, std::vector<bool>>& contact, const FrictionCone& friction,
-         bool include_leg_gravity, bool leg_dynamics) {
+         bool include_leg_gravity, bool leg_dynamics, bool exact_margin) {
         TrajectoryOptions options;
+        options.exact_margin = exact_margin;
         options.mass = mass;
         options.friction = friction;
         options.include_leg_gravity = include_leg_gravity;
@@ -112,7 +123,7 @@ void BindMotion(py::module_& m) {
         return Arrays(t, CheckTrajectory(robot, Samples(t, com, feet, contact), options));
       },
       "robot"_a, "t"_a, "com"_a, "feet"_a, "mass"_a, "contact"_a = std::map<std::string, std::vector<bool>>{},
-      "friction"_a = FrictionCone{}, "include_leg_gravity"_a = true, "leg_dynamics"_a = true,
+      "friction"_a = FrictionCone{}, "include_leg_gravity"_a = true, "leg_dynamics"_a = true, "exact_margin"_a = false,
       Doc(R"doc(A motion checked sample by sample (docs/trajectory.md), the base at the origin.
 
 Joint angles by IK from the previous sample's, velocities and accelerations
@@ -134,6 +145,9 @@ contact : dict, default all in contact
 {include_leg_gravity}
 leg_dynamics : bool, default True
     Whether the legs' M(q) qdd + c(q, qd) take part (for legs with inertias).
+exact_margin : bool, default False
+    Also each sample's margin in the exact FWP (summed where the stance
+    changes, reused where it does not).
 
 Returns
 -------

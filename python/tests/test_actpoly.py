@@ -93,6 +93,12 @@ def test_trajectories_from_arrays_and_files_agree():
     rows = actpoly.check_trajectory(actpoly.make_hyq(), t, com.T, {leg: p.T for leg, p in feet.items()}, 85.0)
     assert np.array_equal(rows.margin, check.margin)
     assert "TrajectoryCheck(samples=%d" % n in repr(check)
+    assert np.isnan(check.exact_margin).all()
+    exact = actpoly.check_trajectory(actpoly.make_hyq(), t, com, feet, 85.0, exact_margin=True)
+    assert exact.fwp_computations == 1  # the three feet never move: one FWP for every sample
+    assert np.array_equal(exact.margin, check.margin)
+    fwp = actpoly.compute_fwp(actpoly.robot_stance(actpoly.make_hyq(), FEET[:3]))
+    assert exact.exact_margin[0] == pytest.approx(actpoly.margin(fwp.h_rep, actpoly.required_wrench(85.0, com[:, 0])).value)
 
 
 def test_urdf_robot_loads_with_leg_gravity():

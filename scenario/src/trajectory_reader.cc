@@ -14,8 +14,8 @@ using internal::Json;
 using internal::Node;
 
 TrajectorySample ReadSample(const Node& node, const Robot& robot) {
-  node.ExpectObject({"t", "com", "com_acceleration", "angular_momentum_rate", "base_position", "base_orientation",
-                     "feet"});
+  node.ExpectObject(
+      {"t", "com", "com_acceleration", "angular_momentum_rate", "base_position", "base_orientation", "feet"});
   TrajectorySample sample;
   sample.t = node["t"].Number();
   sample.p_WCoM = node["com"].Vector(3);
@@ -47,7 +47,7 @@ TrajectoryFile ParseTrajectory(const std::string& json_text, const std::string& 
   const Json document = internal::ParseDocument(json_text, source, "trajectory");
   const Node root(document, "", source);
   root.ExpectObject({"robot", "mass", "gravity", "friction", "torque_limits", "include_leg_gravity", "leg_dynamics",
-                     "samples"});
+                     "exact_margin", "samples"});
   TrajectoryFile file;
   file.source = source;
   std::string spec;
@@ -61,6 +61,7 @@ TrajectoryFile ParseTrajectory(const std::string& json_text, const std::string& 
   }
   if (auto leg_gravity = root.Find("include_leg_gravity")) file.options.include_leg_gravity = leg_gravity->Bool();
   if (auto dynamics = root.Find("leg_dynamics")) file.options.leg_dynamics = dynamics->Bool();
+  if (auto exact = root.Find("exact_margin")) file.options.exact_margin = exact->Bool();
   const std::vector<Node> samples = root["samples"].Items();
   if (samples.empty()) root["samples"].Fail("must list at least one sample");
   for (const Node& node : samples) {

@@ -19,12 +19,11 @@ std::string TrajectoryVerdictJson(const TrajectoryFile& file, const TrajectoryVe
       if (i < s.forces.size()) contact["force"] = JsonList(s.forces[i]), contact["torques"] = JsonList(s.torques[i]);
       contacts.push_back(std::move(contact));
     }
-    samples.push_back(Json{{"t", s.t},
-                           {"feasible", s.feasible},
-                           {"margin", number(s.margin)},
-                           {"binding", s.binding},
-                           {"reason", s.reason},
-                           {"contacts", std::move(contacts)}});
+    Json sample{
+        {"t", s.t},           {"feasible", s.feasible},         {"margin", number(s.margin)}, {"binding", s.binding},
+        {"reason", s.reason}, {"contacts", std::move(contacts)}};
+    if (s.exact_margin) sample["exact_margin"] = number(*s.exact_margin);
+    samples.push_back(std::move(sample));
   }
   Json intervals = Json::array();
   for (const auto& [first, last] : verdict.infeasible_intervals) intervals.push_back(Json::array({first, last}));
@@ -38,6 +37,7 @@ std::string TrajectoryVerdictJson(const TrajectoryFile& file, const TrajectoryVe
               {"min_margin_time", verdict.min_margin_time},
               {"infeasible_intervals", std::move(intervals)},
               {"samples", std::move(samples)}};
+  if (file.options.exact_margin) result["fwp_computations"] = verdict.fwp_computations;
   return result.dump(2) + "\n";
 }
 

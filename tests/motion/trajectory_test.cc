@@ -9,6 +9,8 @@
 #include "actpoly/legs/hyq.h"
 #include "actpoly/legs/urdf_leg.h"
 #include "actpoly/wrench/lifted_lp.h"
+#include "actpoly/wrench/margin.h"
+#include "actpoly/wrench/wrench_polytopes.h"
 #include "actpoly/wrench/robot_stance.h"
 #include "wrench_cases.h"
 
@@ -59,6 +61,37 @@ TEST(TrajectoryTest, AStaticMotionGivesTheStancesAnswerAtEverySample) {
   EXPECT_FALSE(verdict.first_infeasible);
   EXPECT_EQ(verdict.min_margin, expected.slack);
   EXPECT_TRUE(verdict.infeasible_intervals.empty());
+}
+
+// The exact margins: the FWP's Margin of each sample's wrench, the FWP summed
+// once while the feet stay and again when one foot moves.
+TEST(TrajectoryTest, ExactMarginsReuseTheFwpWhileTheStanceStays) {
+  const Robot hyq = MakeHyQ(HyQDefaultTorqueLimits());
+  std::vector<TrajectorySample> samples(6);
+  for (int k = 0; k < 6; ++k) {
+    samples[k].t = 0.1 * k;
+    samples[k].p_WCoM = Eigen::Vector3d(0.01 * k, -0.01, 0.0);
+    samples[k].feet = Feet(4);
+    if (k >= 4) samples[k].feet[0].second.x() += 0.02;  // LF steps forward for the last two
+  }
+  TrajectoryOptions options = Options();
+  options.exact_margin = true;
+  options.leg_dynamics = false;
+  const TrajectoryVerdict verdict = CheckTrajectory(hyq, samples, options);
+  EXPECT_EQ(verdict.fwp_computations, 2);
+  for (int k : {0, 5}) {
+    std::vector<FootContact> feet;
+    for (const auto& [leg, p] : samples[k].feet) feet.emplace_back(leg, p);
+    const std::unique_ptr<ConversionBackend> dd = MakeBackend("dd");
+    const Stance stance(Contacts(MakeRobotContacts(hyq, feet, FrictionCone{}, true)), Eigen::Vector3d::Zero(), *dd);
+    const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *dd);
+    ASSERT_TRUE(fwp.h_rep);
+    const double expected =
+        Margin(*fwp.h_rep, RequiredWrench(kMass, samples[k].p_WCoM, Eigen::Vector3d::Zero(), kDefaultGravity)).margin;
+    ASSERT_TRUE(verdict.samples[k].exact_margin);
+    EXPECT_NEAR(*verdict.samples[k].exact_margin, expected, 1e-9) << k;
+  }
+  EXPECT_FALSE(CheckTrajectory(hyq, samples, Options()).samples[0].exact_margin);
 }
 
 // Three feet, the CoM pushed from inside their triangle to beyond its edge:

@@ -49,6 +49,16 @@ struct SampleVerdict {
   std::optional<double> exact_margin;
 };
 
+/** The FWP the last exact margin was taken from and what it was the FWP of
+ * (every contact's limit rows and wrench map): a caller checking stance
+ * after stance (a motion's samples) passes one, and a stance equal to the
+ * last reuses its FWP instead of summing it again. */
+struct ExactMarginCache {
+  Eigen::VectorXd key;
+  std::optional<HPolytope> fwp;  ///< empty when that FWP could not be formed
+  int computed = 0;              ///< FWPs summed so far
+};
+
 /**
  * The verdict of one stance about the base origin: each foot of `feet`
  * (base frame; by inverse kinematics, or at given joint angles with their
@@ -58,9 +68,11 @@ struct SampleVerdict {
  * the base origin, base frame), with the largest common slack, the limit
  * that binds, the forces and the torques τ = h − Jᵀ f that realise them.
  * Never throws for a stance that cannot be set up (a foot out of reach, a
- * flight phase): the verdict says why.
+ * flight phase): the verdict says why. With options.exact_margin, `cache`
+ * (when given) keeps the FWP for the next stance.
  */
 SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& feet, const Wrench& w,
-                          const FrictionCone& friction, const StanceCheckOptions& options, const ConversionBackend& dd);
+                          const FrictionCone& friction, const StanceCheckOptions& options, const ConversionBackend& dd,
+                          ExactMarginCache* cache = nullptr);
 
 }  // namespace actpoly

@@ -42,6 +42,9 @@ struct TrajectoryVerdict {
   std::string first_reason;                ///< and why (with the limit that bound the sample before)
   double min_margin = 0.0, min_margin_time = 0.0;
   std::vector<std::pair<double, double>> infeasible_intervals;  ///< [first, last] sample times of each run
+  /** With exact_margin: the FWPs summed — one per change of stance, reused
+   * over the samples where the contacts and their limits stay the same. */
+  int fwp_computations = 0;
 };
 
 /**
