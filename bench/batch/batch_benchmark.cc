@@ -13,9 +13,8 @@
 
 #include "actpoly/batch/stance_batch.h"
 #include "actpoly/batch/stance_sampler.h"
-#include "actpoly/legs/hyq.h"
-#include "actpoly/legs/urdf_leg.h"
 #include "actpoly/scenario/sample_spec.h"
+#include "bench_robots.h"
 #include "wrench_cases.h"
 
 namespace actpoly {
@@ -33,14 +32,6 @@ std::vector<StanceCase> Stances(std::size_t count) {
   return stances;
 }
 
-const Robot& Model(const std::string& name) {
-  static const Robot hyq = MakeHyQ(HyQDefaultTorqueLimits());
-  static const Robot urdf =
-      MakeUrdfRobot(UrdfDescription::FromFile(std::string(ACTPOLY_ROBOTS_DIR) + "/hyq.urdf"), "trunk",
-                    {{"LF", "lf_foot"}, {"RF", "rf_foot"}, {"LH", "lh_foot"}, {"RH", "rh_foot"}});
-  return name == "hyq" ? hyq : urdf;
-}
-
 void BM_StanceBatch(benchmark::State& state, const std::string& robot) {
   const std::vector<StanceCase> stances = Stances(2000);
   StanceCheckOptions options;
@@ -49,7 +40,7 @@ void BM_StanceBatch(benchmark::State& state, const std::string& robot) {
   batch.threads = static_cast<int>(state.range(0));
   std::size_t feasible = 0;
   for (auto _ : state) {
-    const std::vector<SampleVerdict> verdicts = LabelStances(Model(robot), stances, options, batch);
+    const std::vector<SampleVerdict> verdicts = LabelStances(bench::BenchRobot(robot), stances, options, batch);
     feasible = 0;
     for (const SampleVerdict& v : verdicts) feasible += v.feasible;
     benchmark::DoNotOptimize(feasible);
@@ -75,7 +66,7 @@ void BM_TrajectoryBatch(benchmark::State& state) {
   options.mass = kMass;
   BatchOptions batch;
   batch.threads = static_cast<int>(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(CheckTrajectories(Model("hyq"), motions, options, batch));
+  for (auto _ : state) benchmark::DoNotOptimize(CheckTrajectories(bench::BenchRobot("hyq"), motions, options, batch));
   state.counters["samples_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations() * 16 * 200), benchmark::Counter::kIsRate);
 }

@@ -11,13 +11,12 @@
 #include <numbers>
 
 #include "actpoly/backends/backend.h"
-#include "actpoly/legs/hyq.h"
-#include "actpoly/legs/urdf_leg.h"
 #include "actpoly/motion/trajectory.h"
 #include "actpoly/wrench/lifted_lp.h"
 #include "actpoly/wrench/robot_stance.h"
 #include "glpk_lp.h"
 #include "wrench_cases.h"
+#include "bench_robots.h"
 
 namespace actpoly {
 namespace {
@@ -38,14 +37,6 @@ std::vector<TrajectorySample> Bobbing() {
   return samples;
 }
 
-const Robot& Model(const std::string& name) {
-  static const Robot hyq = MakeHyQ(HyQDefaultTorqueLimits());
-  static const Robot urdf =
-      MakeUrdfRobot(UrdfDescription::FromFile(std::string(ACTPOLY_ROBOTS_DIR) + "/hyq.urdf"), "trunk",
-                    {{"LF", "lf_foot"}, {"RF", "rf_foot"}, {"LH", "lh_foot"}, {"RH", "rh_foot"}});
-  return name == "hyq" ? hyq : urdf;
-}
-
 void Count(benchmark::State& state, std::size_t samples) {
   state.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(state.iterations() * samples),
                                                        benchmark::Counter::kIsRate);
@@ -55,7 +46,7 @@ void Count(benchmark::State& state, std::size_t samples) {
 // lifted system, the LP by GLPK instead (statics only: the baseline's LP).
 void BM_Trajectory(benchmark::State& state, const std::string& robot, const std::string& solver) {
   const std::vector<TrajectorySample> samples = Bobbing();
-  const Robot& model = Model(robot);
+  const Robot& model = bench::BenchRobot(robot);
   TrajectoryOptions options;
   options.mass = kMass;
   const auto dd = MakeBackend("dd");

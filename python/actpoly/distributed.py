@@ -29,9 +29,10 @@ def _spec_text(spec):
     return sample_stances(spec, count=0)["spec"]
 
 
-def _write_shard(spec_text, first, count, path, threads):
+def _write_shard(spec_text, first, count, threads, directory):
     from . import write_stance_dataset
 
+    path = os.path.join(directory, f"shard-{first:012d}.h5")
     write_stance_dataset(path, json.loads(spec_text), first=first, count=count, threads=threads)
     return {"path": os.path.basename(path), "first": first, "count": count}
 
@@ -42,6 +43,35 @@ def _label_shard(spec_text, first, count, threads):
     return sample_stances(json.loads(spec_text), first=first, count=count, threads=threads)
 
 
+def _run_shards(client, spec, count, first, shard_size, threads_per_task, task, *arguments):
+    """task(spec text, first, count, threads, *arguments) on each shard, retried
+    by Dask; the spec text, the count and the shards' results in index order."""
+    text = _spec_text(spec)
+    count = json.loads(text)["count"] if count is None else count
+    futures = [client.submit(task, text, start, n, threads_per_task, *arguments, retries=3, pure=False)
+               for start, n in _ranges(first, count, shard_size)]
+    return text, count, client.gather(futures)
+
+
+_SHARD_PARAMETERS = """spec : str or dict
+        The sampling spec (docs/scale.md): a JSON file's path, or its dict.
+    count : int, optional
+        How many stances (default: the spec's count).
+    first : int, default 0
+        Index of the first stance.
+    shard_size : int, default 50000
+        Stances per task.
+    threads_per_task : int, default 1
+        Threads each task labels on."""
+
+
+def _with_shard_parameters(function):
+    """Puts the shard parameters' descriptions where the docstring says {shard_parameters}."""
+    function.__doc__ = function.__doc__.replace("{shard_parameters}", _SHARD_PARAMETERS)
+    return function
+
+
+@_with_shard_parameters
 def label_dataset(client, spec, directory, count=None, first=0, shard_size=50_000, threads_per_task=1):
     """Labels stances of a spec on a Dask cluster, one HDF5 shard per task, and writes a manifest.
 
@@ -49,33 +79,20 @@ def label_dataset(client, spec, directory, count=None, first=0, shard_size=50_00
     ----------
     client : dask.distributed.Client
         The cluster to run on (its workers must see `directory`).
-    spec : str or dict
-        The sampling spec (docs/scale.md): a JSON file's path, or its dict.
     directory : str
         Where the shards (shard-FIRST.h5) and manifest.json go; created if missing.
-    count : int, optional
-        How many stances (default: the spec's count).
-    first : int, default 0
-        Index of the first stance.
-    shard_size : int, default 50000
-        Stances per task.
-    threads_per_task : int, default 1
-        Threads each task labels on.
+    {shard_parameters}
 
     Returns
     -------
     str
         The manifest's path: the spec and each shard's file, first index and count.
     """
-    text = _spec_text(spec)
-    count = json.loads(text)["count"] if count is None else count
     os.makedirs(directory, exist_ok=True)
-    futures = [client.submit(_write_shard, text, start, n, os.path.join(directory, f"shard-{start:012d}.h5"),
-                             threads_per_task, retries=3, pure=False)
-               for start, n in _ranges(first, count, shard_size)]
-    shards = sorted(client.gather(futures), key=lambda s: s["first"])
+    text, count, shards = _run_shards(client, spec, count, first, shard_size, threads_per_task, _write_shard,
+                                      directory)
     manifest = {"format": "actpoly stance dataset manifest 1", "spec": json.loads(text), "first": first,
-                "count": count, "shards": shards}
+                "count": count, "shards": sorted(shards, key=lambda s: s["first"])}
     path = os.path.join(directory, _MANIFEST)
     with open(path + ".part", "w", encoding="utf-8") as file:
         json.dump(manifest, file, indent=2)
@@ -83,6 +100,7 @@ def label_dataset(client, spec, directory, count=None, first=0, shard_size=50_00
     return path
 
 
+@_with_shard_parameters
 def label_arrays(client, spec, count=None, first=0, shard_size=50_000, threads_per_task=1):
     """Labels stances of a spec on a Dask cluster and gathers their columns.
 
@@ -90,16 +108,7 @@ def label_arrays(client, spec, count=None, first=0, shard_size=50_000, threads_p
     ----------
     client : dask.distributed.Client
         The cluster to run on.
-    spec : str or dict
-        The sampling spec (docs/scale.md): a JSON file's path, or its dict.
-    count : int, optional
-        How many stances (default: the spec's count).
-    first : int, default 0
-        Index of the first stance.
-    shard_size : int, default 50000
-        Stances per task.
-    threads_per_task : int, default 1
-        Threads each task labels on.
+    {shard_parameters}
 
     Returns
     -------
@@ -107,11 +116,7 @@ def label_arrays(client, spec, count=None, first=0, shard_size=50_000, threads_p
         The columns of `actpoly.sample_stances` over the whole range, equal
         to one serial call's.
     """
-    text = _spec_text(spec)
-    count = json.loads(text)["count"] if count is None else count
-    futures = [client.submit(_label_shard, text, start, n, threads_per_task, retries=3, pure=False)
-               for start, n in _ranges(first, count, shard_size)]
-    return _concatenate(client.gather(futures))
+    return _concatenate(_run_shards(client, spec, count, first, shard_size, threads_per_task, _label_shard)[2])
 
 
 def _concatenate(parts):

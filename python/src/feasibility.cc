@@ -173,8 +173,7 @@ one stance, `LiftedLp` keeps its basis warm.
 Parameters
 ----------
 {stance}
-wrench : (6,) array
-    The wrench about O, [N; N m].
+{wrench}
 {tol}
 
 Returns
@@ -202,8 +201,7 @@ slack_cap : float, default 1.0
 
 Parameters
 ----------
-wrench : (6,) array
-    The wrench about O, [N; N m].
+{wrench}
 {tol}
 
 Returns

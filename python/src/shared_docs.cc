@@ -38,6 +38,8 @@ constexpr std::array kSharedParameters = {
     O, the point (world frame, m) the wrenches' moments are taken about.)"},
     SharedParameter{"gravity", R"(gravity : (3,) array, default [0, 0, -9.81]
     The gravity vector, m/s^2.)"},
+    SharedParameter{"wrench", R"(wrench : (6,) array
+    The wrench about O, [N; N m].)"},
     SharedParameter{"tol", R"(tol : float, default 1e-9
     Allowed violation, relative to the scale of the rows.)"},
     SharedParameter{"characteristic_length", R"(characteristic_length : float, default 1.0
