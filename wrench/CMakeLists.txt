@@ -6,6 +6,9 @@ actpoly_add_module(actpoly_wrench wrench
   src/friction_cone.cc
   src/lifted_lp.cc
   src/margin.cc
+  src/minkowski/exact_rows.cc
+  src/minkowski/exact_summand.cc
+  src/minkowski/facet_enumeration.cc
   src/minkowski/facet_walk.cc
   src/minkowski/ridge_enumerator.cc
   src/minkowski/ridge_table.cc

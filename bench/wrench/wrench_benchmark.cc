@@ -1,12 +1,17 @@
 // Wrench polytopes and feasibility queries, with the
 // generic routes and GLPK as baselines in the same run.
-//   build/bench/actpoly_bench --benchmark_filter='BM_AWP|BM_FWP|BM_CWC|BM_Contains|BM_Margin|BM_FeasibleRegion|BM_Stance'
+//   build/bench/actpoly_bench
+//   --benchmark_filter='BM_AWP|BM_FWP|BM_CWC|BM_Contains|BM_Margin|BM_FeasibleRegion|BM_Stance'
 // Fixtures: `hyq` (HyQ, feet near (±0.3, ±0.2, −0.5) m, slightly uneven),
-// `hyq_symmetric` (the demo's rectangular stance, many degenerate facets)
-// and `random` (a random quadruped).
+// `hyq_symmetric` (the demo's rectangular stance, many degenerate facets),
+// `random` (a random quadruped), and `near_symmetric/<δ>` (the rectangular
+// stance with each foot moved by up to δ m, seed 7: ties the walk cannot
+// settle, so the FWP comes from the exact facet enumeration) and
+// `near_symmetric/encoder` (LF's joint angles rounded to three decimals).
 
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <numbers>
 #include <random>
 
@@ -34,6 +39,16 @@ const Stance& Fixture(const std::string& name) {
   static const Stance hyq = testing::HyQStance(4, Dd());
   static const Stance random = testing::RandomQuadrupedStance(4, 20261214, Dd());
   static const Stance symmetric = testing::HyQSymmetricStance(Dd());
+  static const std::map<std::string, Stance> near = [] {
+    std::map<std::string, Stance> stances;
+    for (const auto& [key, shift] : {std::pair{"1e-9", 1e-9}, {"1e-7", 1e-7}, {"1e-5", 1e-5}}) {
+      stances.emplace(std::string("near_symmetric/") + key,
+                      testing::NearSymmetricHyQStance({.foot_shift = shift}, 7, Dd()));
+    }
+    stances.emplace("near_symmetric/encoder", testing::NearSymmetricHyQStance({.joint_decimals = 3}, 7, Dd()));
+    return stances;
+  }();
+  if (const auto it = near.find(name); it != near.end()) return it->second;
   return name == "hyq" ? hyq : name == "random" ? random : symmetric;
 }
 
@@ -65,27 +80,40 @@ void BM_Sum(benchmark::State& state, SumFunction sum, SumMethod method, const st
 void BM_AWP(benchmark::State& state, SumMethod method, const std::string& backend, const std::string& fixture) {
   BM_Sum(state, &ComputeAWP, method, backend, fixture);
 }
-BENCHMARK_CAPTURE(BM_AWP, zonotope/hyq, SumMethod::kZonotope, "dd", "hyq")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_AWP, structured/hyq, SumMethod::kStructured, "dd", "hyq")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_AWP, generic_qhull/hyq, SumMethod::kGeneric, "qhull", "hyq")
-    ->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_AWP, zonotope/random, SumMethod::kZonotope, "dd", "random")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_AWP, generic_qhull/random, SumMethod::kGeneric, "qhull", "random")
-    ->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_AWP, zonotope / hyq, SumMethod::kZonotope, "dd", "hyq")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_AWP, structured / hyq, SumMethod::kStructured, "dd", "hyq")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_AWP, generic_qhull / hyq, SumMethod::kGeneric, "qhull", "hyq")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_AWP, zonotope / random, SumMethod::kZonotope, "dd", "random")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_AWP, generic_qhull / random, SumMethod::kGeneric, "qhull", "random")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 void BM_FWP(benchmark::State& state, SumMethod method, const std::string& backend, const std::string& fixture) {
   BM_Sum(state, &ComputeFWP, method, backend, fixture);
 }
-BENCHMARK_CAPTURE(BM_FWP, structured/hyq, SumMethod::kStructured, "dd", "hyq")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FWP, generic_qhull/hyq, SumMethod::kGeneric, "qhull", "hyq")
-    ->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_FWP, structured/hyq_symmetric, SumMethod::kStructured, "dd", "hyq_symmetric")
+BENCHMARK_CAPTURE(BM_FWP, structured / hyq, SumMethod::kStructured, "dd", "hyq")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FWP, generic_qhull / hyq, SumMethod::kGeneric, "qhull", "hyq")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_FWP, structured / hyq_symmetric, SumMethod::kStructured, "dd", "hyq_symmetric")
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FWP, generic_qhull/hyq_symmetric, SumMethod::kGeneric, "qhull", "hyq_symmetric")
-    ->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_FWP, structured/random, SumMethod::kStructured, "dd", "random")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FWP, generic_qhull/random, SumMethod::kGeneric, "qhull", "random")
-    ->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_FWP, generic_qhull / hyq_symmetric, SumMethod::kGeneric, "qhull", "hyq_symmetric")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_FWP, structured / random, SumMethod::kStructured, "dd", "random")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FWP, structured / near_symmetric / 1e-9, SumMethod::kStructured, "dd", "near_symmetric/1e-9")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FWP, structured / near_symmetric / 1e-7, SumMethod::kStructured, "dd", "near_symmetric/1e-7")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FWP, structured / near_symmetric / 1e-5, SumMethod::kStructured, "dd", "near_symmetric/1e-5")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FWP, structured / near_symmetric / encoder, SumMethod::kStructured, "dd", "near_symmetric/encoder")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FWP, generic_qhull / random, SumMethod::kGeneric, "qhull", "random")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 void BM_CWC(benchmark::State& state, const std::string& backend, const std::string& fixture) {
   const Stance& stance = Fixture(fixture);
@@ -97,9 +125,9 @@ void BM_CWC(benchmark::State& state, const std::string& backend, const std::stri
   }
   Report(state, result);
 }
-BENCHMARK_CAPTURE(BM_CWC, dd/hyq, "dd", "hyq");
-BENCHMARK_CAPTURE(BM_CWC, cdd/hyq, "cdd", "hyq");
-BENCHMARK_CAPTURE(BM_CWC, dd/random, "dd", "random");
+BENCHMARK_CAPTURE(BM_CWC, dd / hyq, "dd", "hyq");
+BENCHMARK_CAPTURE(BM_CWC, cdd / hyq, "cdd", "hyq");
+BENCHMARK_CAPTURE(BM_CWC, dd / random, "dd", "random");
 
 const HPolytope& Fwp() {
   static const HPolytope fwp = *ComputeFWP(Fixture("hyq"), SumMethod::kStructured, Dd()).h_rep;
@@ -153,8 +181,8 @@ void BM_ContainsBatch(benchmark::State& state, bool indexed) {
     std::vector<bool> inside = indexed ? index.ContainsBatch(W, 1e-9) : ContainsBatch(fwp, W, 1e-9);
     benchmark::DoNotOptimize(inside);
   }
-  state.counters["wrenches_per_s"] = benchmark::Counter(static_cast<double>(state.iterations() * W.cols()),
-                                                        benchmark::Counter::kIsRate);
+  state.counters["wrenches_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * W.cols()), benchmark::Counter::kIsRate);
 }
 BENCHMARK_CAPTURE(BM_ContainsBatch, plain, false)->Arg(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ContainsBatch, indexed, true)->Arg(1000)->Unit(benchmark::kMicrosecond);
@@ -203,12 +231,12 @@ void BM_ContainsLP(benchmark::State& state, const std::string& solver, const std
   if (solver == "ours") state.counters["pivots"] = pivots / n;
   state.counters["rows"] = static_cast<double>(system.A.rows());
 }
-BENCHMARK_CAPTURE(BM_ContainsLP, ours/random, std::string("ours"), std::string("random"));
-BENCHMARK_CAPTURE(BM_ContainsLP, ours_cold/random, std::string("ours_cold"), std::string("random"));
-BENCHMARK_CAPTURE(BM_ContainsLP, glpk/random, std::string("glpk"), std::string("random"));
-BENCHMARK_CAPTURE(BM_ContainsLP, ours/nearby, std::string("ours"), std::string("nearby"));
-BENCHMARK_CAPTURE(BM_ContainsLP, ours_cold/nearby, std::string("ours_cold"), std::string("nearby"));
-BENCHMARK_CAPTURE(BM_ContainsLP, glpk/nearby, std::string("glpk"), std::string("nearby"));
+BENCHMARK_CAPTURE(BM_ContainsLP, ours / random, std::string("ours"), std::string("random"));
+BENCHMARK_CAPTURE(BM_ContainsLP, ours_cold / random, std::string("ours_cold"), std::string("random"));
+BENCHMARK_CAPTURE(BM_ContainsLP, glpk / random, std::string("glpk"), std::string("random"));
+BENCHMARK_CAPTURE(BM_ContainsLP, ours / nearby, std::string("ours"), std::string("nearby"));
+BENCHMARK_CAPTURE(BM_ContainsLP, ours_cold / nearby, std::string("ours_cold"), std::string("nearby"));
+BENCHMARK_CAPTURE(BM_ContainsLP, glpk / nearby, std::string("glpk"), std::string("nearby"));
 
 void BM_Margin(benchmark::State& state) {
   const HPolytope& fwp = Fwp();

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
-#include <tuple>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "actpoly/backends/backend.h"
 #include "actpoly/legs/hyq.h"
@@ -21,22 +21,17 @@ namespace {
 
 std::string Example(const std::string& name) { return std::string(ACTPOLY_SCENARIOS_DIR) + "/" + name; }
 
-// One leg given by encoder-rounded joint angles: whatever the FWP's status,
-// the analysis ends, the queries that the H-rep answers agree with the
-// lifted LP, an FWP that could not be computed answers none (it is not an
-// empty set), and the feasible region is still drawn.
+// One leg given by encoder-rounded joint angles, a tie the walk cannot
+// settle: the FWP comes from the exact facet enumeration, its answers agree
+// with the lifted LP, and the feasible region is drawn.
 TEST(ScenarioTest, EncoderReadingEndsWithAnswersThatAgree) {
   const Scenario scenario = LoadScenario(std::string(ACTPOLY_SCENARIO_DATA_DIR) + "/hyq_encoder_reading.json");
   const Analysis analysis = Analyze(scenario);
-  const bool computed = analysis.fwp.succeeded();
-  if (!computed) {
-    EXPECT_EQ(analysis.fwp.status, ConversionStatus::kNumericalFailure);
-  }
+  ASSERT_TRUE(analysis.fwp.succeeded()) << analysis.fwp.diagnostics.message;
+  EXPECT_NE(analysis.fwp.diagnostics.message.find("facets enumerated exactly"), std::string::npos);
   for (const ComQueryResult& q : analysis.com_queries) {
-    ASSERT_EQ(q.answer.feasible.has_value(), computed);
-    if (computed) {
-      EXPECT_EQ(*q.answer.feasible, q.answer.lp_feasible) << q.com.transpose();
-    }
+    ASSERT_TRUE(q.answer.feasible.has_value());
+    EXPECT_EQ(*q.answer.feasible, q.answer.lp_feasible) << q.com.transpose();
   }
   EXPECT_TRUE(analysis.com_queries[0].answer.lp_feasible);
   EXPECT_FALSE(analysis.com_queries[2].answer.lp_feasible);
@@ -81,13 +76,16 @@ TEST(ScenarioTest, UrdfRobotsAtTheEdgesAnswerOrSayWhy) {
   const auto scenario = [&](const std::string& name, std::string urdf, const std::string& rf_foot) {
     const std::string path = folder + "/" + name + ".urdf";
     std::ofstream(path) << urdf;
-    nlohmann::json j = {{"robot", {{"urdf", path}, {"base", "trunk"},
-                                   {"feet", {{"LF", "lf_foot"}, {"RF", rf_foot}, {"LH", "lh_foot"}, {"RH", "rh_foot"}}}}},
+    nlohmann::json j = {{"robot",
+                         {{"urdf", path},
+                          {"base", "trunk"},
+                          {"feet", {{"LF", "lf_foot"}, {"RF", rf_foot}, {"LH", "lh_foot"}, {"RH", "rh_foot"}}}}},
                         {"mass", 85.0},
-                        {"contacts", {{{"leg", "LF"}, {"position", {0.35, 0.25, -0.55}}},
-                                      {{"leg", "RF"}, {"position", {0.35, rf_foot == "lf_foot" ? 0.25 : -0.25, -0.55}}},
-                                      {{"leg", "LH"}, {"position", {-0.35, 0.25, -0.55}}},
-                                      {{"leg", "RH"}, {"position", {-0.35, -0.25, -0.55}}}}},
+                        {"contacts",
+                         {{{"leg", "LF"}, {"position", {0.35, 0.25, -0.55}}},
+                          {{"leg", "RF"}, {"position", {0.35, rf_foot == "lf_foot" ? 0.25 : -0.25, -0.55}}},
+                          {{"leg", "LH"}, {"position", {-0.35, 0.25, -0.55}}},
+                          {{"leg", "RH"}, {"position", {-0.35, -0.25, -0.55}}}}},
                         {"queries", {{"com_positions", {{-0.1, 0.1, 0.0}, {0.0, 0.3, 0.0}}}}}};
     return ParseScenario(j.dump(), name + ".json");
   };
@@ -99,10 +97,9 @@ TEST(ScenarioTest, UrdfRobotsAtTheEdgesAnswerOrSayWhy) {
     return text;
   };
   for (const auto& [name, urdf, rf_foot] :
-       {std::tuple<std::string, std::string, std::string>{"continuous_knee",
-                                                          replaced(R"(name="lf_kfe_joint" type="revolute")",
-                                                                   R"(name="lf_kfe_joint" type="continuous")"),
-                                                          "rf_foot"},
+       {std::tuple<std::string, std::string, std::string>{
+            "continuous_knee",
+            replaced(R"(name="lf_kfe_joint" type="revolute")", R"(name="lf_kfe_joint" type="continuous")"), "rf_foot"},
         {"two_legs_one_foot", hyq, "lf_foot"}}) {
     SCOPED_TRACE(name);
     const Analysis analysis = Analyze(scenario(name, urdf, rf_foot));

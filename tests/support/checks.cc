@@ -5,6 +5,7 @@
 #include <random>
 #include <sstream>
 
+#include "actpoly/geometry/linear_program.h"
 #include "actpoly/geometry/tolerances.h"
 
 namespace actpoly::testing {
@@ -175,6 +176,47 @@ double Support(const HPolytope& P, const Eigen::VectorXd& u) {
     }
   }
   return CheckPair(*result.h_rep, *result.v_rep, result.incidence, P, *result.v_rep, seed, directions);
+}
+
+::testing::AssertionResult IsValidAndSupported(const HPolytope& H, const VPolytope& points, unsigned seed,
+                                               int directions) {
+  const Eigen::MatrixXd& V = points.vertices();
+  const double scale = DataScale(V);
+  for (Eigen::Index c = 0; c < V.cols(); ++c) {
+    const double worst = (H.A() * V.col(c) - H.b()).maxCoeff();
+    if (worst > 1e-9 * scale) return ::testing::AssertionFailure() << "point " << c << " violates a row by " << worst;
+  }
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < directions; ++trial) {
+    Eigen::VectorXd u(V.rows());
+    for (Eigen::Index i = 0; i < u.size(); ++i) u(i) = normal(rng);
+    u.normalize();
+    Eigen::Index best = 0;
+    (u.transpose() * V).maxCoeff(&best);
+    const Eigen::VectorXd slack = H.A() * V.col(best) - H.b();
+    std::vector<Eigen::Index> tight;
+    for (Eigen::Index r = 0; r < slack.size(); ++r) {
+      if (slack[r] > -1e-9 * scale) tight.push_back(r);
+    }
+    // u = Σ λ_r a_r with λ ≥ 0 over the tight rows (and any multiple of the
+    // equalities' rows).
+    const Eigen::Index k = static_cast<Eigen::Index>(tight.size()), e = H.num_equalities();
+    Eigen::MatrixXd C(u.size(), k + 2 * e);
+    for (Eigen::Index c = 0; c < k; ++c) C.col(c) = H.A().row(tight[c]).transpose();
+    if (e > 0) {
+      C.middleCols(k, e) = H.C().transpose();
+      C.rightCols(e) = -H.C().transpose();
+    }
+    const Eigen::Index n = C.cols();
+    const LinearProgramResult lp = SolveLinearProgram(Eigen::VectorXd::Zero(n), -Eigen::MatrixXd::Identity(n, n),
+                                                      Eigen::VectorXd::Zero(n), C, u, 1e-9);
+    if (lp.status != LpStatus::kOptimal) {
+      return ::testing::AssertionFailure() << "in direction " << u.transpose() << " the points' maximiser (column "
+                                           << best << ") is not optimal on the H-rep (" << k << " rows tight)";
+    }
+  }
+  return ::testing::AssertionSuccess();
 }
 
 }  // namespace actpoly::testing

@@ -1,10 +1,11 @@
 // The structured sums on stances a hair away from HyQ's symmetric one, as a
 // real robot's state is: feet moved, joint angles moved or rounded as an
 // encoder reads them, cones tilted, per-leg torque limits and μ, feet nearly
-// collinear or coincident, each by δ from 1e-12 to 1e-3. A sum the walk
-// returns must pass the checks of DESIGN.md §5 against the vertex sums and
-// answer CoM queries as the lifted LP does; a member the walk cannot settle
-// must say so (kNumericalFailure with the step), never return a wrong set.
+// collinear or coincident, each by δ from 1e-12 to 1e-3. Every member's
+// FWP comes from the structured route (the walk, or the exact facet
+// enumeration where the walk meets a tie), is valid and complete against
+// the vertex sums (DESIGN.md §5) and answers CoM queries as the lifted LP
+// does.
 
 #include <gtest/gtest.h>
 
@@ -16,6 +17,7 @@
 #include "actpoly/geometry/tolerances.h"
 #include "actpoly/wrench/feasibility.h"
 #include "actpoly/wrench/wrench_polytopes.h"
+#include "checks.h"
 #include "wrench_cases.h"
 
 namespace actpoly {
@@ -50,53 +52,26 @@ std::vector<Member> Family() {
   return members;
 }
 
-// Validity (every vertex sum satisfies every row) and completeness (the
-// support functions agree in random directions) against the vertex sums.
-// The checks' tightness test is left out: a near-symmetric sum has true
-// vertices whose tight rows span all six directions only to 1e-8, which that
-// test's rank tolerance counts as fewer.
-::testing::AssertionResult IsValidAndComplete(const HPolytope& H, const VPolytope& sums) {
-  const double scale = DataScale(sums.vertices());
-  const double violation = ((H.A() * sums.vertices()).colwise() - H.b()).maxCoeff();
-  if (violation > 1e-9 * scale) return ::testing::AssertionFailure() << "a vertex sum violates a row by " << violation;
-  std::mt19937_64 rng(11);
-  std::normal_distribution<double> normal;
-  for (int trial = 0; trial < 3; ++trial) {
-    Eigen::VectorXd u(6);
-    for (int i = 0; i < 6; ++i) u(i) = normal(rng);
-    u.normalize();
-    const SupportResult from_h = H.Support(u);
-    const double from_v = (u.transpose() * sums.vertices()).maxCoeff();
-    if (from_h.status != SupportStatus::kFinite || std::abs(from_h.value - from_v) > 1e-6 * scale) {
-      return ::testing::AssertionFailure() << "support functions differ in direction " << u.transpose() << ": H gives "
-                                           << from_h.value << ", the vertex sums " << from_v;
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
-
-TEST(NearSymmetricStanceTest, StructuredFwpIsCorrectOrSaysItFailed) {
+TEST(NearSymmetricStanceTest, StructuredFwpIsCorrect) {
   const auto dd = MakeBackend("dd");
-  int walked = 0;
+  int enumerated = 0;
   for (const Member& member : Family()) {
     SCOPED_TRACE(member.name);
     const Stance stance = testing::NearSymmetricHyQStance(member.near, 7, *dd);
-    const Conversion fwp = ComputeFWP(stance, SumMethod::kStructuredStrict, *dd);
-    if (fwp.status != ConversionStatus::kOk) {
-      EXPECT_EQ(fwp.status, ConversionStatus::kNumericalFailure);
-      EXPECT_FALSE(fwp.diagnostics.message.empty());
-      continue;
-    }
-    ++walked;
+    const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *dd);
+    EXPECT_EQ(fwp.status, ConversionStatus::kOk) << fwp.diagnostics.message;
+    if (fwp.status != ConversionStatus::kOk) continue;
+    EXPECT_EQ(fwp.diagnostics.backend, "structured");
+    enumerated += fwp.diagnostics.message.find("facets enumerated exactly") != std::string::npos;
     EXPECT_EQ(fwp.dimension(), 6);
-    EXPECT_TRUE(IsValidAndComplete(*fwp.h_rep, testing::VertexSums(stance, &ContactSets::feasible)));
+    EXPECT_TRUE(testing::IsValidAndSupported(*fwp.h_rep, testing::VertexSums(stance, &ContactSets::feasible), 11, 20));
     LiftedLp lp(stance);
     for (double x = -0.3; x <= 0.3; x += 0.05) {
       const Wrench w = RequiredWrench(85.0, Eigen::Vector3d(x, 0.5 * x, 0.0), stance.p_WO());
       EXPECT_EQ(fwp.h_rep->Contains(w, 1e-9), lp.Contains(w).feasible) << "CoM x = " << x;
     }
   }
-  RecordProperty("walked", walked);
+  RecordProperty("enumerated", enumerated);
   RecordProperty("members", static_cast<int>(Family().size()));
 }
 

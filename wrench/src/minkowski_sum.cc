@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "actpoly/geometry/demand.h"
+#include "minkowski/facet_enumeration.h"
 #include "minkowski/facet_walk.h"
 #include "minkowski/section_walk.h"
 
@@ -118,6 +119,38 @@ Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool wit
     }
   }
   out.v_rep = VPolytope(std::move(V));
+  return out;
+}
+
+Conversion EnumeratedMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices) {
+  Conversion out;
+  out.diagnostics.backend = "structured";
+  out.status = CheckSummands(summands, out.diagnostics.message);
+  if (out.status == ConversionStatus::kEmpty) {
+    out.h_rep = HPolytope::MakeEmpty(6);
+    out.v_rep = VPolytope::MakeEmpty(6);
+  }
+  if (out.status != ConversionStatus::kOk) return out;
+  minkowski::FacetEnumeration enumeration(summands);
+  std::vector<VertexKey> keys;
+  if (!enumeration.Run() || (with_vertices && !enumeration.Vertices(keys, out.incidence.facet_vertices))) {
+    out.status = ConversionStatus::kNumericalFailure;
+    out.diagnostics.message = "facet enumeration: " + enumeration.message();
+    return out;
+  }
+  const std::vector<minkowski::EnumeratedFacet>& facets = enumeration.facets();
+  const Eigen::Index m = static_cast<Eigen::Index>(facets.size());
+  Eigen::MatrixXd A(m, 6);
+  Eigen::VectorXd b(m);
+  for (Eigen::Index f = 0; f < m; ++f) {
+    A.row(f) = facets[f].normal.transpose();
+    b[f] = facets[f].value;
+  }
+  out.h_rep = HPolytope(std::move(A), std::move(b));
+  out.diagnostics.message = std::to_string(enumeration.leaves()) + " face combinations, " +
+                            std::to_string(enumeration.exact_leaves()) + " decided and " +
+                            std::to_string(enumeration.repairs()) + " rows orthogonalised in rational arithmetic";
+  if (with_vertices) out.v_rep = VPolytope(enumeration.Points(keys));
   return out;
 }
 

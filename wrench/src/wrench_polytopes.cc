@@ -66,12 +66,21 @@ Conversion GenericSum(const Stance& stance, ContactSet set, const ConversionBack
 Conversion Sum(const Stance& stance, ContactSet set, SumMethod method, const ConversionBackend& backend,
                bool with_vertices, SumWorkspace* workspace) {
   if (method == SumMethod::kGeneric) return GenericSum(stance, set, backend);
-  Conversion result = internal::StructuredMinkowskiSum(internal::StanceSummands(stance, set), with_vertices, workspace);
+  const std::vector<internal::Summand> summands = internal::StanceSummands(stance, set);
+  Conversion result = internal::StructuredMinkowskiSum(summands, with_vertices, workspace);
   if (result.status != ConversionStatus::kNumericalFailure || method == SumMethod::kStructuredStrict) return result;
-  // A near-degenerate tie the walk's tolerances cannot settle: the generic
-  // hull (verified, exact fallback when needed) still gives the right set,
-  // when it is small enough to take no more than a second or so.
-  const std::string why = result.diagnostics.message;
+  // A near-degenerate tie the walk's tolerances cannot settle: the facet
+  // enumeration decides every tie exactly; failing that (a sum not of full
+  // dimension, or over its budget), the generic hull (verified, exact
+  // fallback when needed) when it is small enough to take a second or so.
+  std::string why = result.diagnostics.message;
+  Conversion enumerated = internal::EnumeratedMinkowskiSum(summands, with_vertices);
+  if (enumerated.status == ConversionStatus::kOk) {
+    enumerated.diagnostics.message =
+        "structured walk failed (" + why + "); facets enumerated exactly (" + enumerated.diagnostics.message + ")";
+    return enumerated;
+  }
+  why += "; " + enumerated.diagnostics.message;
   double sums = 1.0;
   for (const ContactSets& c : stance.contacts()) sums *= static_cast<double>((c.*set).v_rep->num_vertices());
   if (sums > kMaxFallbackVertexSums) {
@@ -109,7 +118,8 @@ bool AddParallelepiped(const Conversion& P, const Eigen::Matrix<double, 6, 3>& G
   const double tol = kRelativeIncidenceTolerance * V.cwiseAbs().maxCoeff();
   for (int v = 0; v < 8; ++v) {
     const Eigen::Vector3d s = g.colPivHouseholderQr().solve(V.col(v) - c);
-    if ((s.cwiseAbs() - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff() > kRelativeIncidenceTolerance || (g * s + c - V.col(v)).norm() > tol) {
+    if ((s.cwiseAbs() - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff() > kRelativeIncidenceTolerance ||
+        (g * s + c - V.col(v)).norm() > tol) {
       return false;
     }
   }
@@ -127,7 +137,10 @@ std::vector<Summand> StanceSummands(const Stance& stance, Conversion ContactSets
   std::vector<Summand> summands;
   for (int i = 0; i < stance.num_contacts(); ++i) {
     const Conversion& s = stance.contacts()[i].*set;
-    summands.push_back({stance.G(i), s.v_rep->vertices(), s.incidence.facet_vertices});
+    const bool inequalities = s.h_rep && s.h_rep->num_equalities() == 0;
+    summands.push_back({stance.G(i), s.v_rep->vertices(), s.incidence.facet_vertices,
+                        inequalities ? s.h_rep->A() : Eigen::MatrixXd(0, 3),
+                        inequalities ? s.h_rep->b() : Eigen::VectorXd(0)});
   }
   return summands;
 }
@@ -136,10 +149,14 @@ std::vector<Summand> StanceSummands(const Stance& stance, Conversion ContactSets
 
 std::string_view ToString(SumMethod method) {
   switch (method) {
-    case SumMethod::kStructured: return "structured";
-    case SumMethod::kStructuredStrict: return "structured_strict";
-    case SumMethod::kZonotope: return "zonotope";
-    case SumMethod::kGeneric: return "generic";
+    case SumMethod::kStructured:
+      return "structured";
+    case SumMethod::kStructuredStrict:
+      return "structured_strict";
+    case SumMethod::kZonotope:
+      return "zonotope";
+    case SumMethod::kGeneric:
+      return "generic";
   }
   return "?";
 }

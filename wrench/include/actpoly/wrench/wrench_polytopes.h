@@ -11,11 +11,12 @@ namespace actpoly {
 /** How a Minkowski sum of the contacts' sets is formed. */
 enum class SumMethod {
   /** The facet-to-facet walk over the contacts' faces (DESIGN.md §4):
-   * exact combinatorics, output-sensitive. */
+   * exact combinatorics, output-sensitive; where it meets a tie its
+   * tolerances cannot settle, the exact facet enumeration (a tenth of a
+   * second or so). */
   kStructured,
   /** The walk alone, for callers on a time budget: where kStructured meets
-   * a tie its tolerances cannot settle and falls back to the generic hull
-   * (seconds), this returns kNumericalFailure at once. */
+   * a tie and enumerates, this returns kNumericalFailure at once. */
   kStructuredStrict,
   /** AWP only: every P_i a parallelepiped (n = 3, J invertible), so the AWP
    * is a zonotope with a closed-form H-rep. */
@@ -43,12 +44,14 @@ std::string_view ToString(SumMethod method);
  * always by the generic route), and diagnostics whose `backend` names the
  * method ("structured", "zonotope", "generic_qhull", …).
  *
- * `backend` forms the hull for kGeneric, and for kStructured when the walk
- * meets a near-degenerate tie its tolerances cannot settle (the diagnostics
- * then say "structured walk failed" and name the backend) and there are at
- * most kMaxFallbackVertexSums vertex sums: beyond that the generic hull
- * takes seconds to minutes, and kStructured returns the walk's
- * kNumericalFailure saying so (kGeneric still runs it). Status kEmpty when some F_i is
+ * kStructured on a near-degenerate tie the walk's tolerances cannot settle
+ * enumerates the facets exactly (the diagnostics say "structured walk
+ * failed (…); facets enumerated exactly"; backend "structured"). `backend`
+ * forms the hull for kGeneric, and for kStructured when the enumeration
+ * fails too (a sum not of full dimension, or over its budget) and there are
+ * at most kMaxFallbackVertexSums vertex sums: beyond that the generic hull
+ * takes seconds to minutes, and kStructured returns kNumericalFailure with
+ * the reasons (kGeneric still runs it). Status kEmpty when some F_i is
  * empty (the message names the contacts); kUnsupported when the method does
  * not apply (the message says why: a non-parallelepiped P_i for kZonotope, an
  * unbounded set for kStructured). The structured walk's scratch is

@@ -10,12 +10,15 @@
 namespace actpoly::internal {
 
 /** One summand G·Q of a Minkowski sum in R⁶: a bounded polytope Q ⊂ R³
- * (its vertices and, for each of its facets, the vertices on it) and the
+ * (its vertices and, for each of its facets, the vertices on it; its
+ * inequalities A x ≤ b, which EnumeratedMinkowskiSum decides on) and the
  * 6×3 map G. */
 struct Summand {
   Eigen::Matrix<double, 6, 3> G;
   Eigen::Matrix3Xd vertices;
   std::vector<std::vector<int>> facet_vertices;
+  Eigen::MatrixXd A;
+  Eigen::VectorXd b;
 };
 
 /** The largest summand count and per-summand vertex count the structured
@@ -45,6 +48,19 @@ inline constexpr int kMaxSummandVertices = 64;
  */
 Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices,
                                   SumWorkspace* workspace = nullptr);
+
+/**
+ * Σ_i G_i Q_i of full dimension by enumerating the summands' face
+ * combinations (minkowski/facet_enumeration.h), each decided exactly on the
+ * summands as given: slower than the walk (every combination of faces is
+ * tried), and certain where the walk's tolerances meet ties. Returns the
+ * H-rep (unit rows) and, when `with_vertices`, the vertices with the facet
+ * incidence; kNumericalFailure (why in the message) when the sum is not of
+ * full dimension or the enumeration would exceed its budget (combinations,
+ * or choices needing rational arithmetic); kUnsupported and kEmpty as
+ * StructuredMinkowskiSum.
+ */
+Conversion EnumeratedMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices);
 
 /** The polygon in which a plane cuts a sum: the facets it crosses, in
  * counter-clockwise order (rows A x ≤ b), and the corners, in the plane's

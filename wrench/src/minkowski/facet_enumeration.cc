@@ -1,0 +1,407 @@
+#include "facet_enumeration.h"
+
+#include <gmpxx.h>
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+
+#include "exact_rows.h"
+
+namespace actpoly::internal::minkowski {
+namespace {
+
+constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
+/** A row adding less than this fraction of its length to the rows before
+ * it has its residual computed in rational arithmetic (or, exactly
+ * dependent, ends the choice). */
+constexpr double kIllConditioned = 1e-6;
+
+/** G (x_b − x_a), exactly, as a positive integer multiple. */
+Integer6 ExactRow(const Eigen::Matrix<double, 6, 3>& G, const std::vector<Rational3>& x, int a, int b) {
+  Rational3 e;
+  for (int k = 0; k < 3; ++k) e[k] = x[b][k] - x[a][k];
+  std::array<mpq_class, 6> r;
+  for (int q = 0; q < 6; ++q) r[q] = mpq_class(G(q, 0)) * e[0] + mpq_class(G(q, 1)) * e[1] + mpq_class(G(q, 2)) * e[2];
+  return PositiveIntegerMultiple(r);
+}
+
+/** Gram–Schmidt of r against Q's first k columns (twice): the residual's
+ * length relative to r's, and the new column. */
+double AddColumn(Eigen::Matrix<double, 6, 6>& Q, int k, const Vec6& r) {
+  Vec6 w = r;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int p = 0; p < k; ++p) w -= Q.col(p).dot(w) * Q.col(p);
+  }
+  const double residual = w.norm();
+  if (residual > 0.0) Q.col(k) = w / residual;
+  return residual;
+}
+
+}  // namespace
+
+FacetEnumeration::FacetEnumeration(const std::vector<Summand>& summands, const EnumerationLimits& limits)
+    : limits_(limits) {
+  for (const Summand& summand : summands) {
+    Part& part = parts_.emplace_back();
+    part.G = summand.G;
+    part.faces = ExactSummandFaces(summand.A, summand.b);
+    const Eigen::Matrix3Xd& points = part.faces.points;
+    if (points.cols() == 0) continue;
+    // What the floating values y·(x_v − x_t) are rounded against: the
+    // points' spread and their distance from the origin.
+    const Eigen::Vector3d centre = points.rowwise().mean();
+    for (Eigen::Index v = 0; v < points.cols(); ++v) {
+      part.extent =
+          std::max(part.extent, (summand.G * (points.col(v) - centre)).norm() + (summand.G * points.col(v)).norm());
+    }
+    part.options.push_back({});
+    part.differences.resize(points.cols());
+    for (const ExactFace& face : part.faces.faces) {
+      Option option{face.points, face.dim, face.span, {}, {}};
+      for (int q = 1; q <= face.dim; ++q) {
+        // The floating row is the exact one rounded, not a difference of
+        // rounded points (which a short edge would turn far).
+        option.exact_rows[q - 1] = ExactRow(summand.G, part.faces.exact, face.span[0], face.span[q]);
+        option.rows[q - 1] = UnitDirection(option.exact_rows[q - 1]);
+      }
+      part.options.push_back(option);
+    }
+  }
+  room_.assign(parts_.size() + 1, 0);
+  for (int i = static_cast<int>(parts_.size()) - 1; i >= 0; --i) room_[i] = room_[i + 1] + parts_[i].faces.full * 3;
+}
+
+double FacetEnumeration::CountLeaves() const {
+  // ways[r]: choices for the summands so far with r rows.
+  std::array<double, 6> ways{1, 0, 0, 0, 0, 0};
+  for (const Part& part : parts_) {
+    std::array<double, 6> next{};
+    for (int r = 0; r <= 5; ++r) {
+      for (const Option& option : part.options) {
+        if (r + option.dim <= 5) next[r + option.dim] += ways[r];
+      }
+    }
+    ways = next;
+  }
+  return ways[5];
+}
+
+bool FacetEnumeration::Run() {
+  Eigen::MatrixXd directions(6, 0);
+  for (size_t i = 0; i < parts_.size(); ++i) {
+    const Part& part = parts_[i];
+    if (!part.faces.full) {
+      return Fail("summand " + std::to_string(i) +
+                  " is not a bounded polytope of dimension three with at most 64 "
+                  "vertices and rows");
+    }
+    const Eigen::MatrixXd D = part.G * (part.faces.points.colwise() - part.faces.points.col(0));
+    directions.conservativeResize(6, directions.cols() + D.cols());
+    directions.rightCols(D.cols()) = D;
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(directions);
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  if (sigma.size() < 6 || !(sigma[5] > 1e-9 * sigma[0])) return Fail("the sum is not of full dimension");
+  const double count = CountLeaves();
+  if (count > limits_.max_leaves) {
+    return Fail("the summands' faces make " + std::to_string(static_cast<long long>(count)) +
+                " combinations, over the enumeration's " + std::to_string(static_cast<long long>(limits_.max_leaves)));
+  }
+  return Descend(0, 0, 1.0);
+}
+
+bool FacetEnumeration::Descend(int i, int rows, double conditioning) {
+  if (i == static_cast<int>(parts_.size())) return rows == 5 ? Leaf(conditioning) : true;
+  const std::vector<Option>& options = parts_[i].options;
+  for (int o = 0; o < static_cast<int>(options.size()); ++o) {
+    const Option& option = options[o];
+    const int total = rows + option.dim;
+    if (total > 5 || total + room_[i + 1] < 5) continue;
+    chosen_[i] = o;
+    double worst = conditioning;
+    bool dependent = false;
+    for (int q = 0; q < option.dim && !dependent; ++q) {
+      const double residual = AddColumn(Q_, rows + q, option.rows[q]);
+      if (residual >= kIllConditioned) {
+        worst = std::min(worst, residual);
+      } else {
+        dependent = !RepairColumn(i, q, rows + q);
+      }
+    }
+    if (!dependent && !Descend(i + 1, total, worst)) return false;
+  }
+  chosen_[i] = 0;
+  return true;
+}
+
+bool FacetEnumeration::RepairColumn(int i, int q, int column) {
+  ++repairs_;
+  std::vector<Integer6> before;
+  for (int j = 0; j <= i; ++j) {
+    const Option& option = parts_[j].options[chosen_[j]];
+    for (int p = 0; p < (j == i ? q : option.dim); ++p) before.push_back(option.exact_rows[p]);
+  }
+  // The residual's direction, kept orthogonal to the float columns.
+  Vec6 w = ResidualDirection(before, parts_[i].options[chosen_[i]].exact_rows[q]);
+  if (w.isZero()) return false;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int p = 0; p < column; ++p) w -= Q_.col(p).dot(w) * Q_.col(p);
+  }
+  Q_.col(column) = w.normalized();
+  return true;
+}
+
+bool FacetEnumeration::Leaf(double conditioning) {
+  ++leaves_;
+  // The normal: the unit vector orthogonal to the five rows, from the axis
+  // they leave most of.
+  Eigen::Index axis = 0;
+  Q_.leftCols(5).rowwise().squaredNorm().minCoeff(&axis);
+  Vec6 n = Vec6::Unit(axis);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int p = 0; p < 5; ++p) n -= Q_.col(p).dot(n) * Q_.col(p);
+  }
+  n.normalize();
+  const double bound = limits_.filter_margin * 1024 * kEpsilon / conditioning;
+  // The sign: the first comparison that decides one; another that decides
+  // the other rejects the choice. Undecided comparisons go to rationals.
+  int sign = 0;
+  bool undecided = false;
+  const int count = static_cast<int>(parts_.size());
+  std::array<Eigen::Vector3d, kMaxSummands> y;
+  for (int i = 0; i < count; ++i) {
+    const Part& part = parts_[i];
+    y[i] = part.G.transpose() * n;
+    const Option& option = part.options[chosen_[i]];
+    if (option.dim == 0 || option.dim == 3) continue;
+    const double tol = bound * part.extent;
+    const double base = y[i].dot(part.faces.points.col(option.span[0]));
+    for (Mask m = part.faces.all & ~option.points; m; m &= m - 1) {
+      const double value = y[i].dot(part.faces.points.col(std::countr_zero(m))) - base;
+      const int wants = value > tol ? -1 : value < -tol ? 1 : 0;
+      if (wants == 0) {
+        undecided = true;
+      } else if (sign == -wants) {
+        return true;
+      } else {
+        sign = wants;
+      }
+    }
+  }
+  if (sign == 0 || undecided) return ExactLeaf(n);
+  FaceKey face;
+  for (int i = 0; i < count; ++i) {
+    const Part& part = parts_[i];
+    const Option& option = part.options[chosen_[i]];
+    if (option.dim > 0) {
+      face.masks[i] = option.points;
+      continue;
+    }
+    // A point: the summand's vertex at the normal, which must be alone.
+    const double tol = bound * part.extent;
+    int best = -1;
+    double top = -std::numeric_limits<double>::infinity(), second = top;
+    for (Mask m = part.faces.all; m; m &= m - 1) {
+      const double value = sign * y[i].dot(part.faces.points.col(std::countr_zero(m)));
+      if (value > top) {
+        second = top, top = value, best = std::countr_zero(m);
+      } else {
+        second = std::max(second, value);
+      }
+    }
+    if (second >= top - tol) return ExactLeaf(n);
+    face.masks[i] = Mask{1} << best;
+  }
+  Accept(face, sign * n);
+  return true;
+}
+
+const std::vector<Integer6>& FacetEnumeration::Differences(int i, int t) {
+  std::vector<Integer6>& out = parts_[i].differences[t];
+  if (!out.empty()) return out;
+  const Part& part = parts_[i];
+  for (size_t v = 0; v < part.faces.exact.size(); ++v)
+    out.push_back(ExactRow(part.G, part.faces.exact, t, static_cast<int>(v)));
+  return out;
+}
+
+bool FacetEnumeration::ExactLeaf(const Vec6& estimate) {
+  if (++exact_leaves_ > limits_.max_exact_leaves) {
+    return Fail("over the enumeration's budget of " + std::to_string(limits_.max_exact_leaves) +
+                " choices decided in rational arithmetic");
+  }
+  const int count = static_cast<int>(parts_.size());
+  std::array<Integer6, 5> rows;
+  int r = 0;
+  for (int i = 0; i < count; ++i) {
+    const Option& option = parts_[i].options[chosen_[i]];
+    for (int q = 0; q < option.dim; ++q) rows[r++] = option.exact_rows[q];
+  }
+  Integer6 n;
+  if (IntegerNullVector(rows, &n) != 5) return true;
+  // The sign: the first point off a chosen face decides it.
+  int sign = 0;
+  for (int i = 0; i < count && sign == 0; ++i) {
+    const Option& option = parts_[i].options[chosen_[i]];
+    if (option.dim == 0 || option.dim == 3) continue;
+    const std::vector<Integer6>& W = Differences(i, option.span[0]);
+    for (Mask m = parts_[i].faces.all & ~option.points; m && sign == 0; m &= m - 1) {
+      sign = -SignOfDot(n, W[std::countr_zero(m)]);
+    }
+  }
+  // No point off a chosen face: the chosen faces' summands lie whole on
+  // both facets, n and −n.
+  if (sign != 0) return ExactFacet(n, sign, estimate);
+  return ExactFacet(n, 1, estimate) && ExactFacet(n, -1, estimate);
+}
+
+bool FacetEnumeration::ExactFacet(const Integer6& n, int sign, const Vec6& floating) {
+  const Vec6 unit = UnitDirection(n);
+  const Vec6 estimate = floating.dot(unit) < 0.0 ? Vec6(-floating) : floating;
+  FaceKey face;
+  for (int i = 0; i < static_cast<int>(parts_.size()); ++i) {
+    const Part& part = parts_[i];
+    const Option& option = part.options[chosen_[i]];
+    if (option.dim == 3) {
+      face.masks[i] = part.faces.all;
+      continue;
+    }
+    // The support face, from the chosen face's first point, or (a point
+    // chosen) from the best point at the estimate, moved while a point is
+    // better.
+    int top = option.span[0];
+    if (option.dim == 0) {
+      Eigen::Index best = 0;
+      (sign * estimate.transpose() * part.G * part.faces.points).maxCoeff(&best);
+      top = static_cast<int>(best);
+    }
+    Mask on = 0;
+    for (bool moved = true; moved;) {
+      moved = false;
+      on = Mask{1} << top;
+      const std::vector<Integer6>& W = Differences(i, top);
+      for (Mask m = part.faces.all & ~on; m; m &= m - 1) {
+        const int v = std::countr_zero(m);
+        const int side = sign * SignOfDot(n, W[v]);
+        if (side > 0 && option.dim > 0) return true;  // the chosen face is not on the support face
+        if (side > 0) {
+          top = v, moved = true;
+          break;
+        }
+        on |= static_cast<Mask>(side == 0) << v;
+      }
+    }
+    face.masks[i] = on;
+  }
+  Accept(face, sign * unit);
+  return true;
+}
+
+void FacetEnumeration::Accept(const FaceKey& face, const Vec6& normal) {
+  const auto [it, inserted] = facet_index_.try_emplace(face, static_cast<int>(facets_.size()));
+  if (!inserted) return;
+  EnumeratedFacet& facet = facets_.emplace_back();
+  facet.face = face;
+  facet.normal = normal;
+  int dims = 0;
+  for (size_t i = 0; i < parts_.size(); ++i) {
+    const Part& part = parts_[i];
+    const int on = std::countr_zero(face.masks[i]);
+    facet.value += normal.dot(part.G * part.faces.points.col(on));
+    dims += part.faces.FaceDimension(face.masks[i]);
+  }
+  facet.product = dims == 5;
+}
+
+template <typename Visit>
+void FacetEnumeration::ForEachMember(const FaceKey& face, const Visit& visit) const {
+  const int count = static_cast<int>(parts_.size());
+  std::array<Mask, kMaxSummands> on{};
+  for (int i = 0; i < count; ++i) on[i] = face.masks[i];
+  std::array<Mask, kMaxSummands> left = on;
+  VertexKey key{};
+  for (int i = 0; i < count; ++i) key[i] = static_cast<std::uint8_t>(std::countr_zero(on[i]));
+  // An odometer over the faces' vertices.
+  while (true) {
+    visit(key);
+    int i = 0;
+    for (; i < count; ++i) {
+      left[i] &= left[i] - 1;
+      if (left[i]) break;
+      left[i] = on[i];
+      key[i] = static_cast<std::uint8_t>(std::countr_zero(on[i]));
+    }
+    if (i == count) return;
+    key[i] = static_cast<std::uint8_t>(std::countr_zero(left[i]));
+  }
+}
+
+int FacetEnumeration::NormalRank(const VertexKey& key) const {
+  std::vector<int> through;
+  for (int f = 0; f < static_cast<int>(facets_.size()); ++f) {
+    bool on = true;
+    for (size_t i = 0; i < parts_.size() && on; ++i) on = (facets_[f].face.masks[i] >> key[i]) & 1;
+    if (on) through.push_back(f);
+  }
+  if (through.size() < 6) return static_cast<int>(through.size());
+  Eigen::MatrixXd N(6, static_cast<Eigen::Index>(through.size()));
+  for (size_t c = 0; c < through.size(); ++c) N.col(static_cast<Eigen::Index>(c)) = facets_[through[c]].normal;
+  const Eigen::VectorXd sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(N).singularValues();
+  if (sigma[5] > 1e-7 * sigma[0]) return 6;
+  if (sigma[5] < 1e-12 * sigma[0]) return 5;
+  return -1;
+}
+
+bool FacetEnumeration::Vertices(std::vector<VertexKey>& keys, std::vector<std::vector<int>>& on_facet) {
+  keys.clear();
+  on_facet.assign(facets_.size(), {});
+  std::unordered_map<VertexKey, int, VertexKeyHash> index;
+  auto add = [&](const VertexKey& key) {
+    const auto [it, inserted] = index.try_emplace(key, static_cast<int>(keys.size()));
+    if (inserted) keys.push_back(key);
+    return it->second;
+  };
+  // A product facet's member sums are its vertices, hence the sum's.
+  for (size_t f = 0; f < facets_.size(); ++f) {
+    if (!facets_[f].product) continue;
+    ForEachMember(facets_[f].face, [&](const VertexKey& key) { on_facet[f].push_back(add(key)); });
+  }
+  // A degenerate facet's member is a vertex when the normals of the facets
+  // through it span R⁶.
+  std::unordered_map<VertexKey, bool, VertexKeyHash> decided;
+  bool undecidable = false;
+  for (size_t f = 0; f < facets_.size(); ++f) {
+    if (facets_[f].product) continue;
+    ForEachMember(facets_[f].face, [&](const VertexKey& key) {
+      if (const auto known = index.find(key); known != index.end()) {
+        on_facet[f].push_back(known->second);
+        return;
+      }
+      auto [it, inserted] = decided.try_emplace(key, false);
+      if (inserted) {
+        const int rank = NormalRank(key);
+        undecidable |= rank < 0;
+        it->second = rank == 6;
+      }
+      if (it->second) on_facet[f].push_back(add(key));
+    });
+  }
+  for (std::vector<int>& on : on_facet) std::sort(on.begin(), on.end());
+  if (undecidable) return Fail("the rank of a vertex's facet normals is too close to call");
+  return true;
+}
+
+Eigen::MatrixXd FacetEnumeration::Points(const std::vector<VertexKey>& keys) const {
+  Eigen::MatrixXd V = Eigen::MatrixXd::Zero(6, static_cast<Eigen::Index>(keys.size()));
+  for (size_t c = 0; c < keys.size(); ++c) {
+    for (size_t i = 0; i < parts_.size(); ++i) {
+      V.col(static_cast<Eigen::Index>(c)) += parts_[i].G * parts_[i].faces.points.col(keys[c][i]);
+    }
+  }
+  return V;
+}
+
+}  // namespace actpoly::internal::minkowski

@@ -1,0 +1,139 @@
+#pragma once
+
+// The facets of a full-dimensional Σ_i G_i Q_i (Q_i ⊂ R³) by enumerating
+// the summands' face combinations, each decided exactly: the route the
+// structured sum takes when the walk meets a tie its tolerances cannot
+// settle (near-symmetric stances).
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "actpoly/wrench/internal/minkowski_sum.h"
+#include "exact_rows.h"
+#include "exact_summand.h"
+#include "face_key.h"
+
+namespace actpoly::internal::minkowski {
+
+/** What an enumeration may spend: face combinations tried, and those
+ * decided in rational arithmetic; `filter_margin` scales the floating
+ * decisions' error bound (a test raises it to send more of them to the
+ * rational route, which must not change the result). */
+struct EnumerationLimits {
+  double max_leaves = 4e7;
+  long long max_exact_leaves = 20000;
+  double filter_margin = 1.0;
+};
+
+/** A facet: each summand's face on it (its points), the unit outward
+ * normal, the support value (normal·x ≤ value on the sum) and whether the
+ * faces' dimensions add up to five (a product facet: every sum of their
+ * vertices is a vertex of the sum). */
+struct EnumeratedFacet {
+  FaceKey face;
+  Vec6 normal;
+  double value = 0.0;
+  bool product = false;
+};
+
+/**
+ * A facet of the sum has faces S_i whose directions span a hyperplane; some
+ * faces T_i ⊆ S_i (a point, an edge, a 2-face or the whole Q_i) have
+ * dimensions adding up to five and independent directions. So every facet
+ * normal is the null vector n of five rows G_i e (e the T_i's spanning
+ * directions) for some choice of faces, one per summand, with each T_i on
+ * the support face of Q_i at G_iᵀn (or −n): the enumeration tries every
+ * choice and keeps those that pass, keyed by their support faces.
+ *
+ * Each choice's normal comes from its own five rows (no error carried from
+ * choice to choice) and is decided in floating point when every comparison
+ * clears an error bound (1024 ε over the rows' conditioning, times the
+ * summand's extent and distance from the origin), else in rational
+ * arithmetic from the input doubles:
+ * the result is the exact sum of the summands as given by their
+ * inequalities (ExactSummandFaces).
+ */
+class FacetEnumeration {
+ public:
+  FacetEnumeration(const std::vector<Summand>& summands, const EnumerationLimits& limits = {});
+
+  /** Finds every facet; false (with message()) when the sum is not of full
+   * dimension or a limit is reached. */
+  bool Run();
+
+  const std::string& message() const { return message_; }
+  const std::vector<EnumeratedFacet>& facets() const { return facets_; }
+  long long leaves() const { return leaves_; }
+  long long exact_leaves() const { return exact_leaves_; }
+  /** Rows whose residual was computed in rational arithmetic. */
+  long long repairs() const { return repairs_; }
+
+  /** The vertices of the sum (one point per summand) and each facet's
+   * vertices (indices into `keys`); false (with message()) when the rank of
+   * a vertex's facet normals cannot be decided. */
+  bool Vertices(std::vector<VertexKey>& keys, std::vector<std::vector<int>>& on_facet);
+
+  /** The points Σ_i G_i x_i of vertex keys (x_i the vertices of the exact
+   * summands, to the nearest double), one column each. */
+  Eigen::MatrixXd Points(const std::vector<VertexKey>& keys) const;
+
+ private:
+  /** A face T_i of one summand that a choice may take: its points, its
+   * dimension and its spanning directions G_i e as unit rows. */
+  struct Option {
+    Mask points = 0;
+    int dim = 0;
+    std::array<int, 4> span{};
+    std::array<Vec6, 3> rows;
+    std::array<Integer6, 3> exact_rows;
+  };
+  struct Part {
+    Eigen::Matrix<double, 6, 3> G;
+    ExactSummand faces;
+    std::vector<Option> options;  // options[0]: a point
+    double extent = 0.0;
+    std::vector<std::vector<Integer6>> differences;  // made when first needed
+  };
+
+  bool Fail(const std::string& why) {
+    message_ = why;
+    return false;
+  }
+  double CountLeaves() const;
+  bool Descend(int i, int rows, double conditioning);
+  bool Leaf(double conditioning);
+  /** The choice decided in rational arithmetic; `estimate` is its floating
+   * normal (either sign). */
+  bool ExactLeaf(const Vec6& estimate);
+  /** The facet at sign·n, exact, when the chosen faces are on it. */
+  bool ExactFacet(const Integer6& n, int sign, const Vec6& estimate);
+  /** Row q of summand i's choice, column `column` of Q_, added less than
+   * kIllConditioned of its length: its residual computed exactly; false
+   * when it is exactly dependent on the rows before it. */
+  bool RepairColumn(int i, int q, int column);
+  /** G_i (x_v − x_t) for every vertex v of summand i, as positive integer
+   * multiples. */
+  const std::vector<Integer6>& Differences(int i, int t);
+  void Accept(const FaceKey& face, const Vec6& normal);
+  /** Calls visit(key) for each sum of one vertex of each of face's faces. */
+  template <typename Visit>
+  void ForEachMember(const FaceKey& face, const Visit& visit) const;
+  /** The rank of the normals of the facets through vertex sum `key` (5
+   * standing for "less than six"); −1 when too close to call. */
+  int NormalRank(const VertexKey& key) const;
+
+  std::vector<Part> parts_;
+  EnumerationLimits limits_;
+  std::array<int, kMaxSummands> chosen_{};
+  Eigen::Matrix<double, 6, 6> Q_;  // orthonormal basis of the chosen rows, in its first columns
+  std::vector<int> room_;          // room_[i]: the most rows summands i … L − 1 can add
+  std::vector<EnumeratedFacet> facets_;
+  std::unordered_map<FaceKey, int, FaceKeyHash> facet_index_;
+  long long leaves_ = 0, exact_leaves_ = 0, repairs_ = 0;
+  std::string message_;
+};
+
+}  // namespace actpoly::internal::minkowski
