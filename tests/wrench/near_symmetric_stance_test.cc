@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <sstream>
 #include <string>
@@ -52,27 +53,57 @@ std::vector<Member> Family() {
   return members;
 }
 
+/** The structured FWP of `stance`: computed, valid and complete against the
+ * vertex sums, and answering CoM queries as the lifted LP does. */
+void ExpectStructuredAndCorrect(const Stance& stance, const ConversionBackend& backend, int& enumerated) {
+  const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, backend);
+  ASSERT_EQ(fwp.status, ConversionStatus::kOk) << fwp.diagnostics.message;
+  EXPECT_EQ(fwp.diagnostics.backend, "structured");
+  enumerated += fwp.diagnostics.message.find("facets enumerated exactly") != std::string::npos;
+  EXPECT_EQ(fwp.dimension(), 6);
+  EXPECT_TRUE(testing::IsValidAndSupported(*fwp.h_rep, testing::VertexSums(stance, &ContactSets::feasible), 11, 20));
+  LiftedLp lp(stance);
+  for (double x = -0.3; x <= 0.3; x += 0.05) {
+    const Wrench w = RequiredWrench(85.0, Eigen::Vector3d(x, 0.5 * x, 0.0), stance.p_WO());
+    EXPECT_EQ(fwp.h_rep->Contains(w, 1e-9), lp.Contains(w).feasible) << "CoM x = " << x;
+  }
+}
+
 TEST(NearSymmetricStanceTest, StructuredFwpIsCorrect) {
   const auto dd = MakeBackend("dd");
   int enumerated = 0;
   for (const Member& member : Family()) {
     SCOPED_TRACE(member.name);
-    const Stance stance = testing::NearSymmetricHyQStance(member.near, 7, *dd);
-    const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *dd);
-    EXPECT_EQ(fwp.status, ConversionStatus::kOk) << fwp.diagnostics.message;
-    if (fwp.status != ConversionStatus::kOk) continue;
-    EXPECT_EQ(fwp.diagnostics.backend, "structured");
-    enumerated += fwp.diagnostics.message.find("facets enumerated exactly") != std::string::npos;
-    EXPECT_EQ(fwp.dimension(), 6);
-    EXPECT_TRUE(testing::IsValidAndSupported(*fwp.h_rep, testing::VertexSums(stance, &ContactSets::feasible), 11, 20));
-    LiftedLp lp(stance);
-    for (double x = -0.3; x <= 0.3; x += 0.05) {
-      const Wrench w = RequiredWrench(85.0, Eigen::Vector3d(x, 0.5 * x, 0.0), stance.p_WO());
-      EXPECT_EQ(fwp.h_rep->Contains(w, 1e-9), lp.Contains(w).feasible) << "CoM x = " << x;
-    }
+    ExpectStructuredAndCorrect(testing::NearSymmetricHyQStance(member.near, 7, *dd), *dd, enumerated);
   }
+  // The walk settles the rest; these need the enumeration.
+  EXPECT_GE(enumerated, 20);
   RecordProperty("enumerated", enumerated);
   RecordProperty("members", static_cast<int>(Family().size()));
+}
+
+// Random members between the named ones: a random departure, its size
+// log-uniform in [1e-11, 1e-4], a random seed (the generator's own seed is
+// fixed, so the draws are the same in every run).
+TEST(NearSymmetricStanceTest, RandomMembersAreStructuredAndCorrect) {
+  const auto dd = MakeBackend("dd");
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> exponent(-11.0, -4.0);
+  int enumerated = 0;
+  for (int draw = 0; draw < 6; ++draw) {
+    const double size = std::pow(10.0, exponent(rng));
+    testing::NearSymmetry near;
+    const int family = static_cast<int>(rng() % 5);
+    if (family == 0) near.foot_shift = size;
+    if (family == 1) near.joint_shift = size;
+    if (family == 2) near.normal_tilt = size;
+    if (family == 3) near.mu_spread = size;
+    if (family == 4) near.coincident_gap = size;
+    const std::uint64_t seed = rng();
+    SCOPED_TRACE(::testing::Message() << "family " << family << ", size " << size << ", seed " << seed);
+    ExpectStructuredAndCorrect(testing::NearSymmetricHyQStance(near, seed, *dd), *dd, enumerated);
+  }
+  RecordProperty("enumerated", enumerated);
 }
 
 }  // namespace

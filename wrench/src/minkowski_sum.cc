@@ -148,8 +148,8 @@ Conversion EnumeratedMinkowskiSum(const std::vector<Summand>& summands, bool wit
   }
   out.h_rep = HPolytope(std::move(A), std::move(b));
   out.diagnostics.message = std::to_string(enumeration.leaves()) + " face combinations, " +
-                            std::to_string(enumeration.exact_leaves()) + " decided and " +
-                            std::to_string(enumeration.repairs()) + " rows orthogonalised in rational arithmetic";
+                            std::to_string(enumeration.exact_leaves()) + " decided in rational arithmetic, " +
+                            std::to_string(enumeration.repairs()) + " rows orthogonalised in extended precision";
   if (with_vertices) out.v_rep = VPolytope(enumeration.Points(keys));
   return out;
 }

@@ -131,6 +131,7 @@ bool FacetEnumeration::Descend(int i, int rows, double conditioning) {
         dependent = !RepairColumn(i, q, rows + q);
       }
     }
+    if (!message_.empty()) return false;  // over a budget
     if (!dependent && !Descend(i + 1, total, worst)) return false;
   }
   chosen_[i] = 0;
@@ -138,7 +139,11 @@ bool FacetEnumeration::Descend(int i, int rows, double conditioning) {
 }
 
 bool FacetEnumeration::RepairColumn(int i, int q, int column) {
-  ++repairs_;
+  if (++repairs_ > limits_.max_repairs) {
+    Fail("over the enumeration's budget of " + std::to_string(limits_.max_repairs) +
+         " rows orthogonalised in extended precision");
+    return false;
+  }
   std::vector<Integer6> before;
   for (int j = 0; j <= i; ++j) {
     const Option& option = parts_[j].options[chosen_[j]];

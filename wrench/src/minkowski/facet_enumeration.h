@@ -18,13 +18,16 @@
 
 namespace actpoly::internal::minkowski {
 
-/** What an enumeration may spend: face combinations tried, and those
- * decided in rational arithmetic; `filter_margin` scales the floating
- * decisions' error bound (a test raises it to send more of them to the
- * rational route, which must not change the result). */
+/** What an enumeration may spend, so that no sum takes more than a few
+ * seconds: face combinations tried (HyQ's take 174 000, about 0.1 s), those
+ * decided in rational arithmetic (about 50 µs each) and rows orthogonalised
+ * in extended precision (about 20 µs each); `filter_margin` scales the
+ * floating decisions' error bound (a test raises it to send more of them to
+ * the rational route, which must not change the result). */
 struct EnumerationLimits {
-  double max_leaves = 4e7;
+  double max_leaves = 5e6;
   long long max_exact_leaves = 20000;
+  long long max_repairs = 100000;
   double filter_margin = 1.0;
 };
 
@@ -68,7 +71,7 @@ class FacetEnumeration {
   const std::vector<EnumeratedFacet>& facets() const { return facets_; }
   long long leaves() const { return leaves_; }
   long long exact_leaves() const { return exact_leaves_; }
-  /** Rows whose residual was computed in rational arithmetic. */
+  /** Rows whose residual was computed in extended precision. */
   long long repairs() const { return repairs_; }
 
   /** The vertices of the sum (one point per summand) and each facet's
@@ -111,8 +114,9 @@ class FacetEnumeration {
   /** The facet at sign·n, exact, when the chosen faces are on it. */
   bool ExactFacet(const Integer6& n, int sign, const Vec6& estimate);
   /** Row q of summand i's choice, column `column` of Q_, added less than
-   * kIllConditioned of its length: its residual computed exactly; false
-   * when it is exactly dependent on the rows before it. */
+   * kIllConditioned of its length: its residual in quadruple precision
+   * (ResidualDirection); false when it is exactly dependent on the rows
+   * before it, or over the budget (message() set). */
   bool RepairColumn(int i, int q, int column);
   /** G_i (x_v − x_t) for every vertex v of summand i, as positive integer
    * multiples. */
