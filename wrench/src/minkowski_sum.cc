@@ -46,6 +46,19 @@ ConversionStatus CheckSummands(const std::vector<Summand>& summands, std::string
   return ConversionStatus::kOk;
 }
 
+/** A structured sum's result before it is formed: backend "structured",
+ * status CheckSummands' (with the empty sets for kEmpty). */
+Conversion CheckedSummands(const std::vector<Summand>& summands) {
+  Conversion out;
+  out.diagnostics.backend = "structured";
+  out.status = CheckSummands(summands, out.diagnostics.message);
+  if (out.status == ConversionStatus::kEmpty) {
+    out.h_rep = HPolytope::MakeEmpty(6);
+    out.v_rep = VPolytope::MakeEmpty(6);
+  }
+  return out;
+}
+
 /** The summands G_i Q_i as the walk's: mapped points, facets as vertex sets. */
 std::vector<PointSummand> PointSummands(const std::vector<Summand>& summands) {
   std::vector<PointSummand> points;
@@ -64,13 +77,7 @@ std::vector<PointSummand> PointSummands(const std::vector<Summand>& summands) {
 }  // namespace
 
 Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices, SumWorkspace* workspace) {
-  Conversion out;
-  out.diagnostics.backend = "structured";
-  out.status = CheckSummands(summands, out.diagnostics.message);
-  if (out.status == ConversionStatus::kEmpty) {
-    out.h_rep = HPolytope::MakeEmpty(6);
-    out.v_rep = VPolytope::MakeEmpty(6);
-  }
+  Conversion out = CheckedSummands(summands);
   if (out.status != ConversionStatus::kOk) return out;
   SumWorkspace own;
   FacetWalk walk((workspace ? *workspace : own).walk(), PointSummands(summands));
@@ -123,13 +130,7 @@ Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool wit
 }
 
 Conversion EnumeratedMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices) {
-  Conversion out;
-  out.diagnostics.backend = "structured";
-  out.status = CheckSummands(summands, out.diagnostics.message);
-  if (out.status == ConversionStatus::kEmpty) {
-    out.h_rep = HPolytope::MakeEmpty(6);
-    out.v_rep = VPolytope::MakeEmpty(6);
-  }
+  Conversion out = CheckedSummands(summands);
   if (out.status != ConversionStatus::kOk) return out;
   minkowski::FacetEnumeration enumeration(summands);
   std::vector<VertexKey> keys;
