@@ -18,14 +18,15 @@
 
 namespace actpoly::internal::minkowski {
 
-/** What an enumeration may spend, so that no sum takes more than a few
- * seconds: face combinations tried (HyQ's take 174 000, about 0.1 s), those
+/** What an enumeration may spend, so that no sum takes more than about ten
+ * seconds: face combinations tried (HyQ's take 174 000, about 0.1 s; with
+ * 16-edge cones 5.7 million, 6 s), those
  * decided in rational arithmetic (about 50 µs each) and rows orthogonalised
  * in extended precision (about 20 µs each); `filter_margin` scales the
  * floating decisions' error bound (a test raises it to send more of them to
  * the rational route, which must not change the result). */
 struct EnumerationLimits {
-  double max_leaves = 5e6;
+  double max_leaves = 1e7;
   long long max_exact_leaves = 20000;
   long long max_repairs = 100000;
   double filter_margin = 1.0;
