@@ -20,11 +20,11 @@ namespace actpoly::internal::minkowski {
 
 /** What an enumeration may spend, so that no sum takes more than about ten
  * seconds: face combinations tried (HyQ's take 174 000, about 0.1 s; with
- * 16-edge cones 5.7 million, 6 s), those
- * decided in rational arithmetic (about 50 µs each) and rows orthogonalised
- * in extended precision (about 20 µs each); `filter_margin` scales the
- * floating decisions' error bound (a test raises it to send more of them to
- * the rational route, which must not change the result). */
+ * 16-edge cones 5.7 million, 6 s), those decided in rational arithmetic
+ * (about 50 µs each) and rows orthogonalised in extended precision (about
+ * 20 µs each). `filter_margin` scales the floating decisions' error bound (a
+ * test raises it to send more of them to the rational route, which must not
+ * change the result). */
 struct EnumerationLimits {
   double max_leaves = 1e7;
   long long max_exact_leaves = 20000;
@@ -56,9 +56,9 @@ struct EnumeratedFacet {
  * choice to choice) and is decided in floating point when every comparison
  * clears an error bound (1024 ε over the rows' conditioning, times the
  * summand's extent and distance from the origin), else in rational
- * arithmetic from the input doubles:
- * the result is the exact sum of the summands as given by their
- * inequalities (ExactSummandFaces).
+ * arithmetic; a row nearly dependent on the rows before it has its residual
+ * computed in quadruple precision. The result is the exact sum of the
+ * summands as their inequalities give them (ExactSummandFaces).
  */
 class FacetEnumeration {
  public:
