@@ -8,6 +8,7 @@ result is the same as one serial call, bit for bit, however the range is cut
 and wherever each shard runs. A shard whose worker dies is run again by
 Dask; since a file appears only complete, each shard is in the dataset once.
 """
+import glob
 import json
 import os
 
@@ -80,7 +81,8 @@ def label_dataset(client, spec, directory, count=None, first=0, shard_size=50_00
     client : dask.distributed.Client
         The cluster to run on (its workers must see `directory`).
     directory : str
-        Where the shards (shard-FIRST.h5) and manifest.json go; created if missing.
+        Where the shards (shard-FIRST.h5) and manifest.json go, and nothing
+        else (a killed worker's partial shard is removed); created if missing.
     {shard_parameters}
 
     Returns
@@ -93,6 +95,11 @@ def label_dataset(client, spec, directory, count=None, first=0, shard_size=50_00
                                       directory)
     manifest = {"format": "actpoly stance dataset manifest 1", "spec": json.loads(text), "first": first,
                 "count": count, "shards": sorted(shards, key=lambda s: s["first"])}
+    # A worker killed while writing a shard leaves its temporary behind
+    # (shard-FIRST.h5.part-PID); the shard has since been written again.
+    for shard in manifest["shards"]:
+        for stale in glob.glob(os.path.join(glob.escape(directory), glob.escape(shard["path"]) + ".part-*")):
+            os.remove(stale)
     path = os.path.join(directory, _MANIFEST)
     with open(path + ".part", "w", encoding="utf-8") as file:
         json.dump(manifest, file, indent=2)
