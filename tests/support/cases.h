@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <ostream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -72,5 +73,21 @@ void PrintTo(const ConformanceCase& c, std::ostream* os);
 
 /** The cases of the conformance suite. */
 std::vector<ConformanceCase> ConformanceCases();
+
+/** Seeded random unit directions (normalised standard normal vectors), the
+ * same sequence for the same seed: the support-function checks' draws. */
+class RandomDirections {
+ public:
+  explicit RandomDirections(unsigned seed) : rng_(seed) {}
+  Eigen::VectorXd Next(Eigen::Index dimension) {
+    Eigen::VectorXd u(dimension);
+    for (Eigen::Index i = 0; i < dimension; ++i) u(i) = normal_(rng_);
+    return u.normalized();
+  }
+
+ private:
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_;
+};
 
 }  // namespace actpoly::testing

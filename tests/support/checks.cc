@@ -2,11 +2,11 @@
 
 #include <Eigen/LU>
 #include <algorithm>
-#include <random>
 #include <sstream>
 
 #include "actpoly/geometry/linear_program.h"
 #include "actpoly/geometry/tolerances.h"
+#include "cases.h"
 
 namespace actpoly::testing {
 namespace {
@@ -128,12 +128,9 @@ double Support(const HPolytope& P, const Eigen::VectorXd& u) {
     }
   }
   // Completeness: the support functions of the two descriptions agree.
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> normal;
+  RandomDirections draw(seed);
   for (int trial = 0; trial < directions; ++trial) {
-    Eigen::VectorXd u(dim);
-    for (int i = 0; i < dim; ++i) u(i) = normal(rng);
-    u.normalize();
+    const Eigen::VectorXd u = draw.Next(dim);
     const double from_h = Support(h_for_support, u);
     const double from_v = Support(v_for_support, u, 1e-9);
     const bool same = (std::isinf(from_h) && from_h == from_v) || std::abs(from_h - from_v) <= 1e-6 * scale;
@@ -186,12 +183,9 @@ double Support(const HPolytope& P, const Eigen::VectorXd& u) {
     const double worst = (H.A() * V.col(c) - H.b()).maxCoeff();
     if (worst > 1e-9 * scale) return ::testing::AssertionFailure() << "point " << c << " violates a row by " << worst;
   }
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> normal;
+  RandomDirections draw(seed);
   for (int trial = 0; trial < directions; ++trial) {
-    Eigen::VectorXd u(V.rows());
-    for (Eigen::Index i = 0; i < u.size(); ++i) u(i) = normal(rng);
-    u.normalize();
+    const Eigen::VectorXd u = draw.Next(V.rows());
     Eigen::Index best = 0;
     (u.transpose() * V).maxCoeff(&best);
     const Eigen::VectorXd slack = H.A() * V.col(best) - H.b();

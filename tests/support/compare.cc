@@ -1,7 +1,8 @@
 #include "compare.h"
 
 #include <algorithm>
-#include <random>
+
+#include "cases.h"
 
 namespace actpoly::testing {
 namespace {
@@ -24,12 +25,9 @@ bool SameColumnSet(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y, double to
 
 bool SameSupport(const ConvexSet& P, const ConvexSet& Q, int directions, unsigned seed, double tol) {
   if (P.ambient_dimension() != Q.ambient_dimension()) return false;
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> normal;
+  RandomDirections draw(seed);
   for (int trial = 0; trial < directions; ++trial) {
-    Eigen::VectorXd u(P.ambient_dimension());
-    for (Eigen::Index i = 0; i < u.rows(); ++i) u(i) = normal(rng);
-    u.normalize();
+    const Eigen::VectorXd u = draw.Next(P.ambient_dimension());
     const SupportResult p = P.Support(u);
     const SupportResult q = Q.Support(u);
     if (p.status != q.status) return false;
