@@ -62,9 +62,16 @@ void CheckTolerance(std::string_view name, double tol) {
 std::string ReadBoundedFile(const std::string& path, std::size_t max_bytes, std::string_view what) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw std::invalid_argument(std::string(what) + " '" + path + "' cannot be read");
-  std::string text(max_bytes + 1, '\0');
-  file.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(file.gcount()));
+  // In pieces, so that a kilobyte file costs a kilobyte, and a file that
+  // never ends (/dev/zero) stops one piece past the bound.
+  constexpr std::size_t kPiece = 1 << 16;
+  std::string text;
+  while (file && text.size() <= max_bytes) {
+    const std::size_t size = text.size();
+    text.resize(size + kPiece);
+    file.read(text.data() + size, static_cast<std::streamsize>(kPiece));
+    text.resize(size + static_cast<std::size_t>(file.gcount()));
+  }
   if (text.size() > max_bytes) {
     throw std::invalid_argument(std::string(what) + " '" + path + "' is larger than " + std::to_string(max_bytes) +
                                 " bytes");
