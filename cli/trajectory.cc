@@ -42,8 +42,13 @@ MarginPlot Plot(const TrajectoryFile& file, const TrajectoryVerdict& verdict) {
 int RunTrajectory(const TrajectoryRequest& request, std::ostream& out) {
   TrajectoryFile file = LoadTrajectory(request.trajectory);
   if (request.exact) file.options.exact_margin = true;
-  const TrajectoryVerdict verdict = CheckTrajectory(*file.robot, file.samples, file.options,
-                                                    ProgressLine(request.quiet, request.progress, "samples"));
+  TrajectoryVerdict verdict;
+  try {
+    verdict = CheckTrajectory(*file.robot, file.samples, file.options,
+                              ProgressLine(request.quiet, request.progress, "samples"));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(file.source + ": " + e.what());  // a sample the reader could not judge alone
+  }
   const std::string json = TrajectoryVerdictJson(file, verdict);  // complete before anything is written
   OutputFiles files(request.trajectory);
   if (!request.plot.empty()) DrawMarginPlot(Plot(file, verdict), files.Add(request.plot, "--plot"));

@@ -52,7 +52,9 @@ SampleVerdict LabelStance(const Robot& robot, const StanceCase& s, const StanceC
   }
   const Wrench w =
       RequiredWrench(options.mass, Rt * (s.p_WCoM - s.p_WB), Eigen::Vector3d::Zero(), Rt * options.gravity);
-  return CheckStance(robot, feet, w, cone, options, dd);
+  StanceCheckOptions with_forces = options;
+  with_forces.max_normal_force = true;  // a column of every dataset
+  return CheckStance(robot, feet, w, cone, with_forces, dd);
 }
 
 }  // namespace

@@ -132,6 +132,27 @@ DualSimplex::DualSimplex(Eigen::MatrixXd A, Eigen::MatrixXd C, Eigen::VectorXd l
   A_B_T_.resize(n, n);
 }
 
+void DualSimplex::Update(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::MatrixXd>& C,
+                         const Eigen::Ref<const Eigen::VectorXd>& lower,
+                         const Eigen::Ref<const Eigen::VectorXd>& upper) {
+  internal::CheckSize("A", A.rows(), A.cols(), A_.rows(), A_.cols());
+  internal::CheckSize("C", C.rows(), C.cols(), C_.rows(), C_.cols());
+  internal::CheckSize("lower", lower.rows(), lower.cols(), lower_.size(), 1);
+  internal::CheckSize("upper", upper.rows(), upper.cols(), upper_.size(), 1);
+  internal::CheckFinite("A", A);
+  internal::CheckFinite("C", C);
+  internal::CheckOrdered("lower", lower, "upper", upper);
+  A_ = A;
+  C_ = C;
+  lower_ = lower;
+  upper_ = upper;
+  inv_norm_A_ = InverseRowNorms(A_);
+  inv_norm_C_ = InverseRowNorms(C_);
+  sparse_A_ = std::make_shared<const internal::SparseRows>(A_);
+  sparse_C_ = std::make_shared<const internal::SparseRows>(C_);
+  if (!basis_.empty() && !Refactor()) basis_.clear();
+}
+
 // x = A_B⁻¹ b_B: x_j is column j of A_B⁻ᵀ dotted with b_B.
 void DualSimplex::ComputeVertex() {
   for (Eigen::Index j = 0; j < x_.size(); ++j) x_[j] = B_inv_T_.col(j).dot(rhs_B_);
@@ -341,8 +362,7 @@ int DualSimplex::EnteringRow(bool bland, double feasibility_tol, double& sign, d
   for (int i = 0; i < constraints && largest > worst && entering < 0; ++i) {
     if (violation[i] == largest) entering = i;
   }
-  if (entering >= 0 && KindOf(entering) == Kind::kEquality)
-    sign = equality_residual_[entering - m] > 0.0 ? 1.0 : -1.0;
+  if (entering >= 0 && KindOf(entering) == Kind::kEquality) sign = equality_residual_[entering - m] > 0.0 ? 1.0 : -1.0;
   violation_out = largest;
   return entering;
 }

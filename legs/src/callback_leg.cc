@@ -75,12 +75,12 @@ void CallbackLeg::DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinem
   }
 }
 
-IkResult CallbackLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF) const {
+IkResult CallbackLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::VectorXd* seed) const {
   constexpr int kMaxIterations = 200;
   const int n = num_joints();
   LegKinematics kinematics = MakeKinematics();
   IkResult result;
-  result.q = ik_seed_.cwiseMax(q_min()).cwiseMin(q_max());
+  result.q = (seed ? *seed : ik_seed_).cwiseMax(q_min()).cwiseMin(q_max());
   DoCompute(result.q, kinematics);
   Eigen::Vector3d error = p_WF - kinematics.p_WF;
   double lambda = 1e-3;

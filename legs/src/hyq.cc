@@ -36,10 +36,14 @@ Eigen::Vector3d CheckedTorqueLimit(const Eigen::Vector3d& tau_limit) {
 
 std::string_view ToString(HyQLegName leg) {
   switch (leg) {
-    case HyQLegName::kLF: return "LF";
-    case HyQLegName::kRF: return "RF";
-    case HyQLegName::kLH: return "LH";
-    case HyQLegName::kRH: return "RH";
+    case HyQLegName::kLF:
+      return "LF";
+    case HyQLegName::kRF:
+      return "RF";
+    case HyQLegName::kLH:
+      return "LH";
+    case HyQLegName::kRH:
+      return "RH";
   }
   return "?";
 }
@@ -73,15 +77,15 @@ void HyQLeg::DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics
   out.g.setZero();
 }
 
-IkResult HyQLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF) const {
+IkResult HyQLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::VectorXd*) const {
   constexpr double l1 = HyQGeometry::kUpperLeg;
   constexpr double l2 = HyQGeometry::kLowerLeg;
   IkResult result;
   result.q.setZero(3);
   const Eigen::Vector3d d = p_WF - p_WHaa_;
   const double r = std::hypot(d.y(), d.z());  // distance from the HAA axis, = −v_z
-  std::ostringstream message;
   if (r <= HyQGeometry::kHaaToHfe) {
+    std::ostringstream message;
     result.status = IkStatus::kOutOfReach;
     message << "leg " << name() << ": foot (" << p_WF.transpose() << ") m is " << r
             << " m from the HAA axis, not beyond the HAA-HFE offset " << HyQGeometry::kHaaToHfe << " m";
@@ -94,10 +98,10 @@ IkResult HyQLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF) const {
   const double distance = std::hypot(X, Y);
   const double cos_knee = (X * X + Y * Y - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
   if (cos_knee > 1.0 || cos_knee < -1.0) {
+    std::ostringstream message;
     result.status = IkStatus::kOutOfReach;
     message << "leg " << name() << ": foot (" << p_WF.transpose() << ") m is " << distance
-            << " m from the HFE axis, outside the reachable range [" << std::abs(l1 - l2) << ", " << l1 + l2
-            << "] m";
+            << " m from the HFE axis, outside the reachable range [" << std::abs(l1 - l2) << ", " << l1 + l2 << "] m";
     result.message = message.str();
     return result;
   }
@@ -108,6 +112,7 @@ IkResult HyQLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF) const {
   DoCompute(result.q, kinematics);
   result.residual = (kinematics.p_WF - p_WF).norm();
   if (!WithinJointLimits(result.q, kJointLimitTolerance)) {
+    std::ostringstream message;
     result.status = IkStatus::kOutsideJointLimits;
     message << "leg " << name() << ": foot (" << p_WF.transpose() << ") m needs q = (" << result.q.transpose()
             << ") rad, outside the joint limits [" << q_min().transpose() << "] .. [" << q_max().transpose() << "]";

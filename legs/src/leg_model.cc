@@ -1,5 +1,7 @@
 #include "actpoly/legs/leg_model.h"
 
+#include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -8,18 +10,26 @@
 namespace actpoly {
 
 LegModel::LegModel(std::string name, Eigen::VectorXd q_min, Eigen::VectorXd q_max, Eigen::VectorXd tau_min,
-                   Eigen::VectorXd tau_max)
+                   Eigen::VectorXd tau_max, Eigen::VectorXd qd_max)
     : name_(std::move(name)),
       q_min_(std::move(q_min)),
       q_max_(std::move(q_max)),
       tau_min_(std::move(tau_min)),
-      tau_max_(std::move(tau_max)) {
+      tau_max_(std::move(tau_max)),
+      qd_max_(std::move(qd_max)) {
   const Eigen::Index n = q_min_.size();
-  if (n < 1 || q_max_.size() != n || tau_min_.size() != n || tau_max_.size() != n) {
+  if (qd_max_.size() == 0) qd_max_ = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+  if (n < 1 || q_max_.size() != n || tau_min_.size() != n || tau_max_.size() != n || qd_max_.size() != n) {
     std::ostringstream message;
-    message << "leg '" << name_ << "': q_min, q_max, tau_min, tau_max must have one entry per joint (sizes "
-            << q_min_.size() << ", " << q_max_.size() << ", " << tau_min_.size() << ", " << tau_max_.size()
-            << ")";
+    message << "leg '" << name_ << "': q_min, q_max, tau_min, tau_max, qd_max must have one entry per joint (sizes "
+            << q_min_.size() << ", " << q_max_.size() << ", " << tau_min_.size() << ", " << tau_max_.size() << ", "
+            << qd_max_.size() << ")";
+    throw std::invalid_argument(message.str());
+  }
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (qd_max_[j] > 0.0) continue;  // also refuses NaN
+    std::ostringstream message;
+    message << "leg '" << name_ << "': qd_max[" << j << "] = " << qd_max_[j] << " rad/s must be > 0 (∞ for none)";
     throw std::invalid_argument(message.str());
   }
   internal::CheckFinite("tau_min", tau_min_);
@@ -54,8 +64,8 @@ void LegModel::ComputeDynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const
   const auto check = [&](const char* label, const Eigen::Ref<const Eigen::VectorXd>& v) {
     if (v.size() != num_joints()) {
       std::ostringstream message;
-      message << "leg '" << name_ << "': " << label << " has " << v.size() << " entries, the leg has "
-              << num_joints() << " joints";
+      message << "leg '" << name_ << "': " << label << " has " << v.size() << " entries, the leg has " << num_joints()
+              << " joints";
       throw std::invalid_argument(message.str());
     }
     internal::CheckFinite(label, v);
@@ -81,9 +91,27 @@ Eigen::VectorXd LegModel::DoInertialTorques(const Eigen::Ref<const Eigen::Vector
   return Eigen::VectorXd::Zero(num_joints());
 }
 
-IkResult LegModel::InverseKinematics(const Eigen::Vector3d& p_WF) const {
+IkResult LegModel::InverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::VectorXd* seed) const {
   internal::CheckFinite("p_WF", p_WF);
-  return DoInverseKinematics(p_WF);
+  if (seed) {
+    internal::CheckSize("seed", seed->rows(), seed->cols(), num_joints(), 1);
+    internal::CheckFinite("seed", *seed);
+  }
+  return DoInverseKinematics(p_WF, seed);
+}
+
+std::string LegModel::SpeedLimitViolation(const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                          const std::vector<std::string>& joint_names) const {
+  internal::CheckSize("qd", qd.rows(), qd.cols(), num_joints(), 1);
+  for (Eigen::Index j = 0; j < qd.size(); ++j) {
+    if (!(std::abs(qd[j]) > qd_max_[j])) continue;
+    std::ostringstream message;
+    message << "joint " << j;
+    if (static_cast<std::size_t>(j) < joint_names.size()) message << " (" << joint_names[j] << ")";
+    message << " turns at " << qd[j] << " rad/s, beyond its speed limit of " << qd_max_[j] << " rad/s";
+    return message.str();
+  }
+  return "";
 }
 
 bool LegModel::WithinJointLimits(const Eigen::Ref<const Eigen::VectorXd>& q, double tol) const {

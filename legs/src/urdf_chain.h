@@ -18,7 +18,7 @@ struct UrdfLeg::Chain {
   KDL::Chain kdl;
   KDL::Vector gravity;
   std::vector<std::string> joint_names;
-  Eigen::VectorXd q_min, q_max, tau_min, tau_max;
+  Eigen::VectorXd q_min, q_max, tau_min, tau_max, qd_max;
   double mass = 0.0;
 };
 

@@ -4,6 +4,7 @@
 #include <nlopt.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -162,7 +163,7 @@ std::shared_ptr<const UrdfLeg::Chain> BuildChain(const UrdfDescription::Model& m
   auto chain = std::make_shared<UrdfLeg::Chain>();
   chain->id = next_chain_id.fetch_add(1);
   chain->gravity = KDL::Vector(options.gravity.x(), options.gravity.y(), options.gravity.z());
-  std::vector<double> q_min, q_max, effort;
+  std::vector<double> q_min, q_max, effort, velocity;
   for (auto it = path.rbegin(); it != path.rend(); ++it) {
     const urdf::Link& link = **it;
     const urdf::Joint& joint = *link.parent_joint;
@@ -182,6 +183,10 @@ std::shared_ptr<const UrdfLeg::Chain> BuildChain(const UrdfDescription::Model& m
     q_min.push_back(unlimited ? -kInfinity : joint.limits->lower);
     q_max.push_back(unlimited ? kInfinity : joint.limits->upper);
     effort.push_back(joint.limits->effort);
+    // URDF requires a velocity; 0 (urdfdom's default when absent) or a
+    // non-finite one is no limit.
+    const double speed = joint.limits->velocity;
+    velocity.push_back(speed > 0.0 && std::isfinite(speed) ? speed : kInfinity);
     chain->joint_names.push_back(joint.name);
   }
   if (chain->joint_names.empty()) throw std::invalid_argument(where + "the chain has no moving joint");
@@ -192,6 +197,7 @@ std::shared_ptr<const UrdfLeg::Chain> BuildChain(const UrdfDescription::Model& m
   chain->q_max = to_eigen(q_max);
   chain->tau_max = to_eigen(effort);
   chain->tau_min = -chain->tau_max;
+  chain->qd_max = to_eigen(velocity);
   return chain;
 }
 
@@ -259,6 +265,26 @@ double IkObjective(unsigned n, const double* q, double* gradient, void* data) {
   return 0.5 * error.squaredNorm();
 }
 
+// Gauss–Newton steps from q (damped least squares, so any n), kept within
+// the joint limits: from a seed near a solution — the last sample's angles
+// along a motion — a few steps reach it. False when kSteps do not get
+// within kFootPositionTolerance.
+bool NewtonFromSeed(IkProblem& problem, const Eigen::VectorXd& q_min, const Eigen::VectorXd& q_max, Eigen::VectorXd& q,
+                    double& residual) {
+  constexpr int kSteps = 8;
+  for (int step = 0;; ++step) {
+    Evaluate(*problem.chain, *problem.workspace, q.data(), *problem.kinematics, false);
+    const Eigen::Vector3d error = problem.target - problem.kinematics->p_WF;
+    residual = error.norm();
+    if (residual <= kFootPositionTolerance) return true;
+    if (step == kSteps || !std::isfinite(residual)) return false;
+    const Eigen::MatrixXd& J = problem.kinematics->J_WF;
+    const double damping = 1e-12 * std::max(1.0, J.squaredNorm());
+    const Eigen::MatrixXd H = J.transpose() * J + damping * Eigen::MatrixXd::Identity(J.cols(), J.cols());
+    q = (q + H.ldlt().solve(J.transpose() * error)).cwiseMax(q_min).cwiseMin(q_max);
+  }
+}
+
 std::string NloptStatus(nlopt_result status) {
   const char* name = nlopt_result_to_string(status);
   return name != nullptr ? name : std::to_string(static_cast<int>(status));
@@ -284,7 +310,8 @@ UrdfLeg::UrdfLeg(const UrdfDescription& urdf, std::string name, const std::strin
     : UrdfLeg(BuildChain(*urdf.model_, name, base_link, foot_link, options), std::move(name)) {}
 
 UrdfLeg::UrdfLeg(std::shared_ptr<const Chain> chain, std::string name)
-    : LegModel(std::move(name), chain->q_min, chain->q_max, chain->tau_min, chain->tau_max), chain_(std::move(chain)) {}
+    : LegModel(std::move(name), chain->q_min, chain->q_max, chain->tau_min, chain->tau_max, chain->qd_max),
+      chain_(std::move(chain)) {}
 
 const std::vector<std::string>& UrdfLeg::joint_names() const { return chain_->joint_names; }
 double UrdfLeg::mass() const { return chain_->mass; }
@@ -318,10 +345,18 @@ Eigen::VectorXd UrdfLeg::DoInertialTorques(const Eigen::Ref<const Eigen::VectorX
   return ws.mass.data * qdd + ws.coriolis.data;
 }
 
-IkResult UrdfLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF) const {
+IkResult UrdfLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::VectorXd* seed) const {
   const int n = num_joints();
   LegKinematics kinematics = MakeKinematics();
   IkProblem problem{chain_.get(), static_cast<Workspace*>(kinematics.workspace.get()), &kinematics, p_WF};
+  IkResult result;
+  if (seed) {
+    result.q = seed->cwiseMax(q_min()).cwiseMin(q_max());
+    if (NewtonFromSeed(problem, q_min(), q_max(), result.q, result.residual)) {
+      result.status = IkStatus::kOk;
+      return result;
+    }
+  }
   nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n));
   nlopt_set_lower_bounds(opt, q_min().data());
   nlopt_set_upper_bounds(opt, q_max().data());
@@ -330,18 +365,22 @@ IkResult UrdfLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF) const {
   nlopt_set_xtol_abs1(opt, 1e-15);
   nlopt_set_maxeval(opt, 500);
 
-  // Starts: the middle of the joint range, then the points at 1/4 and 3/4
-  // of it (a joint without limits starts at 0, then at ∓π/2).
-  IkResult result;
-  result.residual = std::numeric_limits<double>::infinity();
-  nlopt_result status = NLOPT_FAILURE;
-  int evaluations = 0;
+  // Starts: the seed (within the limits), then the middle of the joint
+  // range, then the points at 1/4 and 3/4 of it, … (a joint without limits
+  // starts at 0, then at ∓π/2).
+  std::vector<Eigen::VectorXd> starts;
+  if (seed) starts.push_back(seed->cwiseMax(q_min()).cwiseMin(q_max()));
   for (const double fraction : {0.5, 0.25, 0.75, 0.1, 0.9}) {
-    Eigen::VectorXd q(n);
+    Eigen::VectorXd& q = starts.emplace_back(n);
     for (int j = 0; j < n; ++j) {
       q[j] = std::isfinite(q_min()[j]) && std::isfinite(q_max()[j]) ? q_min()[j] + fraction * (q_max()[j] - q_min()[j])
                                                                     : (fraction - 0.5) * 2.0 * M_PI;
     }
+  }
+  result.residual = std::numeric_limits<double>::infinity();
+  nlopt_result status = NLOPT_FAILURE;
+  int evaluations = 0;
+  for (Eigen::VectorXd& q : starts) {
     double objective = 0.0;
     status = nlopt_optimize(opt, q.data(), &objective);
     evaluations += nlopt_get_numevals(opt);

@@ -10,7 +10,8 @@ std::vector<std::string> JointNames(const LegModel& leg) {
   return urdf ? urdf->joint_names() : std::vector<std::string>{};
 }
 
-std::string LimitName(const ContactSets& c, const Eigen::Matrix<double, 3, Eigen::Dynamic>& J, const Eigen::Vector3d& a,
+std::string LimitName(const std::string& contact, const FrictionCone& friction,
+                      const Eigen::Matrix<double, 3, Eigen::Dynamic>& J, const Eigen::Vector3d& a,
                       const std::vector<std::string>& joint_names) {
   for (Eigen::Index j = 0; j < J.cols(); ++j) {
     const double length = J.col(j).norm();
@@ -22,15 +23,15 @@ std::string LimitName(const ContactSets& c, const Eigen::Matrix<double, 3, Eigen
     const std::string joint = static_cast<std::size_t>(j) < joint_names.size()
                                   ? joint_names[static_cast<std::size_t>(j)]
                                   : "joint " + std::to_string(j);
-    return c.name + " " + joint + " torque at its " + (at_max ? "maximum" : "minimum");
+    return contact + " " + joint + " torque at its " + (at_max ? "maximum" : "minimum");
   }
-  const HPolytope& C = c.cone;
+  const HPolytope C = friction.ToHPolytope();
   for (int k = 0; k < C.num_inequalities(); ++k) {
     if ((C.A().row(k).transpose() - a).norm() > kUnitNormalTolerance) continue;
-    if (k < c.friction.edges) return c.name + " friction face " + std::to_string(k);
-    return c.name + " normal force at its " + (a.dot(c.friction.normal) < 0.0 ? "minimum" : "maximum");
+    if (k < friction.edges) return contact + " friction face " + std::to_string(k);
+    return contact + " normal force at its " + (a.dot(friction.normal) < 0.0 ? "minimum" : "maximum");
   }
-  return c.name + " force limit";
+  return contact + " force limit";
 }
 
 }  // namespace actpoly

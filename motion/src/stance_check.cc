@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "actpoly/geometry/dual_simplex.h"
+#include "actpoly/geometry/tolerances.h"
 #include "actpoly/motion/limit_names.h"
 #include "actpoly/wrench/lifted_lp.h"
 #include "actpoly/wrench/margin.h"
@@ -15,28 +17,40 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // The lifted LP's slack is capped; high enough that no real margin meets it.
 constexpr double kSlackCap = 1e9;  // N
 
-// The limit of the stance's contacts with the least slack at the LP's forces.
-std::string Binding(const Robot& robot, const Stance& stance, const std::vector<RobotContact>& contacts,
+// The limit with the least slack at the LP's forces: its contact and its
+// row of the lifted system.
+std::string Binding(const Robot& robot, const LiftedSystem& system, const std::vector<RobotContact>& contacts,
                     const std::vector<Eigen::Vector3d>& forces) {
   double least = kInfinity;
-  int contact = -1, row = -1;
-  for (int i = 0; i < stance.num_contacts(); ++i) {
-    const HPolytope& limits = stance.contacts()[i].limits;
-    for (int r = 0; r < limits.num_inequalities(); ++r) {
-      const double slack = limits.b()[r] - limits.A().row(r).dot(forces[i]);
-      if (slack < least) least = slack, contact = i, row = r;
+  int contact = -1;
+  Eigen::Index row = -1;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const Eigen::Index first = system.first_row[i];
+    const Eigen::Index end = i + 1 < contacts.size() ? system.first_row[i + 1] : system.A.rows();
+    const Eigen::Index column = 3 * static_cast<Eigen::Index>(i);
+    for (Eigen::Index r = first; r < end; ++r) {
+      const double slack = system.b[r] - system.A.block<1, 3>(r, column).dot(forces[i].transpose());
+      if (slack < least) least = slack, contact = static_cast<int>(i), row = r;
     }
   }
   if (contact < 0) return "";
-  const ContactSets& c = stance.contacts()[contact];
-  return LimitName(c, contacts[contact].kinematics.J_WF, c.limits.A().row(row).transpose(),
-                   JointNames(robot.leg(c.name)));
+  const Contact& c = contacts[contact].contact;
+  return LimitName(c.name, c.friction, contacts[contact].kinematics.J_WF,
+                   system.A.block<1, 3>(row, 3 * contact).transpose(), JointNames(robot.leg(c.name)));
 }
 
-// The largest n·f over F's vertices (0 for an empty F).
-double MaxNormalForce(const ContactSets& c) {
-  if (!c.feasible.v_rep || c.feasible.v_rep->vertices().cols() == 0) return 0.0;
-  return (c.friction.Frame().col(0).transpose() * c.feasible.v_rep->vertices()).maxCoeff();
+// The largest n·f that contact i's limits allow within its box: 0 when they
+// allow none, ∞ when n·f is unbounded.
+double MaxNormalForce(const LiftedSystem& system, std::size_t i, const Eigen::Vector3d& n) {
+  const Eigen::Index first = system.first_row[i];
+  const Eigen::Index end = i + 1 < system.first_row.size() ? system.first_row[i + 1] : system.A.rows();
+  const Eigen::Index column = 3 * static_cast<Eigen::Index>(i);
+  DualSimplex lp(system.A.block(first, column, end - first, 3), Eigen::MatrixXd(0, 3), system.lower.segment<3>(column),
+                 system.upper.segment<3>(column));
+  const LinearProgramResult result =
+      lp.Maximise(n, system.b.segment(first, end - first), Eigen::VectorXd(0), kRelativeQueryTolerance);
+  if (result.status == LpStatus::kUnbounded) return kInfinity;
+  return result.status == LpStatus::kOptimal ? result.value : 0.0;
 }
 
 // What the FWP of `stance` depends on: each contact's limit rows and its
@@ -70,7 +84,7 @@ double ExactMargin(const Stance& stance, const Wrench& w, const ConversionBacken
 
 SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& feet, const Wrench& w,
                           const FrictionCone& friction, const StanceCheckOptions& options, const ConversionBackend& dd,
-                          ExactMarginCache* cache) {
+                          StanceCheckWorkspace* workspace) {
   SampleVerdict out;
   out.margin = -kInfinity;
   if (options.exact_margin) out.exact_margin = -kInfinity;
@@ -88,14 +102,29 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
     out.reason = "no foot is in contact (a flight phase)";
     return out;
   }
-  const Stance stance(Contacts(contacts), Eigen::Vector3d::Zero(), dd);
-  for (const ContactSets& c : stance.contacts()) out.max_normal_force.push_back(MaxNormalForce(c));
+  // The lifted system without converting any set when the legs allow it
+  // (the per-sample path); the Stance's conversions when they do not, or
+  // when the exact FWP is wanted.
+  const std::vector<Contact> plain = Contacts(contacts);
+  std::optional<LiftedSystem> system = MakeLiftedSystem(plain, Eigen::Vector3d::Zero());
+  std::optional<Stance> stance;
+  if (!system || options.exact_margin) stance.emplace(plain, Eigen::Vector3d::Zero(), dd);
+  if (!system) system = MakeLiftedSystem(*stance);
+  for (std::size_t i = 0; i < contacts.size() && options.max_normal_force; ++i) {
+    out.max_normal_force.push_back(MaxNormalForce(*system, i, plain[i].friction.Frame().col(0)));
+  }
   if (options.exact_margin) {
     ExactMarginCache own;
-    out.exact_margin = ExactMargin(stance, w, dd, cache ? *cache : own);
+    out.exact_margin = ExactMargin(*stance, w, dd, workspace ? workspace->exact : own);
   }
-  LiftedLp lp(stance, kSlackCap);
-  const LiftedContainment lifted = lp.Contains(w);
+  std::optional<LiftedLp> own_lp;
+  std::optional<LiftedLp>& lp = workspace ? workspace->lp : own_lp;
+  if (lp && lp->Fits(*system)) {
+    lp->Update(*system, kSlackCap);
+  } else {
+    lp.emplace(*system, kSlackCap);
+  }
+  const LiftedContainment lifted = lp->Contains(w);
   if (lifted.status != LpStatus::kOptimal) {
     out.reason = "no contact forces within the legs' force sets make the required wrench";
     return out;
@@ -103,7 +132,7 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
   out.feasible = lifted.feasible;
   out.margin = lifted.slack;
   out.forces = lifted.forces;
-  out.binding = Binding(robot, stance, contacts, lifted.forces);
+  out.binding = Binding(robot, *system, contacts, lifted.forces);
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const LegKinematics& kin = contacts[i].kinematics;
     const Eigen::VectorXd h = options.include_leg_gravity ? kin.h : Eigen::VectorXd(kin.h - kin.g);

@@ -8,6 +8,7 @@
 
 #include "actpoly/backends/backend.h"
 #include "actpoly/geometry/internal/validation.h"
+#include "actpoly/motion/limit_names.h"
 
 namespace actpoly {
 namespace {
@@ -39,6 +40,10 @@ void CheckSamples(const std::vector<TrajectorySample>& samples, const Trajectory
       internal::CheckFinite("R_WB", s.R_WB.coeffs());
       if (!(s.R_WB.norm() > 0.5)) throw std::invalid_argument("R_WB must be a unit quaternion");
       for (const auto& [leg, p] : s.feet) internal::CheckFinite("feet." + leg, p);
+      if (!s.joint_positions.empty() && s.joint_positions.size() != s.feet.size()) {
+        throw std::invalid_argument("joint_positions must be empty or one per foot (" + std::to_string(s.feet.size()) +
+                                    "), got " + std::to_string(s.joint_positions.size()));
+      }
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(Where(k, s.t) + e.what());
     }
@@ -84,6 +89,27 @@ std::size_t LegIndex(const Robot& robot, const std::string& name) {
   return l;
 }
 
+// Joint angles a planner gave for a foot at p_BF (base frame), checked.
+Eigen::VectorXd GivenJointAngles(const LegModel& leg, const Eigen::VectorXd& q, const Eigen::Vector3d& p_BF,
+                                 const std::string& where) {
+  if (q.size() != leg.num_joints() || !q.allFinite() || !leg.WithinJointLimits(q)) {
+    std::ostringstream problem;
+    problem << "joint_positions." << leg.name() << " (" << q.transpose() << ") must be " << leg.num_joints()
+            << " finite angles within [" << leg.q_min().transpose() << "] … [" << leg.q_max().transpose() << "]";
+    throw std::invalid_argument(where + problem.str());
+  }
+  LegKinematics kinematics = leg.MakeKinematics();
+  leg.Compute(q, kinematics);
+  const double gap = (kinematics.p_WF - p_BF).norm();
+  if (!(gap <= kGivenFootTolerance)) {
+    std::ostringstream problem;
+    problem << "feet." << leg.name() << " is " << gap << " m from where joint_positions." << leg.name()
+            << " put the foot (at most " << kGivenFootTolerance << " m)";
+    throw std::invalid_argument(where + problem.str());
+  }
+  return q;
+}
+
 JointAngles SolveJointAngles(const Robot& robot, const std::vector<TrajectorySample>& samples,
                              const std::vector<Eigen::Matrix3d>& R) {
   const std::size_t n = samples.size();
@@ -91,7 +117,8 @@ JointAngles SolveJointAngles(const Robot& robot, const std::vector<TrajectorySam
                          robot.legs().size(), std::vector<std::optional<Eigen::VectorXd>>(n)),
                      std::vector<std::string>(n)};
   for (std::size_t k = 0; k < n; ++k) {
-    for (const auto& [name, p_WF] : samples[k].feet) {
+    for (std::size_t i = 0; i < samples[k].feet.size(); ++i) {
+      const auto& [name, p_WF] = samples[k].feet[i];
       const std::size_t l = LegIndex(robot, name);
       if (l == robot.legs().size()) {
         try {
@@ -100,7 +127,15 @@ JointAngles SolveJointAngles(const Robot& robot, const std::vector<TrajectorySam
           throw std::invalid_argument(Where(k, samples[k].t) + e.what());
         }
       }
-      const IkResult ik = robot.legs()[l]->InverseKinematics(R[k].transpose() * (p_WF - samples[k].p_WB));
+      const LegModel& leg = *robot.legs()[l];
+      const Eigen::Vector3d p_BF = R[k].transpose() * (p_WF - samples[k].p_WB);
+      if (!samples[k].joint_positions.empty() && samples[k].joint_positions[i]) {
+        angles.q[l][k] = GivenJointAngles(leg, *samples[k].joint_positions[i], p_BF, Where(k, samples[k].t));
+        continue;
+      }
+      // From the last sample's angles when the foot was down then too.
+      const Eigen::VectorXd* seed = k > 0 && angles.q[l][k - 1] ? &*angles.q[l][k - 1] : nullptr;
+      const IkResult ik = leg.InverseKinematics(p_BF, seed);
       if (ik.ok()) {
         angles.q[l][k] = ik.q;
       } else if (angles.ik_failure[k].empty()) {
@@ -111,27 +146,42 @@ JointAngles SolveJointAngles(const Robot& robot, const std::vector<TrajectorySam
   return angles;
 }
 
+// The verdict of a sample that is not checked, and why.
+SampleVerdict Unanswered(const TrajectorySample& s, const TrajectoryOptions& options, std::string reason) {
+  SampleVerdict out;
+  out.t = s.t;
+  out.margin = -kInfinity;
+  for (const auto& foot : s.feet) out.contacts.push_back(foot.first);
+  out.reason = std::move(reason);
+  if (options.exact_margin) out.exact_margin = -kInfinity;
+  return out;
+}
+
 // One sample's verdict, from its joint angles, speeds and accelerations
-// (per leg) and the CoM's acceleration in the world frame: CheckStance in
-// the base frame.
+// (per leg) and the CoM's acceleration in the world frame: a joint beyond
+// its speed limit, else CheckStance in the base frame.
 SampleVerdict CheckSample(const Robot& robot, const TrajectorySample& s, const Eigen::Matrix3d& R,
                           const std::vector<const Eigen::VectorXd*>& q, const std::vector<const Eigen::VectorXd*>& qd,
                           const std::vector<const Eigen::VectorXd*>& qdd, const Eigen::Vector3d& a_W,
-                          const TrajectoryOptions& options, const ConversionBackend& dd, ExactMarginCache& cache) {
+                          const TrajectoryOptions& options, const ConversionBackend& dd,
+                          StanceCheckWorkspace& workspace) {
   const Eigen::Matrix3d Rt = R.transpose();
   FrictionCone cone = options.friction;
   cone.normal = Rt * options.friction.normal;
   std::vector<FootContact> feet;
   for (std::size_t i = 0; i < s.feet.size(); ++i) {
+    const LegModel& leg = robot.leg(s.feet[i].first);
+    const std::string too_fast = leg.SpeedLimitViolation(*qd[i], JointNames(leg));
+    if (!too_fast.empty()) return Unanswered(s, options, "leg '" + leg.name() + "': " + too_fast);
     FootContact& foot = feet.emplace_back(FootContact::AtJointAngles(s.feet[i].first, *q[i], cone));
-    if (options.leg_dynamics && robot.leg(s.feet[i].first).has_inertia()) {
+    if (options.leg_dynamics && leg.has_inertia()) {
       foot.qd = *qd[i];
       foot.qdd = *qdd[i];
     }
   }
   const Wrench w = RequiredWrench(options.mass, Rt * (s.p_WCoM - s.p_WB), Eigen::Vector3d::Zero(), Rt * options.gravity,
                                   Rt * a_W, Rt * s.angular_momentum_rate);
-  SampleVerdict out = CheckStance(robot, feet, w, cone, options, dd, &cache);
+  SampleVerdict out = CheckStance(robot, feet, w, cone, options, dd, &workspace);
   out.t = s.t;
   return out;
 }
@@ -189,18 +239,13 @@ TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<Trajecto
   Differentiate(times, com, com_d, com_dd);
 
   const std::unique_ptr<ConversionBackend> dd = MakeBackend("dd");
-  ExactMarginCache cache;
+  StanceCheckWorkspace workspace;
   TrajectoryVerdict verdict;
   for (std::size_t k = 0; k < n; ++k) {
     if (progress) progress(k, n);
     const TrajectorySample& s = samples[k];
     if (!angles.ik_failure[k].empty()) {
-      SampleVerdict& out = verdict.samples.emplace_back();
-      out.t = s.t;
-      out.margin = -kInfinity;
-      for (const auto& foot : s.feet) out.contacts.push_back(foot.first);
-      out.reason = angles.ik_failure[k];
-      if (options.exact_margin) out.exact_margin = -kInfinity;
+      verdict.samples.push_back(Unanswered(s, options, angles.ik_failure[k]));
       continue;
     }
     std::vector<const Eigen::VectorXd*> q, speed, acceleration;
@@ -211,10 +256,10 @@ TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<Trajecto
       acceleration.push_back(&qdd[l][k]);
     }
     const Eigen::Vector3d a_W = s.a_WCoM.value_or(Eigen::Vector3d(com_dd[k]));
-    verdict.samples.push_back(CheckSample(robot, s, R[k], q, speed, acceleration, a_W, options, *dd, cache));
+    verdict.samples.push_back(CheckSample(robot, s, R[k], q, speed, acceleration, a_W, options, *dd, workspace));
   }
   if (progress) progress(n, n);
-  verdict.fwp_computations = cache.computed;
+  verdict.fwp_computations = workspace.exact.computed;
   Summarise(verdict);
   return verdict;
 }

@@ -37,7 +37,7 @@ SceneMesh ForceMesh(const Conversion& set, const ContactSets& c, const Eigen::Ma
   for (int r = 0; r < set.h_rep->num_inequalities(); ++r) {
     const Eigen::Vector3d a = set.h_rep->A().row(r).transpose();
     const std::vector<int> ring = AroundFacet(V, set.incidence.facet_vertices[r], a);
-    const std::string label = LimitName(c, J, a, joints);
+    const std::string label = LimitName(c.name, c.friction, J, a, joints);
     for (std::size_t k = 1; k + 1 < ring.size(); ++k) {
       mesh.triangles.push_back({ring[0], ring[k], ring[k + 1]});
       mesh.labels.push_back(label);

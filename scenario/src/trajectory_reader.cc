@@ -14,8 +14,8 @@ using internal::Json;
 using internal::Node;
 
 TrajectorySample ReadSample(const Node& node, const Robot& robot) {
-  node.ExpectObject(
-      {"t", "com", "com_acceleration", "angular_momentum_rate", "base_position", "base_orientation", "feet"});
+  node.ExpectObject({"t", "com", "com_acceleration", "angular_momentum_rate", "base_position", "base_orientation",
+                     "feet", "joint_positions"});
   TrajectorySample sample;
   sample.t = node["t"].Number();
   sample.p_WCoM = node["com"].Vector(3);
@@ -37,6 +37,17 @@ TrajectorySample ReadSample(const Node& node, const Robot& robot) {
       foot.Fail(e.what());
     }
     sample.feet.emplace_back(leg, foot.Vector(3));
+  }
+  if (auto given = node.Find("joint_positions")) {
+    if (!given->IsObject()) given->Fail("must be an object {leg: [q_1, …]} of feet in `feet`");
+    sample.joint_positions.resize(sample.feet.size());
+    for (const auto& [leg, angles] : given->json().items()) {
+      const Node q = (*given)[leg];
+      std::size_t i = 0;
+      while (i < sample.feet.size() && sample.feet[i].first != leg) ++i;
+      if (i == sample.feet.size()) q.Fail("names no foot of this sample's `feet`");
+      sample.joint_positions[i] = q.Vector(robot.leg(leg).num_joints());
+    }
   }
   return sample;
 }

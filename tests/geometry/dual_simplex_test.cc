@@ -143,8 +143,8 @@ TEST(DualSimplexTest, AgreesWithTheGeneralSimplexOnRandomProblems) {
         // for the objective c − Cᵀy leaves the optimum value, less yᵀd.
         Eigen::VectorXd y;
         ASSERT_TRUE(lp.EqualityMultipliers(y));
-        const LinearProgramResult priced = SolveLinearProgram(c - C.transpose() * y, A_all, b_all,
-                                                              Eigen::MatrixXd(0, n), Eigen::VectorXd(0), kRelativeLpTolerance);
+        const LinearProgramResult priced = SolveLinearProgram(
+            c - C.transpose() * y, A_all, b_all, Eigen::MatrixXd(0, n), Eigen::VectorXd(0), kRelativeLpTolerance);
         ASSERT_EQ(priced.status, LpStatus::kOptimal);
         EXPECT_NEAR(priced.value + y.dot(d), result.value, 1e-7 * std::max(1.0, std::abs(reference.value)))
             << "trial " << trial << " solve " << solve;
@@ -213,6 +213,44 @@ TEST(DualSimplexTest, StaysAccurateOverALongWarmStream) {
   EXPECT_GT(optimal, 200);
 }
 
+// A sequence of LPs whose matrices drift (as a motion's samples do): after
+// Update each solve starts from the last basis, and matches a fresh solver.
+TEST(DualSimplexTest, UpdatedMatricesKeepTheBasisAndMatchAFreshSolve) {
+  std::mt19937_64 rng(20261218);
+  std::normal_distribution<double> normal;
+  const int n = 7, m = 21, p = 2;
+  Eigen::MatrixXd A(m, n), C(p, n);
+  for (Eigen::Index i = 0; i < A.size(); ++i) A(i) = normal(rng);
+  for (Eigen::Index i = 0; i < C.size(); ++i) C(i) = normal(rng);
+  const Eigen::VectorXd lower = Eigen::VectorXd::Constant(n, -2.0), upper = Eigen::VectorXd::Constant(n, 2.0);
+  const Eigen::VectorXd c = Eigen::VectorXd::Unit(n, 0), b = Eigen::VectorXd::Constant(m, 1.0);
+  const Eigen::VectorXd d = C * Eigen::VectorXd::Constant(n, 0.1);
+  DualSimplex drifting(A, C, lower, upper);
+  ASSERT_EQ(drifting.Maximise(c, b, d, kRelativeLpTolerance).status, LpStatus::kOptimal);
+  const int cold_iterations = drifting.iterations();
+  int warm = 0, warm_iterations = 0;
+  for (int step = 0; step < 20; ++step) {
+    for (Eigen::Index i = 0; i < A.size(); ++i) A(i) += 1e-3 * normal(rng);
+    drifting.Update(A, C, lower, upper);
+    const LinearProgramResult result = drifting.Maximise(c, b, d, kRelativeLpTolerance);
+    const LinearProgramResult fresh = DualSimplex(A, C, lower, upper).Maximise(c, b, d, kRelativeLpTolerance);
+    ASSERT_EQ(result.status, fresh.status) << step;
+    ASSERT_EQ(result.status, LpStatus::kOptimal) << step;
+    EXPECT_NEAR(result.value, fresh.value, 1e-9) << step;
+    EXPECT_LE((A * result.x - b).maxCoeff(), 1e-9);
+    warm += drifting.warm_started();
+    warm_iterations += drifting.iterations();
+  }
+  EXPECT_GE(warm, 18);                                   // the drift seldom breaks dual feasibility
+  EXPECT_LT(warm_iterations, 20 * cold_iterations / 2);  // and the warm solves pivot far less
+  // Other sizes, or bad entries, are refused.
+  EXPECT_THROW(drifting.Update(A.topRows(m - 1), C, lower, upper), std::invalid_argument);
+  EXPECT_THROW(drifting.Update(A, C, upper, lower), std::invalid_argument);
+  Eigen::MatrixXd bad = A;
+  bad(0, 0) = kInf;
+  EXPECT_THROW(drifting.Update(bad, C, lower, upper), std::invalid_argument);
+}
+
 TEST(DualSimplexTest, RejectsBadInput) {
   const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(2, 2);
   EXPECT_THROW(DualSimplex(A, Eigen::MatrixXd(0, 3), Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones()),
@@ -236,7 +274,8 @@ TEST(DualSimplexTest, WithoutTheBoundsItNeedsItSolvesByTheGeneralSimplex) {
   Eigen::MatrixXd A(2, 2);
   A << 1, 0, 1, -1;
   DualSimplex lp(A, Eigen::MatrixXd(0, 2), Eigen::Vector2d(-5, -kInf), Eigen::Vector2d(5, kInf));
-  const LinearProgramResult bounded = lp.Maximise(Eigen::Vector2d(1, -1), Eigen::Vector2d(1, 3), Eigen::VectorXd(0), 1e-9);
+  const LinearProgramResult bounded =
+      lp.Maximise(Eigen::Vector2d(1, -1), Eigen::Vector2d(1, 3), Eigen::VectorXd(0), 1e-9);
   ASSERT_EQ(bounded.status, LpStatus::kOptimal);
   EXPECT_TRUE(bounded.x.isApprox(Eigen::Vector2d(1, -2), 1e-9));
   EXPECT_FALSE(lp.warm_started());

@@ -155,6 +155,55 @@ TEST(UrdfLegTest, ContinuousAndPrismaticJointsAreRead) {
   }
 }
 
+// Along a motion IK starts from the last sample's angles: a few Gauss–Newton
+// steps from a seed near the solution reach the foot, on the seed's branch;
+// a seed far away still ends at a solution (the other starts), and a seed
+// of the wrong size or not finite is refused.
+TEST(UrdfLegTest, InverseKinematicsFromASeedReachesTheFoot) {
+  const Robot robot = LoadShipped(ShippedRobots()[0]);
+  const LegModel& leg = robot.leg("LF");
+  std::mt19937 rng(16);
+  LegKinematics k = leg.MakeKinematics();
+  for (int trial = 0; trial < 30; ++trial) {
+    const Eigen::VectorXd q = RandomConfiguration(leg, rng);
+    leg.Compute(q, k);
+    const Eigen::Vector3d target = k.p_WF;
+    const Eigen::VectorXd near = (q + Eigen::Vector3d(1e-3, -2e-3, 1e-3)).cwiseMax(leg.q_min()).cwiseMin(leg.q_max());
+    const Eigen::VectorXd far = leg.q_min();
+    for (const Eigen::VectorXd* seed : {&near, &far}) {
+      const IkResult ik = leg.InverseKinematics(target, seed);
+      ASSERT_TRUE(ik.ok()) << ik.message;
+      EXPECT_TRUE(leg.WithinJointLimits(ik.q));
+      leg.Compute(ik.q, k);
+      EXPECT_LT((k.p_WF - target).norm(), 1e-10);
+    }
+    EXPECT_LT((leg.InverseKinematics(target, &near).q - q).norm(), 1e-6);  // the seed's branch
+  }
+  const Eigen::VectorXd short_seed = Eigen::Vector2d::Zero(), nan_seed = Eigen::Vector3d(0, NAN, 0);
+  EXPECT_THROW((void)leg.InverseKinematics(Eigen::Vector3d(0.3, 0.2, -0.5), &short_seed), std::invalid_argument);
+  EXPECT_THROW((void)leg.InverseKinematics(Eigen::Vector3d(0.3, 0.2, -0.5), &nan_seed), std::invalid_argument);
+}
+
+// Speed limits: the URDF's <limit velocity> (hyq.urdf: 12 rad/s), none
+// where it is 0; a faster joint is named with both speeds.
+TEST(UrdfLegTest, SpeedLimitsComeFromTheLimitsVelocity) {
+  const Robot robot = LoadShipped(ShippedRobots()[0]);
+  const LegModel& leg = robot.leg("RH");
+  EXPECT_EQ(leg.qd_max(), Eigen::Vector3d::Constant(12.0));
+  EXPECT_EQ(leg.SpeedLimitViolation(Eigen::Vector3d(12.0, -12.0, 3.0)), "");
+  const auto* urdf = dynamic_cast<const UrdfLeg*>(&leg);
+  ASSERT_NE(urdf, nullptr);
+  EXPECT_EQ(leg.SpeedLimitViolation(Eigen::Vector3d(1.0, -12.5, 3.0), urdf->joint_names()),
+            "joint 1 (rh_hfe_joint) turns at -12.5 rad/s, beyond its speed limit of 12 rad/s");
+  EXPECT_THROW((void)leg.SpeedLimitViolation(Eigen::Vector2d::Zero()), std::invalid_argument);
+  const UrdfLeg unlimited(
+      UrdfDescription::FromString(TwoLinkUrdf("revolute", R"(<limit lower="-2" upper="2" effort="30" velocity="0"/>)")),
+      "two", "base", "foot");
+  EXPECT_EQ(unlimited.qd_max()[0], 1.0);
+  EXPECT_EQ(unlimited.qd_max()[1], std::numeric_limits<double>::infinity());
+  EXPECT_EQ(unlimited.SpeedLimitViolation(Eigen::Vector2d(0.5, 1e6)), "");
+}
+
 // Link masses that are not a mass, and a file that never ends, are
 // refused naming the link or the file.
 TEST(UrdfLegTest, BadMassesAndEndlessFilesAreRefused) {

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "actpoly/backends/backend.h"
@@ -10,8 +12,8 @@
 #include "actpoly/legs/urdf_leg.h"
 #include "actpoly/wrench/lifted_lp.h"
 #include "actpoly/wrench/margin.h"
-#include "actpoly/wrench/wrench_polytopes.h"
 #include "actpoly/wrench/robot_stance.h"
+#include "actpoly/wrench/wrench_polytopes.h"
 #include "wrench_cases.h"
 
 namespace actpoly {
@@ -33,7 +35,9 @@ TrajectoryOptions Options() {
   return options;
 }
 
-// Nothing moves: each sample is the stance analysis' lifted LP, to the bit.
+// Nothing moves: each sample is the stance analysis' lifted LP — the first
+// to the bit (the same system, built without conversions, and a cold
+// start), the others within rounding (each starts from the last basis).
 TEST(TrajectoryTest, AStaticMotionGivesTheStancesAnswerAtEverySample) {
   const Robot hyq = MakeHyQ(HyQDefaultTorqueLimits());
   std::vector<TrajectorySample> samples(5);
@@ -51,15 +55,16 @@ TEST(TrajectoryTest, AStaticMotionGivesTheStancesAnswerAtEverySample) {
   const LiftedContainment expected =
       lp.Contains(RequiredWrench(kMass, samples[0].p_WCoM, Eigen::Vector3d::Zero(), kDefaultGravity));
   ASSERT_EQ(verdict.samples.size(), 5u);
+  EXPECT_EQ(verdict.samples[0].margin, expected.slack);
   for (const SampleVerdict& s : verdict.samples) {
     EXPECT_TRUE(s.feasible);
-    EXPECT_EQ(s.margin, expected.slack);
+    EXPECT_NEAR(s.margin, expected.slack, 1e-9 * expected.slack);
     EXPECT_FALSE(s.binding.empty());
     ASSERT_EQ(s.torques.size(), 4u);
     for (const Eigen::VectorXd& qd : s.qd) EXPECT_TRUE(qd.isZero(0.0));
   }
   EXPECT_FALSE(verdict.first_infeasible);
-  EXPECT_EQ(verdict.min_margin, expected.slack);
+  EXPECT_NEAR(verdict.min_margin, expected.slack, 1e-9 * expected.slack);
   EXPECT_TRUE(verdict.infeasible_intervals.empty());
 }
 
@@ -113,10 +118,17 @@ TEST(TrajectoryTest, ACrawlPushedOutOfItsSupportSaysWhenAndWhyItFails) {
   ASSERT_EQ(verdict.infeasible_intervals.size(), 1u);  // once out, it stays out
   EXPECT_EQ(verdict.infeasible_intervals[0].second, 1.0);
   EXPECT_FALSE(verdict.first_reason.empty());
-  EXPECT_EQ(verdict.min_margin_time, *verdict.first_infeasible);
-  // Past the support the lifted LP has no forces at all; the reason names
-  // the limit that bound the last feasible sample.
-  EXPECT_NE(verdict.first_reason.find("the last feasible sample"), std::string::npos) << verdict.first_reason;
+  EXPECT_GE(verdict.min_margin_time, *verdict.first_infeasible);
+  // Just past the support some forces within the actuation polytopes' boxes
+  // still make the wrench: the first infeasible sample has a margin, by how
+  // much its worst limit must give, and names that limit.
+  const auto first =
+      std::find_if(verdict.samples.begin(), verdict.samples.end(), [](const SampleVerdict& s) { return !s.feasible; });
+  ASSERT_NE(first, verdict.samples.end());
+  EXPECT_LT(first->margin, 0.0);
+  EXPECT_TRUE(std::isfinite(first->margin));
+  EXPECT_FALSE(first->binding.empty());
+  EXPECT_EQ(verdict.first_reason, first->binding + " beyond its limit");
   for (size_t k = 1; k < verdict.samples.size(); ++k) {
     EXPECT_LE(verdict.samples[k].margin, verdict.samples[k - 1].margin + 1e-6);  // it only gets worse
   }
@@ -151,9 +163,86 @@ TEST(TrajectoryTest, FiniteDifferenceSpeedsMatchTheBasesMotionAndDynamicsCount) 
     const Eigen::Vector3d qd = kin.J_WF.leftCols<3>().fullPivLu().solve(v_foot_in_base);
     EXPECT_LT((moving.samples[k].qd[0] - qd).norm(), 1e-3 * std::max(1.0, qd.norm())) << t;
     EXPECT_TRUE(moving.samples[k].feasible);
-    largest_difference = std::max(largest_difference, std::abs(moving.samples[k].margin - quasi_static.samples[k].margin));
+    largest_difference =
+        std::max(largest_difference, std::abs(moving.samples[k].margin - quasi_static.samples[k].margin));
   }
   EXPECT_GT(largest_difference, 0.1);  // N: the legs' own inertia shows
+}
+
+// The same bobbing, 20 times faster (3 cm at 40 Hz): the joints pass
+// hyq.urdf's 12 rad/s, and those samples are infeasible with the joint and
+// its speed named, dynamics counted or not.
+TEST(TrajectoryTest, AJointBeyondItsSpeedLimitMakesTheSampleInfeasible) {
+  const Robot urdf = MakeUrdfRobot(UrdfDescription::FromFile(std::string(ACTPOLY_ROBOTS_DIR) + "/hyq.urdf"), "trunk",
+                                   {{"LF", "lf_foot"}, {"RF", "rf_foot"}, {"LH", "lh_foot"}, {"RH", "rh_foot"}});
+  const double amplitude = 0.03, omega = 2.0 * std::numbers::pi * 40.0;
+  std::vector<TrajectorySample> samples(41);
+  for (int k = 0; k <= 40; ++k) {
+    samples[k].t = 0.000625 * k;
+    samples[k].p_WB = Eigen::Vector3d(0, 0, amplitude * std::sin(omega * samples[k].t));
+    samples[k].p_WCoM = samples[k].p_WB;
+    samples[k].feet = Feet(4);
+  }
+  for (const bool dynamics : {true, false}) {
+    TrajectoryOptions options = Options();
+    options.leg_dynamics = dynamics;
+    const TrajectoryVerdict verdict = CheckTrajectory(urdf, samples, options);
+    int too_fast = 0;
+    for (const SampleVerdict& s : verdict.samples) {
+      if (s.reason.find("beyond its speed limit of 12 rad/s") == std::string::npos) continue;
+      ++too_fast;
+      EXPECT_FALSE(s.feasible);
+      EXPECT_EQ(s.margin, -std::numeric_limits<double>::infinity());
+      EXPECT_NE(s.reason.find("_joint) turns at "), std::string::npos) << s.reason;
+    }
+    EXPECT_GT(too_fast, 5);   // near the middle of each stroke
+    EXPECT_LT(too_fast, 41);  // not at its ends
+    EXPECT_TRUE(verdict.first_infeasible);
+  }
+}
+
+// Joint angles given per sample (a whole-body planner's) instead of IK: the
+// same verdicts as IK's angles; angles that do not put the foot where the
+// sample says, or lie outside the limits, are refused naming the sample.
+TEST(TrajectoryTest, GivenJointAnglesReplaceTheInverseKinematics) {
+  const Robot hyq = MakeHyQ(HyQDefaultTorqueLimits());
+  std::vector<TrajectorySample> samples(11);
+  for (int k = 0; k <= 10; ++k) {
+    samples[k].t = 0.05 * k;
+    samples[k].p_WB = Eigen::Vector3d(0.01 * k, 0.0, 0.0);
+    samples[k].p_WCoM = samples[k].p_WB + Eigen::Vector3d(0.02, 0.01, 0.0);
+    samples[k].feet = Feet(4);
+  }
+  const TrajectoryVerdict by_ik = CheckTrajectory(hyq, samples, Options());
+  std::vector<TrajectorySample> given = samples;
+  for (int k = 0; k <= 10; ++k) {
+    for (std::size_t i = 0; i < 4; ++i) given[k].joint_positions.push_back(by_ik.samples[k].q[i]);
+  }
+  const TrajectoryVerdict by_planner = CheckTrajectory(hyq, given, Options());
+  for (int k = 0; k <= 10; ++k) {
+    EXPECT_EQ(by_planner.samples[k].q, by_ik.samples[k].q);
+    EXPECT_EQ(by_planner.samples[k].margin, by_ik.samples[k].margin) << k;
+    EXPECT_EQ(by_planner.samples[k].binding, by_ik.samples[k].binding);
+  }
+  const auto message = [&](const std::vector<TrajectorySample>& motion) {
+    try {
+      (void)CheckTrajectory(hyq, motion, Options());
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  std::vector<TrajectorySample> moved = given;
+  (*moved[3].joint_positions[1])[2] += 0.1;  // RF's knee: its foot is elsewhere
+  EXPECT_NE(message(moved).find("samples[3] (t = 0.15 s): feet.RF is "), std::string::npos) << message(moved);
+  moved = given;
+  (*moved[2].joint_positions[0])[1] = 3.0;  // beyond LF's hip limit
+  EXPECT_NE(message(moved).find("samples[2] (t = 0.1 s): joint_positions.LF ("), std::string::npos) << message(moved);
+  moved = given;
+  moved[4].joint_positions.pop_back();
+  EXPECT_NE(message(moved).find("samples[4] (t = 0.2 s): joint_positions must be empty or one per foot (4), got 3"),
+            std::string::npos)
+      << message(moved);
 }
 
 TEST(TrajectoryTest, BadMotionsAreRefusedNamingTheSample) {

@@ -39,7 +39,7 @@ add_test(NAME Cli.TrajectorySaysWhenAndWhyTheCrawlFails
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;trajectory;${trajectories}/hyq_crawl_pushed_out.json;-o;${out}/crawl_result.json;--plot;${out}/crawl_margin.png;--quiet"
           -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/crawl_result.json;${out}/crawl_margin.png" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 set_tests_properties(Cli.TrajectorySaysWhenAndWhyTheCrawlFails PROPERTIES
-  PASS_REGULAR_EXPRESSION "infeasible from t = 0.35 s: .*was bound by L[FH] ")
+  PASS_REGULAR_EXPRESSION "infeasible from t = 0.35 s: [LR][FH] [^\n]* beyond its limit")
 
 # `actpoly sample`: the example spec's stances labelled on two threads, as HDF5.
 set(datasets ${PROJECT_SOURCE_DIR}/examples/datasets)
@@ -79,6 +79,8 @@ set(bad_inputs
   "analyze|leg_empty.json|contacts\\[1\\].leg: must name the leg or the contact, got \"\""
   "trajectory|trajectory_time_backwards.json|samples\\[1\\].t: must be later than the sample before's, got 0.0"
   "trajectory|trajectory_unknown_leg.json|samples\\[0\\].feet.XX: robot 'hyq' has no leg 'XX'"
+  "trajectory|trajectory_angles_without_foot.json|samples\\[0\\].joint_positions.RH: names no foot of this sample's `feet`"
+  "trajectory|trajectory_angles_elsewhere.json|samples\\[0\\] \\(t = 0 s\\): feet.LF is 0.[0-9]+ m from where joint_positions.LF put the foot"
   "sample|sample_mu_inverted.json|mu: must be \\[min, max\\] with min <= max"
   "sample|sample_unknown_leg.json|feet.XX: robot 'hyq' has no leg 'XX'"
   "sample|sample_negative_box.json|foot_box: half-widths must be >= 0")

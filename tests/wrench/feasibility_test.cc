@@ -25,9 +25,8 @@ TEST(FeasibilityTest, RequiredWrenchHoldsTheWeightAboutTheReferencePoint) {
   EXPECT_NEAR(w[2], 98.1, 1e-12);
   EXPECT_NEAR(w[3], -0.2 * 98.1, 1e-12);  // (c × F)_x = c_y F_z
   EXPECT_NEAR(w[4], -0.1 * 98.1, 1e-12);  // (c × F)_y = −c_x F_z
-  const Wrench accelerating =
-      RequiredWrench(10.0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), kDefaultGravity, Eigen::Vector3d(1, 0, 0),
-                     Eigen::Vector3d(0, 0, 2));
+  const Wrench accelerating = RequiredWrench(10.0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), kDefaultGravity,
+                                             Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, 2));
   EXPECT_NEAR(accelerating[0], 10.0, 1e-12);
   EXPECT_NEAR(accelerating[5], 2.0, 1e-12);
   EXPECT_THROW(RequiredWrench(0.0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()), std::invalid_argument);
@@ -127,8 +126,8 @@ TEST_F(LiftedLpTest, HRepLiftedLpAndGlpkAgreeOnThousandsOfWrenches) {
     if (streamed.feasible && lifted.feasible) {
       EXPECT_NEAR(streamed.slack, lifted.slack, 1e-6) << trial;
     }
-    const LinearProgramResult glpk = testing::SolveWithGlpk(Eigen::VectorXd::Zero(system.A.cols()), system.A,
-                                                            system.b, system.G, w);
+    const LinearProgramResult glpk =
+        testing::SolveWithGlpk(Eigen::VectorXd::Zero(system.A.cols()), system.A, system.b, system.G, w);
     EXPECT_EQ(glpk.status == LpStatus::kOptimal, by_h) << "trial " << trial << ", margin " << m.margin;
     (by_h ? inside : outside)++;
   }
@@ -151,8 +150,8 @@ TEST_F(LiftedLpTest, BoundaryWrenchesAreDecidedWithinAnExplicitTolerance) {
       if (rate > 0) s = std::min(s, (fwp_->b()[j] - fwp_->A().row(j).dot(standing)) / rate);
     }
     const Wrench boundary = standing + s * d;
-    const Wrench in = standing + (s - 1e-9 * s) * d;    // within 1e-9 of the boundary, inside
-    const Wrench out = standing + (s + 1e-6 * s) * d;   // just outside, beyond the LP tolerance
+    const Wrench in = standing + (s - 1e-9 * s) * d;   // within 1e-9 of the boundary, inside
+    const Wrench out = standing + (s + 1e-6 * s) * d;  // just outside, beyond the LP tolerance
     EXPECT_TRUE(fwp_->Contains(boundary, 1e-9));
     EXPECT_TRUE(fwp_->Contains(in, 0.0));
     EXPECT_TRUE(ContainsLifted(*stance_, in).feasible) << trial;
@@ -186,6 +185,61 @@ TEST_F(LiftedLpTest, TheClosestFacetNamesTheLimitsThatBind) {
   for (const BindingLimits& l : limits) binding += l.torque_limits + l.friction_faces;
   // A facet of a 6-D sum of 3-D sets is cut out by at least one limit of some leg.
   EXPECT_GT(binding, 0);
+}
+
+// The lifted system straight from the contacts is the Stance's, bit for
+// bit, and a contact whose P is no parallelepiped leaves it to the Stance.
+TEST(LiftedSystemTest, FromTheContactsItIsTheStancesWithoutConversions) {
+  const auto dd = MakeBackend("dd");
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<Contact> contacts;
+    for (int i = 0; i < 1 + trial % 4; ++i) contacts.push_back(testing::RandomContact(i, rng));
+    const Eigen::Vector3d p_WO(0.01 * trial, -0.02, 0.1);
+    const std::optional<LiftedSystem> direct = MakeLiftedSystem(contacts, p_WO);
+    ASSERT_TRUE(direct);
+    const LiftedSystem expected = MakeLiftedSystem(Stance(contacts, p_WO, *dd));
+    EXPECT_EQ(direct->A, expected.A);
+    EXPECT_EQ(direct->b, expected.b);
+    EXPECT_EQ(direct->G, expected.G);
+    EXPECT_EQ(direct->lower, expected.lower);
+    EXPECT_EQ(direct->upper, expected.upper);
+    EXPECT_EQ(direct->first_row, expected.first_row);
+  }
+  std::vector<Contact> contacts = {testing::RandomContact(0, rng)};
+  const HPolytope P = contacts[0].actuation;
+  contacts[0].actuation = HPolytope(P.A().topRows(4), P.b().head(4));  // unbounded: a two-joint leg
+  EXPECT_FALSE(MakeLiftedSystem(contacts, Eigen::Vector3d::Zero()));
+  contacts[0].friction.mu = -1.0;
+  contacts[0].actuation = P;
+  EXPECT_THROW(MakeLiftedSystem(contacts, Eigen::Vector3d::Zero()), std::invalid_argument);
+  EXPECT_THROW(MakeLiftedSystem(std::vector<Contact>{}, Eigen::Vector3d::Zero()), std::invalid_argument);
+}
+
+// LiftedLp::Update: the next stance's LP from the last basis answers as a
+// fresh one; another shape is refused.
+TEST(LiftedSystemTest, AnUpdatedLiftedLpAnswersAsAFreshOne) {
+  std::mt19937_64 rng(8);
+  std::vector<Contact> contacts;
+  for (int i = 0; i < 4; ++i) contacts.push_back(testing::RandomContact(i, rng));
+  LiftedLp lp(*MakeLiftedSystem(contacts, Eigen::Vector3d::Zero()), 1e9);
+  const Wrench w = RequiredWrench(kHyQMass, Eigen::Vector3d(0.01, 0.0, 0.0), Eigen::Vector3d::Zero(), kDefaultGravity);
+  (void)lp.Contains(w);
+  for (int step = 1; step <= 10; ++step) {
+    for (Contact& c : contacts) c.p_WC.x() += 0.002;  // the feet drift
+    const LiftedSystem system = *MakeLiftedSystem(contacts, Eigen::Vector3d::Zero());
+    ASSERT_TRUE(lp.Fits(system));
+    lp.Update(system, 1e9);
+    const LiftedContainment warm = lp.Contains(w);
+    const LiftedContainment fresh = LiftedLp(system, 1e9).Contains(w);
+    ASSERT_EQ(warm.status, fresh.status);
+    EXPECT_EQ(warm.feasible, fresh.feasible);
+    EXPECT_NEAR(warm.slack, fresh.slack, 1e-9 * std::max(1.0, std::abs(fresh.slack))) << step;
+  }
+  contacts.pop_back();
+  const LiftedSystem three = *MakeLiftedSystem(contacts, Eigen::Vector3d::Zero());
+  EXPECT_FALSE(lp.Fits(three));
+  EXPECT_THROW(lp.Update(three, 1e9), std::invalid_argument);
 }
 
 }  // namespace

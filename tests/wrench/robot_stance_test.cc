@@ -89,7 +89,8 @@ TEST(RobotStanceTest, TorqueSpeedCurvesGiveTheLimitsAtTheJointsSpeeds) {
   const RobotContact still = *MakeLegContact(leg, FootContact("LF", p), FrictionCone{}, true);
   // Curves whose static limit is the leg's own (HyQ's limits are symmetric).
   std::vector<TorqueSpeedCurve> curves;
-  for (int j = 0; j < 3; ++j) curves.push_back(TorqueSpeedCurve::MotorLine(2.0 * leg.tau_max()[j], 12.0, leg.tau_max()[j]));
+  for (int j = 0; j < 3; ++j)
+    curves.push_back(TorqueSpeedCurve::MotorLine(2.0 * leg.tau_max()[j], 12.0, leg.tau_max()[j]));
   FootContact foot = FootContact::AtJointAngles("LF", still.q);
   foot.torque_speed = curves;
   const RobotContact at_rest = *MakeLegContact(leg, foot, FrictionCone{}, true);
@@ -110,13 +111,20 @@ TEST(RobotStanceTest, TorqueSpeedCurvesGiveTheLimitsAtTheJointsSpeeds) {
   // Faster than the motors can hold: no contact, and why.
   const Robot urdf = MakeUrdfRobot(UrdfDescription::FromFile(std::string(ACTPOLY_ROBOTS_DIR) + "/hyq.urdf"), "trunk",
                                    {{"LF", "lf_foot"}});
+  std::vector<TorqueSpeedCurve> slow;  // no-load speed 6 rad/s, below the URDF's 12 rad/s speed limit
+  for (int j = 0; j < 3; ++j)
+    slow.push_back(TorqueSpeedCurve::MotorLine(2.0 * leg.tau_max()[j], 6.0, leg.tau_max()[j]));
   FootContact racing = FootContact::AtJointAngles("LF", still.q);
-  racing.torque_speed = curves;
-  racing.qd = Eigen::Vector3d(0.0, 40.0, 0.0);
+  racing.torque_speed = slow;
+  racing.qd = Eigen::Vector3d(0.0, 10.0, 0.0);
   racing.qdd = Eigen::Vector3d::Zero();
   std::string why;
   EXPECT_FALSE(MakeLegContact(urdf.leg("LF"), racing, FrictionCone{}, true, &why));
-  EXPECT_NE(why.find("joint 1 at 40 rad/s turns faster than its motor holds"), std::string::npos) << why;
+  EXPECT_NE(why.find("joint 1 at 10 rad/s turns faster than its motor holds"), std::string::npos) << why;
+  // Beyond the joint's own speed limit (<limit velocity="12">): that reason.
+  racing.qd = Eigen::Vector3d(0.0, 40.0, 0.0);
+  EXPECT_FALSE(MakeLegContact(urdf.leg("LF"), racing, FrictionCone{}, true, &why));
+  EXPECT_EQ(why, "leg 'LF': joint 1 turns at 40 rad/s, beyond its speed limit of 12 rad/s");
 }
 
 TEST(RobotStanceTest, OutOfReachIsAnOutcomeAndBadArgumentsThrow) {
@@ -154,8 +162,8 @@ TEST(RobotStanceTest, RobotContactsRefuseRepeatedAndUnknownLegs) {
 }
 
 TEST(RobotStanceTest, ACopyOfTheKinematicsDoesNotShareTheLegsScratch) {
-  const RobotContact contact = *MakeLegContact(HyQ().leg("LF"), FootContact("LF", Eigen::Vector3d(0.35, 0.25, -0.55)),
-                                               FrictionCone{}, true);
+  const RobotContact contact =
+      *MakeLegContact(HyQ().leg("LF"), FootContact("LF", Eigen::Vector3d(0.35, 0.25, -0.55)), FrictionCone{}, true);
   const LegKinematics copy = contact.kinematics;
   EXPECT_TRUE(copy.J_WF.isApprox(contact.kinematics.J_WF));
   EXPECT_EQ(copy.workspace, nullptr);

@@ -20,19 +20,23 @@ ConeApproximation ParseConeApproximation(std::string_view name) {
 }
 
 void FrictionCone::Validate() const {
+  const bool normal_ok = normal.allFinite() && normal.cwiseAbs().maxCoeff() != 0.0;
+  const bool mu_ok = std::isfinite(mu) && mu > 0.0 && mu <= kMaxMu;
+  const bool edges_ok = edges >= 3 && edges <= kMaxEdges;
+  const bool f_min_ok = std::isfinite(f_min) && f_min >= 0.0;
+  const bool f_max_ok = !std::isnan(f_max) && f_max >= f_min;
+  if (normal_ok && mu_ok && edges_ok && f_min_ok && f_max_ok) return;
   std::ostringstream message;
-  if (!normal.allFinite() || normal.cwiseAbs().maxCoeff() == 0.0) {
+  if (!normal_ok) {
     message << "friction cone normal = (" << normal.transpose() << ") must be finite and non-zero";
-  } else if (!std::isfinite(mu) || mu <= 0.0 || mu > kMaxMu) {
+  } else if (!mu_ok) {
     message << "friction coefficient mu = " << mu << " must be in (0, " << kMaxMu << "]";
-  } else if (edges < 3 || edges > kMaxEdges) {
+  } else if (!edges_ok) {
     message << "friction cone edges = " << edges << " must be in [3, " << kMaxEdges << "]";
-  } else if (!std::isfinite(f_min) || f_min < 0.0) {
+  } else if (!f_min_ok) {
     message << "friction cone f_min = " << f_min << " N must be finite and non-negative";
-  } else if (std::isnan(f_max) || f_max < f_min) {
-    message << "friction cone f_max = " << f_max << " N must be at least f_min = " << f_min << " N";
   } else {
-    return;
+    message << "friction cone f_max = " << f_max << " N must be at least f_min = " << f_min << " N";
   }
   throw std::invalid_argument(message.str());
 }

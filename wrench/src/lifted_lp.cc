@@ -12,52 +12,21 @@
 namespace actpoly {
 namespace {
 
-// The bounding box of a converted set, padded by kRelativeBoxPadding against the
-// rounding of its vertices; ±∞ when it is unbounded or failed. An
-// empty set gets the box {0}: its rows then make the LP infeasible anyway.
-void BoundingBox(const Conversion& set, Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  if (set.status == ConversionStatus::kEmpty) {
-    lower.setZero();
-    upper.setZero();
-    return;
-  }
-  if (set.status != ConversionStatus::kOk || !set.v_rep || set.v_rep->rays().cols() > 0 ||
-      set.v_rep->num_vertices() == 0) {
-    lower.setConstant(-kInf);
-    upper.setConstant(kInf);
-    return;
-  }
-  const Eigen::MatrixXd& V = set.v_rep->vertices();
-  const double pad = kRelativeBoxPadding * std::max(1.0, V.cwiseAbs().maxCoeff());
-  lower = V.rowwise().minCoeff().array() - pad;
-  upper = V.rowwise().maxCoeff().array() + pad;
-}
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
-}  // namespace
+// One contact's part of the lifted system.
+struct LiftedPart {
+  const HPolytope* rows;
+  ForceBox box;
+  Eigen::Matrix<double, 6, 3> G;
+};
 
-LiftedSystem MakeLiftedSystem(const Stance& stance, ContactLimits limits) {
-  const int L = stance.num_contacts();
-  std::vector<HPolytope> sets;
+// The parts stacked: rows block-diagonal (equalities as two inequalities
+// each), boxes and wrench maps side by side.
+LiftedSystem Stack(const std::vector<LiftedPart>& parts) {
+  const int L = static_cast<int>(parts.size());
   Eigen::Index rows = 0;
-  for (int i = 0; i < L; ++i) {
-    const ContactSets& c = stance.contacts()[i];
-    const HPolytope& actuation = *c.actuation.h_rep;
-    switch (limits) {
-      case ContactLimits::kFrictionAndActuation:
-        // Every limit, redundant ones kept: the slack t* is then the margin
-        // of every torque and friction row, continuous in the stance.
-        sets.push_back(c.limits);
-        break;
-      case ContactLimits::kFrictionOnly:
-        sets.push_back(c.cone);
-        break;
-      case ContactLimits::kActuationOnly:
-        sets.push_back(actuation);
-        break;
-    }
-    rows += sets.back().num_inequalities() + 2 * sets.back().num_equalities();
-  }
+  for (const LiftedPart& part : parts) rows += part.rows->num_inequalities() + 2 * part.rows->num_equalities();
   LiftedSystem system;
   system.A = Eigen::MatrixXd::Zero(rows, 3 * L);
   system.b = Eigen::VectorXd::Zero(rows);
@@ -66,29 +35,66 @@ LiftedSystem MakeLiftedSystem(const Stance& stance, ContactLimits limits) {
   system.upper.resize(3 * L);
   Eigen::Index row = 0;
   for (int i = 0; i < L; ++i) {
-    const HPolytope& S = sets[i];
-    const ContactSets& c = stance.contacts()[i];
-    if (limits == ContactLimits::kFrictionOnly) {
-      system.lower.segment<3>(3 * i).setConstant(-std::numeric_limits<double>::infinity());
-      system.upper.segment<3>(3 * i).setConstant(std::numeric_limits<double>::infinity());
-    } else {
-      BoundingBox(limits == ContactLimits::kActuationOnly ? c.actuation : c.feasible, system.lower.segment<3>(3 * i),
-                  system.upper.segment<3>(3 * i));
-    }
+    const HPolytope& S = *parts[i].rows;
+    system.lower.segment<3>(3 * i) = parts[i].box.lower;
+    system.upper.segment<3>(3 * i) = parts[i].box.upper;
     system.first_row.push_back(static_cast<int>(row));
     system.A.block(row, 3 * i, S.num_inequalities(), 3) = S.A();
     system.b.segment(row, S.num_inequalities()) = S.b();
     row += S.num_inequalities();
-    // Equalities (a lower-dimensional P_i) as two inequalities each.
     for (int e = 0; e < S.num_equalities(); ++e) {
       system.A.block(row, 3 * i, 1, 3) = S.C().row(e);
       system.b[row++] = S.d()[e];
       system.A.block(row, 3 * i, 1, 3) = -S.C().row(e);
       system.b[row++] = -S.d()[e];
     }
-    system.G.middleCols(3 * i, 3) = stance.G(i);
+    system.G.middleCols(3 * i, 3) = parts[i].G;
   }
   return system;
+}
+
+bool Bounded(const Conversion& set) {
+  return set.status == ConversionStatus::kEmpty ||
+         (set.status == ConversionStatus::kOk && set.v_rep && set.v_rep->rays().cols() == 0);
+}
+
+}  // namespace
+
+LiftedSystem MakeLiftedSystem(const Stance& stance, ContactLimits limits) {
+  const ForceBox unbounded{Eigen::Vector3d::Constant(-kInf), Eigen::Vector3d::Constant(kInf)};
+  std::vector<LiftedPart> parts;
+  for (int i = 0; i < stance.num_contacts(); ++i) {
+    const ContactSets& c = stance.contacts()[i];
+    switch (limits) {
+      case ContactLimits::kFrictionAndActuation:
+        // Every limit, redundant ones kept: the slack t* is then the margin
+        // of every torque and friction row, continuous in the stance.
+        parts.push_back({&c.limits, c.box, stance.G(i)});
+        break;
+      case ContactLimits::kFrictionOnly:
+        parts.push_back({&c.cone, unbounded, stance.G(i)});
+        break;
+      case ContactLimits::kActuationOnly:
+        parts.push_back({&*c.actuation.h_rep, Bounded(c.actuation) ? c.box : unbounded, stance.G(i)});
+        break;
+    }
+  }
+  return Stack(parts);
+}
+
+std::optional<LiftedSystem> MakeLiftedSystem(const std::vector<Contact>& contacts, const Eigen::Vector3d& p_WO) {
+  if (contacts.empty()) throw std::invalid_argument("a stance needs at least one contact");
+  internal::CheckFinite("p_WO", p_WO);
+  std::vector<ContactRows> rows;
+  rows.reserve(contacts.size());
+  std::vector<LiftedPart> parts;
+  for (const Contact& c : contacts) {
+    const std::optional<ForceBox> box = ParallelepipedBox(c.actuation);
+    if (!box) return std::nullopt;
+    rows.push_back(MakeContactRows(c));
+    parts.push_back({&rows.back().limits, *box, WrenchMap(c.p_WC, p_WO)});
+  }
+  return Stack(parts);
 }
 
 namespace {
@@ -127,6 +133,9 @@ double SlackBound(const LiftedSystem& system, double slack_cap) {
   return std::min(slack_cap, 2.0 * half_width + 1.0);
 }
 
+// The scale of the feasibility tolerance: max(1, ‖b‖∞).
+double RhsScale(const Eigen::VectorXd& b) { return std::max(1.0, b.size() > 0 ? b.cwiseAbs().maxCoeff() : 0.0); }
+
 }  // namespace
 
 LiftedLp::LiftedLp(const Stance& stance, double slack_cap) : LiftedLp(MakeLiftedSystem(stance), slack_cap) {}
@@ -135,10 +144,27 @@ LiftedLp::LiftedLp(const LiftedSystem& system, double slack_cap)
     : num_contacts_(static_cast<int>(system.G.cols() / 3)),
       b_(system.b),
       c_(Eigen::VectorXd::Unit(system.A.cols() + 1, system.A.cols())),
-      b_scale_(std::max(1.0, system.b.size() > 0 ? system.b.cwiseAbs().maxCoeff() : 0.0)),
+      b_scale_(RhsScale(system.b)),
       lp_(WithSlackColumn(system.A), WithZeroColumn(system.G),
           Appended(system.lower, -std::numeric_limits<double>::infinity()),
           Appended(system.upper, SlackBound(system, slack_cap))) {}
+
+bool LiftedLp::Fits(const LiftedSystem& system) const {
+  return system.G.cols() == 3 * num_contacts_ && system.b.size() == b_.size();
+}
+
+void LiftedLp::Update(const LiftedSystem& system, double slack_cap) {
+  if (!Fits(system)) {
+    throw std::invalid_argument("LiftedLp::Update: the system has " + std::to_string(system.G.cols() / 3) +
+                                " contacts and " + std::to_string(system.b.size()) + " rows, the LP " +
+                                std::to_string(num_contacts_) + " and " + std::to_string(b_.size()));
+  }
+  b_ = system.b;
+  b_scale_ = RhsScale(system.b);
+  lp_.Update(WithSlackColumn(system.A), WithZeroColumn(system.G),
+             Appended(system.lower, -std::numeric_limits<double>::infinity()),
+             Appended(system.upper, SlackBound(system, slack_cap)));
+}
 
 LiftedContainment LiftedLp::Contains(const Wrench& w, double tol) {
   internal::CheckFinite("w", w);

@@ -25,8 +25,15 @@ std::optional<RobotContact> MakeLegContact(const LegModel& leg, const FootContac
     }
     q = std::move(ik.q);
   }
-  LegKinematics kinematics = leg.MakeKinematics();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(leg.num_joints());
+  if (foot.qd) {
+    const std::string too_fast = leg.SpeedLimitViolation(*foot.qd);
+    if (!too_fast.empty()) {
+      if (why != nullptr) *why = "leg '" + foot.leg + "': " + too_fast;
+      return std::nullopt;
+    }
+  }
+  LegKinematics kinematics = leg.MakeKinematics();
   leg.ComputeDynamics(q, foot.qd.value_or(zero), foot.qdd.value_or(zero), kinematics);
   const Eigen::VectorXd h = include_leg_gravity ? kinematics.h : Eigen::VectorXd(kinematics.h - kinematics.g);
   Eigen::VectorXd tau_min = foot.tau_min.value_or(leg.tau_min());
@@ -67,8 +74,7 @@ std::optional<std::vector<RobotContact>> MaybeRobotContacts(const Robot& robot, 
     for (const RobotContact& c : contacts) {
       if (c.contact.name == foot.leg) throw std::invalid_argument("leg '" + foot.leg + "' is in the stance twice");
     }
-    std::optional<RobotContact> contact =
-        MakeLegContact(robot.leg(foot.leg), foot, friction, include_leg_gravity, why);
+    std::optional<RobotContact> contact = MakeLegContact(robot.leg(foot.leg), foot, friction, include_leg_gravity, why);
     if (!contact) return std::nullopt;
     contacts.push_back(std::move(*contact));
   }

@@ -39,7 +39,8 @@ struct BatchOptions {
 /**
  * Each stance's verdict (CheckStance about the base origin, in the base
  * frame): feasible, the lifted LP's margin and binding limit, each leg's
- * largest normal force, and with options.exact_margin the FWP's margin.
+ * largest normal force (always, whatever options.max_normal_force), and
+ * with options.exact_margin the FWP's margin.
  * Stances are independent — inverse kinematics starts from each leg's
  * default seed — so the verdicts are the same, bit for bit, whatever the
  * thread count and chunk size.

@@ -49,6 +49,15 @@ class DualSimplex {
    * of A or C, a NaN bound or lower > upper (each named). */
   DualSimplex(Eigen::MatrixXd A, Eigen::MatrixXd C, Eigen::VectorXd lower, Eigen::VectorXd upper);
 
+  /** Replaces A, C and the bounds by ones of the same sizes — the next LP of
+   * a sequence whose matrices drift (a motion's samples) — keeping the last
+   * basis, refactorised for the new matrices, as the next solve's start
+   * when it is still nonsingular (Maximise then checks that it is still dual
+   * feasible, else starts from the bounds).
+   * @throws std::invalid_argument as the constructor, and for other sizes. */
+  void Update(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::MatrixXd>& C,
+              const Eigen::Ref<const Eigen::VectorXd>& lower, const Eigen::Ref<const Eigen::VectorXd>& upper);
+
   /**
    * Solves the LP for this c, b, d, starting from the last basis when it is
    * still dual feasible, else from the bounds. When some variable lacks the

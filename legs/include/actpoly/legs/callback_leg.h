@@ -17,8 +17,8 @@ namespace actpoly {
  * optional, M(q)q̈ + c(q, q̇) (N·m; without it only the static h = g is
  * known). Inverse kinematics is numerical: a
  * Levenberg–Marquardt iteration on ‖p(q) − p_WF‖² projected onto the joint
- * limits, started from the middle of the joint range (or from `ik_seed` when
- * one is given); it reports kNotConverged with the residual when it stalls
+ * limits, started from the seed InverseKinematics is given, else from the
+ * middle of the joint range (or `ik_seed` when one is set); it reports kNotConverged with the residual when it stalls
  * above 1e-10 m.
  */
 class CallbackLeg final : public LegModel {
@@ -41,7 +41,7 @@ class CallbackLeg final : public LegModel {
   /** @throws std::invalid_argument when a callback returns the wrong size or a
    * non-finite value (naming the callback). */
   void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const final;
-  IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF) const final;
+  IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::VectorXd* seed) const final;
   bool DoHasInertia() const final { return static_cast<bool>(inertial_torques_); }
   Eigen::VectorXd DoInertialTorques(const Eigen::Ref<const Eigen::VectorXd>& q,
                                     const Eigen::Ref<const Eigen::VectorXd>& qd,

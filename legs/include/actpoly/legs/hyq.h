@@ -16,11 +16,11 @@ std::string_view ToString(HyQLegName leg);
 
 /** HyQ's published geometry (IIT; Semini et al., 2011), in m and rad. */
 struct HyQGeometry {
-  static constexpr double kHaaX = 0.3735;        ///< |x| of the HAA axis from the base origin
-  static constexpr double kHaaY = 0.207;         ///< |y| of the HAA axis from the base origin
-  static constexpr double kHaaToHfe = 0.08;      ///< HAA axis → HFE axis, along the leg
-  static constexpr double kUpperLeg = 0.35;      ///< HFE → KFE
-  static constexpr double kLowerLeg = 0.341;     ///< KFE → foot
+  static constexpr double kHaaX = 0.3735;     ///< |x| of the HAA axis from the base origin
+  static constexpr double kHaaY = 0.207;      ///< |y| of the HAA axis from the base origin
+  static constexpr double kHaaToHfe = 0.08;   ///< HAA axis → HFE axis, along the leg
+  static constexpr double kUpperLeg = 0.35;   ///< HFE → KFE
+  static constexpr double kLowerLeg = 0.341;  ///< KFE → foot
 };
 
 /**
@@ -56,7 +56,7 @@ class HyQLeg final : public LegModel {
 
  protected:
   void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const final;
-  IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF) const final;
+  IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::VectorXd* seed) const final;
 
  private:
   HyQLegName leg_;

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "actpoly/geometry/tolerances.h"
 
@@ -64,9 +65,9 @@ enum class IkStatus {
 /** The joint angles q with p(q) = p_WF, or why there are none. */
 struct IkResult {
   IkStatus status = IkStatus::kNotConverged;
-  Eigen::VectorXd q;        ///< the solution when status is kOk (else the best attempt, if any)
-  double residual = 0.0;    ///< ‖p(q) − p_WF‖ in m
-  std::string message;      ///< why it failed, with the numbers
+  Eigen::VectorXd q;      ///< the solution when status is kOk (else the best attempt, if any)
+  double residual = 0.0;  ///< ‖p(q) − p_WF‖ in m
+  std::string message;    ///< why it failed, with the numbers
   bool ok() const { return status == IkStatus::kOk; }
 };
 
@@ -91,6 +92,8 @@ class LegModel {
   const Eigen::VectorXd& q_max() const { return q_max_; }
   const Eigen::VectorXd& tau_min() const { return tau_min_; }
   const Eigen::VectorXd& tau_max() const { return tau_max_; }
+  /** The joints' speed limits |q̇_j| ≤ qd_max_j (rad/s; ∞ where none). */
+  const Eigen::VectorXd& qd_max() const { return qd_max_; }
 
   /** Storage sized for this leg. */
   LegKinematics MakeKinematics() const;
@@ -113,24 +116,38 @@ class LegModel {
   bool has_inertia() const { return DoHasInertia(); }
 
   /** Joint angles within the joint limits that put the foot at p_WF (the
-   * branch a model uses is documented on the model).
-   * @throws std::invalid_argument for a non-finite p_WF. */
-  [[nodiscard]] IkResult InverseKinematics(const Eigen::Vector3d& p_WF) const;
+   * branch a model uses is documented on the model). `seed`, when given,
+   * is where a numerical model starts first — the last sample's angles
+   * along a motion, so that the search takes a few steps and stays on the
+   * branch it was on; closed-form models ignore it.
+   * @throws std::invalid_argument for a non-finite p_WF, or a seed of the
+   * wrong size or with a non-finite entry. */
+  [[nodiscard]] IkResult InverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::VectorXd* seed = nullptr) const;
 
   /** True when q_min ≤ q ≤ q_max entrywise, within tol rad. */
   bool WithinJointLimits(const Eigen::Ref<const Eigen::VectorXd>& q, double tol = kJointLimitTolerance) const;
 
+  /** Why the joint speeds qd exceed the speed limits — "joint 1 (lf_hfe)
+   * turns at 13.2 rad/s, beyond its speed limit of 12 rad/s", the first
+   * such joint — or "" when every |q̇_j| ≤ qd_max_j.
+   * @throws std::invalid_argument for a qd of the wrong size. */
+  std::string SpeedLimitViolation(const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                  const std::vector<std::string>& joint_names = {}) const;
+
  protected:
-  /** @throws std::invalid_argument naming the argument when the limits have
+  /** `qd_max` empty: no speed limits.
+   * @throws std::invalid_argument naming the argument when the limits have
    * different sizes, are not finite (joint limits may be ±∞ only if the model
-   * says so), or have a minimum above its maximum. */
+   * says so, speed limits ∞ for none), have a minimum above its maximum, or
+   * a speed limit is not > 0. */
   LegModel(std::string name, Eigen::VectorXd q_min, Eigen::VectorXd q_max, Eigen::VectorXd tau_min,
-           Eigen::VectorXd tau_max);
+           Eigen::VectorXd tau_max, Eigen::VectorXd qd_max = {});
 
   /** Scratch for LegKinematics::workspace; none by default. */
   virtual std::unique_ptr<LegWorkspace> DoMakeWorkspace() const { return nullptr; }
   virtual void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const = 0;
-  virtual IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF) const = 0;
+  /** `seed`: checked, or null. */
+  virtual IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::VectorXd* seed) const = 0;
   virtual bool DoHasInertia() const { return false; }
   /** M(q)q̈ + c(q, q̇) (without g) after DoCompute(q, out); only called when
    * DoHasInertia(). */
@@ -140,7 +157,7 @@ class LegModel {
 
  private:
   std::string name_;
-  Eigen::VectorXd q_min_, q_max_, tau_min_, tau_max_;
+  Eigen::VectorXd q_min_, q_max_, tau_min_, tau_max_, qd_max_;
 };
 
 }  // namespace actpoly

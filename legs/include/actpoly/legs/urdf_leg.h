@@ -61,12 +61,15 @@ struct UrdfLegOptions {
  * ChainDynParam::JntToGravity from the links' masses and centres of mass.
  * Fixed joints are folded into the chain; links hanging off the chain by
  * fixed joints count towards its masses. Revolute, continuous (limits ±∞) and
- * prismatic joints, with axes in any direction; joint limits and the
- * torque limits ±effort come from each joint's <limit>.
+ * prismatic joints, with axes in any direction; joint limits, the torque
+ * limits ±effort and the speed limits (velocity, when > 0) come from each
+ * joint's <limit>.
  *
  * Inverse kinematics solves min ½‖p(q) − p_WF‖² within the joint limits with
- * NLopt (SLSQP, analytic gradient Jᵀ(p − p_WF)), from the middle of the joint
- * range and then from further deterministic starts; it reports kNotConverged
+ * NLopt (SLSQP, analytic gradient Jᵀ(p − p_WF)) from the seed when one is
+ * given (after at most eight Gauss–Newton steps from it, which suffice when
+ * it is near a solution), then from the middle of the joint range and
+ * further deterministic starts; it reports kNotConverged
  * with NLopt's status and the residual when none gets within 1e-10 m. For a
  * redundant leg (n > 3) it returns one of the solutions.
  */
@@ -91,7 +94,7 @@ class UrdfLeg final : public LegModel {
  protected:
   std::unique_ptr<LegWorkspace> DoMakeWorkspace() const final;
   void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const final;
-  IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF) const final;
+  IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::VectorXd* seed) const final;
   bool DoHasInertia() const final;
   /** KDL's joint-space inertia M(q) (ChainDynParam::JntToMass) times q̈,
    * plus its Coriolis and centrifugal torques c(q, q̇) (JntToCoriolis). */

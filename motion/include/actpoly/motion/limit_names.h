@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "actpoly/legs/leg_model.h"
-#include "actpoly/wrench/stance.h"
+#include "actpoly/wrench/friction_cone.h"
 
 namespace actpoly {
 
@@ -15,12 +15,13 @@ namespace actpoly {
  * (then "joint j"). */
 std::vector<std::string> JointNames(const LegModel& leg);
 
-/** The limit of contact c whose row has unit outward normal `a` (a row of
- * c.limits or of F's H-rep), for a leg with foot Jacobian J: "RH joint 2
- * torque at its maximum" (a row ∓J_jᵀ f ≤ …), "LF friction face 3" (a face
- * of the cone), "LF normal force at its minimum" (the cone's f_min or
- * f_max); "LF force limit" when none matches. */
-std::string LimitName(const ContactSets& c, const Eigen::Matrix<double, 3, Eigen::Dynamic>& J, const Eigen::Vector3d& a,
+/** The limit of contact `contact` (friction cone `friction`, foot Jacobian
+ * J) whose row has unit outward normal `a` (a row of ContactSets::limits or
+ * of F's H-rep): "RH joint 2 torque at its maximum" (a row ∓J_jᵀ f ≤ …), "LF
+ * friction face 3" (a face of the cone), "LF normal force at its minimum"
+ * (the cone's f_min or f_max); "LF force limit" when none matches. */
+std::string LimitName(const std::string& contact, const FrictionCone& friction,
+                      const Eigen::Matrix<double, 3, Eigen::Dynamic>& J, const Eigen::Vector3d& a,
                       const std::vector<std::string>& joint_names = {});
 
 }  // namespace actpoly

@@ -8,6 +8,7 @@
 #include "actpoly/backends/backend.h"
 #include "actpoly/legs/robot.h"
 #include "actpoly/wrench/friction_cone.h"
+#include "actpoly/wrench/lifted_lp.h"
 #include "actpoly/wrench/required_wrench.h"
 #include "actpoly/wrench/robot_stance.h"
 
@@ -23,14 +24,17 @@ struct StanceCheckOptions {
   /** Also the exact FWP margin (the structured Minkowski sum's H-rep and
    * Margin, DESIGN.md §4): SampleVerdict::exact_margin. */
   bool exact_margin = false;
+  /** Also each contact's largest normal force (a small LP per contact):
+   * SampleVerdict::max_normal_force. */
+  bool max_normal_force = false;
 };
 
 /** One stance's (or one motion sample's) verdict. `margin` is the largest
  * slack (N) that every torque and friction row of every contact keeps at
  * once (the lifted LP with an unbounded slack): positive inside, negative by
- * how much the worst row must give; −∞ when no forces within the bounding
- * boxes of the legs' force sets make the wrench, or the stance could not be
- * set up (then `reason` says why). */
+ * how much the worst row must give; −∞ when no forces within the boxes of
+ * the legs' actuation polytopes (ContactSets::box) make the wrench, or the
+ * stance could not be set up (then `reason` says why). */
 struct SampleVerdict {
   double t = 0.0;  ///< the sample's time (0 for a stance)
   bool feasible = false;
@@ -42,7 +46,9 @@ struct SampleVerdict {
   std::vector<Eigen::VectorXd> torques;  ///< per contact, τ = h − Jᵀ f (N·m), when the LP solved
   std::vector<Eigen::VectorXd> q, qd;    ///< per contact, the joint angles and speeds used
   /** Per contact, the largest force along its normal that its feasible set
-   * F = P ∩ C allows (N; 0 when F is empty), when the contacts were set up. */
+   * F = P ∩ C allows (N; 0 when F is empty, ∞ when F is unbounded along
+   * the normal), when StanceCheckOptions::max_normal_force and the contacts
+   * were set up. */
   std::vector<double> max_normal_force;
   /** Margin(FWP, w) in N when StanceCheckOptions::exact_margin (NaN when the
    * FWP could not be formed, −∞ when the stance could not be set up). */
@@ -50,13 +56,23 @@ struct SampleVerdict {
 };
 
 /** The FWP the last exact margin was taken from and what it was the FWP of
- * (every contact's limit rows and wrench map): a caller checking stance
- * after stance (a motion's samples) passes one, and a stance equal to the
- * last reuses its FWP instead of summing it again. */
+ * (every contact's limit rows and wrench map): a stance equal to the last
+ * reuses its FWP instead of summing it again. */
 struct ExactMarginCache {
   Eigen::VectorXd key;
   std::optional<HPolytope> fwp;  ///< empty when that FWP could not be formed
   int computed = 0;              ///< FWPs summed so far
+};
+
+/** What a caller checking stance after stance (a motion's samples) keeps
+ * between calls: the last exact margin's FWP, and the last lifted LP, whose
+ * optimal basis starts the next stance's solve when it has the same shape
+ * (LiftedLp::Update). Verdicts then depend on the stances checked before,
+ * within rounding: a caller that needs each stance's answer alone, bit for
+ * bit (batches split over threads), passes none. */
+struct StanceCheckWorkspace {
+  ExactMarginCache exact;
+  std::optional<LiftedLp> lp;
 };
 
 /**
@@ -67,12 +83,14 @@ struct ExactMarginCache {
  * LP decides whether forces within every limit make the wrench `w` (about
  * the base origin, base frame), with the largest common slack, the limit
  * that binds, the forces and the torques τ = h − Jᵀ f that realise them.
- * Never throws for a stance that cannot be set up (a foot out of reach, a
- * flight phase): the verdict says why. With options.exact_margin, `cache`
- * (when given) keeps the FWP for the next stance.
+ * Converts no set when every leg's P is a parallelepiped (MakeLiftedSystem
+ * of the contacts), except for options.exact_margin. Never throws for a
+ * stance that cannot be set up (a foot out of reach, a flight phase): the
+ * verdict says why. `workspace` (when given) carries the FWP and the LP's
+ * basis to the next stance.
  */
 SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& feet, const Wrench& w,
                           const FrictionCone& friction, const StanceCheckOptions& options, const ConversionBackend& dd,
-                          ExactMarginCache* cache = nullptr);
+                          StanceCheckWorkspace* workspace = nullptr);
 
 }  // namespace actpoly

@@ -26,7 +26,14 @@ struct TrajectorySample {
   Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
   Eigen::Quaterniond R_WB = Eigen::Quaterniond::Identity();
   std::vector<std::pair<std::string, Eigen::Vector3d>> feet;  ///< (leg, p_WF) of each foot in contact
+  /** Empty, or per foot of `feet` its joint angles when a whole-body
+   * planner gives them (rad): no inverse kinematics for that leg, and its
+   * p_WF must be where the angles put the foot (within 1 mm). */
+  std::vector<std::optional<Eigen::VectorXd>> joint_positions;
 };
+
+/** How far (m) a foot's p_WF may be from where its given joint angles put it. */
+inline constexpr double kGivenFootTolerance = 1e-3;
 
 /** A stance's options, and whether the legs' own motion counts. */
 struct TrajectoryOptions : StanceCheckOptions {
@@ -49,15 +56,22 @@ struct TrajectoryVerdict {
 
 /**
  * Checks a motion sample by sample (DESIGN.md §1 with the seed's Eq. 3): the
- * feet into the base frame, the joint angles by inverse kinematics, q̇ and q̈
- * by finite differences of them (central where both neighbours have the leg
- * in contact, one-sided at a contact's ends: first-order q̇ and q̈ = 0), each
- * leg's force set with h = M q̈ + c + g (or g), the wrench the CoM motion
- * requires about the base origin, and the lifted LP's largest common slack.
- * Each sample is then CheckStance's verdict. A static motion (nothing moves)
- * gives, sample for sample, the stance analysis' answers.
+ * feet into the base frame, the joint angles as given or by inverse
+ * kinematics (each leg's search starting from its angles at the sample
+ * before, when it was down), q̇ and q̈ by finite differences of them (central where both
+ * neighbours have the leg in contact, one-sided at a contact's ends:
+ * first-order q̇ and q̈ = 0), each leg's force set with h = M q̈ + c + g (or
+ * g), the wrench the CoM motion requires about the base origin, and the
+ * lifted LP's largest common slack. A joint beyond its speed limit
+ * (LegModel::qd_max, a URDF's <limit velocity>) makes the sample infeasible
+ * with that reason; every other sample is CheckStance's verdict, the LP
+ * starting from the last sample's basis (StanceCheckWorkspace). A static
+ * motion (nothing moves) gives, sample for sample, the stance analysis'
+ * answers (within rounding).
  * @throws std::invalid_argument for no samples, times that do not increase,
- * a non-finite value, m ≤ 0, or an unknown leg (naming the sample).
+ * a non-finite value, m ≤ 0, an unknown leg, or given joint angles of the
+ * wrong size, outside the joint limits or away from their foot's p_WF
+ * (naming the sample).
  */
 TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<TrajectorySample>& samples,
                                   const TrajectoryOptions& options,

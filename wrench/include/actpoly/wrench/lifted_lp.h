@@ -4,6 +4,7 @@
 // (DESIGN.md §4).
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "actpoly/geometry/dual_simplex.h"
@@ -17,8 +18,8 @@ namespace actpoly {
 /** The rows of P_i ∩ C_i of every contact (ContactSets::limits: every
  * limit, redundant ones kept; the LP's constraints), stacked
  * block-diagonally: A (m × 3L), b (m), and the wrench map [G_1 … G_L];
- * lower ≤ f ≤ upper the bounding box of each contact's set (padded by a
- * relative kRelativeBoxPadding; ±∞ where the set is unbounded, e.g. friction only). */
+ * lower ≤ f ≤ upper each contact's ContactSets::box (P's bounding box, F's
+ * when P is unbounded; ±∞ for friction only). */
 struct LiftedSystem {
   Eigen::MatrixXd A;
   Eigen::VectorXd b;
@@ -30,6 +31,14 @@ struct LiftedSystem {
 /** The lifted system of `stance` with actuation rows, friction rows or both. */
 enum class ContactLimits { kFrictionAndActuation, kFrictionOnly, kActuationOnly };
 LiftedSystem MakeLiftedSystem(const Stance& stance, ContactLimits limits = ContactLimits::kFrictionAndActuation);
+
+/** The same system as MakeLiftedSystem(Stance(contacts, p_WO, backend)),
+ * bit for bit, without converting any set — when every contact's P is a
+ * parallelepiped (ParallelepipedBox: three-joint legs away from their
+ * singularities); std::nullopt otherwise (then build the Stance). The
+ * per-sample path of motion checks.
+ * @throws std::invalid_argument as the Stance constructor. */
+std::optional<LiftedSystem> MakeLiftedSystem(const std::vector<Contact>& contacts, const Eigen::Vector3d& p_WO);
 
 /** The lifted LP "∃ f_i ∈ F_i with Σ G_i f_i = w" (DESIGN.md §4). */
 struct LiftedContainment {
@@ -45,7 +54,7 @@ struct LiftedContainment {
 /**
  * The lifted LP of a stance, set up once and solved for a stream of wrenches
  * (DESIGN.md §4): variables f_1…f_L and a slack t; rows A_i f_i + t ≤ b_i
- * (A_i the unit rows of P_i ∩ C_i); f_i within the bounding box of F_i;
+ * (A_i the unit rows of P_i ∩ C_i); f_i within ContactSets::box;
  * t ≤ slack_cap; Σ G_i f_i = w; maximise t. w is feasible iff t* ≥ −tol.
  * Solved by geometry's DualSimplex: each solve starts from the previous
  * optimal basis, which stays dual feasible because only w changes.
@@ -54,6 +63,20 @@ class LiftedLp {
  public:
   /** @throws std::invalid_argument for slack_cap ≤ 0 or non-finite. */
   explicit LiftedLp(const Stance& stance, double slack_cap = 1.0);
+  /** The LP of a lifted system (MakeLiftedSystem).
+   * @throws std::invalid_argument as above. */
+  LiftedLp(const LiftedSystem& system, double slack_cap);
+
+  /** Whether `system` has this LP's shape (as many contacts and rows), so
+   * that Update applies. */
+  bool Fits(const LiftedSystem& system) const;
+  /** The LP of `system` instead, of the same shape: the last optimal basis
+   * starts its next solve (DualSimplex::Update), which for the slowly
+   * drifting rows of a motion's samples takes a few pivots instead of a
+   * cold start's dozens. The answers are those of a fresh LiftedLp up to
+   * rounding, and the same forces where the optimum is unique.
+   * @throws std::invalid_argument when !Fits(system), and as above. */
+  void Update(const LiftedSystem& system, double slack_cap);
 
   /** Whether w ∈ FWP, with contact forces realising it.
    * @throws std::invalid_argument for a non-finite w or tol. */
@@ -62,8 +85,6 @@ class LiftedLp {
   int last_iterations() const { return lp_.iterations(); }  ///< pivots of the last solve
 
  private:
-  LiftedLp(const LiftedSystem& system, double slack_cap);
-
   int num_contacts_;
   Eigen::VectorXd b_, c_;
   double b_scale_;
@@ -71,6 +92,7 @@ class LiftedLp {
 };
 
 /** LiftedLp(stance, slack_cap).Contains(w, tol): one query, a cold start. */
-LiftedContainment ContainsLifted(const Stance& stance, const Wrench& w, double tol = kRelativeQueryTolerance, double slack_cap = 1.0);
+LiftedContainment ContainsLifted(const Stance& stance, const Wrench& w, double tol = kRelativeQueryTolerance,
+                                 double slack_cap = 1.0);
 
 }  // namespace actpoly

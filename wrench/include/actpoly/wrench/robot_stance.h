@@ -55,8 +55,9 @@ struct RobotContact {
  * for a static leg and M(q)q̈ + c(q, q̇) + g(q) for a moving one (foot.qd,
  * foot.qdd); g(q) only when include_leg_gravity. The torque limits are
  * foot.torque_speed's at foot.qd when given. std::nullopt when the IK finds
- * no configuration within the joint limits, or a joint turns faster than its
- * torque-speed curve can hold (its τ_max(q̇) < τ_min(q̇)), with the reason
+ * no configuration within the joint limits, or a joint turns (foot.qd) faster
+ * than its speed limit (LegModel::qd_max) or than its torque-speed curve can
+ * hold (its τ_max(q̇) < τ_min(q̇)), with the reason
  * in *why when why is not null.
  * @throws std::invalid_argument for joint angles of the wrong size or
  * outside the joint limits, torque limits of the wrong size, or a moving

@@ -24,6 +24,29 @@ struct Contact {
   FrictionCone friction;
 };
 
+/** A box lower ≤ f ≤ upper (N). */
+struct ForceBox {
+  Eigen::Vector3d lower, upper;
+};
+
+/** The bounding box of P when its H-rep is a non-empty parallelepiped —
+ * six rows in three exactly opposite pairs (as ActuationHRepresentation
+ * writes a three-joint leg's), their normals N with ‖N‖_F‖N⁻¹‖_F ≤ 1e8 (away
+ * from a singularity) — from the rows alone: centre N⁻¹s_c and half-widths
+ * |N⁻¹| s_h for N f within s_c ± s_h, padded by kRelativeBoxPadding.
+ * std::nullopt for any other H-rep. */
+std::optional<ForceBox> ParallelepipedBox(const HPolytope& P);
+
+/** A contact's rows, from its description alone: its friction cone's H-rep
+ * C and every limit P ∩ C (ContactSets::limits).
+ * @throws std::invalid_argument for a non-finite position, an invalid
+ * friction cone or a P not in R³, naming the contact. */
+struct ContactRows {
+  HPolytope cone;
+  HPolytope limits;
+};
+ContactRows MakeContactRows(const Contact& contact);
+
 /** A contact's sets, both representations each: the actuation polytope P,
  * the friction cone C (H-rep and edge rays) and the feasible contact forces
  * F = P ∩ C. */
@@ -31,9 +54,9 @@ struct ContactSets {
   std::string name;
   Eigen::Vector3d p_WC;
   FrictionCone friction;
-  Conversion actuation;        ///< P
-  Conversion feasible;         ///< F = P ∩ C; status kEmpty when the leg cannot push within its limits
-  HPolytope cone;              ///< C
+  Conversion actuation;         ///< P
+  Conversion feasible;          ///< F = P ∩ C; status kEmpty when the leg cannot push within its limits
+  HPolytope cone;               ///< C
   Eigen::Matrix3Xd cone_edges;  ///< the edge rays of C (unit columns)
   /** Every limit of the contact as unit rows: P's rows as given (the torque
    * limits) and C's (the friction faces, the normal-force bounds), redundant
@@ -41,6 +64,12 @@ struct ContactSets {
    * the stance; against F's irredundant rows it would jump where a limit
    * turns redundant. */
   HPolytope limits;
+  /** The box the lifted LP keeps f in: P's bounding box (ParallelepipedBox
+   * when it applies, else from P's vertices); F's when P is unbounded ({0}
+   * when F is then empty, ±∞ when F is unbounded too). It contains F, so it
+   * cuts off no force that keeps every limit: it matters only to a negative
+   * margin. */
+  ForceBox box;
 };
 
 /**
