@@ -1,5 +1,8 @@
 """pytest suite of the Python bindings (run by scripts/test through ctest)."""
+import json
 import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -72,6 +75,28 @@ def test_urdf_leg_dynamics_reduce_to_gravity_at_rest():
     assert not np.allclose(moving, g)
     with pytest.raises(ValueError, match="no link inertias"):
         actpoly.make_hyq().leg("LF").compute_dynamics(q, np.ones(3), np.zeros(3))
+
+
+def test_the_shipped_trot_is_its_scripts_output_and_feasible_throughout(tmp_path):
+    # examples/trajectories/make_trot.py writes hyq_trot.json from the gait.
+    script = os.path.join(SOURCE, "examples", "trajectories", "make_trot.py")
+    shipped = os.path.join(SOURCE, "examples", "trajectories", "hyq_trot.json")
+    written = tmp_path / "trot.json"
+    subprocess.run([sys.executable, script, str(written)], check=True)
+    assert written.read_text() == open(shipped).read()
+    result = actpoly.check_trajectory_file(shipped)
+    assert result["feasible"] and result["first_infeasible"] is None
+    assert len(result["samples"]) == 201 and result["min_margin"] > 10.0  # N
+    # Two feet alone at most samples: without the CoM's sway (the ZMP off the
+    # diagonal) the same steps cannot be made.
+    trot = json.loads(open(shipped).read())
+    for sample in trot["samples"]:
+        sample["com"][1] = sample["base_position"][1] = 0.0
+        sample["com_acceleration"] = [0.0, 0.0, 0.0]
+    straight = tmp_path / "straight.json"
+    straight.write_text(json.dumps(trot))
+    samples = actpoly.check_trajectory_file(str(straight))["samples"]
+    assert sum(s["feasible"] for s in samples) == sum(len(s["feet"]) == 4 for s in trot["samples"])
 
 
 def test_trajectories_from_arrays_and_files_agree():
