@@ -177,6 +177,9 @@ SampleVerdict CheckSample(const Robot& robot, const TrajectorySample& s, const E
     if (options.leg_dynamics && leg.has_inertia()) {
       foot.qd = *qd[i];
       foot.qdd = *qdd[i];
+      if (const auto curves = options.torque_speed.find(leg.name()); curves != options.torque_speed.end()) {
+        foot.torque_speed = curves->second;
+      }
     }
   }
   const Wrench w = RequiredWrench(options.mass, Rt * (s.p_WCoM - s.p_WB), Eigen::Vector3d::Zero(), Rt * options.gravity,

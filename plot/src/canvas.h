@@ -55,6 +55,16 @@ inline void Text(cairo_t* cr, double x, double y, const std::string& text, doubl
   cairo_show_text(cr, text.c_str());
 }
 
+/** A tick spacing of 1, 2 or 5 × 10^k giving about `count` ticks over
+ * `span` (> 0), and the printf format that shows it ("%.2f" for 0.05). */
+inline double NiceStep(double span, int count, char (&format)[16]) {
+  const double raw = span / count, power = std::pow(10.0, std::floor(std::log10(raw)));
+  const double step = (raw / power < 1.5 ? 1.0 : raw / power < 3.5 ? 2.0 : raw / power < 7.5 ? 5.0 : 10.0) * power;
+  const int decimals = std::clamp(-static_cast<int>(std::floor(std::log10(step) + 1e-9)), 0, 9);
+  std::snprintf(format, sizeof format, "%%.%df", decimals);
+  return step;
+}
+
 /** A grid every `step` with tick labels (format, e.g. "%.2f"), the frame,
  * and the axis labels, for the data box `b` in `view`. */
 inline void Axes(cairo_t* cr, const View& view, const Bounds& b, double step, const char* format,

@@ -58,12 +58,16 @@ void Draw(cairo_t* cr, const MarginPlot& plot) {
   cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);
   cairo_move_to(cr, left, Y(0.0)), cairo_line_to(cr, right, Y(0.0));
   cairo_stroke(cr);
-  char label[32];
-  for (int i = 0; i <= 4; ++i) {
-    const double m = lo + (hi - lo) * i / 4.0, t = t0 + (t1 - t0) * i / 4.0;
-    std::snprintf(label, sizeof label, "%.0f", m);
+  // Ticks at round values (1, 2 or 5 × 10^k), about five per axis.
+  char label[32], format[16];
+  const double m_step = internal::NiceStep(hi - lo, 5, format);
+  for (double m = std::ceil(lo / m_step) * m_step; m <= hi; m += m_step) {
+    std::snprintf(label, sizeof label, format, std::abs(m) < 1e-9 * m_step ? 0.0 : m);
     Text(cr, left - 8, Y(m) + 4, label, 12, 1.0);
-    std::snprintf(label, sizeof label, "%.2f", t);
+  }
+  const double t_step = internal::NiceStep(t1 - t0, 5, format);
+  for (double t = std::ceil(t0 / t_step - 1e-9) * t_step; t <= t1 + 1e-9 * t_step; t += t_step) {
+    std::snprintf(label, sizeof label, format, std::abs(t) < 1e-9 * t_step ? 0.0 : t);
     Text(cr, X(t), H - 50, label, 12, 0.5);
   }
   Text(cr, (left + right) / 2, H - 28, "t [s]", 14, 0.5);

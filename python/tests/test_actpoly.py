@@ -99,6 +99,39 @@ def test_the_shipped_trot_is_its_scripts_output_and_feasible_throughout(tmp_path
     assert sum(s["feasible"] for s in samples) == sum(len(s["feet"]) == 4 for s in trot["samples"])
 
 
+def test_the_solo_push_off_fails_only_once_its_motors_speeds_count(tmp_path):
+    # examples/trajectories/make_push_off.py writes solo_push_off.json.
+    folder = os.path.join(SOURCE, "examples", "trajectories")
+    shipped = os.path.join(folder, "solo_push_off.json")
+    written = tmp_path / "push_off.json"
+    subprocess.run([sys.executable, os.path.join(folder, "make_push_off.py"), str(written)], check=True)
+    assert written.read_text() == open(shipped).read()
+    result = actpoly.check_trajectory_file(shipped)
+    assert not result["feasible"] and 0.05 < result["first_infeasible"] < 0.15
+    assert "KFE torque" in result["first_reason"]  # a knee, at its speed's torque limit
+    push_off = json.loads(open(shipped).read())
+
+    def check(change):
+        variant = json.loads(json.dumps(push_off))
+        variant["robot"]["urdf"] = os.path.join(folder, variant["robot"]["urdf"])
+        change(variant)
+        path = tmp_path / "variant.json"
+        path.write_text(json.dumps(variant))
+        return actpoly.check_trajectory_file(str(path))
+
+    def statically(variant):  # each stance held still
+        variant["leg_dynamics"] = False
+        for sample in variant["samples"]:
+            sample["com_acceleration"] = [0.0, 0.0, 0.0]
+
+    def without_motor_lines(variant):
+        del variant["torque_speed"]
+
+    assert check(statically)["feasible"]
+    assert check(without_motor_lines)["feasible"]  # the CoM's and legs' inertia alone: still feasible
+    assert check(lambda variant: None)["first_reason"] == result["first_reason"]
+
+
 def test_trajectories_from_arrays_and_files_agree():
     path = os.path.join(SOURCE, "examples", "trajectories", "hyq_crawl_pushed_out.json")
     result = actpoly.check_trajectory_file(path)

@@ -58,7 +58,7 @@ TrajectoryFile ParseTrajectory(const std::string& json_text, const std::string& 
   const Json document = internal::ParseDocument(json_text, source, "trajectory");
   const Node root(document, "", source);
   root.ExpectObject({"robot", "mass", "gravity", "friction", "torque_limits", "include_leg_gravity", "leg_dynamics",
-                     "exact_margin", "samples"});
+                     "torque_speed", "exact_margin", "samples"});
   TrajectoryFile file;
   file.source = source;
   std::string spec;
@@ -73,6 +73,18 @@ TrajectoryFile ParseTrajectory(const std::string& json_text, const std::string& 
   if (auto leg_gravity = root.Find("include_leg_gravity")) file.options.include_leg_gravity = leg_gravity->Bool();
   if (auto dynamics = root.Find("leg_dynamics")) file.options.leg_dynamics = dynamics->Bool();
   if (auto exact = root.Find("exact_margin")) file.options.exact_margin = exact->Bool();
+  if (auto motor = root.Find("torque_speed")) {
+    motor->ExpectObject({"stall_torque", "no_load_speed", "peak_torque"});
+    try {
+      const TorqueSpeedCurve curve = TorqueSpeedCurve::MotorLine(
+          (*motor)["stall_torque"].Number(), (*motor)["no_load_speed"].Number(), (*motor)["peak_torque"].Number());
+      for (const auto& leg : file.robot->legs()) {
+        file.options.torque_speed[leg->name()].assign(static_cast<std::size_t>(leg->num_joints()), curve);
+      }
+    } catch (const std::invalid_argument& e) {
+      motor->Fail(e.what());
+    }
+  }
   const std::vector<Node> samples = root["samples"].Items();
   if (samples.empty()) root["samples"].Fail("must list at least one sample");
   for (const Node& node : samples) {

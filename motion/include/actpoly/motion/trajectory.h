@@ -4,11 +4,13 @@
 #include <Eigen/Geometry>
 #include <cstddef>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "actpoly/legs/robot.h"
+#include "actpoly/legs/torque_speed.h"
 #include "actpoly/motion/stance_check.h"
 
 namespace actpoly {
@@ -40,6 +42,10 @@ struct TrajectoryOptions : StanceCheckOptions {
   /** The legs' M(q)q̈ + c(q, q̇) at q̇, q̈ by finite differences of the
    * joint angles (legs whose model has inertias; the others are static). */
   bool leg_dynamics = true;
+  /** Per leg (by name), its joints' torque–speed curves: where the leg's
+   * dynamics are counted, its torque limits are the curves' at its joint
+   * speeds (MakeLegContact with FootContact::torque_speed). */
+  std::map<std::string, std::vector<TorqueSpeedCurve>> torque_speed;
 };
 
 /** The whole motion's verdict. */
