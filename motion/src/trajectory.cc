@@ -1,5 +1,6 @@
 #include "actpoly/motion/trajectory.h"
 
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -38,6 +39,11 @@ void CheckSamples(const std::vector<TrajectorySample>& samples, const Trajectory
       internal::CheckFinite("angular_momentum_rate", s.angular_momentum_rate);
       internal::CheckFinite("p_WB", s.p_WB);
       internal::CheckFinite("R_WB", s.R_WB.coeffs());
+      if (s.v_WB.has_value() != samples[0].v_WB.has_value()) {
+        throw std::invalid_argument("v_WB must be given at every sample or at none");
+      }
+      if (s.v_WB) internal::CheckFinite("v_WB", *s.v_WB);
+      if (s.omega_WB) internal::CheckFinite("omega_WB", *s.omega_WB);
       if (!(s.R_WB.norm() > 0.5)) throw std::invalid_argument("R_WB must be a unit quaternion");
       for (const auto& [leg, p] : s.feet) internal::CheckFinite("feet." + leg, p);
       if (!s.joint_positions.empty() && s.joint_positions.size() != s.feet.size()) {
@@ -146,6 +152,26 @@ JointAngles SolveJointAngles(const Robot& robot, const std::vector<TrajectorySam
   return angles;
 }
 
+// Joint speeds from the base's twist, where the leg is down (its foot
+// still): the foot's velocity in the base frame, Rᵀ(−v_WB − ω × (p_WF −
+// p_WB)), through J⁻¹ (least squares for n ≠ 3).
+std::vector<Eigen::VectorXd> SpeedsFromTwist(const LegModel& leg, const std::vector<TrajectorySample>& samples,
+                                             const std::vector<Eigen::Matrix3d>& R,
+                                             const std::vector<std::optional<Eigen::VectorXd>>& q) {
+  std::vector<Eigen::VectorXd> qd(samples.size());
+  LegKinematics kinematics = leg.MakeKinematics();
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    if (!q[k]) continue;
+    const TrajectorySample& s = samples[k];
+    const auto foot = std::find_if(s.feet.begin(), s.feet.end(), [&](const auto& f) { return f.first == leg.name(); });
+    const Eigen::Vector3d omega = s.omega_WB.value_or(Eigen::Vector3d::Zero());
+    const Eigen::Vector3d v_BF = R[k].transpose() * (-*s.v_WB - omega.cross(foot->second - s.p_WB));
+    leg.Compute(*q[k], kinematics);
+    qd[k] = kinematics.J_WF.completeOrthogonalDecomposition().solve(v_BF);
+  }
+  return qd;
+}
+
 // The verdict of a sample that is not checked, and why.
 SampleVerdict Unanswered(const TrajectorySample& s, const TrajectoryOptions& options, std::string reason) {
   SampleVerdict out;
@@ -235,7 +261,22 @@ TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<Trajecto
   const JointAngles angles = SolveJointAngles(robot, samples, R);
   const std::size_t legs = robot.legs().size();
   std::vector<std::vector<Eigen::VectorXd>> qd(legs), qdd(legs);
-  for (std::size_t l = 0; l < legs; ++l) Differentiate(times, angles.q[l], qd[l], qdd[l]);
+  for (std::size_t l = 0; l < legs; ++l) {
+    Differentiate(times, angles.q[l], qd[l], qdd[l]);
+    if (!samples[0].v_WB) continue;
+    // Speeds from the twist, accelerations their finite differences.
+    const LegModel& leg = *robot.legs()[l];
+    const std::vector<Eigen::VectorXd> from_twist = SpeedsFromTwist(leg, samples, R, angles.q[l]);
+    std::vector<std::optional<Eigen::VectorXd>> known(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (angles.q[l][k]) known[k] = from_twist[k];
+    }
+    std::vector<Eigen::VectorXd> second;
+    Differentiate(times, known, qdd[l], second);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (angles.q[l][k]) qd[l][k] = from_twist[k];
+    }
+  }
   std::vector<std::optional<Eigen::VectorXd>> com(n);
   for (std::size_t k = 0; k < n; ++k) com[k] = samples[k].p_WCoM;
   std::vector<Eigen::VectorXd> com_d, com_dd;

@@ -15,13 +15,15 @@ using internal::Node;
 
 TrajectorySample ReadSample(const Node& node, const Robot& robot) {
   node.ExpectObject({"t", "com", "com_acceleration", "angular_momentum_rate", "base_position", "base_orientation",
-                     "feet", "joint_positions"});
+                     "base_velocity", "base_angular_velocity", "feet", "joint_positions"});
   TrajectorySample sample;
   sample.t = node["t"].Number();
   sample.p_WCoM = node["com"].Vector(3);
   if (auto a = node.Find("com_acceleration")) sample.a_WCoM = a->Vector(3);
   if (auto l = node.Find("angular_momentum_rate")) sample.angular_momentum_rate = l->Vector(3);
   if (auto p = node.Find("base_position")) sample.p_WB = p->Vector(3);
+  if (auto v = node.Find("base_velocity")) sample.v_WB = v->Vector(3);
+  if (auto w = node.Find("base_angular_velocity")) sample.omega_WB = w->Vector(3);
   if (auto R = node.Find("base_orientation")) {
     const Eigen::VectorXd wxyz = R->Vector(4);
     if (!(wxyz.norm() > 0.0)) R->Fail("must be a nonzero quaternion [w, x, y, z]");

@@ -167,6 +167,27 @@ TEST(TrajectoryTest, FiniteDifferenceSpeedsMatchTheBasesMotionAndDynamicsCount) 
         std::max(largest_difference, std::abs(moving.samples[k].margin - quasi_static.samples[k].margin));
   }
   EXPECT_GT(largest_difference, 0.1);  // N: the legs' own inertia shows
+  // The base's twist given instead: the speeds are J⁻¹v exactly, and the
+  // margins those of the finite differences within their O(h²) error.
+  for (int k = 0; k <= 200; ++k) {
+    samples[k].v_WB = Eigen::Vector3d(0, 0, amplitude * omega * std::cos(omega * samples[k].t));
+  }
+  const TrajectoryVerdict twisted = CheckTrajectory(urdf, samples, Options());
+  double largest_margin_gap = 0.0;
+  for (int k = 0; k <= 200; ++k) {
+    const LegModel& leg = urdf.leg("LF");
+    LegKinematics kin = leg.MakeKinematics();
+    leg.Compute(twisted.samples[k].q[0], kin);
+    const Eigen::Vector3d qd = kin.J_WF.fullPivLu().solve(Eigen::Vector3d(-*samples[k].v_WB));
+    EXPECT_LT((twisted.samples[k].qd[0] - qd).norm(), 1e-9 * std::max(1.0, qd.norm())) << k;
+    if (k > 1 && k < 199) {
+      EXPECT_LT((twisted.samples[k].qd[0] - moving.samples[k].qd[0]).norm(), 1e-3 * std::max(1.0, qd.norm())) << k;
+      largest_margin_gap = std::max(largest_margin_gap, std::abs(twisted.samples[k].margin - moving.samples[k].margin));
+    }
+  }
+  EXPECT_LT(largest_margin_gap, 0.05);  // N
+  samples[7].v_WB.reset();
+  EXPECT_THROW((void)CheckTrajectory(urdf, samples, Options()), std::invalid_argument);
 }
 
 // The same bobbing, 20 times faster (3 cm at 40 Hz): the joints pass

@@ -27,6 +27,12 @@ struct TrajectorySample {
   Eigen::Vector3d angular_momentum_rate = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
   Eigen::Quaterniond R_WB = Eigen::Quaterniond::Identity();
+  /** The base's twist (world frame: m/s, rad/s), when known: given at every
+   * sample (ω defaulting to 0), the joint speeds come from it — a foot on the
+   * ground does not move, so q̇ = J⁻¹ Rᵀ(−v_WB − ω × (p_WF − p_WB)) (least
+   * squares for n ≠ 3) — and q̈ from their finite differences; else both by
+   * finite differences of the joint angles. */
+  std::optional<Eigen::Vector3d> v_WB, omega_WB;
   std::vector<std::pair<std::string, Eigen::Vector3d>> feet;  ///< (leg, p_WF) of each foot in contact
   /** Empty, or per foot of `feet` its joint angles when a whole-body
    * planner gives them (rad): no inverse kinematics for that leg, and its
@@ -64,9 +70,9 @@ struct TrajectoryVerdict {
  * Checks a motion sample by sample (DESIGN.md §1 with the seed's Eq. 3): the
  * feet into the base frame, the joint angles as given or by inverse
  * kinematics (each leg's search starting from its angles at the sample
- * before, when it was down), q̇ and q̈ by finite differences of them (central where both
- * neighbours have the leg in contact, one-sided at a contact's ends:
- * first-order q̇ and q̈ = 0), each leg's force set with h = M q̈ + c + g (or
+ * before, when it was down), q̇ from the base's twist (TrajectorySample::v_WB)
+ * or, like q̈, by finite differences (central where both neighbours have the
+ * leg in contact, one-sided at a contact's ends: first-order q̇ and q̈ = 0), each leg's force set with h = M q̈ + c + g (or
  * g), the wrench the CoM motion requires about the base origin, and the
  * lifted LP's largest common slack. A joint beyond its speed limit
  * (LegModel::qd_max, a URDF's <limit velocity>) makes the sample infeasible
