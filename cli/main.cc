@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
   trajectory->add_option("trajectory", motion.trajectory, "the trajectory (docs/trajectory.md)")->required();
   trajectory->add_option("-o,--output", motion.result, "RESULT.json to write");
   trajectory->add_option("--plot", motion.plot, "the margin figure to write (.png or .svg)");
+  trajectory->add_option("--top-view", motion.top_view,
+                         "the CoM path over each support phase's feasible region, from above (.png or .svg)");
   trajectory->add_flag("--exact", motion.exact,
                        "also each sample's exact FWP margin (the FWP reused while the stance stays)");
   trajectory->add_flag("--quiet", motion.quiet, "no progress line on stderr");

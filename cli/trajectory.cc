@@ -4,7 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "actpoly/motion/support_phases.h"
 #include "actpoly/plot/margin_plot.h"
+#include "actpoly/plot/region_plot.h"
 #include "actpoly/scenario/trajectory_file.h"
 #include "output_files.h"
 #include "progress.h"
@@ -37,6 +39,34 @@ MarginPlot Plot(const TrajectoryFile& file, const TrajectoryVerdict& verdict) {
   return plot;
 }
 
+// From above: each support phase's feasible region (at its middle sample),
+// its feet, and the CoM path coloured by the samples' verdicts.
+RegionPlot TopView(const TrajectoryFile& file, const TrajectoryVerdict& verdict) {
+  RegionPlot plot;
+  plot.title = file.source + ": the CoM over each support phase's region";
+  std::vector<Eigen::Vector2d> feet;
+  for (const SupportPhase& phase : SupportPhases(*file.robot, file.samples, verdict, file.options)) {
+    if (phase.feasible.status == Region::Status::kOk) {
+      plot.regions.push_back({plot.regions.empty() ? "feasible region of each support phase" : "",
+                              phase.feasible.vertices, RegionColour("feasible")});
+    }
+    for (Eigen::Index c = 0; c < phase.feet.cols(); ++c) {
+      const Eigen::Vector2d p = phase.feet.col(c);
+      if (std::find(feet.begin(), feet.end(), p) != feet.end()) continue;
+      feet.push_back(p);
+      plot.foot_names.push_back(phase.legs[static_cast<std::size_t>(c)]);
+    }
+  }
+  plot.feet.resize(2, static_cast<Eigen::Index>(feet.size()));
+  for (std::size_t i = 0; i < feet.size(); ++i) plot.feet.col(static_cast<Eigen::Index>(i)) = feet[i];
+  plot.com_path.resize(2, static_cast<Eigen::Index>(file.samples.size()));
+  for (std::size_t k = 0; k < file.samples.size(); ++k) {
+    plot.com_path.col(static_cast<Eigen::Index>(k)) = file.samples[k].p_WCoM.head<2>();
+    plot.com_feasible.push_back(verdict.samples[k].feasible);
+  }
+  return plot;
+}
+
 }  // namespace
 
 int RunTrajectory(const TrajectoryRequest& request, std::ostream& out) {
@@ -52,6 +82,7 @@ int RunTrajectory(const TrajectoryRequest& request, std::ostream& out) {
   const std::string json = TrajectoryVerdictJson(file, verdict);  // complete before anything is written
   OutputFiles files(request.trajectory);
   if (!request.plot.empty()) DrawMarginPlot(Plot(file, verdict), files.Add(request.plot, "--plot"));
+  if (!request.top_view.empty()) DrawRegionPlot(TopView(file, verdict), files.Add(request.top_view, "--top-view"));
   if (!request.result.empty()) files.Write(request.result, "the result file", json);
   files.Commit();
   out << file.samples.size() << " samples, t = " << file.samples.front().t << " … " << file.samples.back().t << " s: ";

@@ -10,6 +10,7 @@ struct TrajectoryRequest {
   std::string trajectory;  ///< the trajectory file (docs/trajectory.md)
   std::string result;      ///< RESULT.json to write (empty: none)
   std::string plot;        ///< the margin figure (.png/.svg; empty: none)
+  std::string top_view;    ///< the CoM path over each support phase's region (.png/.svg; empty: none)
   bool exact = false;      ///< also each sample's exact FWP margin
   bool quiet = false;      ///< no progress line on stderr
   bool progress = false;   ///< a progress line also when stderr is not a terminal

@@ -1,7 +1,8 @@
 actpoly_add_test(motion_test
-  SOURCES trajectory_test.cc
-  LIBS actpoly::motion actpoly::backends actpoly_wrench_cases)
-target_compile_definitions(motion_test PRIVATE ACTPOLY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
+  SOURCES support_phases_test.cc trajectory_test.cc
+  LIBS actpoly::motion actpoly::scenario actpoly::backends actpoly_wrench_cases)
+target_compile_definitions(motion_test PRIVATE ACTPOLY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots"
+  ACTPOLY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 actpoly_add_test(motion_property_test
   SOURCES trajectory_property_test.cc

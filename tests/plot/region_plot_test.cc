@@ -47,6 +47,24 @@ TEST(RegionPlotTest, SvgIsWritten) {
   EXPECT_GT(text.size(), 1000u);
 }
 
+// A CoM path: its feasible steps green, its infeasible ones red.
+TEST(RegionPlotTest, ACoMPathIsDrawnByItsSamplesVerdicts) {
+  RegionPlot plot = Square();
+  plot.com.reset();
+  plot.com_path.resize(2, 20);
+  for (int k = 0; k < 20; ++k) {
+    plot.com_path.col(k) = Eigen::Vector2d(-0.25 + 0.03 * k, 0.01 * k);
+    plot.com_feasible.push_back(k < 12);
+  }
+  const std::string path = ::testing::TempDir() + "region_plot_path.png";
+  DrawRegionPlot(plot, path);
+  const auto count = [&](auto keep) { return testing::ReadPng(path, keep).count; };
+  EXPECT_GT(count([](int r, int g, int b) { return r > 180 && g < 60 && b < 60; }), 150);  // red steps
+  EXPECT_GT(count([](int r, int g, int b) { return g > 110 && r < 60 && b < 80; }), 150);  // green steps
+  plot.com_feasible.pop_back();
+  EXPECT_THROW(DrawRegionPlot(plot, path), std::invalid_argument);
+}
+
 TEST(RegionPlotTest, BadRequestsAreRejected) {
   EXPECT_THROW(DrawRegionPlot(Square(), "figure.jpg"), std::invalid_argument);
   EXPECT_THROW(DrawRegionPlot(RegionPlot{}, "empty.png"), std::invalid_argument);

@@ -36,8 +36,8 @@ set_tests_properties(Cli.CheckRunsTheStanceOptimiser PROPERTIES
 # fails, and writes its result and its figure.
 set(trajectories ${PROJECT_SOURCE_DIR}/examples/trajectories)
 add_test(NAME Cli.TrajectorySaysWhenAndWhyTheCrawlFails
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;trajectory;${trajectories}/hyq_crawl_pushed_out.json;-o;${out}/crawl_result.json;--plot;${out}/crawl_margin.png;--quiet"
-          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/crawl_result.json;${out}/crawl_margin.png" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;trajectory;${trajectories}/hyq_crawl_pushed_out.json;-o;${out}/crawl_result.json;--plot;${out}/crawl_margin.png;--top-view;${out}/crawl_top.svg;--quiet"
+          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/crawl_result.json;${out}/crawl_margin.png;${out}/crawl_top.svg" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 set_tests_properties(Cli.TrajectorySaysWhenAndWhyTheCrawlFails PROPERTIES
   PASS_REGULAR_EXPRESSION "infeasible from t = 0.35 s: [LR][FH] [^\n]* beyond its limit")
 

@@ -20,14 +20,19 @@ struct PlotPolygon {
  * "actuation" grey, "feasible" green; any other kind PlotPolygon's default. */
 std::array<double, 3> RegionColour(std::string_view kind);
 
-/** A top view (x forward, y left, m) of CoM regions with the feet and the CoM. */
+/** A top view (x forward, y left, m) of CoM regions with the feet and the
+ * CoM, or a motion's CoM path over the regions of its support phases. */
 struct RegionPlot {
   std::string title;
-  std::vector<PlotPolygon> regions;  ///< drawn in order, filled translucent, edged
+  std::vector<PlotPolygon> regions;  ///< drawn in order, filled translucent, edged; in the legend when labelled
   Eigen::Matrix2Xd feet;             ///< foot positions
   std::vector<std::string> foot_names;
   std::optional<Eigen::Vector2d> com;
   std::string com_label;  ///< e.g. "CoM, margin 12.3 N"
+  /** A CoM path (m), each step drawn green into a feasible sample, red into
+   * an infeasible one (com_feasible: one per point). */
+  Eigen::Matrix2Xd com_path;
+  std::vector<bool> com_feasible;
   int width = 960;        ///< pixels (PNG) or points (SVG)
   int height = 720;
 };
@@ -36,7 +41,8 @@ struct RegionPlot {
  * Draws `plot` to `path`, PNG or SVG by its extension, with axes in metres,
  * a grid and a legend.
  * @throws std::invalid_argument for another extension, a figure with
- * nothing to draw, or a file that cannot be written.
+ * nothing to draw, a CoM path without a feasibility per point, or a file
+ * that cannot be written.
  */
 void DrawRegionPlot(const RegionPlot& plot, const std::string& path);
 
