@@ -6,6 +6,7 @@
 #include "actpoly/plot/scene_view.h"
 #include "analyze.h"
 #include "demo.h"
+#include "force_map.h"
 #include "sample.h"
 #include "trajectory.h"
 #include "view.h"
@@ -59,6 +60,16 @@ int main(int argc, char** argv) {
   view->add_option("scenario", viewing.scenario, "the scenario (docs/scenario.md)")->required();
   view->add_option("-o,--output", viewing.page, "the HTML page to write")->required();
   view->add_option("--three-js", viewing.three_js, "the folder with three.min.js (Debian's libjs-three by default)");
+  actpoly::cli::ForceMapRequest mapping;
+  CLI::App* force_map =
+      app.add_subcommand("force-map", "a leg's largest normal force and the stance margin over its foot positions");
+  force_map->add_option("scenario", mapping.scenario, "the stance (docs/scenario.md), with a robot")->required();
+  force_map->add_option("--leg", mapping.leg, "the leg whose foot moves")->required();
+  force_map->add_option("-o,--output", mapping.force, "its largest normal force, as a heat map (.png or .svg)")
+      ->required();
+  force_map->add_option("--margin", mapping.margin, "the stance margin, as a heat map (.png or .svg)");
+  force_map->add_option("--half-width", mapping.half_width, "m, of the grid around the foot (default 0.25)");
+  force_map->add_option("--cells", mapping.cells, "per side (default 61)");
   CLI11_PARSE(app, argc, argv);
   try {
     if (demo->parsed()) return actpoly::cli::RunDemo(figure, demo_backend, std::cout);
@@ -67,6 +78,7 @@ int main(int argc, char** argv) {
     if (trajectory->parsed()) return actpoly::cli::RunTrajectory(motion, std::cout);
     if (sample->parsed()) return actpoly::cli::RunSample(sampling, std::cout);
     if (view->parsed()) return actpoly::cli::RunView(viewing, std::cout);
+    if (force_map->parsed()) return actpoly::cli::RunForceMap(mapping, std::cout);
   } catch (const std::invalid_argument& e) {
     std::cerr << "actpoly: " << e.what() << "\n";
     return 2;

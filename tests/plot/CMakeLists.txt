@@ -1,6 +1,6 @@
 pkg_check_modules(CAIRO_FOR_TESTS REQUIRED IMPORTED_TARGET cairo)
 actpoly_add_test(plot_test
-  SOURCES force_polytope_plot_test.cc margin_plot_test.cc region_plot_test.cc
+  SOURCES force_polytope_plot_test.cc heat_map_test.cc margin_plot_test.cc region_plot_test.cc
   LIBS actpoly::plot PkgConfig::CAIRO_FOR_TESTS)
 
 # The main job: the HyQ demo runs, agrees with its independent routes

@@ -41,6 +41,19 @@ add_test(NAME Cli.TrajectorySaysWhenAndWhyTheCrawlFails
 set_tests_properties(Cli.TrajectorySaysWhenAndWhyTheCrawlFails PROPERTIES
   PASS_REGULAR_EXPRESSION "infeasible from t = 0.35 s: [LR][FH] [^\n]* beyond its limit")
 
+# `actpoly force-map`: HyQ's LF foot over a grid, both heat maps written and
+# the reachable count reported.
+add_test(NAME Cli.ForceMapWritesBothHeatMaps
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;force-map;${PROJECT_SOURCE_DIR}/examples/scenarios/hyq_stance.json;--leg;LF;-o;${out}/lf_force.png;--margin;${out}/lf_margin.svg;--cells;21"
+          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/lf_force.png;${out}/lf_margin.svg" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+set_tests_properties(Cli.ForceMapWritesBothHeatMaps PROPERTIES
+  PASS_REGULAR_EXPRESSION "LF: [0-9]+ of 441 foot positions reachable; the largest normal force, [0-9.]+ N, at x = ")
+add_test(NAME Cli.ForceMapOfALegNotInTheStanceIsBadInput
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;force-map;${PROJECT_SOURCE_DIR}/examples/scenarios/hyq_stance.json;--leg;XX;-o;${out}/xx_force.png"
+          -DEXPECT_EXIT=2 -DEXPECT_NO_FILE=${out}/xx_force.png -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+set_tests_properties(Cli.ForceMapOfALegNotInTheStanceIsBadInput PROPERTIES
+  PASS_REGULAR_EXPRESSION "--leg XX is not among the contacts")
+
 # `actpoly sample`: the example spec's stances labelled on two threads, as HDF5.
 set(datasets ${PROJECT_SOURCE_DIR}/examples/datasets)
 add_test(NAME Cli.SampleWritesALabelledDataset
