@@ -57,7 +57,8 @@ int main(int argc, char** argv) {
   sample->add_flag("--progress", sampling.progress, "a progress line even when stderr is not a terminal");
   actpoly::cli::ViewRequest viewing{"", "", actpoly::kDebianThreeJsDir};
   CLI::App* view = app.add_subcommand("view", "a scenario drawn in 3-D as one self-contained HTML page");
-  view->add_option("scenario", viewing.scenario, "the scenario (docs/scenario.md)")->required();
+  view->add_option("file", viewing.scenario, "the scenario or trajectory (docs/scenario.md, docs/trajectory.md)")
+      ->required();
   view->add_option("-o,--output", viewing.page, "the HTML page to write")->required();
   view->add_option("--three-js", viewing.three_js, "the folder with three.min.js (Debian's libjs-three by default)");
   actpoly::cli::ForceMapRequest mapping;

@@ -12,6 +12,7 @@ actpoly_add_module(actpoly_scenario scenario
   src/stance_dataset.cc
   src/stance_view.cc
   src/trajectory_reader.cc
+  src/trajectory_view.cc
   src/trajectory_writer.cc
 )
 target_link_libraries(actpoly_scenario PUBLIC actpoly::batch actpoly::motion actpoly::plot actpoly::wrench actpoly::legs PRIVATE actpoly::backends

@@ -123,12 +123,25 @@ std::string PointJson(const ScenePoint& p) {
                  {"radius", Number(p.radius)}});
 }
 
+std::string FrameJson(const SceneFrame& f) {
+  return Object({{"t", Number(f.t)},
+                 {"feasible", f.feasible ? "true" : "false"},
+                 {"margin", std::isfinite(f.margin) ? Number(f.margin) : "null"},
+                 {"caption", Quoted(f.caption)},
+                 {"lines", List(f.lines, LineJson)},
+                 {"points", List(f.points, PointJson)}});
+}
+
 std::string SceneJson(const SceneView& scene) {
+  for (std::size_t k = 1; k < scene.frames.size(); ++k) {
+    if (!(scene.frames[k].t > scene.frames[k - 1].t)) throw std::invalid_argument("scene frames: t must increase");
+  }
   return Object({{"title", Quoted(scene.title)},
                  {"legend", List(scene.legend, Quoted)},
                  {"meshes", List(scene.meshes, MeshJson)},
                  {"lines", List(scene.lines, LineJson)},
-                 {"points", List(scene.points, PointJson)}});
+                 {"points", List(scene.points, PointJson)},
+                 {"frames", List(scene.frames, FrameJson)}});
 }
 
 }  // namespace

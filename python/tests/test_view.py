@@ -1,6 +1,7 @@
 """The 3-D view in a real browser: headless Chromium opens the HyQ stance's
-page from file://, which must draw without an error, with every layer, and
-look like what it shows (pixel colours in the screenshot)."""
+page and the HyQ crawl's motion page from file://, which must draw without
+an error, with every layer, and look like what they show (pixel colours in
+the screenshots)."""
 import os
 import re
 import shutil
@@ -45,7 +46,7 @@ def test_the_page_is_self_contained_and_small(page):
 def test_the_page_draws_in_a_browser_without_errors(page):
     dom = browser("--dump-dom", "file://" + page)
     assert dom.returncode == 0, dom.stderr[-2000:]
-    status = re.search(r'<div id="actpoly-status">([^<]*)</div>', dom.stdout)
+    status = re.search(r'<div id="actpoly-status"[^>]*>([^<]*)</div>', dom.stdout)
     assert status and status.group(1) == "ready", (status.group(1) if status else dom.stdout[-2000:])
     for layer in ("feasible forces F", "actuation P", "friction cones", "regions"):
         assert f'data-layer="{layer}"' in dom.stdout, layer
@@ -63,3 +64,51 @@ def test_the_screenshot_shows_the_force_sets_and_the_regions(page, tmp_path):
     bluish = (b > r + 0.2) & (b > g + 0.1)    # the friction pyramids
     assert greenish.sum() > 2000, greenish.sum()
     assert bluish.sum() > 200, bluish.sum()
+
+
+@pytest.fixture(scope="module")
+def motion(tmp_path_factory):
+    path = str(tmp_path_factory.mktemp("view") / "hyq_crawl.html")
+    actpoly.view(os.path.join(SOURCE, "examples", "trajectories", "hyq_crawl_pushed_out.json"), path)
+    return path
+
+
+def test_the_motion_page_has_a_frame_per_sample_and_its_captions(motion):
+    html = open(motion, encoding="utf-8").read()
+    assert os.path.getsize(motion) < 2_000_000
+    assert html.count('"caption":') == 21  # the crawl's samples
+    dom = browser("--dump-dom", "file://" + motion + "#frame=15")
+    assert dom.returncode == 0, dom.stderr[-2000:]
+    status = re.search(r'<div id="actpoly-status" data-frame="(\d+)"[^>]*>([^<]*)</div>', dom.stdout)
+    assert status and status.group(2) == "ready" and status.group(1) == "15", dom.stdout[-2000:]
+    caption = re.search(r'<div id="actpoly-caption">([^<]*)</div>', dom.stdout).group(1)
+    assert caption.startswith("t = 0.75 s: infeasible"), caption
+    assert re.search(r'<input id="actpoly-time" type="range"[^>]* max="20"', dom.stdout)
+    for layer in ("robot", "contact forces", "CoM", "CoM path", "regions"):
+        assert f'data-layer="{layer}"' in dom.stdout, layer
+
+
+def test_the_motion_screenshot_shows_an_infeasible_sample_in_red(motion, tmp_path):
+    colours = {}
+    for frame in (2, 15):  # feasible, then infeasible
+        shot = str(tmp_path / f"frame{frame}.png")
+        result = browser(f"--screenshot={shot}", "file://" + motion + f"#frame={frame}")
+        assert result.returncode == 0 and os.path.exists(shot), result.stderr[-2000:]
+        image = matplotlib.image.imread(shot)[..., :3]
+        r, g, b = image[..., 0], image[..., 1], image[..., 2]
+        colours[frame] = ((r > 0.6) & (g < 0.3) & (b < 0.3)).sum(), ((g > 0.4) & (r < 0.3) & (b < 0.3)).sum()
+    red_then, green_then = colours[2]
+    red_now, green_now = colours[15]
+    assert green_then > 200 and red_now > 200, colours  # the CoM ball's colour follows the verdict
+    assert red_now > red_then and green_now < green_then, colours
+
+
+def test_the_motion_page_renders_its_frames_and_times_them(motion):
+    # `#bench` shows every frame three times in a row; the page keeps the
+    # median render time (SwiftShader, software WebGL here).
+    dom = browser("--dump-dom", "file://" + motion + "#bench")
+    assert dom.returncode == 0, dom.stderr[-2000:]
+    timing = re.search(r'data-frame="20" data-render-ms="([0-9.]+)"', dom.stdout)
+    assert timing, dom.stdout[-2000:]
+    print(f"median render {float(timing.group(1)):.3f} ms per frame")
+    assert float(timing.group(1)) > 0.0

@@ -98,6 +98,12 @@ TrajectoryFile ParseTrajectory(const std::string& json_text, const std::string& 
   return file;
 }
 
+bool IsTrajectoryFile(const std::string& path) {
+  const Json document =
+      Json::parse(internal::ReadBoundedFile(path, kMaxTrajectoryBytes, "trajectory file"), nullptr, false);
+  return document.is_object() && document.contains("samples");
+}
+
 TrajectoryFile LoadTrajectory(const std::string& path) {
   return ParseTrajectory(internal::ReadBoundedFile(path, kMaxTrajectoryBytes, "trajectory file"), path,
                          std::filesystem::path(path).parent_path().string());

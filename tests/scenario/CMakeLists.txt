@@ -69,6 +69,10 @@ add_test(NAME Cli.SampleIntoAMissingFolderLeavesNothing
 add_test(NAME Cli.ViewWritesTheStancePage
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;view;${scenarios}/hyq_stance.json;-o;${out}/stance.html"
           -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/stance.html" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+add_test(NAME Cli.ViewWritesTheMotionPage
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;view;${trajectories}/hyq_trot.json;-o;${out}/trot.html"
+          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/trot.html" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+set_tests_properties(Cli.ViewWritesTheMotionPage PROPERTIES PASS_REGULAR_EXPRESSION "201 frames\\) is in ")
 add_test(NAME Cli.ViewWithoutThreeJsLeavesNoPage
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;view;${scenarios}/hyq_stance.json;-o;${out}/no_three.html;--three-js;${out}/no_such_folder"
           -DEXPECT_EXIT=2 "-DEXPECT_STDERR=three.js is not at .*libjs-three" -DEXPECT_NO_FILE=${out}/no_three.html

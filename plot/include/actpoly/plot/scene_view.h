@@ -36,23 +36,41 @@ struct ScenePoint {
   double radius = 0.015;  ///< m
 };
 
+/** One time step of an animated scene: what is drawn then (in layers, as
+ * the still parts), and its verdict for the margin plot and the caption. */
+struct SceneFrame {
+  double t = 0.0;  ///< s
+  bool feasible = true;
+  double margin = 0.0;  ///< N; not finite: none (no forces make the wrench)
+  std::string caption;  ///< e.g. "t = 0.35 s: infeasible, LH joint 0 torque at its minimum beyond its limit"
+  std::vector<SceneLine> lines;
+  std::vector<ScenePoint> points;
+};
+
 /** A 3-D scene for the browser: meshes, lines and points in layers that
- * each have a toggle, a title and a legend (e.g. the force scale). */
+ * each have a toggle, a title and a legend (e.g. the force scale); with
+ * frames, a motion (a time slider, play, and the margin against time). */
 struct SceneView {
   std::string title;
   std::vector<std::string> legend;  ///< lines under the title
   std::vector<SceneMesh> meshes;
   std::vector<SceneLine> lines;
   std::vector<ScenePoint> points;
+  std::vector<SceneFrame> frames;  ///< in increasing t; empty: a still scene
 };
 
 /**
  * Writes `scene` as one self-contained HTML file: three.js (Debian's
  * libjs-three, from `three_js_dir`, inlined) with its orbit controls, the
  * scene as JSON, a toggle per layer and the name of the facet under the
- * mouse. It needs no network and opens from file://. When drawn, the page
- * sets `window.actpolyReady` and the text of `#actpoly-status` to "ready"
- * (or to the error it met).
+ * mouse. With frames: one frame shown at a time, chosen by a slider or
+ * played at real speed (the play button, or `#play` in the URL; `#frame=K`
+ * opens at frame K), its caption, and the margin against time under the
+ * scene with the infeasible samples shaded and a cursor at the frame. It
+ * needs no network and opens from file://. When drawn, the page sets
+ * `window.actpolyReady` and the text of `#actpoly-status` to "ready" (or to
+ * the error it met); playing, it keeps `window.actpolyRenderMs`, the median
+ * time a frame took to render.
  * @throws std::invalid_argument when three.js is not in `three_js_dir`
  * (naming the package), a mesh index is out of range, or the file cannot be
  * written.

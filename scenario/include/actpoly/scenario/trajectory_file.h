@@ -30,6 +30,12 @@ TrajectoryFile ParseTrajectory(const std::string& json_text, const std::string& 
                                const std::string& directory = ".");
 TrajectoryFile LoadTrajectory(const std::string& path);
 
+/** Whether the file at `path` is a JSON object with `samples` — a
+ * trajectory, not a scenario. False for a file that is not JSON (its
+ * loader then says why).
+ * @throws std::invalid_argument when it cannot be read. */
+bool IsTrajectoryFile(const std::string& path);
+
 /** The verdict as the RESULT.json of `actpoly trajectory` (docs/trajectory.md). */
 std::string TrajectoryVerdictJson(const TrajectoryFile& file, const TrajectoryVerdict& verdict);
 

@@ -1,0 +1,111 @@
+#include "actpoly/scenario/trajectory_view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "actpoly/motion/support_phases.h"
+#include "actpoly/plot/region_plot.h"
+#include "actpoly/scenario/analysis.h"
+#include "actpoly/scenario/stance_view.h"
+
+namespace actpoly {
+namespace {
+
+constexpr double kForceArrow = 0.25;  // m, the largest contact force drawn
+constexpr std::array<double, 3> kFeasible = {0.05, 0.6, 0.15}, kInfeasible = {0.85, 0.1, 0.1};
+
+std::string Caption(const SampleVerdict& s) {
+  char head[64];
+  std::snprintf(head, sizeof head, "t = %.3g s: ", s.t);
+  std::string text = head;
+  if (s.feasible) {
+    char margin[64];
+    std::snprintf(margin, sizeof margin, "feasible, margin %.3g N", s.margin);
+    return text + margin + (s.binding.empty() ? "" : " (least: " + s.binding + ")");
+  }
+  if (std::isfinite(s.margin)) {
+    char margin[64];
+    std::snprintf(margin, sizeof margin, "infeasible, margin %.3g N: ", s.margin);
+    return text + margin + s.reason;
+  }
+  return text + "infeasible: " + s.reason;
+}
+
+// The support phases' feasible regions, as closed lines at their CoM height.
+void AddRegions(const TrajectoryFile& file, const TrajectoryVerdict& verdict, SceneView& scene) {
+  for (const SupportPhase& phase : SupportPhases(*file.robot, file.samples, verdict, file.options)) {
+    if (phase.feasible.status != Region::Status::kOk) continue;
+    const double z = file.samples[(phase.first + phase.last) / 2].p_WCoM.z();
+    SceneLine line{"regions", "feasible region of a support phase", Eigen::Matrix3Xd(3, phase.feasible.vertices.cols()),
+                   RegionColour("feasible"), true};
+    line.points.topRows<2>() = phase.feasible.vertices;
+    line.points.row(2).setConstant(z);
+    scene.lines.push_back(line);
+  }
+}
+
+}  // namespace
+
+SceneView TrajectoryScene(const TrajectoryFile& file, const TrajectoryVerdict& verdict) {
+  double largest = 0.0;
+  for (const SampleVerdict& s : verdict.samples) {
+    for (const Eigen::Vector3d& f : s.forces) largest = std::max(largest, f.norm());
+  }
+  const double scale = largest > 0.0 ? kForceArrow / largest : 1e-3;  // m per N
+  SceneView scene;
+  scene.title = file.source;
+  char legend[96];
+  std::snprintf(legend, sizeof legend, "contact forces at %.0f N per m (the largest %.0f N)", 1.0 / scale, largest);
+  scene.legend.push_back(legend);
+  scene.legend.push_back("CoM green where feasible, red where not");
+  SceneLine path{"CoM path",
+                 "the CoM path",
+                 Eigen::Matrix3Xd(3, static_cast<Eigen::Index>(file.samples.size())),
+                 {0.3, 0.3, 0.3},
+                 false};
+  std::vector<Eigen::Vector3d> placed;
+  for (std::size_t k = 0; k < file.samples.size(); ++k) {
+    const TrajectorySample& sample = file.samples[k];
+    path.points.col(static_cast<Eigen::Index>(k)) = sample.p_WCoM;
+    for (const auto& [leg, p] : sample.feet) {
+      if (std::find(placed.begin(), placed.end(), p) != placed.end()) continue;
+      placed.push_back(p);
+      scene.points.push_back({"feet", leg + " foot placement", p, {0.05, 0.05, 0.05}, 0.012});
+    }
+    const SampleVerdict& s = verdict.samples[k];
+    SceneFrame& frame = scene.frames.emplace_back();
+    frame.t = sample.t;
+    frame.feasible = s.feasible;
+    frame.margin = s.margin;
+    frame.caption = Caption(s);
+    const Eigen::Matrix3d R = sample.R_WB.normalized().toRotationMatrix();
+    frame.points.push_back({"robot", "base", sample.p_WB, {0.2, 0.2, 0.2}, 0.02});
+    for (std::size_t i = 0; i < sample.feet.size(); ++i) {
+      const auto& [leg, p] = sample.feet[i];
+      SceneLine line{"robot", leg + " leg", Eigen::Matrix3Xd(3, 2), {0.45, 0.45, 0.45}, false};
+      line.points << sample.p_WB, p;
+      frame.lines.push_back(line);
+      if (i >= s.forces.size()) continue;
+      SceneLine force{"contact forces", leg + " contact force", Eigen::Matrix3Xd(3, 2), {0.1, 0.3, 0.8}, false};
+      force.points << p, p + scale * (R * s.forces[i]);
+      frame.lines.push_back(force);
+    }
+    frame.points.push_back({"CoM", s.feasible ? "CoM (feasible)" : "CoM (infeasible)", sample.p_WCoM,
+                            s.feasible ? kFeasible : kInfeasible, 0.03});
+  }
+  scene.lines.push_back(path);
+  AddRegions(file, verdict, scene);
+  return scene;
+}
+
+SceneView FileScene(const std::string& path) {
+  if (IsTrajectoryFile(path)) {
+    const TrajectoryFile file = LoadTrajectory(path);
+    return TrajectoryScene(file, CheckTrajectory(*file.robot, file.samples, file.options));
+  }
+  const Scenario scenario = LoadScenario(path);
+  return StanceScene(scenario, Analyze(scenario));
+}
+
+}  // namespace actpoly
