@@ -4,6 +4,8 @@
 #include <limits>
 #include <optional>
 
+#include "actpoly/backends/backend.h"
+#include "actpoly/motion/force_map.h"
 #include "actpoly/motion/trajectory.h"
 #include "actpoly/scenario/trajectory_file.h"
 #include "bindings.h"
@@ -51,6 +53,30 @@ std::vector<TrajectorySample> Samples(const Eigen::VectorXd& t, const Eigen::Mat
     if (feet.find(leg) == feet.end()) throw std::invalid_argument("contact['" + leg + "'] names no foot of `feet`");
   }
   return samples;
+}
+
+// Joint angles a planner gives, {leg: (joints, n)}, onto the samples where
+// the leg is down.
+void GiveJointAngles(const Robot& robot, const std::map<std::string, Eigen::MatrixXd>& joint_positions,
+                     std::vector<TrajectorySample>& samples) {
+  for (const auto& [leg, angles] : joint_positions) {
+    const std::string name = "joint_positions['" + leg + "']";
+    const Eigen::MatrixXd q = ColumnsArgument(angles, robot.leg(leg).num_joints(), name);
+    if (q.cols() != static_cast<Eigen::Index>(samples.size())) {
+      throw std::invalid_argument(name + " must be joints x n, n = len(t)");
+    }
+    bool named = false;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      TrajectorySample& s = samples[k];
+      for (std::size_t i = 0; i < s.feet.size(); ++i) {
+        if (s.feet[i].first != leg) continue;
+        s.joint_positions.resize(s.feet.size());
+        s.joint_positions[i] = q.col(static_cast<Eigen::Index>(k));
+        named = true;
+      }
+    }
+    if (!named) throw std::invalid_argument(name + " names no foot of `feet` in contact");
+  }
 }
 
 TrajectoryCheck Arrays(const Eigen::VectorXd& t, const TrajectoryVerdict& verdict) {
@@ -113,21 +139,26 @@ void BindMotion(py::module_& m) {
       [](const Robot& robot, const Eigen::VectorXd& t, const Eigen::MatrixXd& com,
          const std::map<std::string, Eigen::MatrixXd>& feet, double mass,
          const std::map<std::string, std::vector<bool>>& contact, const FrictionCone& friction,
-         bool include_leg_gravity, bool leg_dynamics, bool exact_margin) {
+         bool include_leg_gravity, bool leg_dynamics, bool exact_margin,
+         const std::map<std::string, Eigen::MatrixXd>& joint_positions) {
+        std::vector<TrajectorySample> samples = Samples(t, com, feet, contact);
+        GiveJointAngles(robot, joint_positions, samples);
         TrajectoryOptions options;
         options.exact_margin = exact_margin;
         options.mass = mass;
         options.friction = friction;
         options.include_leg_gravity = include_leg_gravity;
         options.leg_dynamics = leg_dynamics;
-        return Arrays(t, CheckTrajectory(robot, Samples(t, com, feet, contact), options));
+        return Arrays(t, CheckTrajectory(robot, samples, options));
       },
       "robot"_a, "t"_a, "com"_a, "feet"_a, "mass"_a, "contact"_a = std::map<std::string, std::vector<bool>>{},
       "friction"_a = FrictionCone{}, "include_leg_gravity"_a = true, "leg_dynamics"_a = true, "exact_margin"_a = false,
+      "joint_positions"_a = std::map<std::string, Eigen::MatrixXd>{},
       Doc(R"doc(A motion checked sample by sample (docs/trajectory.md), the base at the origin.
 
-Joint angles by IK from the previous sample's, velocities and accelerations
-by finite differences.
+Joint angles as given (`joint_positions`) or by IK from the previous
+sample's, velocities and accelerations by finite differences; a joint
+beyond its speed limit makes the sample infeasible.
 
 Parameters
 ----------
@@ -148,12 +179,71 @@ leg_dynamics : bool, default True
 exact_margin : bool, default False
     Also each sample's margin in the exact FWP (summed where the stance
     changes, reused where it does not).
+joint_positions : dict, default none
+    {leg: (joints, n) array} joint angles a whole-body planner gives, rad,
+    used instead of IK where the leg is in contact; its foot in `feet` must
+    be where they put it (within 1 mm).
 
 Returns
 -------
 TrajectoryCheck
     feasible, margin, binding and reason per sample; first_infeasible,
     first_reason, min_margin, min_margin_time.
+)doc")
+          .c_str());
+  m.def(
+      "leg_force_map",
+      [](const Robot& robot, const std::string& leg, const py::object& feet, double mass, const Eigen::Vector3d& com,
+         const FrictionCone& friction, double half_width, int cells, bool include_leg_gravity) {
+        std::vector<FootContact> contacts;
+        Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+        for (const auto& [name, p] : FeetArgument(feet)) {
+          contacts.emplace_back(name, p);
+          if (name == leg) centre = p;
+        }
+        StanceCheckOptions options;
+        options.include_leg_gravity = include_leg_gravity;
+        const Wrench w = RequiredWrench(mass, com, Eigen::Vector3d::Zero(), kDefaultGravity);
+        const ForceMap map = LegForceMap(robot, leg, contacts, w, friction, ForceMapGrid{centre, half_width, cells},
+                                         options, *MakeBackend("dd"));
+        py::dict out;
+        out["x"] = map.x;
+        out["z"] = map.z;
+        out["max_normal_force"] = map.max_normal_force;
+        out["margin"] = map.margin;
+        return out;
+      },
+      "robot"_a, "leg"_a, "feet"_a, "mass"_a, "com"_a = Eigen::Vector3d::Zero(), "friction"_a = FrictionCone{},
+      "half_width"_a = 0.25, "cells"_a = 61, "include_leg_gravity"_a = true,
+      Doc(R"doc(A leg's largest normal force and the stance margin over its foot positions (docs/force_map.md).
+
+The leg's foot moves over a cells x cells grid in the vertical x-z plane
+(base frame) through where `feet` puts it, the other feet stay; at each
+position IK places it (NaN where it cannot) and the stance is checked for
+the static wrench of `mass` at `com`.
+
+Parameters
+----------
+{robot}
+leg : str
+    The leg whose foot moves (one of `feet`).
+{feet}
+{mass}
+com : (3,) array, default the origin
+    The CoM, base frame, m.
+{friction}
+half_width : float, default 0.25
+    m, of the grid around the foot, in x and in z.
+cells : int, default 61
+    Per side, in [2, 1001].
+{include_leg_gravity}
+
+Returns
+-------
+dict
+    x, z: (cells,) arrays of the cell centres, m; max_normal_force and
+    margin: (cells, cells) arrays (rows z, columns x), N, NaN where the foot
+    cannot be placed.
 )doc")
           .c_str());
   m.def(

@@ -132,6 +132,21 @@ def test_the_solo_push_off_fails_only_once_its_motors_speeds_count(tmp_path):
     assert check(lambda variant: None)["first_reason"] == result["first_reason"]
 
 
+def test_a_legs_force_map_has_no_value_out_of_reach_and_the_stance_at_its_centre():
+    hyq = actpoly.make_hyq()
+    m = actpoly.leg_force_map(hyq, "LF", FEET, 85.0, cells=9, half_width=0.3)
+    assert m["max_normal_force"].shape == (9, 9) and m["x"].shape == (9,)
+    reachable = ~np.isnan(m["max_normal_force"])
+    assert np.array_equal(reachable, ~np.isnan(m["margin"]))
+    assert 20 < reachable.sum() < 81
+    assert np.isclose(m["x"][4], dict(FEET)["LF"][0]) and np.isclose(m["z"][4], dict(FEET)["LF"][2])
+    stance = actpoly.robot_stance(hyq, FEET)
+    lifted = actpoly.contains_lifted(stance, actpoly.required_wrench(85.0, [0.0, 0.0, 0.0]))
+    assert lifted.feasible and m["margin"][4, 4] > 0.0
+    with pytest.raises(ValueError, match="not in the stance"):
+        actpoly.leg_force_map(hyq, "XX", FEET, 85.0)
+
+
 def test_trajectories_from_arrays_and_files_agree():
     path = os.path.join(SOURCE, "examples", "trajectories", "hyq_crawl_pushed_out.json")
     result = actpoly.check_trajectory_file(path)
@@ -154,6 +169,13 @@ def test_trajectories_from_arrays_and_files_agree():
     assert np.isnan(check.exact_margin).all()
     exact = actpoly.check_trajectory(actpoly.make_hyq(), t, com, feet, 85.0, exact_margin=True)
     assert exact.fwp_computations == 1  # the three feet never move: one FWP for every sample
+    # The joint angles IK found, given back as a planner's: the same answers.
+    q = {leg: np.tile(actpoly.make_hyq().leg(leg).inverse_kinematics(np.array(p))[:, None], (1, n))
+         for leg, p in FEET[:3]}
+    given = actpoly.check_trajectory(actpoly.make_hyq(), t, com, feet, 85.0, joint_positions=q)
+    assert np.allclose(given.margin[finite], check.margin[finite], rtol=1e-9)
+    with pytest.raises(ValueError, match="from where joint_positions"):
+        actpoly.check_trajectory(actpoly.make_hyq(), t, com, feet, 85.0, joint_positions={"LF": q["LF"] + 0.1})
     assert np.array_equal(exact.margin, check.margin)
     fwp = actpoly.compute_fwp(actpoly.robot_stance(actpoly.make_hyq(), FEET[:3]))
     assert exact.exact_margin[0] == pytest.approx(actpoly.margin(fwp.h_rep, actpoly.required_wrench(85.0, com[:, 0])).value)
