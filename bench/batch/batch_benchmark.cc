@@ -71,6 +71,8 @@ void BM_TrajectoryBatch(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations() * 16 * 200), benchmark::Counter::kIsRate);
 }
 
+// The second argument is the benchmark's name, as written: no formatter.
+// clang-format off
 BENCHMARK_CAPTURE(BM_StanceBatch, hyq, std::string("hyq"))
     ->Arg(1)
     ->Arg(2)
@@ -81,6 +83,7 @@ BENCHMARK_CAPTURE(BM_StanceBatch, urdf_hyq, std::string("urdf_hyq"))
     ->Arg(2)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
+// clang-format on
 BENCHMARK(BM_TrajectoryBatch)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -37,10 +37,13 @@ void BM_LegJacobian(benchmark::State& state, const std::string& model) {
     benchmark::DoNotOptimize(k.J_WF.data());
   }
 }
+// The second argument is the benchmark's name, as written: no formatter.
+// clang-format off
 BENCHMARK_CAPTURE(BM_LegJacobian, hyq, std::string("hyq"));
 BENCHMARK_CAPTURE(BM_LegJacobian, callback, std::string("callback"));
 BENCHMARK_CAPTURE(BM_LegJacobian, urdf_hyq, std::string("urdf_hyq"));
 BENCHMARK_CAPTURE(BM_LegJacobian, urdf_hyq_ankle, std::string("urdf_hyq_ankle"));
+// clang-format on
 
 void BM_LegIK(benchmark::State& state, const std::string& model) {
   const auto leg = MakeLeg(model);
@@ -53,10 +56,13 @@ void BM_LegIK(benchmark::State& state, const std::string& model) {
   state.counters["residual_m"] = ik.residual;
   if (!ik.ok()) state.SkipWithError(ik.message.c_str());
 }
+// The second argument is the benchmark's name, as written: no formatter.
+// clang-format off
 BENCHMARK_CAPTURE(BM_LegIK, hyq, std::string("hyq"));
 BENCHMARK_CAPTURE(BM_LegIK, callback, std::string("callback"));
 BENCHMARK_CAPTURE(BM_LegIK, urdf_hyq, std::string("urdf_hyq"));
 BENCHMARK_CAPTURE(BM_LegIK, urdf_hyq_ankle, std::string("urdf_hyq_ankle"));
+// clang-format on
 
 // The target: HyQ's Jacobian and its vertex-mapping actuation
 // polytope (the 8 vertices) for one leg, under 0.5 µs.
@@ -66,7 +72,8 @@ void BM_HyQJacobianAndVertexMapping(benchmark::State& state) {
   const Eigen::Vector3d q(-0.1, 0.8, -1.6);
   for (auto _ : state) {
     leg.Compute(q, k);
-    const Eigen::Matrix3Xd V = ActuationVertices(k.J_WF, k.g, leg.tau_min(), leg.tau_max(), ActuationMethod::kVertexMapping);
+    const Eigen::Matrix3Xd V =
+        ActuationVertices(k.J_WF, k.g, leg.tau_min(), leg.tau_max(), ActuationMethod::kVertexMapping);
     benchmark::DoNotOptimize(V.data());
   }
 }
@@ -103,10 +110,13 @@ void BM_ActuationPolytope(benchmark::State& state, ActuationMethod method) {
   state.counters["vertices"] = P.polytope.v_rep->num_vertices();
   state.counters["facets"] = P.polytope.h_rep->num_inequalities();
 }
+// The second argument is the benchmark's name, as written: no formatter.
+// clang-format off
 BENCHMARK_CAPTURE(BM_ActuationPolytope, vertex_mapping, ActuationMethod::kVertexMapping)->Arg(3);
 BENCHMARK_CAPTURE(BM_ActuationPolytope, pseudo_inverse, ActuationMethod::kPseudoInverse)->Arg(3)->Arg(4)->Arg(6);
 BENCHMARK_CAPTURE(BM_ActuationPolytope, chiacchio, ActuationMethod::kChiacchio)->Arg(3)->Arg(4)->Arg(6);
 BENCHMARK_CAPTURE(BM_ActuationPolytope, hrep, ActuationMethod::kHRep)->Arg(3)->Arg(4)->Arg(6);
+// clang-format on
 
 // Chiacchio's vertices alone (the 20 µs target for n = 6).
 void BM_ChiacchioVertices(benchmark::State& state) {

@@ -87,20 +87,23 @@ void BM_Trajectory(benchmark::State& state, const std::string& robot, const std:
   state.counters["feasible"] = feasible;
   Count(state, samples.size());
 }
-BENCHMARK_CAPTURE(BM_Trajectory, hyq / ik / ours, std::string("hyq"), std::string("ik"), std::string("ours"))
+// The second argument is the benchmark's name, as written: no formatter.
+// clang-format off
+BENCHMARK_CAPTURE(BM_Trajectory, hyq/ik/ours, std::string("hyq"), std::string("ik"), std::string("ours"))
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Trajectory, hyq / given_q / ours, std::string("hyq"), std::string("given_q"), std::string("ours"))
+BENCHMARK_CAPTURE(BM_Trajectory, hyq/given_q/ours, std::string("hyq"), std::string("given_q"), std::string("ours"))
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Trajectory, hyq / given_q / glpk, std::string("hyq"), std::string("given_q"), std::string("glpk"))
+BENCHMARK_CAPTURE(BM_Trajectory, hyq/given_q/glpk, std::string("hyq"), std::string("given_q"), std::string("glpk"))
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Trajectory, urdf_hyq / ik / ours, std::string("urdf"), std::string("ik"), std::string("ours"))
+BENCHMARK_CAPTURE(BM_Trajectory, urdf_hyq/ik/ours, std::string("urdf"), std::string("ik"), std::string("ours"))
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Trajectory, urdf_hyq / given_q / ours, std::string("urdf"), std::string("given_q"),
+BENCHMARK_CAPTURE(BM_Trajectory, urdf_hyq/given_q/ours, std::string("urdf"), std::string("given_q"),
                   std::string("ours"))
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Trajectory, urdf_hyq / given_q / glpk, std::string("urdf"), std::string("given_q"),
+BENCHMARK_CAPTURE(BM_Trajectory, urdf_hyq/given_q/glpk, std::string("urdf"), std::string("given_q"),
                   std::string("glpk"))
     ->Unit(benchmark::kMillisecond);
+// clang-format on
 
 }  // namespace
 }  // namespace actpoly

@@ -80,40 +80,46 @@ void BM_Sum(benchmark::State& state, SumFunction sum, SumMethod method, const st
 void BM_AWP(benchmark::State& state, SumMethod method, const std::string& backend, const std::string& fixture) {
   BM_Sum(state, &ComputeAWP, method, backend, fixture);
 }
-BENCHMARK_CAPTURE(BM_AWP, zonotope / hyq, SumMethod::kZonotope, "dd", "hyq")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_AWP, structured / hyq, SumMethod::kStructured, "dd", "hyq")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_AWP, generic_qhull / hyq, SumMethod::kGeneric, "qhull", "hyq")
+// The second argument is the benchmark's name, as written: no formatter.
+// clang-format off
+BENCHMARK_CAPTURE(BM_AWP, zonotope/hyq, SumMethod::kZonotope, "dd", "hyq")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_AWP, structured/hyq, SumMethod::kStructured, "dd", "hyq")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_AWP, generic_qhull/hyq, SumMethod::kGeneric, "qhull", "hyq")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(BM_AWP, zonotope / random, SumMethod::kZonotope, "dd", "random")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_AWP, generic_qhull / random, SumMethod::kGeneric, "qhull", "random")
+BENCHMARK_CAPTURE(BM_AWP, zonotope/random, SumMethod::kZonotope, "dd", "random")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_AWP, generic_qhull/random, SumMethod::kGeneric, "qhull", "random")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+// clang-format on
 
 void BM_FWP(benchmark::State& state, SumMethod method, const std::string& backend, const std::string& fixture) {
   BM_Sum(state, &ComputeFWP, method, backend, fixture);
 }
-BENCHMARK_CAPTURE(BM_FWP, structured / hyq, SumMethod::kStructured, "dd", "hyq")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FWP, generic_qhull / hyq, SumMethod::kGeneric, "qhull", "hyq")
+// The second argument is the benchmark's name, as written: no formatter.
+// clang-format off
+BENCHMARK_CAPTURE(BM_FWP, structured/hyq, SumMethod::kStructured, "dd", "hyq")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FWP, generic_qhull/hyq, SumMethod::kGeneric, "qhull", "hyq")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(BM_FWP, structured / hyq_symmetric, SumMethod::kStructured, "dd", "hyq_symmetric")
+BENCHMARK_CAPTURE(BM_FWP, structured/hyq_symmetric, SumMethod::kStructured, "dd", "hyq_symmetric")
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FWP, generic_qhull / hyq_symmetric, SumMethod::kGeneric, "qhull", "hyq_symmetric")
+BENCHMARK_CAPTURE(BM_FWP, generic_qhull/hyq_symmetric, SumMethod::kGeneric, "qhull", "hyq_symmetric")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(BM_FWP, structured / random, SumMethod::kStructured, "dd", "random")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FWP, structured / near_symmetric / 1e-9, SumMethod::kStructured, "dd", "near_symmetric/1e-9")
+BENCHMARK_CAPTURE(BM_FWP, structured/random, SumMethod::kStructured, "dd", "random")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FWP, structured/near_symmetric/1e-9, SumMethod::kStructured, "dd", "near_symmetric/1e-9")
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FWP, structured / near_symmetric / 1e-7, SumMethod::kStructured, "dd", "near_symmetric/1e-7")
+BENCHMARK_CAPTURE(BM_FWP, structured/near_symmetric/1e-7, SumMethod::kStructured, "dd", "near_symmetric/1e-7")
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FWP, structured / near_symmetric / 1e-5, SumMethod::kStructured, "dd", "near_symmetric/1e-5")
+BENCHMARK_CAPTURE(BM_FWP, structured/near_symmetric/1e-5, SumMethod::kStructured, "dd", "near_symmetric/1e-5")
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FWP, structured / near_symmetric / encoder, SumMethod::kStructured, "dd", "near_symmetric/encoder")
+BENCHMARK_CAPTURE(BM_FWP, structured/near_symmetric/encoder, SumMethod::kStructured, "dd", "near_symmetric/encoder")
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FWP, generic_qhull / random, SumMethod::kGeneric, "qhull", "random")
+BENCHMARK_CAPTURE(BM_FWP, generic_qhull/random, SumMethod::kGeneric, "qhull", "random")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+// clang-format on
 
 void BM_CWC(benchmark::State& state, const std::string& backend, const std::string& fixture) {
   const Stance& stance = Fixture(fixture);
@@ -125,9 +131,12 @@ void BM_CWC(benchmark::State& state, const std::string& backend, const std::stri
   }
   Report(state, result);
 }
-BENCHMARK_CAPTURE(BM_CWC, dd / hyq, "dd", "hyq");
-BENCHMARK_CAPTURE(BM_CWC, cdd / hyq, "cdd", "hyq");
-BENCHMARK_CAPTURE(BM_CWC, dd / random, "dd", "random");
+// The second argument is the benchmark's name, as written: no formatter.
+// clang-format off
+BENCHMARK_CAPTURE(BM_CWC, dd/hyq, "dd", "hyq");
+BENCHMARK_CAPTURE(BM_CWC, cdd/hyq, "cdd", "hyq");
+BENCHMARK_CAPTURE(BM_CWC, dd/random, "dd", "random");
+// clang-format on
 
 const HPolytope& Fwp() {
   static const HPolytope fwp = *ComputeFWP(Fixture("hyq"), SumMethod::kStructured, Dd()).h_rep;
@@ -170,8 +179,11 @@ void BM_ContainsHRep(benchmark::State& state, bool indexed) {
   state.counters["inside_fraction"] = static_cast<double>(inside) / static_cast<double>(state.iterations());
   if (indexed) state.counters["clusters"] = index.num_clusters();
 }
+// The second argument is the benchmark's name, as written: no formatter.
+// clang-format off
 BENCHMARK_CAPTURE(BM_ContainsHRep, plain, false);
 BENCHMARK_CAPTURE(BM_ContainsHRep, indexed, true);
+// clang-format on
 
 void BM_ContainsBatch(benchmark::State& state, bool indexed) {
   const HPolytope& fwp = Fwp();
@@ -184,8 +196,11 @@ void BM_ContainsBatch(benchmark::State& state, bool indexed) {
   state.counters["wrenches_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations() * W.cols()), benchmark::Counter::kIsRate);
 }
+// The second argument is the benchmark's name, as written: no formatter.
+// clang-format off
 BENCHMARK_CAPTURE(BM_ContainsBatch, plain, false)->Arg(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ContainsBatch, indexed, true)->Arg(1000)->Unit(benchmark::kMicrosecond);
+// clang-format on
 
 // A planner's stream: the CoM circling 5 cm about the centre while it
 // accelerates (1 m/s² sideways, 0.3 m/s² up and down), 64 steps per lap.
@@ -231,12 +246,15 @@ void BM_ContainsLP(benchmark::State& state, const std::string& solver, const std
   if (solver == "ours") state.counters["pivots"] = pivots / n;
   state.counters["rows"] = static_cast<double>(system.A.rows());
 }
-BENCHMARK_CAPTURE(BM_ContainsLP, ours / random, std::string("ours"), std::string("random"));
-BENCHMARK_CAPTURE(BM_ContainsLP, ours_cold / random, std::string("ours_cold"), std::string("random"));
-BENCHMARK_CAPTURE(BM_ContainsLP, glpk / random, std::string("glpk"), std::string("random"));
-BENCHMARK_CAPTURE(BM_ContainsLP, ours / nearby, std::string("ours"), std::string("nearby"));
-BENCHMARK_CAPTURE(BM_ContainsLP, ours_cold / nearby, std::string("ours_cold"), std::string("nearby"));
-BENCHMARK_CAPTURE(BM_ContainsLP, glpk / nearby, std::string("glpk"), std::string("nearby"));
+// The second argument is the benchmark's name, as written: no formatter.
+// clang-format off
+BENCHMARK_CAPTURE(BM_ContainsLP, ours/random, std::string("ours"), std::string("random"));
+BENCHMARK_CAPTURE(BM_ContainsLP, ours_cold/random, std::string("ours_cold"), std::string("random"));
+BENCHMARK_CAPTURE(BM_ContainsLP, glpk/random, std::string("glpk"), std::string("random"));
+BENCHMARK_CAPTURE(BM_ContainsLP, ours/nearby, std::string("ours"), std::string("nearby"));
+BENCHMARK_CAPTURE(BM_ContainsLP, ours_cold/nearby, std::string("ours_cold"), std::string("nearby"));
+BENCHMARK_CAPTURE(BM_ContainsLP, glpk/nearby, std::string("glpk"), std::string("nearby"));
+// clang-format on
 
 void BM_Margin(benchmark::State& state) {
   const HPolytope& fwp = Fwp();
@@ -270,9 +288,12 @@ void BM_FeasibleRegion(benchmark::State& state, const std::string& route) {
   if (!region.message.empty()) state.SkipWithError(region.message.c_str());
   state.counters["vertices"] = static_cast<double>(region.vertices.cols());
 }
+// The second argument is the benchmark's name, as written: no formatter.
+// clang-format off
 BENCHMARK_CAPTURE(BM_FeasibleRegion, preimage, std::string("preimage"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FeasibleRegion, preimage_whole, std::string("preimage_whole"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FeasibleRegion, projection, std::string("projection"))->Unit(benchmark::kMillisecond);
+// clang-format on
 
 // The stance optimiser from the HyQ fixture's feet, the CoM 12 cm forward
 // and 8 cm left of the base origin:
