@@ -95,14 +95,15 @@ std::size_t LegIndex(const Robot& robot, const std::string& name) {
   return l;
 }
 
-// Joint angles a planner gave for a foot at p_BF (base frame), checked.
+// Joint angles a planner gave for a foot at p_BF (base frame), checked;
+// the errors name sample k at time t.
 Eigen::VectorXd GivenJointAngles(const LegModel& leg, const Eigen::VectorXd& q, const Eigen::Vector3d& p_BF,
-                                 const std::string& where) {
+                                 std::size_t k, double t) {
   if (q.size() != leg.num_joints() || !q.allFinite() || !leg.WithinJointLimits(q)) {
     std::ostringstream problem;
     problem << "joint_positions." << leg.name() << " (" << q.transpose() << ") must be " << leg.num_joints()
             << " finite angles within [" << leg.q_min().transpose() << "] … [" << leg.q_max().transpose() << "]";
-    throw std::invalid_argument(where + problem.str());
+    throw std::invalid_argument(Where(k, t) + problem.str());
   }
   LegKinematics kinematics = leg.MakeKinematics();
   leg.Compute(q, kinematics);
@@ -111,7 +112,7 @@ Eigen::VectorXd GivenJointAngles(const LegModel& leg, const Eigen::VectorXd& q, 
     std::ostringstream problem;
     problem << "feet." << leg.name() << " is " << gap << " m from where joint_positions." << leg.name()
             << " put the foot (at most " << kGivenFootTolerance << " m)";
-    throw std::invalid_argument(where + problem.str());
+    throw std::invalid_argument(Where(k, t) + problem.str());
   }
   return q;
 }
@@ -136,7 +137,7 @@ JointAngles SolveJointAngles(const Robot& robot, const std::vector<TrajectorySam
       const LegModel& leg = *robot.legs()[l];
       const Eigen::Vector3d p_BF = R[k].transpose() * (p_WF - samples[k].p_WB);
       if (!samples[k].joint_positions.empty() && samples[k].joint_positions[i]) {
-        angles.q[l][k] = GivenJointAngles(leg, *samples[k].joint_positions[i], p_BF, Where(k, samples[k].t));
+        angles.q[l][k] = GivenJointAngles(leg, *samples[k].joint_positions[i], p_BF, k, samples[k].t);
         continue;
       }
       // From the last sample's angles when the foot was down then too.
