@@ -45,16 +45,19 @@ def pretty(seconds):
 
 
 def medians(paths):
-    runs, context = OrderedDict(), None
+    """The median run of each benchmark (a later file's replaces an earlier
+    one's), and each file's context with the families it gave."""
+    runs, contexts = OrderedDict(), []
     for path in paths:
         data = json.load(open(path))
-        context = context or data["context"]
+        families = sorted({run.get("run_name", run["name"]).split("/", 1)[0] for run in data["benchmarks"]})
+        contexts.append((data["context"], families))
         for run in data["benchmarks"]:
             if run.get("run_type") == "aggregate" and run.get("aggregate_name") != "median":
                 continue
             name = run.get("run_name", run["name"]).replace("/iterations:1", "").replace("/iterations:3", "")
             runs[name] = run
-    return runs, context
+    return runs, contexts
 
 
 def seconds(run, key="real_time"):
@@ -135,10 +138,11 @@ def main():
     parser.add_argument("json", nargs="+")
     parser.add_argument("--figure", help="draw the conversion comparison to this PNG")
     args = parser.parse_args()
-    runs, context = medians(args.json)
-    print(f"Machine: {context['num_cpus']} CPUs at {context['mhz_per_cpu']} MHz, "
-          f"load average {', '.join(f'{x:.2f}' for x in context.get('load_avg', []))}; "
-          f"{context['date']}.\n")
+    runs, contexts = medians(args.json)
+    for context, families in contexts:
+        print(f"Machine: {context['num_cpus']} CPUs at {context['mhz_per_cpu']} MHz, "
+              f"load average {', '.join(f'{x:.2f}' for x in context.get('load_avg', []))}; "
+              f"{context['date']}: {', '.join(families)}.\n")
     cases = conversion_tables(runs)
     wrench_tables(runs)
     if args.figure and cases:

@@ -26,11 +26,16 @@ def browser(*arguments):
     return subprocess.run([CHROMIUM, *FLAGS, *arguments], capture_output=True, text=True, timeout=120, env=env)
 
 
+def written_page(tmp_path_factory, folder, name):
+    """The page of examples/FOLDER/NAME.json, written by actpoly.view."""
+    path = str(tmp_path_factory.mktemp("view") / (name + ".html"))
+    actpoly.view(os.path.join(SOURCE, "examples", folder, name + ".json"), path)
+    return path
+
+
 @pytest.fixture(scope="module")
 def page(tmp_path_factory):
-    path = str(tmp_path_factory.mktemp("view") / "hyq_stance.html")
-    actpoly.view(os.path.join(SOURCE, "examples", "scenarios", "hyq_stance.json"), path)
-    return path
+    return written_page(tmp_path_factory, "scenarios", "hyq_stance")
 
 
 def test_the_page_is_self_contained_and_small(page):
@@ -68,9 +73,7 @@ def test_the_screenshot_shows_the_force_sets_and_the_regions(page, tmp_path):
 
 @pytest.fixture(scope="module")
 def motion(tmp_path_factory):
-    path = str(tmp_path_factory.mktemp("view") / "hyq_crawl.html")
-    actpoly.view(os.path.join(SOURCE, "examples", "trajectories", "hyq_crawl_pushed_out.json"), path)
-    return path
+    return written_page(tmp_path_factory, "trajectories", "hyq_crawl_pushed_out")
 
 
 def test_the_motion_page_has_a_frame_per_sample_and_its_captions(motion):
