@@ -25,10 +25,8 @@ std::string Binding(const Robot& robot, const LiftedSystem& system, const std::v
   int contact = -1;
   Eigen::Index row = -1;
   for (std::size_t i = 0; i < contacts.size(); ++i) {
-    const Eigen::Index first = system.first_row[i];
-    const Eigen::Index end = i + 1 < contacts.size() ? system.first_row[i + 1] : system.A.rows();
     const Eigen::Index column = 3 * static_cast<Eigen::Index>(i);
-    for (Eigen::Index r = first; r < end; ++r) {
+    for (Eigen::Index r = system.first_row[i]; r < system.EndRow(i); ++r) {
       const double slack = system.b[r] - system.A.block<1, 3>(r, column).dot(forces[i].transpose());
       if (slack < least) least = slack, contact = static_cast<int>(i), row = r;
     }
@@ -42,8 +40,7 @@ std::string Binding(const Robot& robot, const LiftedSystem& system, const std::v
 // The largest n·f that contact i's limits allow within its box: 0 when they
 // allow none, ∞ when n·f is unbounded.
 double MaxNormalForce(const LiftedSystem& system, std::size_t i, const Eigen::Vector3d& n) {
-  const Eigen::Index first = system.first_row[i];
-  const Eigen::Index end = i + 1 < system.first_row.size() ? system.first_row[i + 1] : system.A.rows();
+  const Eigen::Index first = system.first_row[i], end = system.EndRow(i);
   const Eigen::Index column = 3 * static_cast<Eigen::Index>(i);
   DualSimplex lp(system.A.block(first, column, end - first, 3), Eigen::MatrixXd(0, 3), system.lower.segment<3>(column),
                  system.upper.segment<3>(column));

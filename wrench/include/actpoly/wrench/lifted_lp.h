@@ -26,6 +26,8 @@ struct LiftedSystem {
   Eigen::MatrixXd G;
   Eigen::VectorXd lower, upper;
   std::vector<int> first_row;  ///< contact i's rows start here
+  /** Where contact i's rows end (one past its last). */
+  Eigen::Index EndRow(std::size_t i) const { return i + 1 < first_row.size() ? first_row[i + 1] : A.rows(); }
 };
 
 /** The lifted system of `stance` with actuation rows, friction rows or both. */
