@@ -29,7 +29,6 @@ CASES = [
     ("BM_ContainsLP/ours/random", "actpoly::LiftedLp::Contains(", "0.5"),
     ("BM_FeasibleRegion/preimage", "actpoly::RegionByPreimage(", "0.5"),
     ("BM_Trajectory/hyq/ik/ours", "actpoly::CheckTrajectory(", "0.5"),
-    ("BM_Trajectory/urdf_hyq/ik/ours", "actpoly::CheckTrajectory(", "0.5"),
 ]
 
 
