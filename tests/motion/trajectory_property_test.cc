@@ -5,6 +5,7 @@
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -71,6 +72,44 @@ RC_GTEST_PROP(TrajectoryPropertyTest, EveryTenthSampleAgreesWithTheExactFwp, ())
     if (std::abs(margin) < 1e-3) continue;  // on the boundary either answer is right
     RC_ASSERT((margin > 0.0) == v.feasible);
   }
+}
+
+// Margins are continuous in t: the same smooth random motion sampled four
+// times more densely has its largest step between samples shrink with the
+// sampling (Lipschitz: about four times; at least twice asked), which a
+// margin that jumped — a limit turning redundant, a branch switch — would not.
+RC_GTEST_PROP(TrajectoryPropertyTest, MarginsAreContinuousInTime, ()) {
+  static const Robot hyq = MakeHyQ(HyQDefaultTorqueLimits());
+  const int feet_down = *rc::gen::inRange(3, 5);
+  const double roll = *rc::gen::inRange(-10, 11) * 0.01, swing = *rc::gen::inRange(0, 11) * 0.01;
+  const std::vector<Eigen::Vector3d> feet = testing::HyQFeet();
+  const char* names[] = {"LF", "RF", "LH", "RH"};
+  const auto largest_step = [&](int per_interval) {
+    const int n = 40 * per_interval;
+    std::vector<TrajectorySample> samples(static_cast<std::size_t>(n + 1));
+    for (int k = 0; k <= n; ++k) {
+      TrajectorySample& s = samples[static_cast<std::size_t>(k)];
+      s.t = 0.4 * k / n;
+      const double phase = 2.0 * std::numbers::pi * s.t;
+      s.p_WB = Eigen::Vector3d(0.02 * std::sin(phase), 0.0, 0.01 * std::cos(phase));
+      s.R_WB = Eigen::AngleAxisd(roll * std::sin(phase), Eigen::Vector3d::UnitX());
+      s.p_WCoM = s.p_WB + Eigen::Vector3d(swing * std::sin(phase), 0.5 * swing * std::cos(phase), 0.0);
+      s.a_WCoM = Eigen::Vector3d::Zero();  // quasi-static: only the stance moves
+      for (int i = 0; i < feet_down; ++i) s.feet.emplace_back(names[i], feet[i]);
+    }
+    TrajectoryOptions options;
+    options.mass = 85.0;
+    const TrajectoryVerdict verdict = CheckTrajectory(hyq, samples, options);
+    double step = 0.0;
+    for (std::size_t k = 1; k < verdict.samples.size(); ++k) {
+      const double a = verdict.samples[k - 1].margin, b = verdict.samples[k].margin;
+      if (std::isfinite(a) && std::isfinite(b)) step = std::max(step, std::abs(b - a));
+    }
+    return step;
+  };
+  const double coarse = largest_step(1), dense = largest_step(4);
+  RC_TAG(coarse > 1e-3 ? "moving margin" : "still margin");
+  RC_ASSERT(dense <= 0.5 * coarse + 1e-6);
 }
 
 }  // namespace
