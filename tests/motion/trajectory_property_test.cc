@@ -1,6 +1,7 @@
 // Random HyQ motions (the base wandering and rolling over three or four
 // fixed feet, the CoM swinging): every 10th sample's verdict agrees with
-// the exact FWP H-rep of that sample's stance.
+// the exact FWP H-rep of that sample's stance, and the margins are
+// continuous in t.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
