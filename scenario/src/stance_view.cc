@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "actpoly/backends/backend.h"
 #include "actpoly/motion/limit_names.h"
 #include "actpoly/plot/region_plot.h"
+#include "actpoly/wrench/binding_limits.h"
 #include "actpoly/wrench/required_wrench.h"
 
 namespace actpoly {
@@ -73,6 +75,46 @@ void AddRegions(const Scenario& scenario, const Analysis& analysis, SceneView& s
   }
 }
 
+// The label of an FWP facet: the limits that bind on it, per contact.
+std::string FacetLimits(const Stance& stance, const Wrench& a) {
+  std::string text = "FWP facet:";
+  for (const BindingLimits& b : BindingLimitsOnFacet(stance, a)) {
+    if (b.torque_limits + b.friction_faces == 0) continue;
+    text += " " + b.contact + " (" + std::to_string(b.torque_limits) + " torque, " + std::to_string(b.friction_faces) +
+            " friction)";
+  }
+  return text;
+}
+
+// The FWP's slice of forces through the CoM: {f : [f; (c − o) × f] ∈ FWP},
+// the net forces the contacts can apply at the CoM with no moment about it,
+// drawn at the CoM at the force sets' scale (the required force's arrow
+// ends inside it exactly when the CoM query is feasible).
+void AddFwpSlice(const Scenario& scenario, const Analysis& analysis, double scale, SceneView& scene) {
+  if (!analysis.fwp.h_rep || !analysis.fwp.succeeded()) return;
+  const HPolytope& fwp = *analysis.fwp.h_rep;
+  const Eigen::Matrix<double, 6, 3> M = WrenchMap(scenario.com, scenario.reference_point);
+  const HPolytope slice(fwp.A() * M, fwp.b(), fwp.C() * M, fwp.d());
+  const Conversion forces = MakeBackend(scenario.backend)->ToVRepresentation(slice);
+  if (!Drawable(forces)) return;
+  SceneMesh mesh;
+  mesh.layer = "FWP slice at the CoM";
+  mesh.rgb = {0.55, 0.2, 0.75};
+  mesh.opacity = 0.12;
+  const Eigen::Matrix3Xd V = forces.v_rep->vertices();
+  mesh.vertices = (scale * V).colwise() + scenario.com;
+  for (int r = 0; r < forces.h_rep->num_inequalities(); ++r) {
+    const Eigen::Vector3d a = forces.h_rep->A().row(r).transpose();
+    const std::vector<int> ring = AroundFacet(V, forces.incidence.facet_vertices[r], a);
+    const std::string label = FacetLimits(analysis.stance, M * a);
+    for (std::size_t k = 1; k + 1 < ring.size(); ++k) {
+      mesh.triangles.push_back({ring[0], ring[k], ring[k + 1]});
+      mesh.labels.push_back(label);
+    }
+  }
+  scene.meshes.push_back(mesh);
+}
+
 }  // namespace
 
 SceneView StanceScene(const Scenario& scenario, const Analysis& analysis) {
@@ -130,6 +172,7 @@ SceneView StanceScene(const Scenario& scenario, const Analysis& analysis) {
     arrow.points << scenario.com, scenario.com + scale * w.head<3>();
     scene.lines.push_back(arrow);
   }
+  AddFwpSlice(scenario, analysis, scale, scene);
   AddRegions(scenario, analysis, scene);
   return scene;
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -11,6 +12,7 @@
 #include "actpoly/backends/backend.h"
 #include "actpoly/legs/hyq.h"
 #include "actpoly/scenario/analysis.h"
+#include "actpoly/scenario/stance_view.h"
 #include "actpoly/wrench/robot_stance.h"
 #include "actpoly/wrench/stance_optimiser.h"
 #include "actpoly/wrench/wrench_polytopes.h"
@@ -183,6 +185,33 @@ TEST(ScenarioTest, HyQExampleMatchesTheStanceBuiltInCode) {
 
 // RESULT.json carries the numbers: counts match, and the contact forces of
 // a feasible query produce its wrench, Σ G_i f_i = w.
+// The 3-D view's FWP slice at the CoM: the required force's arrow ends
+// inside it where the CoM can stand, outside where it cannot (the CoM moved
+// beyond the feet), and its facets are named by the limits binding on them.
+TEST(ScenarioTest, TheViewsFwpSliceHoldsTheRequiredForceExactlyWhereTheCoMCanStand) {
+  Scenario scenario = LoadScenario(Example("hyq_stance.json"));
+  const auto dd = MakeBackend("dd");
+  for (const double x : {0.0, 0.6}) {
+    scenario.com.x() = x;
+    const Analysis analysis = Analyze(scenario);
+    const SceneView scene = StanceScene(scenario, analysis);
+    const auto slice = std::find_if(scene.meshes.begin(), scene.meshes.end(),
+                                    [](const SceneMesh& m) { return m.layer == "FWP slice at the CoM"; });
+    const auto arrow = std::find_if(scene.lines.begin(), scene.lines.end(), [](const SceneLine& l) {
+      return l.label == "the force the contacts must produce";
+    });
+    ASSERT_NE(slice, scene.meshes.end());
+    ASSERT_NE(arrow, scene.lines.end());
+    EXPECT_NE(slice->labels.front().find("FWP facet: "), std::string::npos);
+    const Conversion hull = dd->ToHRepresentation(VPolytope(slice->vertices));
+    ASSERT_TRUE(hull.h_rep);
+    const Wrench w = RequiredWrench(*scenario.mass, scenario.com, scenario.reference_point, scenario.gravity);
+    const bool feasible = analysis.fwp.h_rep->Contains(w, 1e-9);
+    EXPECT_EQ(feasible, x == 0.0);
+    EXPECT_EQ(hull.h_rep->Contains(Eigen::Vector3d(arrow->points.col(1)), 1e-9), feasible) << x;
+  }
+}
+
 TEST(ScenarioTest, ResultJsonHoldsTheSetsAndForcesThatRealiseEachWrench) {
   const Analysis analysis = Analyze(LoadScenario(Example("hyq_stance.json")));
   const nlohmann::json result = nlohmann::json::parse(AnalysisJson(analysis));
