@@ -77,6 +77,21 @@ void HyQLeg::DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics
   out.g.setZero();
 }
 
+Eigen::Matrix3Xd HyQLeg::DoJointPoints(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  const double phi = haa_sign_ * q[0];
+  const double s_phi = std::sin(phi), c_phi = std::cos(phi);
+  // In the leg plane, rotated by φ about x: the HFE below the HAA, the KFE
+  // one thigh further.
+  const auto in_plane = [&](double vx, double vz) -> Eigen::Vector3d {
+    return p_WHaa_ + Eigen::Vector3d(vx, -vz * s_phi, vz * c_phi);
+  };
+  Eigen::Matrix3Xd points(3, 3);
+  points << p_WHaa_, in_plane(0.0, -HyQGeometry::kHaaToHfe),
+      in_plane(-HyQGeometry::kUpperLeg * std::sin(q[1]),
+               -HyQGeometry::kHaaToHfe - HyQGeometry::kUpperLeg * std::cos(q[1]));
+  return points;
+}
+
 IkResult HyQLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::VectorXd*) const {
   constexpr double l1 = HyQGeometry::kUpperLeg;
   constexpr double l2 = HyQGeometry::kLowerLeg;

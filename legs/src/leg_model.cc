@@ -114,6 +114,19 @@ std::string LegModel::SpeedLimitViolation(const Eigen::Ref<const Eigen::VectorXd
   return "";
 }
 
+Eigen::Matrix3Xd LegModel::LinkPoints(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  LegKinematics kinematics = MakeKinematics();
+  Compute(q, kinematics);
+  const Eigen::Matrix3Xd joints = DoJointPoints(q);
+  Eigen::Matrix3Xd points(3, joints.cols() + 1);
+  points << joints, kinematics.p_WF;
+  return points;
+}
+
+Eigen::Matrix3Xd LegModel::DoJointPoints(const Eigen::Ref<const Eigen::VectorXd>&) const {
+  return Eigen::Matrix3Xd(3, 0);
+}
+
 bool LegModel::WithinJointLimits(const Eigen::Ref<const Eigen::VectorXd>& q, double tol) const {
   return q.size() == num_joints() && (q.array() >= q_min_.array() - tol).all() &&
          (q.array() <= q_max_.array() + tol).all();

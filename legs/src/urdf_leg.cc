@@ -330,6 +330,19 @@ void UrdfLeg::DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematic
 
 bool UrdfLeg::DoHasInertia() const { return chain_->mass > 0.0; }
 
+Eigen::Matrix3Xd UrdfLeg::DoJointPoints(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  Workspace ws(*chain_);
+  for (int j = 0; j < num_joints(); ++j) ws.q(j) = q[j];
+  const int segments = static_cast<int>(chain_->kdl.getNrOfSegments());
+  Eigen::Matrix3Xd points(3, segments - 1);
+  for (int s = 1; s < segments; ++s) {
+    KDL::Frame frame;
+    if (ws.fk.JntToCart(ws.q, frame, s) < 0) throw std::logic_error("KDL failed on a chain it was built for");
+    points.col(s - 1) = Eigen::Vector3d(frame.p.x(), frame.p.y(), frame.p.z());
+  }
+  return points;
+}
+
 Eigen::VectorXd UrdfLeg::DoInertialTorques(const Eigen::Ref<const Eigen::VectorXd>&,
                                            const Eigen::Ref<const Eigen::VectorXd>& qd,
                                            const Eigen::Ref<const Eigen::VectorXd>& qdd, LegKinematics& out) const {

@@ -138,8 +138,13 @@ SceneView StanceScene(const Scenario& scenario, const Analysis& analysis) {
         scenario.robot ? JointNames(scenario.robot->leg(c.name)) : std::vector<std::string>{};
     const Eigen::MatrixXd& J = analysis.contacts[i].jacobian;
     scene.points.push_back({"feet", c.name + " foot", c.p_WC, {0.05, 0.05, 0.05}, 0.015});
-    SceneLine leg{"robot", c.name + " leg", Eigen::Matrix3Xd(3, 2), {0.45, 0.45, 0.45}, false};
-    leg.points << Eigen::Vector3d::Zero(), c.p_WC;
+    // The leg's links from the base origin, or a line to the foot when only
+    // the foot is known (no robot).
+    const Eigen::VectorXd& q = analysis.contacts[i].q;
+    const Eigen::Matrix3Xd links =
+        scenario.robot && q.size() > 0 ? scenario.robot->leg(c.name).LinkPoints(q) : Eigen::Matrix3Xd(c.p_WC);
+    SceneLine leg{"robot", c.name + " leg", Eigen::Matrix3Xd(3, links.cols() + 1), {0.45, 0.45, 0.45}, false};
+    leg.points << Eigen::Vector3d::Zero(), links;
     scene.lines.push_back(leg);
     SceneLine ring{"friction cones", c.name + " friction pyramid", Eigen::Matrix3Xd(3, c.cone_edges.cols()),
                    RegionColour("support"), true};

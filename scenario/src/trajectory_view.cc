@@ -83,8 +83,20 @@ SceneView TrajectoryScene(const TrajectoryFile& file, const TrajectoryVerdict& v
     frame.points.push_back({"robot", "base", sample.p_WB, {0.2, 0.2, 0.2}, 0.02});
     for (std::size_t i = 0; i < sample.feet.size(); ++i) {
       const auto& [leg, p] = sample.feet[i];
-      SceneLine line{"robot", leg + " leg", Eigen::Matrix3Xd(3, 2), {0.45, 0.45, 0.45}, false};
-      line.points << sample.p_WB, p;
+      // The leg's links at the sample's joint angles, from the base; a line
+      // to the foot where the sample was not set up.
+      const Eigen::Matrix3Xd links = i < s.q.size() ? file.robot->leg(leg).LinkPoints(s.q[i]) : Eigen::Matrix3Xd();
+      SceneLine line{"robot",
+                     leg + " leg",
+                     Eigen::Matrix3Xd(3, links.cols() > 0 ? links.cols() + 1 : 2),
+                     {0.45, 0.45, 0.45},
+                     false};
+      line.points.col(0) = sample.p_WB;
+      if (links.cols() > 0) {
+        line.points.rightCols(links.cols()) = (R * links).colwise() + sample.p_WB;
+      } else {
+        line.points.col(1) = p;
+      }
       frame.lines.push_back(line);
       if (i >= s.forces.size()) continue;
       SceneLine force{"contact forces", leg + " contact force", Eigen::Matrix3Xd(3, 2), {0.1, 0.3, 0.8}, false};

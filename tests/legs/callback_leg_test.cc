@@ -15,8 +15,7 @@ namespace {
 CallbackLeg MakeTwoLinkLeg() {
   constexpr double l1 = 0.4, l2 = 0.3;
   auto position = [](const Eigen::VectorXd& q) -> Eigen::Vector3d {
-    return {l1 * std::sin(q[0]) + l2 * std::sin(q[0] + q[1]), 0.0,
-            -l1 * std::cos(q[0]) - l2 * std::cos(q[0] + q[1])};
+    return {l1 * std::sin(q[0]) + l2 * std::sin(q[0] + q[1]), 0.0, -l1 * std::cos(q[0]) - l2 * std::cos(q[0] + q[1])};
   };
   auto jacobian = [](const Eigen::VectorXd& q) -> Eigen::MatrixXd {
     Eigen::MatrixXd J(3, 2);
@@ -35,6 +34,10 @@ TEST(CallbackLegTest, ComputeReturnsTheCallbacksValues) {
   EXPECT_NEAR(k.p_WF.x(), 0.3 * std::sin(0.5), 1e-15);
   EXPECT_NEAR(k.J_WF(0, 1), 0.3 * std::cos(0.5), 1e-15);
   EXPECT_EQ(k.g, Eigen::Vector2d::Zero());
+  // It knows only its foot: its links are the foot alone.
+  const Eigen::Matrix3Xd links = leg.LinkPoints(Eigen::Vector2d(0, 0.5));
+  ASSERT_EQ(links.cols(), 1);
+  EXPECT_EQ(links.col(0), k.p_WF);
 }
 
 TEST(CallbackLegTest, NumericalInverseKinematicsRoundTrips) {

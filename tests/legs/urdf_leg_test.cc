@@ -56,6 +56,29 @@ TEST(UrdfLegTest, HyQUrdfMatchesTheAnalyticModel) {
   EXPECT_NEAR(urdf.mass(), 85.0, 1e-9);
 }
 
+// The links drawn: the URDF's segment frames are the analytic model's joint
+// axis points (HAA, HFE, KFE), then the foot; the analytic links have the
+// model's lengths.
+TEST(UrdfLegTest, HyQUrdfLinksAreTheAnalyticModelsJoints) {
+  const Robot urdf = LoadShipped(ShippedRobots()[0]);
+  std::mt19937 rng(13);
+  for (const HyQLegName name : {HyQLegName::kLF, HyQLegName::kRH}) {
+    const HyQLeg analytic(name, HyQDefaultTorqueLimits());
+    for (int trial = 0; trial < 20; ++trial) {
+      const Eigen::VectorXd q = RandomConfiguration(analytic, rng);
+      const Eigen::Matrix3Xd a = analytic.LinkPoints(q), u = urdf.leg(ToString(name)).LinkPoints(q);
+      ASSERT_EQ(a.cols(), 4);
+      ASSERT_EQ(u.cols(), 4);
+      EXPECT_LT((a - u).cwiseAbs().maxCoeff(), 1e-12) << ToString(name);
+      EXPECT_EQ(a.col(0), analytic.p_WHaa());
+      EXPECT_NEAR((a.col(1) - a.col(0)).norm(), HyQGeometry::kHaaToHfe, 1e-12);
+      EXPECT_NEAR((a.col(2) - a.col(1)).norm(), HyQGeometry::kUpperLeg, 1e-12);
+      EXPECT_NEAR((a.col(3) - a.col(2)).norm(), HyQGeometry::kLowerLeg, 1e-12);
+    }
+  }
+  EXPECT_THROW((void)urdf.leg("LF").LinkPoints(Eigen::Vector2d::Zero()), std::invalid_argument);
+}
+
 TEST(UrdfLegTest, ShippedLegsHaveConsistentJacobiansAndInverseKinematics) {
   for (const ShippedRobot& shipped : ShippedRobots()) {
     const Robot robot = LoadShipped(shipped);

@@ -203,6 +203,12 @@ TEST(ScenarioTest, TheViewsFwpSliceHoldsTheRequiredForceExactlyWhereTheCoMCanSta
     ASSERT_NE(slice, scene.meshes.end());
     ASSERT_NE(arrow, scene.lines.end());
     EXPECT_NE(slice->labels.front().find("FWP facet: "), std::string::npos);
+    // The legs by their links: the base origin, HAA, HFE, KFE, the foot.
+    const auto leg =
+        std::find_if(scene.lines.begin(), scene.lines.end(), [](const SceneLine& l) { return l.label == "LF leg"; });
+    ASSERT_NE(leg, scene.lines.end());
+    ASSERT_EQ(leg->points.cols(), 5);
+    EXPECT_LT((leg->points.col(4) - analysis.stance.contacts()[0].p_WC).norm(), 1e-9);
     const Conversion hull = dd->ToHRepresentation(VPolytope(slice->vertices));
     ASSERT_TRUE(hull.h_rep);
     const Wrench w = RequiredWrench(*scenario.mass, scenario.com, scenario.reference_point, scenario.gravity);

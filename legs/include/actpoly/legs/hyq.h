@@ -57,6 +57,8 @@ class HyQLeg final : public LegModel {
  protected:
   void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const final;
   IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::VectorXd* seed) const final;
+  /** The HAA, HFE and KFE axis points. */
+  Eigen::Matrix3Xd DoJointPoints(const Eigen::Ref<const Eigen::VectorXd>& q) const final;
 
  private:
   HyQLegName leg_;

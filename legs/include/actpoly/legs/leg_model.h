@@ -111,6 +111,13 @@ class LegModel {
   void ComputeDynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
                        const Eigen::Ref<const Eigen::VectorXd>& qdd, LegKinematics& out) const;
 
+  /** The leg's links at q, for drawing: the points from its first joint to
+   * the foot (3 × k, base frame, m; the foot last) — each joint's origin for
+   * the analytic HyQ, each segment's frame for a URDF leg, the foot alone
+   * for a model that knows only its foot (CallbackLeg).
+   * @throws std::invalid_argument as Compute. */
+  Eigen::Matrix3Xd LinkPoints(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+
   /** Whether the model knows M(q) and c(q, q̇) (a URDF leg with masses, a
    * CallbackLeg given them); without, only the static h = g is known. */
   bool has_inertia() const { return DoHasInertia(); }
@@ -149,6 +156,8 @@ class LegModel {
   /** `seed`: checked, or null. */
   virtual IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::VectorXd* seed) const = 0;
   virtual bool DoHasInertia() const { return false; }
+  /** The points before the foot (3 × k, k ≥ 0) of LinkPoints; none by default. */
+  virtual Eigen::Matrix3Xd DoJointPoints(const Eigen::Ref<const Eigen::VectorXd>& q) const;
   /** M(q)q̈ + c(q, q̇) (without g) after DoCompute(q, out); only called when
    * DoHasInertia(). */
   virtual Eigen::VectorXd DoInertialTorques(const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -95,6 +95,9 @@ class UrdfLeg final : public LegModel {
   std::unique_ptr<LegWorkspace> DoMakeWorkspace() const final;
   void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const final;
   IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::VectorXd* seed) const final;
+  /** The frame at the end of each segment before the foot's (KDL's
+   * ChainFkSolverPos_recursive to each). */
+  Eigen::Matrix3Xd DoJointPoints(const Eigen::Ref<const Eigen::VectorXd>& q) const final;
   bool DoHasInertia() const final;
   /** KDL's joint-space inertia M(q) (ChainDynParam::JntToMass) times q̈,
    * plus its Coriolis and centrifugal torques c(q, q̇) (JntToCoriolis). */

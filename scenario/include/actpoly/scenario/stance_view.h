@@ -10,8 +10,8 @@ namespace actpoly {
  * The 3-D scene of an analysed scenario (docs/view.md), world frame, m: each
  * foot with its friction pyramid and its force polytopes P and F = P ∩ C
  * drawn at the foot, scaled so that the largest is about 0.25 m across (the
- * legend gives N per m), each facet named by its limit; the legs as lines
- * from the base origin to the feet; the CoM with the force the contacts must
+ * legend gives N per m), each facet named by its limit; the legs by their
+ * links (LegModel::LinkPoints) from the base origin; the CoM with the force the contacts must
  * produce, at the same scale; the FWP's slice of forces through the CoM
  * ({f : [f; (c − o) × f] ∈ FWP}: what the contacts can push at the CoM with
  * no moment about it, each facet named by the limits binding on it), at the

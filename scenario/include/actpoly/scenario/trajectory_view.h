@@ -12,8 +12,8 @@ namespace actpoly {
  * The 3-D scene of a checked motion (docs/view.md), world frame, m: still,
  * the CoM path, every foot placement, and each support phase's feasible
  * region on the plane of its CoM height (SupportPhases); per sample a
- * frame with the base, the legs as lines from it to the feet down, the
- * contact forces that realise the sample's wrench as arrows from the feet
+ * frame with the base, the legs down drawn by their links (LegModel::
+ * LinkPoints at the sample's joint angles) from it, the contact forces that realise the sample's wrench as arrows from the feet
  * (the largest 0.25 m long; the legend gives N per m), and the CoM, green
  * when the sample is feasible and red when it is not, captioned with its
  * margin and binding limit or why it fails.
