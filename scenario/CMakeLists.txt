@@ -5,6 +5,7 @@ pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 actpoly_add_module(actpoly_scenario scenario
   src/analysis.cc
   src/contacts.cc
+  src/force_mesh.cc
   src/reader_parts.cc
   src/sample_spec.cc
   src/scenario_reader.cc

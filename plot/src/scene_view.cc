@@ -128,6 +128,7 @@ std::string FrameJson(const SceneFrame& f) {
                  {"feasible", f.feasible ? "true" : "false"},
                  {"margin", std::isfinite(f.margin) ? Number(f.margin) : "null"},
                  {"caption", Quoted(f.caption)},
+                 {"meshes", List(f.meshes, MeshJson)},
                  {"lines", List(f.lines, LineJson)},
                  {"points", List(f.points, PointJson)}});
 }

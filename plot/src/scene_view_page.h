@@ -66,7 +66,7 @@ inline constexpr const char* kScenePageScript = R"js(
       group.add(ball);
       pickable.push(ball);
     };
-    for (const m of SCENE.meshes) {
+    const addMesh = (m, group) => {
       const geometry = new THREE.BufferGeometry();
       const positions = [];
       for (const t of m.triangles) for (const i of t) positions.push(...m.vertices[i]);
@@ -76,11 +76,12 @@ inline constexpr const char* kScenePageScript = R"js(
                                                      side: THREE.DoubleSide, depthWrite: false });
       const mesh = new THREE.Mesh(geometry, material);
       mesh.userData.labels = m.labels;
-      layer(m.layer).add(mesh);
-      layer(m.layer).add(new THREE.LineSegments(new THREE.EdgesGeometry(geometry, 1),
-                                                new THREE.LineBasicMaterial({ color: colour(m.rgb) })));
+      group.add(mesh);
+      group.add(new THREE.LineSegments(new THREE.EdgesGeometry(geometry, 1),
+                                       new THREE.LineBasicMaterial({ color: colour(m.rgb) })));
       pickable.push(mesh);
-    }
+    };
+    for (const m of SCENE.meshes) addMesh(m, layer(m.layer));
     for (const l of SCENE.lines) addLine(l, layer(l.layer));
     for (const p of SCENE.points) addPoint(p, layer(p.layer));
     // A motion: each frame's objects in a group per layer, one frame shown.
@@ -91,6 +92,7 @@ inline constexpr const char* kScenePageScript = R"js(
         if (!groups[name]) { groups[name] = new THREE.Group(); scene.add(groups[name]); }
         return groups[name];
       };
+      for (const m of f.meshes) addMesh(m, group(m.layer));
       for (const l of f.lines) addLine(l, group(l.layer));
       for (const p of f.points) addPoint(p, group(p.layer));
       return groups;

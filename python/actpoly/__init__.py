@@ -11,7 +11,7 @@ import json as _json
 
 from . import _arguments, _notebook
 from ._actpoly import *  # noqa: F401,F403
-from ._actpoly import _analyze_scenario_json, _check_trajectory_file_json, _save_scenario_json, _scenario_json
+from ._actpoly import _analyze_scenario_json, _check_trajectory_file_json, _save_scenario_json, _scenario_json, _view
 
 _arguments.explain_module(globals())
 _notebook.install(Region, Conversion)  # noqa: F405
@@ -80,3 +80,46 @@ def save_scenario(scenario, path):
     None
     """
     _save_scenario_json(_json.dumps(scenario, indent=2) + "\n", path)
+
+
+class ViewPage(str):
+    """The path of a page `view` wrote; in Jupyter it shows itself, the page
+    in an IFrame (900 x 600)."""
+
+    def _repr_html_(self):
+        try:
+            from IPython.display import IFrame
+        except ImportError:
+            return None
+        return IFrame(str(self), 900, 600)._repr_html_()
+
+
+def view(scenario, page, three_js="/usr/share/javascript/three"):
+    """Draws a scenario or a motion in 3-D as one self-contained HTML page, as `actpoly view` does.
+
+    A scenario: the legs by their links, the feet, friction pyramids, force
+    polytopes P and F at the feet (a facet names its limit under the
+    mouse), the CoM and its required force, the FWP's slice of forces
+    through the CoM, and the regions. A trajectory file: the motion checked,
+    one frame per sample (the base, the legs' links, their force sets F,
+    the contact forces, the CoM green or red by its verdict) under a time
+    slider and a play button, with the margin against time. Each layer
+    toggled, orbit controls (docs/view.md).
+
+    Parameters
+    ----------
+    scenario : str
+        The scenario (docs/scenario.md) or trajectory file (docs/trajectory.md).
+    page : str
+        The HTML file to write.
+    three_js : str, default "/usr/share/javascript/three"
+        The folder with three.min.js (Debian's libjs-three), inlined into the page.
+
+    Returns
+    -------
+    ViewPage
+        `page` (a str); the last value of a Jupyter cell, it shows the page
+        inline.
+    """
+    _view(scenario, page, three_js)
+    return ViewPage(page)

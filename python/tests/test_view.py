@@ -29,7 +29,10 @@ def browser(*arguments):
 def written_page(tmp_path_factory, folder, name):
     """The page of examples/FOLDER/NAME.json, written by actpoly.view."""
     path = str(tmp_path_factory.mktemp("view") / (name + ".html"))
-    actpoly.view(os.path.join(SOURCE, "examples", folder, name + ".json"), path)
+    page = actpoly.view(os.path.join(SOURCE, "examples", folder, name + ".json"), path)
+    assert isinstance(page, actpoly.ViewPage) and page == path
+    html = page._repr_html_()  # Jupyter's inline display: the page in an IFrame, when IPython is there
+    assert html is None or ("<iframe" in html and path in html)
     return path
 
 
@@ -89,7 +92,7 @@ def test_the_motion_page_has_a_frame_per_sample_and_its_captions(motion):
     caption = re.search(r'<div id="actpoly-caption">([^<]*)</div>', dom.stdout).group(1)
     assert caption.startswith("t = 0.75 s: infeasible"), caption
     assert re.search(r'<input id="actpoly-time" type="range"[^>]* max="20"', dom.stdout)
-    for layer in ("robot", "contact forces", "CoM", "CoM path", "regions"):
+    for layer in ("robot", "feasible forces F", "contact forces", "CoM", "CoM path", "regions"):
         assert f'data-layer="{layer}"' in dom.stdout, layer
 
 
@@ -108,12 +111,15 @@ def test_the_motion_screenshot_shows_an_infeasible_sample_in_red(motion, tmp_pat
     assert red_now > red_then and green_now < green_then, colours
 
 
-def test_the_motion_page_renders_its_frames_and_times_them(motion):
-    # `#bench` shows every frame three times in a row; the page keeps the
-    # median render time (SwiftShader, software WebGL here).
-    dom = browser("--dump-dom", "file://" + motion + "#bench")
+def test_the_trot_page_is_small_and_renders_its_frames_and_times_them(tmp_path_factory):
+    # The 2 s trot, 201 frames each with its force sets: `#bench` shows
+    # every frame three times in a row and the page keeps the median render
+    # time (SwiftShader, software WebGL here).
+    trot = written_page(tmp_path_factory, "trajectories", "hyq_trot")
+    assert os.path.getsize(trot) < 2_000_000
+    dom = browser("--dump-dom", "file://" + trot + "#bench")
     assert dom.returncode == 0, dom.stderr[-2000:]
-    timing = re.search(r'data-frame="20" data-render-ms="([0-9.]+)"', dom.stdout)
+    timing = re.search(r'data-frame="200" data-render-ms="([0-9.]+)"', dom.stdout)
     assert timing, dom.stdout[-2000:]
     print(f"median render {float(timing.group(1)):.3f} ms per frame")
     assert float(timing.group(1)) > 0.0

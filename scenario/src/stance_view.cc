@@ -10,48 +10,13 @@
 #include "actpoly/plot/region_plot.h"
 #include "actpoly/wrench/binding_limits.h"
 #include "actpoly/wrench/required_wrench.h"
+#include "force_mesh.h"
 
 namespace actpoly {
 namespace {
 
 constexpr double kPolytopeSize = 0.25;  // m, the largest force set's extent drawn
 constexpr double kConeLength = 0.15;    // m
-
-// A convex facet's vertex columns in counter-clockwise order seen along +a.
-std::vector<int> AroundFacet(const Eigen::Matrix3Xd& V, std::vector<int> members, const Eigen::Vector3d& a) {
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const int j : members) centre += V.col(j) / static_cast<double>(members.size());
-  const Eigen::Vector3d u = a.unitOrthogonal(), v = a.cross(u);
-  std::sort(members.begin(), members.end(), [&](int i, int j) {
-    const Eigen::Vector3d di = V.col(i) - centre, dj = V.col(j) - centre;
-    return std::atan2(di.dot(v), di.dot(u)) < std::atan2(dj.dot(v), dj.dot(u));
-  });
-  return members;
-}
-
-// The facets of a 3-D force set as a mesh at `origin`, `scale` m per N, each
-// triangle named by the limit of its facet.
-SceneMesh ForceMesh(const Conversion& set, const ContactSets& c, const Eigen::MatrixXd& J,
-                    const std::vector<std::string>& joints, const Eigen::Vector3d& origin, double scale) {
-  SceneMesh mesh;
-  const Eigen::Matrix3Xd V = set.v_rep->vertices();
-  mesh.vertices = (scale * V).colwise() + origin;
-  for (int r = 0; r < set.h_rep->num_inequalities(); ++r) {
-    const Eigen::Vector3d a = set.h_rep->A().row(r).transpose();
-    const std::vector<int> ring = AroundFacet(V, set.incidence.facet_vertices[r], a);
-    const std::string label = LimitName(c.name, c.friction, J, a, joints);
-    for (std::size_t k = 1; k + 1 < ring.size(); ++k) {
-      mesh.triangles.push_back({ring[0], ring[k], ring[k + 1]});
-      mesh.labels.push_back(label);
-    }
-  }
-  return mesh;
-}
-
-bool Drawable(const Conversion& set) {
-  return set.status == ConversionStatus::kOk && set.v_rep && set.h_rep && set.v_rep->vertices().cols() >= 4 &&
-         set.dimension() == 3;
-}
 
 void AddRegions(const Scenario& scenario, const Analysis& analysis, SceneView& scene) {
   const double z = scenario.queries.region_height.value_or(scenario.com.z());
@@ -96,22 +61,12 @@ void AddFwpSlice(const Scenario& scenario, const Analysis& analysis, double scal
   const Eigen::Matrix<double, 6, 3> M = WrenchMap(scenario.com, scenario.reference_point);
   const HPolytope slice(fwp.A() * M, fwp.b(), fwp.C() * M, fwp.d());
   const Conversion forces = MakeBackend(scenario.backend)->ToVRepresentation(slice);
-  if (!Drawable(forces)) return;
-  SceneMesh mesh;
+  if (!internal::Drawable(forces)) return;
+  SceneMesh mesh = internal::FacetMesh(forces, scenario.com, scale,
+                                       [&](const Eigen::Vector3d& a) { return FacetLimits(analysis.stance, M * a); });
   mesh.layer = "FWP slice at the CoM";
   mesh.rgb = {0.55, 0.2, 0.75};
   mesh.opacity = 0.12;
-  const Eigen::Matrix3Xd V = forces.v_rep->vertices();
-  mesh.vertices = (scale * V).colwise() + scenario.com;
-  for (int r = 0; r < forces.h_rep->num_inequalities(); ++r) {
-    const Eigen::Vector3d a = forces.h_rep->A().row(r).transpose();
-    const std::vector<int> ring = AroundFacet(V, forces.incidence.facet_vertices[r], a);
-    const std::string label = FacetLimits(analysis.stance, M * a);
-    for (std::size_t k = 1; k + 1 < ring.size(); ++k) {
-      mesh.triangles.push_back({ring[0], ring[k], ring[k + 1]});
-      mesh.labels.push_back(label);
-    }
-  }
   scene.meshes.push_back(mesh);
 }
 
@@ -122,7 +77,7 @@ SceneView StanceScene(const Scenario& scenario, const Analysis& analysis) {
   double extent = 0.0;
   for (const ContactSets& c : stance.contacts()) {
     for (const Conversion* set : {&c.feasible, &c.actuation}) {
-      if (Drawable(*set)) extent = std::max(extent, set->v_rep->vertices().cwiseAbs().maxCoeff());
+      if (internal::Drawable(*set)) extent = std::max(extent, set->v_rep->vertices().cwiseAbs().maxCoeff());
     }
   }
   const double scale = extent > 0.0 ? kPolytopeSize / extent : 1e-3;  // m per N
@@ -157,15 +112,16 @@ SceneView StanceScene(const Scenario& scenario, const Analysis& analysis) {
       scene.lines.push_back(edge);
     }
     scene.lines.push_back(ring);
-    if (Drawable(c.actuation)) {
-      SceneMesh P = ForceMesh(c.actuation, c, J, joints, c.p_WC, scale);
+    const auto limit = [&](const Eigen::Vector3d& a) { return LimitName(c.name, c.friction, J, a, joints); };
+    if (internal::Drawable(c.actuation)) {
+      SceneMesh P = internal::FacetMesh(c.actuation, c.p_WC, scale, limit);
       P.layer = "actuation P";
       P.rgb = RegionColour("actuation");
       P.opacity = 0.15;
       scene.meshes.push_back(P);
     }
-    if (Drawable(c.feasible)) {
-      SceneMesh F = ForceMesh(c.feasible, c, J, joints, c.p_WC, scale);
+    if (internal::Drawable(c.feasible)) {
+      SceneMesh F = internal::FacetMesh(c.feasible, c.p_WC, scale, limit);
       F.layer = "feasible forces F";
       scene.meshes.push_back(F);
     }

@@ -3,16 +3,21 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
+#include "actpoly/backends/backend.h"
+#include "actpoly/motion/limit_names.h"
 #include "actpoly/motion/support_phases.h"
 #include "actpoly/plot/region_plot.h"
 #include "actpoly/scenario/analysis.h"
 #include "actpoly/scenario/stance_view.h"
+#include "actpoly/wrench/robot_stance.h"
+#include "force_mesh.h"
 
 namespace actpoly {
 namespace {
 
-constexpr double kForceArrow = 0.25;  // m, the largest contact force drawn
+constexpr double kForceSetSize = 0.25;  // m, the largest force set F drawn
 constexpr std::array<double, 3> kFeasible = {0.05, 0.6, 0.15}, kInfeasible = {0.85, 0.1, 0.1};
 
 std::string Caption(const SampleVerdict& s) {
@@ -45,18 +50,44 @@ void AddRegions(const TrajectoryFile& file, const TrajectoryVerdict& verdict, Sc
   }
 }
 
+// Each sample's stance at its joint angles (static: without the legs'
+// dynamics), for its force sets F; none where it was not set up.
+std::vector<std::optional<Stance>> SampleStances(const TrajectoryFile& file, const TrajectoryVerdict& verdict,
+                                                 const ConversionBackend& dd) {
+  std::vector<std::optional<Stance>> stances(file.samples.size());
+  for (std::size_t k = 0; k < file.samples.size(); ++k) {
+    const TrajectorySample& sample = file.samples[k];
+    const SampleVerdict& s = verdict.samples[k];
+    if (sample.feet.empty() || s.q.size() != sample.feet.size()) continue;
+    FrictionCone cone = file.options.friction;
+    cone.normal = sample.R_WB.normalized().toRotationMatrix().transpose() * file.options.friction.normal;
+    std::vector<FootContact> feet;
+    for (std::size_t i = 0; i < sample.feet.size(); ++i) {
+      feet.push_back(FootContact::AtJointAngles(sample.feet[i].first, s.q[i]));
+    }
+    stances[k].emplace(Contacts(MakeRobotContacts(*file.robot, feet, cone, file.options.include_leg_gravity)),
+                       Eigen::Vector3d::Zero(), dd);
+  }
+  return stances;
+}
+
 }  // namespace
 
 SceneView TrajectoryScene(const TrajectoryFile& file, const TrajectoryVerdict& verdict) {
-  double largest = 0.0;
-  for (const SampleVerdict& s : verdict.samples) {
-    for (const Eigen::Vector3d& f : s.forces) largest = std::max(largest, f.norm());
+  const auto dd = MakeBackend("dd");
+  const std::vector<std::optional<Stance>> stances = SampleStances(file, verdict, *dd);
+  double extent = 0.0;
+  for (const std::optional<Stance>& stance : stances) {
+    if (!stance) continue;
+    for (const ContactSets& c : stance->contacts()) {
+      if (internal::Drawable(c.feasible)) extent = std::max(extent, c.feasible.v_rep->vertices().cwiseAbs().maxCoeff());
+    }
   }
-  const double scale = largest > 0.0 ? kForceArrow / largest : 1e-3;  // m per N
+  const double scale = extent > 0.0 ? kForceSetSize / extent : 1e-3;  // m per N
   SceneView scene;
   scene.title = file.source;
   char legend[96];
-  std::snprintf(legend, sizeof legend, "contact forces at %.0f N per m (the largest %.0f N)", 1.0 / scale, largest);
+  std::snprintf(legend, sizeof legend, "forces at %.0f N per m (the largest set F %.0f N across)", 1.0 / scale, extent);
   scene.legend.push_back(legend);
   scene.legend.push_back("CoM green where feasible, red where not");
   SceneLine path{"CoM path",
@@ -80,7 +111,8 @@ SceneView TrajectoryScene(const TrajectoryFile& file, const TrajectoryVerdict& v
     frame.margin = s.margin;
     frame.caption = Caption(s);
     const Eigen::Matrix3d R = sample.R_WB.normalized().toRotationMatrix();
-    frame.points.push_back({"robot", "base", sample.p_WB, {0.2, 0.2, 0.2}, 0.02});
+    frame.points.push_back({"robot", s.feasible ? "base" : "base (infeasible)", sample.p_WB,
+                            s.feasible ? std::array<double, 3>{0.2, 0.2, 0.2} : kInfeasible, 0.02});
     for (std::size_t i = 0; i < sample.feet.size(); ++i) {
       const auto& [leg, p] = sample.feet[i];
       // The leg's links at the sample's joint angles, from the base; a line
@@ -98,6 +130,19 @@ SceneView TrajectoryScene(const TrajectoryFile& file, const TrajectoryVerdict& v
         line.points.col(1) = p;
       }
       frame.lines.push_back(line);
+      if (stances[k] && internal::Drawable(stances[k]->contacts()[i].feasible)) {
+        const ContactSets& c = stances[k]->contacts()[i];
+        const LegModel& model = file.robot->leg(leg);
+        LegKinematics kinematics = model.MakeKinematics();
+        model.Compute(s.q[i], kinematics);
+        const std::vector<std::string> joints = JointNames(model);
+        SceneMesh F = internal::FacetMesh(c.feasible, Eigen::Vector3d::Zero(), scale, [&](const Eigen::Vector3d& a) {
+          return LimitName(c.name, c.friction, kinematics.J_WF, a, joints);
+        });
+        F.vertices = (R * F.vertices).colwise() + p;  // at the foot, in the world
+        F.layer = "feasible forces F";
+        frame.meshes.push_back(F);
+      }
       if (i >= s.forces.size()) continue;
       SceneLine force{"contact forces", leg + " contact force", Eigen::Matrix3Xd(3, 2), {0.1, 0.3, 0.8}, false};
       force.points << p, p + scale * (R * s.forces[i]);

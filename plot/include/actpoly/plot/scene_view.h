@@ -43,6 +43,7 @@ struct SceneFrame {
   bool feasible = true;
   double margin = 0.0;  ///< N; not finite: none (no forces make the wrench)
   std::string caption;  ///< e.g. "t = 0.35 s: infeasible, LH joint 0 torque at its minimum beyond its limit"
+  std::vector<SceneMesh> meshes;
   std::vector<SceneLine> lines;
   std::vector<ScenePoint> points;
 };

@@ -13,10 +13,12 @@ namespace actpoly {
  * the CoM path, every foot placement, and each support phase's feasible
  * region on the plane of its CoM height (SupportPhases); per sample a
  * frame with the base, the legs down drawn by their links (LegModel::
- * LinkPoints at the sample's joint angles) from it, the contact forces that realise the sample's wrench as arrows from the feet
- * (the largest 0.25 m long; the legend gives N per m), and the CoM, green
- * when the sample is feasible and red when it is not, captioned with its
- * margin and binding limit or why it fails.
+ * LinkPoints at the sample's joint angles) from it, each one's feasible
+ * force set F at its foot (at those joint angles, static), the contact forces that realise the sample's wrench as arrows from the feet
+ * at the same scale (the largest F 0.25 m across; the legend gives N per
+ * m), and the CoM and the base, the CoM green when the sample is feasible
+ * and both red when it is not, captioned with its margin and binding limit
+ * or why it fails.
  */
 SceneView TrajectoryScene(const TrajectoryFile& file, const TrajectoryVerdict& verdict);
 
