@@ -47,7 +47,7 @@ def test_the_page_is_self_contained_and_small(page):
     assert not re.search(r"""(src|href)=["']?(https?:|//)""", html), "the page must not load anything"
     scene = html[html.index("const SCENE = "):]
     for layer in ("feasible forces F", "actuation P", "friction cones", "regions", "CoM", "feet", "robot",
-                  "FWP slice at the CoM"):
+                  "FWP slice at the required moment"):
         assert f'"layer":"{layer}"' in scene, layer
     assert "LF friction face" in scene and "torque at its" in scene  # facets named by their limits
     assert re.search(r"FWP facet: \w+ \(\d+ torque, \d+ friction\)", scene)  # and the FWP slice's by theirs

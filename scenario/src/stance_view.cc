@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "actpoly/backends/backend.h"
 #include "actpoly/motion/limit_names.h"
@@ -51,20 +52,40 @@ std::string FacetLimits(const Stance& stance, const Wrench& a) {
   return text;
 }
 
-// The FWP's slice of forces through the CoM: {f : [f; (c − o) × f] ∈ FWP},
-// the net forces the contacts can apply at the CoM with no moment about it,
-// drawn at the CoM at the force sets' scale (the required force's arrow
-// ends inside it exactly when the CoM query is feasible).
-void AddFwpSlice(const Scenario& scenario, const Analysis& analysis, double scale, SceneView& scene) {
+// The FWP row a facet of its slice at moment m comes from: the rows whose
+// force part points along a, the tightest of them at m.
+Eigen::Index SliceRow(const HPolytope& fwp, const Eigen::Vector3d& m, const Eigen::Vector3d& a) {
+  Eigen::Index best = 0;
+  double best_offset = std::numeric_limits<double>::infinity();
+  for (Eigen::Index r = 0; r < fwp.num_inequalities(); ++r) {
+    const Eigen::Vector3d force = fwp.A().row(r).head<3>().transpose();
+    const double length = force.norm();
+    if (!(length > 0.0) || force.dot(a) < (1.0 - 1e-9) * length) continue;
+    const double offset = (fwp.b()[r] - fwp.A().row(r).tail<3>().dot(m)) / length;
+    if (offset < best_offset) best_offset = offset, best = r;
+  }
+  return best;
+}
+
+// The FWP's slice at the required wrench's moment, {f : [f; m_req] ∈ FWP}:
+// the net forces the contacts can push while making that moment, drawn at
+// the CoM at the force sets' scale, so that the required force's arrow ends
+// inside it exactly when the CoM query is feasible.
+void AddFwpSlice(const Scenario& scenario, const Analysis& analysis, const Wrench& w, double scale, SceneView& scene) {
   if (!analysis.fwp.h_rep || !analysis.fwp.succeeded()) return;
   const HPolytope& fwp = *analysis.fwp.h_rep;
-  const Eigen::Matrix<double, 6, 3> M = WrenchMap(scenario.com, scenario.reference_point);
-  const HPolytope slice(fwp.A() * M, fwp.b(), fwp.C() * M, fwp.d());
+  const Eigen::Vector3d m = w.tail<3>();
+  const HPolytope slice(fwp.A().leftCols<3>(), fwp.b() - fwp.A().rightCols<3>() * m, fwp.C().leftCols<3>(),
+                        fwp.d() - fwp.C().rightCols<3>() * m);
   const Conversion forces = MakeBackend(scenario.backend)->ToVRepresentation(slice);
+  if (forces.status == ConversionStatus::kEmpty) {
+    scene.legend.push_back("FWP slice at the required moment: empty (no contact forces make that moment)");
+  }
   if (!internal::Drawable(forces)) return;
-  SceneMesh mesh = internal::FacetMesh(forces, scenario.com, scale,
-                                       [&](const Eigen::Vector3d& a) { return FacetLimits(analysis.stance, M * a); });
-  mesh.layer = "FWP slice at the CoM";
+  SceneMesh mesh = internal::FacetMesh(forces, scenario.com, scale, [&](const Eigen::Vector3d& a) {
+    return FacetLimits(analysis.stance, fwp.A().row(SliceRow(fwp, m, a)).transpose());
+  });
+  mesh.layer = "FWP slice at the required moment";
   mesh.rgb = {0.55, 0.2, 0.75};
   mesh.opacity = 0.12;
   scene.meshes.push_back(mesh);
@@ -132,8 +153,8 @@ SceneView StanceScene(const Scenario& scenario, const Analysis& analysis) {
     SceneLine arrow{"CoM", "the force the contacts must produce", Eigen::Matrix3Xd(3, 2), {0.8, 0.1, 0.1}, false};
     arrow.points << scenario.com, scenario.com + scale * w.head<3>();
     scene.lines.push_back(arrow);
+    AddFwpSlice(scenario, analysis, w, scale, scene);
   }
-  AddFwpSlice(scenario, analysis, scale, scene);
   AddRegions(scenario, analysis, scene);
   return scene;
 }

@@ -185,37 +185,49 @@ TEST(ScenarioTest, HyQExampleMatchesTheStanceBuiltInCode) {
 
 // RESULT.json carries the numbers: counts match, and the contact forces of
 // a feasible query produce its wrench, Σ G_i f_i = w.
-// The 3-D view's FWP slice at the CoM: the required force's arrow ends
-// inside it where the CoM can stand, outside where it cannot (the CoM moved
-// beyond the feet), and its facets are named by the limits binding on them.
+// The 3-D view's FWP slice at the required moment: the required force's
+// arrow ends inside it where the CoM can stand; where it cannot (the CoM
+// moved beyond the feet) no contact forces make that moment at all, and the
+// legend says the slice is empty. Its facets are named by the limits
+// binding on them.
 TEST(ScenarioTest, TheViewsFwpSliceHoldsTheRequiredForceExactlyWhereTheCoMCanStand) {
   Scenario scenario = LoadScenario(Example("hyq_stance.json"));
   const auto dd = MakeBackend("dd");
-  for (const double x : {0.0, 0.6}) {
+  int outside = 0, empty = 0;
+  for (const double x : {0.0, 0.4, 0.45, 0.6}) {
     scenario.com.x() = x;
     const Analysis analysis = Analyze(scenario);
     const SceneView scene = StanceScene(scenario, analysis);
+    const Wrench w = RequiredWrench(*scenario.mass, scenario.com, scenario.reference_point, scenario.gravity);
+    const bool feasible = analysis.fwp.h_rep->Contains(w, 1e-9);
     const auto slice = std::find_if(scene.meshes.begin(), scene.meshes.end(),
-                                    [](const SceneMesh& m) { return m.layer == "FWP slice at the CoM"; });
+                                    [](const SceneMesh& m) { return m.layer == "FWP slice at the required moment"; });
+    if (slice == scene.meshes.end()) {
+      EXPECT_FALSE(feasible) << x;
+      EXPECT_NE(scene.legend.back().find("slice at the required moment: empty"), std::string::npos) << x;
+      ++empty;
+      continue;
+    }
     const auto arrow = std::find_if(scene.lines.begin(), scene.lines.end(), [](const SceneLine& l) {
       return l.label == "the force the contacts must produce";
     });
-    ASSERT_NE(slice, scene.meshes.end());
     ASSERT_NE(arrow, scene.lines.end());
     EXPECT_NE(slice->labels.front().find("FWP facet: "), std::string::npos);
+    const Conversion hull = dd->ToHRepresentation(VPolytope(slice->vertices));
+    ASSERT_TRUE(hull.h_rep);
+    EXPECT_EQ(hull.h_rep->Contains(Eigen::Vector3d(arrow->points.col(1)), 1e-9), feasible) << x;
+    outside += !feasible;
+    if (x != 0.0) continue;
+    EXPECT_TRUE(feasible);
     // The legs by their links: the base origin, HAA, HFE, KFE, the foot.
     const auto leg =
         std::find_if(scene.lines.begin(), scene.lines.end(), [](const SceneLine& l) { return l.label == "LF leg"; });
     ASSERT_NE(leg, scene.lines.end());
     ASSERT_EQ(leg->points.cols(), 5);
     EXPECT_LT((leg->points.col(4) - analysis.stance.contacts()[0].p_WC).norm(), 1e-9);
-    const Conversion hull = dd->ToHRepresentation(VPolytope(slice->vertices));
-    ASSERT_TRUE(hull.h_rep);
-    const Wrench w = RequiredWrench(*scenario.mass, scenario.com, scenario.reference_point, scenario.gravity);
-    const bool feasible = analysis.fwp.h_rep->Contains(w, 1e-9);
-    EXPECT_EQ(feasible, x == 0.0);
-    EXPECT_EQ(hull.h_rep->Contains(Eigen::Vector3d(arrow->points.col(1)), 1e-9), feasible) << x;
   }
+  EXPECT_GT(outside, 0);  // x = 0.4: more force than the weight could make the moment, not within the limits
+  EXPECT_GT(empty, 0);
 }
 
 TEST(ScenarioTest, ResultJsonHoldsTheSetsAndForcesThatRealiseEachWrench) {
