@@ -226,7 +226,7 @@ TEST(ScenarioTest, TheViewsFwpSliceHoldsTheRequiredForceExactlyWhereTheCoMCanSta
     ASSERT_EQ(leg->points.cols(), 5);
     EXPECT_LT((leg->points.col(4) - analysis.stance.contacts()[0].p_WC).norm(), 1e-9);
   }
-  EXPECT_GT(outside, 0);  // x = 0.4: more force than the weight could make the moment, not within the limits
+  EXPECT_GT(outside, 0);  // an infeasible CoM whose moment some forces (not the weight) make
   EXPECT_GT(empty, 0);
 }
 
