@@ -28,5 +28,6 @@ def test_the_python_tutorial_runs(tmp_path, monkeypatch, capsys):
     namespace = run_blocks(os.path.join("docs", "python.md"))
     assert (tmp_path / "hyq_regions.png").stat().st_size > 5000
     assert (tmp_path / "lf_forces.svg").stat().st_size > 2000
+    assert (tmp_path / "crawl.html").stat().st_size > 100_000
     assert namespace["check"].first_infeasible == 0.5  # the motion block: LF lifts off with the CoM ahead
     assert "Region(status='ok'" in capsys.readouterr().out
