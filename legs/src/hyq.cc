@@ -36,14 +36,10 @@ Eigen::Vector3d CheckedTorqueLimit(const Eigen::Vector3d& tau_limit) {
 
 std::string_view ToString(HyQLegName leg) {
   switch (leg) {
-    case HyQLegName::kLF:
-      return "LF";
-    case HyQLegName::kRF:
-      return "RF";
-    case HyQLegName::kLH:
-      return "LH";
-    case HyQLegName::kRH:
-      return "RH";
+    case HyQLegName::kLF: return "LF";
+    case HyQLegName::kRF: return "RF";
+    case HyQLegName::kLH: return "LH";
+    case HyQLegName::kRH: return "RH";
   }
   return "?";
 }

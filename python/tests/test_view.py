@@ -36,15 +36,21 @@ def written_page(tmp_path_factory, folder, name):
     return path
 
 
+def self_contained(path):
+    """The page's text, checked to be under 2 MB and to load nothing."""
+    assert os.path.getsize(path) < 2_000_000
+    html = open(path, encoding="utf-8").read()
+    assert not re.search(r"""(src|href)=["']?(https?:|//)""", html), "the page must not load anything"
+    return html
+
+
 @pytest.fixture(scope="module")
 def page(tmp_path_factory):
     return written_page(tmp_path_factory, "scenarios", "hyq_stance")
 
 
 def test_the_page_is_self_contained_and_small(page):
-    html = open(page, encoding="utf-8").read()
-    assert os.path.getsize(page) < 2_000_000
-    assert not re.search(r"""(src|href)=["']?(https?:|//)""", html), "the page must not load anything"
+    html = self_contained(page)
     scene = html[html.index("const SCENE = "):]
     for layer in ("feasible forces F", "actuation P", "friction cones", "regions", "CoM", "feet", "robot",
                   "FWP slice at the required moment"):
@@ -82,9 +88,7 @@ def motion(tmp_path_factory):
 
 
 def test_the_motion_page_has_a_frame_per_sample_and_its_captions(motion):
-    html = open(motion, encoding="utf-8").read()
-    assert os.path.getsize(motion) < 2_000_000
-    assert html.count('"caption":') == 21  # the crawl's samples
+    assert self_contained(motion).count('"caption":') == 21  # the crawl's samples
     dom = browser("--dump-dom", "file://" + motion + "#frame=15")
     assert dom.returncode == 0, dom.stderr[-2000:]
     status = re.search(r'<div id="actpoly-status" data-frame="(\d+)"[^>]*>([^<]*)</div>', dom.stdout)
@@ -116,7 +120,7 @@ def test_the_trot_page_is_small_and_renders_its_frames_and_times_them(tmp_path_f
     # every frame three times in a row and the page keeps the median render
     # time (SwiftShader, software WebGL here).
     trot = written_page(tmp_path_factory, "trajectories", "hyq_trot")
-    assert os.path.getsize(trot) < 2_000_000
+    self_contained(trot)
     dom = browser("--dump-dom", "file://" + trot + "#bench")
     assert dom.returncode == 0, dom.stderr[-2000:]
     timing = re.search(r'data-frame="200" data-render-ms="([0-9.]+)"', dom.stdout)

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 namespace actpoly::internal {
@@ -21,6 +22,15 @@ std::vector<int> AroundFacet(const Eigen::Matrix3Xd& V, std::vector<int> members
 }
 
 }  // namespace
+
+double ForceScale(double extent, double size, const std::string& what, SceneView& scene) {
+  const double scale = extent > 0.0 ? size / extent : 1e-3;
+  char legend[128];
+  std::snprintf(legend, sizeof legend, "forces at %.0f N per m (the largest %s %.0f N across)", 1.0 / scale,
+                what.c_str(), extent);
+  scene.legend.push_back(legend);
+  return scale;
+}
 
 bool Drawable(const Conversion& set) {
   return set.status == ConversionStatus::kOk && set.v_rep && set.h_rep && set.v_rep->vertices().cols() >= 4 &&

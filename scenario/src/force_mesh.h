@@ -15,6 +15,12 @@ namespace actpoly::internal {
 /** Whether `set` is a converted full-dimensional 3-D polytope to draw. */
 bool Drawable(const Conversion& set);
 
+/** The scale (m per N) that draws the largest force set, `extent` N across,
+ * `size` m across (1e-3 when there is none), with the legend line that says
+ * so added to `scene`: "forces at 2417 N per m (the largest WHAT 604 N
+ * across)". */
+double ForceScale(double extent, double size, const std::string& what, SceneView& scene);
+
 /** The facets of `set` (Drawable) as a mesh at `origin`, `scale` m per N:
  * each facet's vertices (its incidence) ordered around it and fanned, each
  * triangle named label(a), a the facet's outward unit normal. */

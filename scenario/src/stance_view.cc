@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "actpoly/backends/backend.h"
@@ -101,12 +100,9 @@ SceneView StanceScene(const Scenario& scenario, const Analysis& analysis) {
       if (internal::Drawable(*set)) extent = std::max(extent, set->v_rep->vertices().cwiseAbs().maxCoeff());
     }
   }
-  const double scale = extent > 0.0 ? kPolytopeSize / extent : 1e-3;  // m per N
   SceneView scene;
   scene.title = scenario.source;
-  char legend[96];
-  std::snprintf(legend, sizeof legend, "forces at %.0f N per m (the largest set %.0f N across)", 1.0 / scale, extent);
-  scene.legend.push_back(legend);
+  const double scale = internal::ForceScale(extent, kPolytopeSize, "set", scene);  // m per N
   scene.points.push_back({"robot", "base origin", Eigen::Vector3d::Zero(), {0.2, 0.2, 0.2}, 0.02});
   for (std::size_t i = 0; i < analysis.contacts.size(); ++i) {
     const ContactSets& c = stance.contacts()[i];

@@ -83,12 +83,9 @@ SceneView TrajectoryScene(const TrajectoryFile& file, const TrajectoryVerdict& v
       if (internal::Drawable(c.feasible)) extent = std::max(extent, c.feasible.v_rep->vertices().cwiseAbs().maxCoeff());
     }
   }
-  const double scale = extent > 0.0 ? kForceSetSize / extent : 1e-3;  // m per N
   SceneView scene;
   scene.title = file.source;
-  char legend[96];
-  std::snprintf(legend, sizeof legend, "forces at %.0f N per m (the largest set F %.0f N across)", 1.0 / scale, extent);
-  scene.legend.push_back(legend);
+  const double scale = internal::ForceScale(extent, kForceSetSize, "set F", scene);  // m per N
   scene.legend.push_back("CoM green where feasible, red where not");
   SceneLine path{"CoM path",
                  "the CoM path",
