@@ -1,6 +1,8 @@
 #include "actpoly/geometry/internal/validation.h"
 
 #include <cmath>
+#include <bit>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -17,6 +19,19 @@ double DataScale(const Eigen::Ref<const Eigen::MatrixXd>& values) {
 namespace internal {
 
 void CheckFinite(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>& values) {
+  // One branch-free pass the compiler vectorises: a double is NaN or ±∞
+  // exactly when its 11 exponent bits are all set, and adding 1 to them
+  // then carries into the top bit. The search for the culprit, with its
+  // message, only when there is one.
+  constexpr std::uint64_t kExponent = 0x7ff0000000000000, kExponentOne = 0x0010000000000000;
+  std::uint64_t carries = 0;
+  for (Eigen::Index j = 0; j < values.cols(); ++j) {
+    const double* column = values.col(j).data();
+    for (Eigen::Index i = 0; i < values.rows(); ++i) {
+      carries |= (std::bit_cast<std::uint64_t>(column[i]) & kExponent) + kExponentOne;
+    }
+  }
+  if ((carries >> 63) == 0) return;
   for (Eigen::Index j = 0; j < values.cols(); ++j) {
     for (Eigen::Index i = 0; i < values.rows(); ++i) {
       if (!std::isfinite(values(i, j))) {
