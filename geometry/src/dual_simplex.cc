@@ -16,14 +16,32 @@ namespace actpoly {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Update swaps a changed basic row into A_B⁻ᵀ only when its pivot is at
+// least this fraction of its α's largest entry (the update's growth is
+// then at most 10); else it refactorises.
+constexpr double kRowReplacementPivot = 0.1;
 
-Eigen::VectorXd InverseRowNorms(const Eigen::MatrixXd& M) {
-  Eigen::VectorXd inverse(M.rows());
-  for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    const double norm = M.row(i).norm();
-    inverse[i] = norm > 0.0 ? 1.0 / norm : 0.0;
+// For each row i of the n_rows × n_cols column-major M: squares[i] = Σ_j
+// M_ij² and counts[i] = #{j : M_ij ≠ 0}, accumulated column by column.
+ACTPOLY_CLONES void RowSquaresAndCounts(const double* M, Eigen::Index n_rows, Eigen::Index n_cols, double* squares,
+                                        double* counts) {
+  for (Eigen::Index i = 0; i < n_rows; ++i) squares[i] = counts[i] = 0.0;
+  for (Eigen::Index j = 0; j < n_cols; ++j) {
+    const double* column = M + j * n_rows;
+    for (Eigen::Index i = 0; i < n_rows; ++i) {
+      squares[i] += column[i] * column[i];
+      counts[i] += column[i] != 0.0 ? 1.0 : 0.0;
+    }
   }
-  return inverse;
+}
+
+// 1/‖M_i‖ of each row (0 for a zero row) into inv_norm, and each row's
+// nonzeros into counts.
+void InverseRowNorms(const Eigen::MatrixXd& M, Eigen::VectorXd& inv_norm, Eigen::VectorXd& counts) {
+  inv_norm.resize(M.rows());
+  counts.resize(M.rows());
+  RowSquaresAndCounts(M.data(), M.rows(), M.cols(), inv_norm.data(), counts.data());
+  for (Eigen::Index i = 0; i < M.rows(); ++i) inv_norm[i] = inv_norm[i] > 0.0 ? 1.0 / std::sqrt(inv_norm[i]) : 0.0;
 }
 
 double MaxAbs(const Eigen::Ref<const Eigen::VectorXd>& v) {
@@ -103,11 +121,11 @@ DualSimplex::DualSimplex(Eigen::MatrixXd A, Eigen::MatrixXd C, Eigen::VectorXd l
       C_(std::move(C)),
       lower_(std::move(lower)),
       upper_(std::move(upper)),
-      inv_norm_A_(InverseRowNorms(A_)),
-      inv_norm_C_(InverseRowNorms(C_)),
-      sparse_A_(std::make_shared<const internal::SparseRows>(A_)),
-      sparse_C_(std::make_shared<const internal::SparseRows>(C_)) {
+      sparse_A_(std::make_shared<internal::SparseRows>(A_)),
+      sparse_C_(std::make_shared<internal::SparseRows>(C_)) {
   const Eigen::Index n = A_.cols();
+  InverseRowNorms(A_, inv_norm_A_, row_counts_);
+  InverseRowNorms(C_, inv_norm_C_, row_counts_);
   internal::CheckSize("C", C_.rows(), C_.cols(), -1, n);
   internal::CheckSize("lower", lower_.rows(), lower_.cols(), n, 1);
   internal::CheckSize("upper", upper_.rows(), upper_.cols(), n, 1);
@@ -142,15 +160,41 @@ void DualSimplex::Update(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen
   internal::CheckFinite("A", A);
   internal::CheckFinite("C", C);
   internal::CheckOrdered("lower", lower, "upper", upper);
-  A_ = A;
-  C_ = C;
   lower_ = lower;
   upper_ = upper;
-  inv_norm_A_ = InverseRowNorms(A_);
-  inv_norm_C_ = InverseRowNorms(C_);
-  sparse_A_ = std::make_shared<const internal::SparseRows>(A_);
-  sparse_C_ = std::make_shared<const internal::SparseRows>(C_);
-  if (!basis_.empty() && !Refactor()) basis_.clear();
+  const int m = static_cast<int>(A_.rows());
+  changed_.clear();
+  ReplaceRows(A, 0, A_, inv_norm_A_, sparse_A_);
+  ReplaceRows(C, m, C_, inv_norm_C_, sparse_C_);
+  // Each basic row that changed is swapped into A_B⁻ᵀ as a pivot swaps one
+  // in — cheap for the few rows a motion's next sample moves — unless that
+  // would reach the refactorisation period or take a small pivot.
+  bool refactor = false;
+  for (std::size_t t = 0; t < changed_.size() && !refactor; ++t) {
+    const auto k = static_cast<Eigen::Index>(changed_[t]);
+    EnteringColumn(basis_[changed_[t]], sign_[changed_[t]]);
+    refactor = pivots_since_refactor_ + 1 >= kRefactorPeriod ||
+               !(std::abs(alpha_[k]) >= kRowReplacementPivot * alpha_.cwiseAbs().maxCoeff());
+    if (!refactor) ReplaceBasicRow(k);
+  }
+  if (refactor && !Refactor()) basis_.clear();
+}
+
+// M replaces `stored`, whose rows are the constraints from `offset` on: the
+// positions in the basis of the rows that change are appended to changed_;
+// the inverse norms are redone, and the sparse rows' values (their pattern
+// rebuilt only when M's zeros are elsewhere; copied first when another
+// solver shares them).
+void DualSimplex::ReplaceRows(const Eigen::Ref<const Eigen::MatrixXd>& M, int offset, Eigen::MatrixXd& stored,
+                              Eigen::VectorXd& inv_norm, std::shared_ptr<internal::SparseRows>& sparse) {
+  for (std::size_t k = 0; k < basis_.size(); ++k) {
+    const int r = basis_[k] - offset;
+    if (r >= 0 && r < M.rows() && M.row(r) != stored.row(r)) changed_.push_back(static_cast<int>(k));
+  }
+  stored = M;
+  InverseRowNorms(stored, inv_norm, row_counts_);
+  if (sparse.use_count() > 1) sparse = std::make_shared<internal::SparseRows>(*sparse);
+  if (!sparse->Refill(stored, row_counts_.data())) sparse = std::make_shared<internal::SparseRows>(stored);
 }
 
 // x = A_B⁻¹ b_B: x_j is column j of A_B⁻ᵀ dotted with b_B.
@@ -236,19 +280,25 @@ bool DualSimplex::Refactor() {
   return true;
 }
 
+// A_B⁻ᵀ after the row whose α = A_B⁻ᵀa is in alpha_ replaces basic row k
+// (Sherman–Morrison): column k of A_B⁻¹ (row k of A_B⁻ᵀ) divided by the
+// pivot α_k, and that row's multiple α_j subtracted from each other row j.
+// row_ keeps the new row k.
+void DualSimplex::ReplaceBasicRow(Eigen::Index k) {
+  row_ = B_inv_T_.row(k).transpose() / alpha_[k];
+  SubtractOuterProduct(B_inv_T_.data(), alpha_.data(), row_.data(), row_.size());
+  B_inv_T_.row(k) = row_.transpose();
+  ++pivots_since_refactor_;
+}
+
 // Row `entering` (oriented by `sign`, multiplier θ) replaces basic row
-// `leaving`: λ ← λ − θα, λ_leaving ← θ; A_B⁻¹ by Sherman–Morrison, its
-// column `leaving` (row `leaving` of A_B⁻ᵀ) divided by the pivot α_leaving
-// and that column's multiple α_k subtracted from each other column k; and
+// `leaving`: λ ← λ − θα, λ_leaving ← θ; A_B⁻ᵀ by ReplaceBasicRow; and
 // x ← x + (b_r − a_rᵀx)·(new column `leaving`), which keeps the other basic
 // rows tight and makes row r so (a_x = a_rᵀx, oriented like b_r).
 void DualSimplex::Pivot(int leaving, int entering, double sign, double theta, double a_x) {
   lambda_ -= theta * alpha_;
   lambda_[leaving] = theta;
-  const double pivot = alpha_[leaving];
-  row_ = B_inv_T_.row(leaving).transpose() / pivot;
-  SubtractOuterProduct(B_inv_T_.data(), alpha_.data(), row_.data(), row_.size());
-  B_inv_T_.row(leaving) = row_.transpose();
+  ReplaceBasicRow(leaving);
   rhs_B_[leaving] = Rhs(entering, sign);
   x_ += (rhs_B_[leaving] - a_x) * row_;
   violation_offset_[basis_[leaving]] = 0.0;
@@ -256,7 +306,6 @@ void DualSimplex::Pivot(int leaving, int entering, double sign, double theta, do
   basis_[leaving] = entering;
   sign_[leaving] = sign;
   lambda_floor_[leaving] = KindOf(entering) == Kind::kEquality ? -kInfinity : 0.0;
-  ++pivots_since_refactor_;
 }
 
 // c = A_Bᵀλ: a basic equality row r, oriented by sign, adds sign·λ to y_r.

@@ -9,16 +9,17 @@ namespace actpoly::internal {
 /**
  * A sparse matrix by rows, every row padded with zeros to the same width (a
  * loop per row then has one trip count: a varying one is mispredicted): row
- * i's nonzeros are value[i·width + t] in column[i·width + t], t < width. The
- * lifted systems DualSimplex solves are block-sparse: 4 of 13 entries per
- * row of A, 8 per row of C.
+ * i's nonzeros are value[i·width + t] in column[i·width + t], t <
+ * nonzeros[i] ≤ width. The lifted systems DualSimplex solves are
+ * block-sparse: 4 of 13 entries per row of A, 8 per row of C.
  */
 struct SparseRows {
   explicit SparseRows(const Eigen::MatrixXd& M)
       : rows(static_cast<int>(M.rows())),
         width(M.rows() > 0 ? static_cast<int>((M.array() != 0.0).rowwise().count().maxCoeff()) : 0),
         column(static_cast<std::size_t>(rows) * static_cast<std::size_t>(width), 0),
-        value(column.size(), 0.0) {
+        value(column.size(), 0.0),
+        nonzeros(static_cast<std::size_t>(rows), 0) {
     for (int i = 0; i < rows; ++i) {
       std::size_t entry = First(i);
       for (Eigen::Index j = 0; j < M.cols(); ++j) {
@@ -26,7 +27,24 @@ struct SparseRows {
         column[entry] = static_cast<int>(j);
         value[entry++] = M(i, j);
       }
+      nonzeros[static_cast<std::size_t>(i)] = static_cast<int>(entry - First(i));
     }
+  }
+
+  /** The values of M, a matrix of this one's shape whose row i has
+   * `counts[i]` nonzeros: read at this pattern's positions when M's
+   * nonzeros are where this one's are; false (the values then partly
+   * replaced) when they are not. */
+  bool Refill(const Eigen::MatrixXd& M, const double* counts) {
+    for (int i = 0; i < rows; ++i) {
+      const int count = nonzeros[static_cast<std::size_t>(i)];
+      if (counts[i] != count) return false;
+      for (std::size_t e = First(i); e < First(i) + static_cast<std::size_t>(count); ++e) {
+        value[e] = M(i, column[e]);
+        if (value[e] == 0.0) return false;
+      }
+    }
+    return true;
   }
 
   /** The index of row i's first entry in `column` and `value`. */
@@ -47,6 +65,7 @@ struct SparseRows {
   int rows, width;
   std::vector<int> column;
   std::vector<double> value;
+  std::vector<int> nonzeros;
 };
 
 }  // namespace actpoly::internal

@@ -251,6 +251,50 @@ TEST(DualSimplexTest, UpdatedMatricesKeepTheBasisAndMatchAFreshSolve) {
   EXPECT_THROW(drifting.Update(bad, C, lower, upper), std::invalid_argument);
 }
 
+// Update with a few rows changed, as a motion's next sample changes them:
+// the changed basic rows are swapped into the basis (or it is refactorised),
+// a row that gains nonzeros rebuilds the sparse rows, and a copy made before
+// keeps answering for its own matrices.
+TEST(DualSimplexTest, UpdatingSomeRowsMatchesAFreshSolveAndLeavesCopiesAlone) {
+  std::mt19937_64 rng(20261219);
+  std::normal_distribution<double> normal;
+  const int n = 6, m = 24, p = 2;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, n), C(p, n);
+  for (int i = 0; i < m; ++i) {  // two nonzeros per row, as in a block-sparse lifted system
+    A(i, i % n) = normal(rng);
+    A(i, (i + 1) % n) = normal(rng);
+  }
+  for (Eigen::Index i = 0; i < C.size(); ++i) C(i) = normal(rng);
+  const Eigen::VectorXd lower = Eigen::VectorXd::Constant(n, -2.0), upper = Eigen::VectorXd::Constant(n, 2.0);
+  const Eigen::VectorXd c = Eigen::VectorXd::Unit(n, 1), b = Eigen::VectorXd::Constant(m, 1.0);
+  const Eigen::VectorXd d = C * Eigen::VectorXd::Constant(n, 0.1);
+  DualSimplex drifting(A, C, lower, upper);
+  ASSERT_EQ(drifting.Maximise(c, b, d, kRelativeLpTolerance).status, LpStatus::kOptimal);
+  const Eigen::MatrixXd A_0 = A;
+  DualSimplex copy = drifting;
+  const double copy_value = DualSimplex(A_0, C, lower, upper).Maximise(c, b, d, kRelativeLpTolerance).value;
+  std::uniform_int_distribution<int> row(0, m - 1);
+  for (int step = 0; step < 60; ++step) {
+    for (int t = 0; t < 3; ++t) {
+      const int i = row(rng);
+      A(i, i % n) += 1e-3 * normal(rng);
+    }
+    if (step == 30) A(0, 3) = 0.5;  // row 0 gains a nonzero: three in a row of width two
+    drifting.Update(A, C, lower, upper);
+    const LinearProgramResult result = drifting.Maximise(c, b, d, kRelativeLpTolerance);
+    const LinearProgramResult fresh = DualSimplex(A, C, lower, upper).Maximise(c, b, d, kRelativeLpTolerance);
+    ASSERT_EQ(result.status, fresh.status) << step;
+    ASSERT_EQ(result.status, LpStatus::kOptimal) << step;
+    EXPECT_NEAR(result.value, fresh.value, 1e-9) << step;
+    EXPECT_LE((A * result.x - b).maxCoeff(), 1e-9) << step;
+    EXPECT_LE((C * result.x - d).cwiseAbs().maxCoeff(), 1e-9) << step;
+  }
+  const LinearProgramResult own = copy.Maximise(c, b, d, kRelativeLpTolerance);
+  ASSERT_EQ(own.status, LpStatus::kOptimal);
+  EXPECT_NEAR(own.value, copy_value, 1e-9);
+  EXPECT_LE((A_0 * own.x - b).maxCoeff(), 1e-9);
+}
+
 TEST(DualSimplexTest, RejectsBadInput) {
   const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(2, 2);
   EXPECT_THROW(DualSimplex(A, Eigen::MatrixXd(0, 3), Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones()),

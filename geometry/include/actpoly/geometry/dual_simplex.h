@@ -51,9 +51,11 @@ class DualSimplex {
 
   /** Replaces A, C and the bounds by ones of the same sizes — the next LP of
    * a sequence whose matrices drift (a motion's samples) — keeping the last
-   * basis, refactorised for the new matrices, as the next solve's start
-   * when it is still nonsingular (Maximise then checks that it is still dual
-   * feasible, else starts from the bounds).
+   * basis as the next solve's start when it is still nonsingular (Maximise
+   * then checks that it is still dual feasible, else starts from the
+   * bounds). Only the rows that changed are redone: each basic one is
+   * swapped into A_B⁻¹ by the rank-one update of a pivot (counted towards
+   * kRefactorPeriod), or A_B is refactorised when that pivot would be small.
    * @throws std::invalid_argument as the constructor, and for other sizes. */
   void Update(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::MatrixXd>& C,
               const Eigen::Ref<const Eigen::VectorXd>& lower, const Eigen::Ref<const Eigen::VectorXd>& upper);
@@ -106,14 +108,17 @@ class DualSimplex {
   int LeavingRow(double bound, bool bland) const;
   double EnteringActivity(int entering, double sign) const;
   bool Refactor();
+  void ReplaceRows(const Eigen::Ref<const Eigen::MatrixXd>& M, int offset, Eigen::MatrixXd& stored,
+                   Eigen::VectorXd& inv_norm, std::shared_ptr<internal::SparseRows>& sparse);
+  void ReplaceBasicRow(Eigen::Index k);
   void Pivot(int leaving, int entering, double sign, double theta, double a_x);
   void ComputeVertex();
 
   Eigen::MatrixXd A_, C_;
   Eigen::VectorXd lower_, upper_;
   Eigen::VectorXd inv_norm_A_, inv_norm_C_;
-  // Immutable once built, so copies of the solver share them.
-  std::shared_ptr<const internal::SparseRows> sparse_A_, sparse_C_;
+  // Shared by copies of the solver until an Update of one changes them.
+  std::shared_ptr<internal::SparseRows> sparse_A_, sparse_C_;
 
   // The basis: constraint indices (inequalities 0…m−1, equalities m…m+p−1,
   // upper bounds m+p…m+p+n−1, lower bounds after them), the orientation of
@@ -126,6 +131,7 @@ class DualSimplex {
   std::vector<double> lambda_floor_;      // per basic row: 0, or −∞ for an equality (its multiplier is free)
   std::vector<double> violation_offset_;  // per constraint: −∞ when basic, else 0 (added to its violation)
   std::vector<char> dependent_;           // rows of C that depend on the basic ones (this solve)
+  std::vector<int> changed_;              // positions in the basis whose rows the last Update changed
   Eigen::VectorXd b_, d_;
   Eigen::VectorXd rhs_B_;
   Eigen::MatrixXd B_inv_T_;
@@ -133,6 +139,7 @@ class DualSimplex {
   int pivots_since_refactor_ = 0;
 
   // Scratch, sized once.
+  Eigen::VectorXd row_counts_;  // nonzeros per row, for the sparse rows
   Eigen::VectorXd equality_residual_, violation_, alpha_, ratio_, relaxed_ratio_, row_;
   Eigen::MatrixXd A_B_T_;
 
