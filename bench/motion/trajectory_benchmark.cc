@@ -77,11 +77,12 @@ void BM_Trajectory(benchmark::State& state, const std::string& robot, const std:
       for (std::size_t i = 0; i < s.feet.size(); ++i) {
         feet.push_back(FootContact::AtJointAngles(s.feet[i].first, *s.joint_positions[i]));
       }
-      const std::optional<LiftedSystem> system =
-          MakeLiftedSystem(Contacts(MakeRobotContacts(model, feet, options.friction, true)), Eigen::Vector3d::Zero());
+      LiftedSystem system;
+      MakeLiftedSystem(Contacts(MakeRobotContacts(model, feet, options.friction, true)), Eigen::Vector3d::Zero(),
+                       system);
       const Wrench w = RequiredWrench(kMass, s.p_WCoM - s.p_WB, Eigen::Vector3d::Zero(), options.gravity);
-      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(system->A.cols());
-      feasible += testing::SolveWithGlpk(zero, system->A, system->b, system->G, w).status == LpStatus::kOptimal;
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(system.A.cols());
+      feasible += testing::SolveWithGlpk(zero, system.A, system.b, system.G, w).status == LpStatus::kOptimal;
     }
   }
   state.counters["feasible"] = feasible;

@@ -44,6 +44,9 @@ HPolytope::HPolytope(Eigen::MatrixXd A, Eigen::VectorXd b, Eigen::MatrixXd C, Ei
   NormaliseRows("C", C_, d_);
 }
 
+HPolytope::HPolytope(UnitRows, Eigen::MatrixXd A, Eigen::VectorXd b, Eigen::MatrixXd C, Eigen::VectorXd d)
+    : ConvexSet(static_cast<int>(A.cols())), A_(std::move(A)), b_(std::move(b)), C_(std::move(C)), d_(std::move(d)) {}
+
 HPolytope HPolytope::MakeBox(const Eigen::Ref<const Eigen::VectorXd>& lower,
                              const Eigen::Ref<const Eigen::VectorXd>& upper) {
   internal::CheckSize("upper", upper.rows(), upper.cols(), lower.rows(), 1);

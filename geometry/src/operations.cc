@@ -76,7 +76,7 @@ HPolytope Intersection(const HPolytope& P, const HPolytope& Q) {
   C << P.C(), Q.C();
   Eigen::VectorXd d(C.rows());
   d << P.d(), Q.d();
-  return HPolytope(A, b, C, d);
+  return HPolytope(HPolytope::UnitRows{}, std::move(A), std::move(b), std::move(C), std::move(d));
 }
 
 namespace {

@@ -103,12 +103,14 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
   // (the per-sample path); the Stance's conversions when they do not, or
   // when the exact FWP is wanted.
   const std::vector<Contact> plain = Contacts(contacts);
-  std::optional<LiftedSystem> system = MakeLiftedSystem(plain, Eigen::Vector3d::Zero());
+  LiftedSystem own_system;
+  LiftedSystem& system = workspace ? workspace->system : own_system;
+  const bool direct = MakeLiftedSystem(plain, Eigen::Vector3d::Zero(), system);
   std::optional<Stance> stance;
-  if (!system || options.exact_margin) stance.emplace(plain, Eigen::Vector3d::Zero(), dd);
-  if (!system) system = MakeLiftedSystem(*stance);
+  if (!direct || options.exact_margin) stance.emplace(plain, Eigen::Vector3d::Zero(), dd);
+  if (!direct) system = MakeLiftedSystem(*stance);
   for (std::size_t i = 0; i < contacts.size() && options.max_normal_force; ++i) {
-    out.max_normal_force.push_back(MaxNormalForce(*system, i, plain[i].friction.Frame().col(0)));
+    out.max_normal_force.push_back(MaxNormalForce(system, i, plain[i].friction.Frame().col(0)));
   }
   if (options.exact_margin) {
     ExactMarginCache own;
@@ -116,10 +118,10 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
   }
   std::optional<LiftedLp> own_lp;
   std::optional<LiftedLp>& lp = workspace ? workspace->lp : own_lp;
-  if (lp && lp->Fits(*system)) {
-    lp->Update(*system, kSlackCap);
+  if (lp && lp->Fits(system)) {
+    lp->Update(system, kSlackCap);
   } else {
-    lp.emplace(*system, kSlackCap);
+    lp.emplace(system, kSlackCap);
   }
   const LiftedContainment lifted = lp->Contains(w);
   if (lifted.status != LpStatus::kOptimal) {
@@ -129,7 +131,7 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
   out.feasible = lifted.feasible;
   out.margin = lifted.slack;
   out.forces = lifted.forces;
-  out.binding = Binding(robot, *system, contacts, lifted.forces);
+  out.binding = Binding(robot, system, contacts, lifted.forces);
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const LegKinematics& kin = contacts[i].kinematics;
     const Eigen::VectorXd h = options.include_leg_gravity ? kin.h : Eigen::VectorXd(kin.h - kin.g);

@@ -187,33 +187,49 @@ TEST_F(LiftedLpTest, TheClosestFacetNamesTheLimitsThatBind) {
   EXPECT_GT(binding, 0);
 }
 
+// MakeLiftedSystem from the contacts, when it applies.
+std::optional<LiftedSystem> Direct(const std::vector<Contact>& contacts, const Eigen::Vector3d& p_WO) {
+  LiftedSystem system;
+  if (!MakeLiftedSystem(contacts, p_WO, system)) return std::nullopt;
+  return system;
+}
+
 // The lifted system straight from the contacts is the Stance's, bit for
-// bit, and a contact whose P is no parallelepiped leaves it to the Stance.
+// bit — written into fresh storage or into a system of another stance, the
+// contacts' friction cones different or shared — and a contact whose P is no
+// parallelepiped leaves it to the Stance.
 TEST(LiftedSystemTest, FromTheContactsItIsTheStancesWithoutConversions) {
   const auto dd = MakeBackend("dd");
   std::mt19937_64 rng(5);
+  LiftedSystem reused;
   for (int trial = 0; trial < 20; ++trial) {
     std::vector<Contact> contacts;
     for (int i = 0; i < 1 + trial % 4; ++i) contacts.push_back(testing::RandomContact(i, rng));
+    if (trial % 2 == 1) {
+      for (Contact& c : contacts) c.friction = contacts[0].friction;
+    }
     const Eigen::Vector3d p_WO(0.01 * trial, -0.02, 0.1);
-    const std::optional<LiftedSystem> direct = MakeLiftedSystem(contacts, p_WO);
+    const std::optional<LiftedSystem> direct = Direct(contacts, p_WO);
     ASSERT_TRUE(direct);
+    ASSERT_TRUE(MakeLiftedSystem(contacts, p_WO, reused));
     const LiftedSystem expected = MakeLiftedSystem(Stance(contacts, p_WO, *dd));
-    EXPECT_EQ(direct->A, expected.A);
-    EXPECT_EQ(direct->b, expected.b);
-    EXPECT_EQ(direct->G, expected.G);
-    EXPECT_EQ(direct->lower, expected.lower);
-    EXPECT_EQ(direct->upper, expected.upper);
-    EXPECT_EQ(direct->first_row, expected.first_row);
+    for (const LiftedSystem* system : {&*direct, static_cast<const LiftedSystem*>(&reused)}) {
+      EXPECT_EQ(system->A, expected.A) << trial;
+      EXPECT_EQ(system->b, expected.b);
+      EXPECT_EQ(system->G, expected.G);
+      EXPECT_EQ(system->lower, expected.lower);
+      EXPECT_EQ(system->upper, expected.upper);
+      EXPECT_EQ(system->first_row, expected.first_row);
+    }
   }
   std::vector<Contact> contacts = {testing::RandomContact(0, rng)};
   const HPolytope P = contacts[0].actuation;
   contacts[0].actuation = HPolytope(P.A().topRows(4), P.b().head(4));  // unbounded: a two-joint leg
-  EXPECT_FALSE(MakeLiftedSystem(contacts, Eigen::Vector3d::Zero()));
+  EXPECT_FALSE(Direct(contacts, Eigen::Vector3d::Zero()));
   contacts[0].friction.mu = -1.0;
   contacts[0].actuation = P;
-  EXPECT_THROW(MakeLiftedSystem(contacts, Eigen::Vector3d::Zero()), std::invalid_argument);
-  EXPECT_THROW(MakeLiftedSystem(std::vector<Contact>{}, Eigen::Vector3d::Zero()), std::invalid_argument);
+  EXPECT_THROW(Direct(contacts, Eigen::Vector3d::Zero()), std::invalid_argument);
+  EXPECT_THROW(Direct(std::vector<Contact>{}, Eigen::Vector3d::Zero()), std::invalid_argument);
 }
 
 // LiftedLp::Update: the next stance's LP from the last basis answers as a
@@ -222,12 +238,12 @@ TEST(LiftedSystemTest, AnUpdatedLiftedLpAnswersAsAFreshOne) {
   std::mt19937_64 rng(8);
   std::vector<Contact> contacts;
   for (int i = 0; i < 4; ++i) contacts.push_back(testing::RandomContact(i, rng));
-  LiftedLp lp(*MakeLiftedSystem(contacts, Eigen::Vector3d::Zero()), 1e9);
+  LiftedLp lp(*Direct(contacts, Eigen::Vector3d::Zero()), 1e9);
   const Wrench w = RequiredWrench(kHyQMass, Eigen::Vector3d(0.01, 0.0, 0.0), Eigen::Vector3d::Zero(), kDefaultGravity);
   (void)lp.Contains(w);
   for (int step = 1; step <= 10; ++step) {
     for (Contact& c : contacts) c.p_WC.x() += 0.002;  // the feet drift
-    const LiftedSystem system = *MakeLiftedSystem(contacts, Eigen::Vector3d::Zero());
+    const LiftedSystem system = *Direct(contacts, Eigen::Vector3d::Zero());
     ASSERT_TRUE(lp.Fits(system));
     lp.Update(system, 1e9);
     const LiftedContainment warm = lp.Contains(w);
@@ -237,7 +253,7 @@ TEST(LiftedSystemTest, AnUpdatedLiftedLpAnswersAsAFreshOne) {
     EXPECT_NEAR(warm.slack, fresh.slack, 1e-9 * std::max(1.0, std::abs(fresh.slack))) << step;
   }
   contacts.pop_back();
-  const LiftedSystem three = *MakeLiftedSystem(contacts, Eigen::Vector3d::Zero());
+  const LiftedSystem three = *Direct(contacts, Eigen::Vector3d::Zero());
   EXPECT_FALSE(lp.Fits(three));
   EXPECT_THROW(lp.Update(three, 1e9), std::invalid_argument);
 }

@@ -1,6 +1,7 @@
 #include "actpoly/wrench/lifted_lp.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -14,43 +15,50 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// One contact's part of the lifted system.
+// One contact's part of the lifted system: its limits as one H-rep, or as
+// two stacked (P's rows, then C's: Intersection's order).
 struct LiftedPart {
-  const HPolytope* rows;
+  std::array<const HPolytope*, 2> rows;
   ForceBox box;
   Eigen::Matrix<double, 6, 3> G;
 };
 
-// The parts stacked: rows block-diagonal (equalities as two inequalities
-// each), boxes and wrench maps side by side.
-LiftedSystem Stack(const std::vector<LiftedPart>& parts) {
+Eigen::Index NumRows(const HPolytope* S) {
+  return S == nullptr ? 0 : S->num_inequalities() + 2 * S->num_equalities();
+}
+
+// The parts stacked into `system`, reusing its storage: rows
+// block-diagonal (equalities as two inequalities each), boxes and wrench
+// maps side by side.
+void Stack(const std::vector<LiftedPart>& parts, LiftedSystem& system) {
   const int L = static_cast<int>(parts.size());
   Eigen::Index rows = 0;
-  for (const LiftedPart& part : parts) rows += part.rows->num_inequalities() + 2 * part.rows->num_equalities();
-  LiftedSystem system;
-  system.A = Eigen::MatrixXd::Zero(rows, 3 * L);
-  system.b = Eigen::VectorXd::Zero(rows);
-  system.G = Eigen::MatrixXd::Zero(6, 3 * L);
+  for (const LiftedPart& part : parts) rows += NumRows(part.rows[0]) + NumRows(part.rows[1]);
+  system.A.setZero(rows, 3 * L);
+  system.b.resize(rows);
+  system.G.resize(6, 3 * L);
   system.lower.resize(3 * L);
   system.upper.resize(3 * L);
+  system.first_row.clear();
   Eigen::Index row = 0;
   for (int i = 0; i < L; ++i) {
-    const HPolytope& S = *parts[i].rows;
     system.lower.segment<3>(3 * i) = parts[i].box.lower;
     system.upper.segment<3>(3 * i) = parts[i].box.upper;
     system.first_row.push_back(static_cast<int>(row));
-    system.A.block(row, 3 * i, S.num_inequalities(), 3) = S.A();
-    system.b.segment(row, S.num_inequalities()) = S.b();
-    row += S.num_inequalities();
-    for (int e = 0; e < S.num_equalities(); ++e) {
-      system.A.block(row, 3 * i, 1, 3) = S.C().row(e);
-      system.b[row++] = S.d()[e];
-      system.A.block(row, 3 * i, 1, 3) = -S.C().row(e);
-      system.b[row++] = -S.d()[e];
+    for (const HPolytope* S : parts[i].rows) {
+      if (S == nullptr) continue;
+      system.A.block(row, 3 * i, S->num_inequalities(), 3) = S->A();
+      system.b.segment(row, S->num_inequalities()) = S->b();
+      row += S->num_inequalities();
+      for (int e = 0; e < S->num_equalities(); ++e) {
+        system.A.block(row, 3 * i, 1, 3) = S->C().row(e);
+        system.b[row++] = S->d()[e];
+        system.A.block(row, 3 * i, 1, 3) = -S->C().row(e);
+        system.b[row++] = -S->d()[e];
+      }
     }
     system.G.middleCols(3 * i, 3) = parts[i].G;
   }
-  return system;
 }
 
 bool Bounded(const Conversion& set) {
@@ -69,32 +77,39 @@ LiftedSystem MakeLiftedSystem(const Stance& stance, ContactLimits limits) {
       case ContactLimits::kFrictionAndActuation:
         // Every limit, redundant ones kept: the slack t* is then the margin
         // of every torque and friction row, continuous in the stance.
-        parts.push_back({&c.limits, c.box, stance.G(i)});
+        parts.push_back({{&c.limits, nullptr}, c.box, stance.G(i)});
         break;
       case ContactLimits::kFrictionOnly:
-        parts.push_back({&c.cone, unbounded, stance.G(i)});
+        parts.push_back({{&c.cone, nullptr}, unbounded, stance.G(i)});
         break;
       case ContactLimits::kActuationOnly:
-        parts.push_back({&*c.actuation.h_rep, Bounded(c.actuation) ? c.box : unbounded, stance.G(i)});
+        parts.push_back({{&*c.actuation.h_rep, nullptr}, Bounded(c.actuation) ? c.box : unbounded, stance.G(i)});
         break;
     }
   }
-  return Stack(parts);
+  LiftedSystem system;
+  Stack(parts, system);
+  return system;
 }
 
-std::optional<LiftedSystem> MakeLiftedSystem(const std::vector<Contact>& contacts, const Eigen::Vector3d& p_WO) {
+bool MakeLiftedSystem(const std::vector<Contact>& contacts, const Eigen::Vector3d& p_WO, LiftedSystem& system) {
   if (contacts.empty()) throw std::invalid_argument("a stance needs at least one contact");
   internal::CheckFinite("p_WO", p_WO);
-  std::vector<ContactRows> rows;
-  rows.reserve(contacts.size());
+  // Contacts with the same friction cone (as a motion's usually are) share
+  // its rows.
+  std::vector<HPolytope> cones;
+  cones.reserve(contacts.size());
   std::vector<LiftedPart> parts;
-  for (const Contact& c : contacts) {
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const Contact& c = contacts[i];
+    ValidateContact(c);
     const std::optional<ForceBox> box = ParallelepipedBox(c.actuation);
-    if (!box) return std::nullopt;
-    rows.push_back(MakeContactRows(c));
-    parts.push_back({&rows.back().limits, *box, WrenchMap(c.p_WC, p_WO)});
+    if (!box) return false;
+    if (i == 0 || !(c.friction == contacts[i - 1].friction)) cones.push_back(c.friction.ToHPolytope());
+    parts.push_back({{&c.actuation, &cones.back()}, *box, WrenchMap(c.p_WC, p_WO)});
   }
-  return Stack(parts);
+  Stack(parts, system);
+  return true;
 }
 
 namespace {

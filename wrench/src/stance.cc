@@ -62,8 +62,8 @@ std::optional<ForceBox> ParallelepipedBox(const HPolytope& P) {
   return box;
 }
 
-ContactRows MakeContactRows(const Contact& c) {
-  internal::CheckFinite("contact '" + c.name + "' position", c.p_WC);
+void ValidateContact(const Contact& c) {
+  if (!c.p_WC.allFinite()) internal::CheckFinite("contact '" + c.name + "' position", c.p_WC);
   if (c.actuation.ambient_dimension() != 3) {
     throw std::invalid_argument("contact '" + c.name + "': the actuation polytope must be in R^3, not R^" +
                                 std::to_string(c.actuation.ambient_dimension()));
@@ -73,6 +73,10 @@ ContactRows MakeContactRows(const Contact& c) {
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument("contact '" + c.name + "': " + e.what());
   }
+}
+
+ContactRows MakeContactRows(const Contact& c) {
+  ValidateContact(c);
   HPolytope cone = c.friction.ToHPolytope();
   HPolytope limits = Intersection(c.actuation, cone);
   return ContactRows{std::move(cone), std::move(limits)};

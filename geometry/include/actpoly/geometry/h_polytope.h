@@ -54,6 +54,12 @@ class HPolytope final : public ConvexSet {
   bool DoIsBounded() const final;
 
  private:
+  // Rows that are unit already (another HPolytope's): not normalised again,
+  // which would move them by rounding.
+  struct UnitRows {};
+  HPolytope(UnitRows, Eigen::MatrixXd A, Eigen::VectorXd b, Eigen::MatrixXd C, Eigen::VectorXd d);
+  friend HPolytope Intersection(const HPolytope& P, const HPolytope& Q);
+
   Eigen::MatrixXd A_;
   Eigen::VectorXd b_;
   Eigen::MatrixXd C_;

@@ -26,7 +26,7 @@ VPolytope AffineImage(const VPolytope& P, const Eigen::Ref<const Eigen::MatrixXd
 HPolytope AffinePreimage(const HPolytope& P, const Eigen::Ref<const Eigen::MatrixXd>& M,
                          const Eigen::Ref<const Eigen::VectorXd>& t);
 
-/** P ∩ Q, by stacking the H-reps.
+/** P ∩ Q, by stacking the H-reps (their unit rows as they are).
  * @throws std::invalid_argument if the ambient dimensions differ. */
 HPolytope Intersection(const HPolytope& P, const HPolytope& Q);
 

@@ -65,6 +65,8 @@ struct FrictionCone {
   /** The k edge rays (3 × k columns, unit): n + μ''(cos φ_j t₁ + sin φ_j t₂)
    * with φ_j = 2π(j + ½)/k and μ'' = μ'/cos(π/k). */
   Eigen::Matrix3Xd EdgeRays() const;
+
+  bool operator==(const FrictionCone&) const = default;  ///< every field equal
 };
 
 }  // namespace actpoly

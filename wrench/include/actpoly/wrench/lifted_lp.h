@@ -35,12 +35,13 @@ enum class ContactLimits { kFrictionAndActuation, kFrictionOnly, kActuationOnly 
 LiftedSystem MakeLiftedSystem(const Stance& stance, ContactLimits limits = ContactLimits::kFrictionAndActuation);
 
 /** The same system as MakeLiftedSystem(Stance(contacts, p_WO, backend)),
- * bit for bit, without converting any set — when every contact's P is a
- * parallelepiped (ParallelepipedBox: three-joint legs away from their
- * singularities); std::nullopt otherwise (then build the Stance). The
+ * bit for bit, without converting any set, written into `system` (its
+ * storage reused) — when every contact's P is a parallelepiped
+ * (ParallelepipedBox: three-joint legs away from their singularities);
+ * false otherwise (`system` then unspecified: build the Stance). The
  * per-sample path of motion checks.
  * @throws std::invalid_argument as the Stance constructor. */
-std::optional<LiftedSystem> MakeLiftedSystem(const std::vector<Contact>& contacts, const Eigen::Vector3d& p_WO);
+bool MakeLiftedSystem(const std::vector<Contact>& contacts, const Eigen::Vector3d& p_WO, LiftedSystem& system);
 
 /** The lifted LP "∃ f_i ∈ F_i with Σ G_i f_i = w" (DESIGN.md §4). */
 struct LiftedContainment {

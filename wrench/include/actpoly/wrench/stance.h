@@ -37,10 +37,13 @@ struct ForceBox {
  * std::nullopt for any other H-rep. */
 std::optional<ForceBox> ParallelepipedBox(const HPolytope& P);
 
-/** A contact's rows, from its description alone: its friction cone's H-rep
- * C and every limit P ∩ C (ContactSets::limits).
- * @throws std::invalid_argument for a non-finite position, an invalid
+/** @throws std::invalid_argument for a non-finite position, an invalid
  * friction cone or a P not in R³, naming the contact. */
+void ValidateContact(const Contact& contact);
+
+/** A contact's rows, from its description alone: its friction cone's H-rep
+ * C and every limit P ∩ C (ContactSets::limits: P's rows, then C's).
+ * @throws std::invalid_argument as ValidateContact. */
 struct ContactRows {
   HPolytope cone;
   HPolytope limits;
