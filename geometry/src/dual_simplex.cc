@@ -187,11 +187,15 @@ void DualSimplex::Update(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen
 // solver shares them).
 void DualSimplex::ReplaceRows(const Eigen::Ref<const Eigen::MatrixXd>& M, int offset, Eigen::MatrixXd& stored,
                               Eigen::VectorXd& inv_norm, std::shared_ptr<internal::SparseRows>& sparse) {
+  const Eigen::Index stride = M.outerStride();
   for (std::size_t k = 0; k < basis_.size(); ++k) {
-    const int r = basis_[k] - offset;
-    if (r >= 0 && r < M.rows() && M.row(r) != stored.row(r)) changed_.push_back(static_cast<int>(k));
+    const Eigen::Index r = basis_[k] - offset;
+    if (r < 0 || r >= M.rows()) continue;
+    bool differs = false;
+    for (Eigen::Index j = 0; j < M.cols(); ++j) differs |= M.data()[r + j * stride] != stored(r, j);
+    if (differs) changed_.push_back(static_cast<int>(k));
   }
-  stored = M;
+  for (Eigen::Index j = 0; j < M.cols(); ++j) std::copy_n(M.data() + j * stride, M.rows(), stored.col(j).data());
   InverseRowNorms(stored, inv_norm, row_counts_);
   if (sparse.use_count() > 1) sparse = std::make_shared<internal::SparseRows>(*sparse);
   if (!sparse->Refill(stored, row_counts_.data())) sparse = std::make_shared<internal::SparseRows>(stored);

@@ -19,8 +19,8 @@ constexpr double kSlackCap = 1e9;  // N
 
 // The limit with the least slack at the LP's forces: its contact and its
 // row of the lifted system.
-std::string Binding(const Robot& robot, const LiftedSystem& system, const std::vector<RobotContact>& contacts,
-                    const std::vector<Eigen::Vector3d>& forces) {
+std::string Binding(const Robot& robot, const LiftedSystem& system, const std::vector<Contact>& contacts,
+                    const std::vector<LegKinematics>& kinematics, const std::vector<Eigen::Vector3d>& forces) {
   double least = kInfinity;
   int contact = -1;
   Eigen::Index row = -1;
@@ -32,9 +32,9 @@ std::string Binding(const Robot& robot, const LiftedSystem& system, const std::v
     }
   }
   if (contact < 0) return "";
-  const Contact& c = contacts[contact].contact;
-  return LimitName(c.name, c.friction, contacts[contact].kinematics.J_WF,
-                   system.A.block<1, 3>(row, 3 * contact).transpose(), JointNames(robot.leg(c.name)));
+  const Contact& c = contacts[contact];
+  return LimitName(c.name, c.friction, kinematics[contact].J_WF, system.A.block<1, 3>(row, 3 * contact).transpose(),
+                   JointNames(robot.leg(c.name)));
 }
 
 // The largest n·f that contact i's limits allow within its box: 0 when they
@@ -86,14 +86,17 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
   out.margin = -kInfinity;
   if (options.exact_margin) out.exact_margin = -kInfinity;
   for (const FootContact& foot : feet) out.contacts.push_back(foot.leg);
-  std::vector<RobotContact> contacts;
+  // Each leg's contact, and its kinematics for the torques and the names.
+  std::vector<Contact> contacts;
+  std::vector<LegKinematics> kinematics;
   for (const FootContact& foot : feet) {
     const LegModel& leg = robot.leg(foot.leg);
     std::optional<RobotContact> contact = MakeLegContact(leg, foot, friction, options.include_leg_gravity, &out.reason);
     if (!contact) return out;
-    out.q.push_back(contact->q);
+    out.q.push_back(std::move(contact->q));
     out.qd.push_back(foot.qd.value_or(Eigen::VectorXd::Zero(leg.num_joints())));
-    contacts.push_back(std::move(*contact));
+    contacts.push_back(std::move(contact->contact));
+    kinematics.push_back(std::move(contact->kinematics));
   }
   if (contacts.empty()) {
     out.reason = "no foot is in contact (a flight phase)";
@@ -102,15 +105,14 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
   // The lifted system without converting any set when the legs allow it
   // (the per-sample path); the Stance's conversions when they do not, or
   // when the exact FWP is wanted.
-  const std::vector<Contact> plain = Contacts(contacts);
   LiftedSystem own_system;
   LiftedSystem& system = workspace ? workspace->system : own_system;
-  const bool direct = MakeLiftedSystem(plain, Eigen::Vector3d::Zero(), system);
+  const bool direct = MakeLiftedSystem(contacts, Eigen::Vector3d::Zero(), system);
   std::optional<Stance> stance;
-  if (!direct || options.exact_margin) stance.emplace(plain, Eigen::Vector3d::Zero(), dd);
+  if (!direct || options.exact_margin) stance.emplace(contacts, Eigen::Vector3d::Zero(), dd);
   if (!direct) system = MakeLiftedSystem(*stance);
   for (std::size_t i = 0; i < contacts.size() && options.max_normal_force; ++i) {
-    out.max_normal_force.push_back(MaxNormalForce(system, i, plain[i].friction.Frame().col(0)));
+    out.max_normal_force.push_back(MaxNormalForce(system, i, contacts[i].friction.Frame().col(0)));
   }
   if (options.exact_margin) {
     ExactMarginCache own;
@@ -131,9 +133,9 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
   out.feasible = lifted.feasible;
   out.margin = lifted.slack;
   out.forces = lifted.forces;
-  out.binding = Binding(robot, system, contacts, lifted.forces);
+  out.binding = Binding(robot, system, contacts, kinematics, lifted.forces);
   for (std::size_t i = 0; i < contacts.size(); ++i) {
-    const LegKinematics& kin = contacts[i].kinematics;
+    const LegKinematics& kin = kinematics[i];
     const Eigen::VectorXd h = options.include_leg_gravity ? kin.h : Eigen::VectorXd(kin.h - kin.g);
     out.torques.push_back(h - kin.J_WF.transpose() * lifted.forces[i]);
   }

@@ -153,6 +153,7 @@ HPolytope ActuationHRepresentation(const Eigen::Ref<const Eigen::MatrixXd>& J,
     A.row(rows) = J.col(j).transpose();
     b[rows++] = g[j] - tau_min[j];
   }
+  if (rows == 2 * n) return HPolytope(std::move(A), std::move(b));
   return HPolytope(A.topRows(rows), b.head(rows));
 }
 

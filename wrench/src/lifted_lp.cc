@@ -114,23 +114,22 @@ bool MakeLiftedSystem(const std::vector<Contact>& contacts, const Eigen::Vector3
 
 namespace {
 
-// The (f, t) form of the lifted system: rows A f + t·1 ≤ b, G f = w.
-Eigen::MatrixXd WithSlackColumn(const Eigen::MatrixXd& A) {
-  Eigen::MatrixXd A_t(A.rows(), A.cols() + 1);
-  A_t << A, Eigen::VectorXd::Ones(A.rows());
-  return A_t;
-}
-
-Eigen::MatrixXd WithZeroColumn(const Eigen::MatrixXd& G) {
-  Eigen::MatrixXd G_t = Eigen::MatrixXd::Zero(G.rows(), G.cols() + 1);
-  G_t.leftCols(G.cols()) = G;
-  return G_t;
-}
-
-Eigen::VectorXd Appended(const Eigen::VectorXd& v, double last) {
-  Eigen::VectorXd out(v.size() + 1);
-  out << v, last;
-  return out;
+// The (f, t) form of the lifted system: rows A f + t·1 ≤ b, G f = w; the
+// bounds with t's appended. Written into the given matrices, their storage
+// reused.
+void WithSlackColumn(const LiftedSystem& system, double t_max, Eigen::MatrixXd& A_t, Eigen::MatrixXd& G_t,
+                     Eigen::VectorXd& lower_t, Eigen::VectorXd& upper_t) {
+  const Eigen::Index n = system.A.cols();
+  A_t.resize(system.A.rows(), n + 1);
+  A_t.leftCols(n) = system.A;
+  A_t.col(n).setOnes();
+  G_t.resize(system.G.rows(), n + 1);
+  G_t.leftCols(n) = system.G;
+  G_t.col(n).setZero();
+  lower_t.resize(n + 1);
+  lower_t << system.lower, -std::numeric_limits<double>::infinity();
+  upper_t.resize(n + 1);
+  upper_t << system.upper, t_max;
 }
 
 // The cap on t the LP uses: slack_cap, lowered to a bound of the system's
@@ -151,6 +150,14 @@ double SlackBound(const LiftedSystem& system, double slack_cap) {
 // The scale of the feasibility tolerance: max(1, ‖b‖∞).
 double RhsScale(const Eigen::VectorXd& b) { return std::max(1.0, b.size() > 0 ? b.cwiseAbs().maxCoeff() : 0.0); }
 
+// The solver of the (f, t) form.
+DualSimplex MakeSlackLp(const LiftedSystem& system, double slack_cap) {
+  Eigen::MatrixXd A_t, G_t;
+  Eigen::VectorXd lower_t, upper_t;
+  WithSlackColumn(system, SlackBound(system, slack_cap), A_t, G_t, lower_t, upper_t);
+  return DualSimplex(std::move(A_t), std::move(G_t), std::move(lower_t), std::move(upper_t));
+}
+
 }  // namespace
 
 LiftedLp::LiftedLp(const Stance& stance, double slack_cap) : LiftedLp(MakeLiftedSystem(stance), slack_cap) {}
@@ -160,9 +167,7 @@ LiftedLp::LiftedLp(const LiftedSystem& system, double slack_cap)
       b_(system.b),
       c_(Eigen::VectorXd::Unit(system.A.cols() + 1, system.A.cols())),
       b_scale_(RhsScale(system.b)),
-      lp_(WithSlackColumn(system.A), WithZeroColumn(system.G),
-          Appended(system.lower, -std::numeric_limits<double>::infinity()),
-          Appended(system.upper, SlackBound(system, slack_cap))) {}
+      lp_(MakeSlackLp(system, slack_cap)) {}
 
 bool LiftedLp::Fits(const LiftedSystem& system) const {
   return system.G.cols() == 3 * num_contacts_ && system.b.size() == b_.size();
@@ -176,9 +181,8 @@ void LiftedLp::Update(const LiftedSystem& system, double slack_cap) {
   }
   b_ = system.b;
   b_scale_ = RhsScale(system.b);
-  lp_.Update(WithSlackColumn(system.A), WithZeroColumn(system.G),
-             Appended(system.lower, -std::numeric_limits<double>::infinity()),
-             Appended(system.upper, SlackBound(system, slack_cap)));
+  WithSlackColumn(system, SlackBound(system, slack_cap), A_t_, G_t_, lower_t_, upper_t_);
+  lp_.Update(A_t_, G_t_, lower_t_, upper_t_);
 }
 
 LiftedContainment LiftedLp::Contains(const Wrench& w, double tol) {

@@ -92,6 +92,9 @@ class LiftedLp {
   Eigen::VectorXd b_, c_;
   double b_scale_;
   DualSimplex lp_;
+  // Update's scratch: the (f, t) form's matrices and bounds.
+  Eigen::MatrixXd A_t_, G_t_;
+  Eigen::VectorXd lower_t_, upper_t_;
 };
 
 /** LiftedLp(stance, slack_cap).Contains(w, tol): one query, a cold start. */
