@@ -85,10 +85,15 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
   SampleVerdict out;
   out.margin = -kInfinity;
   if (options.exact_margin) out.exact_margin = -kInfinity;
+  out.contacts.reserve(feet.size());
   for (const FootContact& foot : feet) out.contacts.push_back(foot.leg);
   // Each leg's contact, and its kinematics for the torques and the names.
   std::vector<Contact> contacts;
   std::vector<LegKinematics> kinematics;
+  contacts.reserve(feet.size());
+  kinematics.reserve(feet.size());
+  out.q.reserve(feet.size());
+  out.qd.reserve(feet.size());
   for (const FootContact& foot : feet) {
     const LegModel& leg = robot.leg(foot.leg);
     std::optional<RobotContact> contact = MakeLegContact(leg, foot, friction, options.include_leg_gravity, &out.reason);
@@ -134,6 +139,7 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
   out.margin = lifted.slack;
   out.forces = lifted.forces;
   out.binding = Binding(robot, system, contacts, kinematics, lifted.forces);
+  out.torques.reserve(contacts.size());
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const LegKinematics& kin = kinematics[i];
     const Eigen::VectorXd h = options.include_leg_gravity ? kin.h : Eigen::VectorXd(kin.h - kin.g);

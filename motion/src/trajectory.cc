@@ -196,10 +196,12 @@ SampleVerdict CheckSample(const Robot& robot, const TrajectorySample& s, const E
   FrictionCone cone = options.friction;
   cone.normal = Rt * options.friction.normal;
   std::vector<FootContact> feet;
+  feet.reserve(s.feet.size());
   for (std::size_t i = 0; i < s.feet.size(); ++i) {
     const LegModel& leg = robot.leg(s.feet[i].first);
-    const std::string too_fast = leg.SpeedLimitViolation(*qd[i], JointNames(leg));
-    if (!too_fast.empty()) return Unanswered(s, options, "leg '" + leg.name() + "': " + too_fast);
+    if (!leg.SpeedLimitViolation(*qd[i]).empty()) {  // named only then
+      return Unanswered(s, options, "leg '" + leg.name() + "': " + leg.SpeedLimitViolation(*qd[i], JointNames(leg)));
+    }
     FootContact& foot = feet.emplace_back(FootContact::AtJointAngles(s.feet[i].first, *q[i], cone));
     if (options.leg_dynamics && leg.has_inertia()) {
       foot.qd = *qd[i];

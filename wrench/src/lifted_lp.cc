@@ -100,6 +100,7 @@ bool MakeLiftedSystem(const std::vector<Contact>& contacts, const Eigen::Vector3
   std::vector<HPolytope> cones;
   cones.reserve(contacts.size());
   std::vector<LiftedPart> parts;
+  parts.reserve(contacts.size());
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const Contact& c = contacts[i];
     ValidateContact(c);
@@ -194,6 +195,7 @@ LiftedContainment LiftedLp::Contains(const Wrench& w, double tol) {
   if (lp.status != LpStatus::kOptimal) return result;
   result.slack = lp.x[3 * num_contacts_];
   result.feasible = result.slack >= -tol * b_scale_;
+  result.forces.reserve(static_cast<std::size_t>(num_contacts_));
   for (int i = 0; i < num_contacts_; ++i) result.forces.push_back(lp.x.segment<3>(3 * i));
   return result;
 }

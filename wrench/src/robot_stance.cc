@@ -26,43 +26,51 @@ std::optional<RobotContact> MakeLegContact(const LegModel& leg, const FootContac
     q = std::move(ik.q);
   }
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(leg.num_joints());
+  const Eigen::VectorXd& qd = foot.qd ? *foot.qd : zero;
   if (foot.qd) {
-    const std::string too_fast = leg.SpeedLimitViolation(*foot.qd);
+    const std::string too_fast = leg.SpeedLimitViolation(qd);
     if (!too_fast.empty()) {
       if (why != nullptr) *why = "leg '" + foot.leg + "': " + too_fast;
       return std::nullopt;
     }
   }
   LegKinematics kinematics = leg.MakeKinematics();
-  leg.ComputeDynamics(q, foot.qd.value_or(zero), foot.qdd.value_or(zero), kinematics);
-  const Eigen::VectorXd h = include_leg_gravity ? kinematics.h : Eigen::VectorXd(kinematics.h - kinematics.g);
-  Eigen::VectorXd tau_min = foot.tau_min.value_or(leg.tau_min());
-  Eigen::VectorXd tau_max = foot.tau_max.value_or(leg.tau_max());
+  leg.ComputeDynamics(q, qd, foot.qdd ? *foot.qdd : zero, kinematics);
+  // The limits as given, or as the motors allow at these speeds.
+  const Eigen::VectorXd& given_min = foot.tau_min ? *foot.tau_min : leg.tau_min();
+  const Eigen::VectorXd& given_max = foot.tau_max ? *foot.tau_max : leg.tau_max();
+  Eigen::VectorXd at_speed_min, at_speed_max;
   if (foot.torque_speed) {
     if (static_cast<int>(foot.torque_speed->size()) != leg.num_joints()) {
       throw std::invalid_argument("leg '" + foot.leg + "': torque_speed must have a curve per joint, " +
                                   std::to_string(leg.num_joints()) + ", not " +
                                   std::to_string(foot.torque_speed->size()));
     }
-    TorqueLimitsAtSpeed(*foot.torque_speed, foot.qd.value_or(zero), tau_min, tau_max);
+    at_speed_min = given_min;
+    at_speed_max = given_max;
+    TorqueLimitsAtSpeed(*foot.torque_speed, qd, at_speed_min, at_speed_max);
     for (int j = 0; j < leg.num_joints(); ++j) {
-      if (tau_max[j] >= tau_min[j]) continue;
+      if (at_speed_max[j] >= at_speed_min[j]) continue;
       if (why != nullptr) {
         std::ostringstream message;
-        message << "leg '" << foot.leg << "': joint " << j << " at " << foot.qd.value_or(zero)[j]
-                << " rad/s turns faster than its motor holds (tau_max = " << tau_max[j] << " < tau_min = " << tau_min[j]
-                << " N·m)";
+        message << "leg '" << foot.leg << "': joint " << j << " at " << qd[j]
+                << " rad/s turns faster than its motor holds (tau_max = " << at_speed_max[j]
+                << " < tau_min = " << at_speed_min[j] << " N·m)";
         *why = message.str();
       }
       return std::nullopt;
     }
   }
+  const Eigen::VectorXd& tau_min = foot.torque_speed ? at_speed_min : given_min;
+  const Eigen::VectorXd& tau_max = foot.torque_speed ? at_speed_max : given_max;
   if (tau_min.size() != leg.num_joints() || tau_max.size() != leg.num_joints()) {
     throw std::invalid_argument("leg '" + foot.leg + "': torque limits must have " + std::to_string(leg.num_joints()) +
                                 " entries");
   }
-  Contact contact{foot.leg, kinematics.p_WF, ActuationHRepresentation(kinematics.J_WF, h, tau_min, tau_max),
-                  foot.friction.value_or(friction)};
+  HPolytope P = include_leg_gravity
+                    ? ActuationHRepresentation(kinematics.J_WF, kinematics.h, tau_min, tau_max)
+                    : ActuationHRepresentation(kinematics.J_WF, kinematics.h - kinematics.g, tau_min, tau_max);
+  Contact contact{foot.leg, kinematics.p_WF, std::move(P), foot.friction.value_or(friction)};
   return RobotContact{std::move(contact), std::move(q), std::move(kinematics)};
 }
 
