@@ -18,20 +18,24 @@ double DataScale(const Eigen::Ref<const Eigen::MatrixXd>& values) {
 
 namespace internal {
 
-void CheckFinite(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>& values) {
-  // One branch-free pass the compiler vectorises: a double is NaN or ±∞
-  // exactly when its 11 exponent bits are all set, and adding 1 to them
-  // then carries into the top bit. The search for the culprit, with its
-  // message, only when there is one.
+bool AllFinite(const Eigen::Ref<const Eigen::MatrixXd>& values) {
+  // A double is NaN or ±∞ exactly when its 11 exponent bits are all set,
+  // and adding 1 to them then carries into the top bit: an OR of integer
+  // sums, which the compiler vectorises.
   constexpr std::uint64_t kExponent = 0x7ff0000000000000, kExponentOne = 0x0010000000000000;
-  std::uint64_t carries = 0;
-  for (Eigen::Index j = 0; j < values.cols(); ++j) {
-    const double* column = values.col(j).data();
-    for (Eigen::Index i = 0; i < values.rows(); ++i) {
-      carries |= (std::bit_cast<std::uint64_t>(column[i]) & kExponent) + kExponentOne;
-    }
-  }
-  if ((carries >> 63) == 0) return;
+  const auto carries = [&](const double* x, Eigen::Index count) {
+    std::uint64_t out = 0;
+    for (Eigen::Index i = 0; i < count; ++i) out |= (std::bit_cast<std::uint64_t>(x[i]) & kExponent) + kExponentOne;
+    return out;
+  };
+  // Contiguous (most are): one loop over every entry.
+  if (values.outerStride() == values.rows()) return (carries(values.data(), values.size()) >> 63) == 0;
+  std::uint64_t out = 0;
+  for (Eigen::Index j = 0; j < values.cols(); ++j) out |= carries(values.col(j).data(), values.rows());
+  return (out >> 63) == 0;
+}
+
+void ThrowNotFinite(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>& values) {
   for (Eigen::Index j = 0; j < values.cols(); ++j) {
     for (Eigen::Index i = 0; i < values.rows(); ++i) {
       if (!std::isfinite(values(i, j))) {
@@ -41,6 +45,7 @@ void CheckFinite(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>&
       }
     }
   }
+  throw std::logic_error("ThrowNotFinite: every entry of " + std::string(name) + " is finite");
 }
 
 void CheckOrdered(std::string_view lower_name, const Eigen::Ref<const Eigen::VectorXd>& lower,

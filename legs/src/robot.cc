@@ -29,11 +29,11 @@ Robot::Robot(std::string name, std::vector<std::shared_ptr<const LegModel>> legs
 }
 
 const LegModel& Robot::leg(std::string_view name) const {
-  std::string known;
   for (const std::shared_ptr<const LegModel>& leg : legs_) {
     if (leg->name() == name) return *leg;
-    known += (known.empty() ? "" : ", ") + leg->name();
   }
+  std::string known;
+  for (const std::shared_ptr<const LegModel>& leg : legs_) known += (known.empty() ? "" : ", ") + leg->name();
   throw std::invalid_argument("robot '" + name_ + "' has no leg '" + std::string(name) + "' (legs: " + known + ")");
 }
 

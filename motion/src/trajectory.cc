@@ -98,14 +98,13 @@ std::size_t LegIndex(const Robot& robot, const std::string& name) {
 // Joint angles a planner gave for a foot at p_BF (base frame), checked;
 // the errors name sample k at time t.
 Eigen::VectorXd GivenJointAngles(const LegModel& leg, const Eigen::VectorXd& q, const Eigen::Vector3d& p_BF,
-                                 std::size_t k, double t) {
+                                 std::size_t k, double t, LegKinematics& kinematics) {
   if (q.size() != leg.num_joints() || !q.allFinite() || !leg.WithinJointLimits(q)) {
     std::ostringstream problem;
     problem << "joint_positions." << leg.name() << " (" << q.transpose() << ") must be " << leg.num_joints()
             << " finite angles within [" << leg.q_min().transpose() << "] … [" << leg.q_max().transpose() << "]";
     throw std::invalid_argument(Where(k, t) + problem.str());
   }
-  LegKinematics kinematics = leg.MakeKinematics();
   leg.Compute(q, kinematics);
   const double gap = (kinematics.p_WF - p_BF).norm();
   if (!(gap <= kGivenFootTolerance)) {
@@ -123,6 +122,8 @@ JointAngles SolveJointAngles(const Robot& robot, const std::vector<TrajectorySam
   JointAngles angles{std::vector<std::vector<std::optional<Eigen::VectorXd>>>(
                          robot.legs().size(), std::vector<std::optional<Eigen::VectorXd>>(n)),
                      std::vector<std::string>(n)};
+  std::vector<LegKinematics> kinematics;  // per leg, for the given angles' check
+  for (const auto& leg : robot.legs()) kinematics.push_back(leg->MakeKinematics());
   for (std::size_t k = 0; k < n; ++k) {
     for (std::size_t i = 0; i < samples[k].feet.size(); ++i) {
       const auto& [name, p_WF] = samples[k].feet[i];
@@ -137,7 +138,7 @@ JointAngles SolveJointAngles(const Robot& robot, const std::vector<TrajectorySam
       const LegModel& leg = *robot.legs()[l];
       const Eigen::Vector3d p_BF = R[k].transpose() * (p_WF - samples[k].p_WB);
       if (!samples[k].joint_positions.empty() && samples[k].joint_positions[i]) {
-        angles.q[l][k] = GivenJointAngles(leg, *samples[k].joint_positions[i], p_BF, k, samples[k].t);
+        angles.q[l][k] = GivenJointAngles(leg, *samples[k].joint_positions[i], p_BF, k, samples[k].t, kinematics[l]);
         continue;
       }
       // From the last sample's angles when the foot was down then too.
@@ -288,6 +289,8 @@ TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<Trajecto
   const std::unique_ptr<ConversionBackend> dd = MakeBackend("dd");
   StanceCheckWorkspace workspace;
   TrajectoryVerdict verdict;
+  verdict.samples.reserve(n);
+  std::vector<const Eigen::VectorXd*> q, speed, acceleration;  // the sample's feet's
   for (std::size_t k = 0; k < n; ++k) {
     if (progress) progress(k, n);
     const TrajectorySample& s = samples[k];
@@ -295,7 +298,9 @@ TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<Trajecto
       verdict.samples.push_back(Unanswered(s, options, angles.ik_failure[k]));
       continue;
     }
-    std::vector<const Eigen::VectorXd*> q, speed, acceleration;
+    q.clear();
+    speed.clear();
+    acceleration.clear();
     for (const auto& foot : s.feet) {
       const std::size_t l = LegIndex(robot, foot.first);
       q.push_back(&*angles.q[l][k]);

@@ -12,8 +12,17 @@
 
 namespace actpoly::internal {
 
+/** Whether every entry is finite (one branch-free pass). */
+bool AllFinite(const Eigen::Ref<const Eigen::MatrixXd>& values);
+
+/** @throws std::invalid_argument naming `name` and the first non-finite
+ * entry (the message is built, and the culprit looked for, only then). */
+[[noreturn]] void ThrowNotFinite(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>& values);
+
 /** @throws std::invalid_argument naming `name` and the first non-finite entry. */
-void CheckFinite(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>& values);
+inline void CheckFinite(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>& values) {
+  if (!AllFinite(values)) ThrowNotFinite(name, values);
+}
 
 /** @throws std::invalid_argument unless `rows` × `cols` matches the expected size
  * (a negative expected count matches anything). */
