@@ -41,7 +41,9 @@ void InverseRowNorms(const Eigen::MatrixXd& M, Eigen::VectorXd& inv_norm, Eigen:
   inv_norm.resize(M.rows());
   counts.resize(M.rows());
   RowSquaresAndCounts(M.data(), M.rows(), M.cols(), inv_norm.data(), counts.data());
-  for (Eigen::Index i = 0; i < M.rows(); ++i) inv_norm[i] = inv_norm[i] > 0.0 ? 1.0 / std::sqrt(inv_norm[i]) : 0.0;
+  // Eigen's packet square roots and divisions (correctly rounded, as the
+  // scalar ones), 1/0 = ∞ masked off.
+  inv_norm = (inv_norm.array() > 0.0).select(inv_norm.array().sqrt().inverse(), 0.0);
 }
 
 double MaxAbs(const Eigen::Ref<const Eigen::VectorXd>& v) {

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "actpoly/geometry/internal/clones.h"
 #include "actpoly/geometry/tolerances.h"
 
 namespace actpoly {
@@ -18,21 +19,27 @@ double DataScale(const Eigen::Ref<const Eigen::MatrixXd>& values) {
 
 namespace internal {
 
-bool AllFinite(const Eigen::Ref<const Eigen::MatrixXd>& values) {
-  // A double is NaN or ±∞ exactly when its 11 exponent bits are all set,
-  // and adding 1 to them then carries into the top bit: an OR of integer
-  // sums, which the compiler vectorises.
+namespace {
+
+// A double is NaN or ±∞ exactly when its 11 exponent bits are all set, and
+// adding 1 to them then carries into the top bit: the OR of those sums
+// over x[0…count) has its top bit set iff some entry is not finite. Integer
+// operations only, which the compiler vectorises.
+ACTPOLY_CLONES std::uint64_t ExponentCarries(const double* x, Eigen::Index count) {
   constexpr std::uint64_t kExponent = 0x7ff0000000000000, kExponentOne = 0x0010000000000000;
-  const auto carries = [&](const double* x, Eigen::Index count) {
-    std::uint64_t out = 0;
-    for (Eigen::Index i = 0; i < count; ++i) out |= (std::bit_cast<std::uint64_t>(x[i]) & kExponent) + kExponentOne;
-    return out;
-  };
-  // Contiguous (most are): one loop over every entry.
-  if (values.outerStride() == values.rows()) return (carries(values.data(), values.size()) >> 63) == 0;
   std::uint64_t out = 0;
-  for (Eigen::Index j = 0; j < values.cols(); ++j) out |= carries(values.col(j).data(), values.rows());
-  return (out >> 63) == 0;
+  for (Eigen::Index i = 0; i < count; ++i) out |= (std::bit_cast<std::uint64_t>(x[i]) & kExponent) + kExponentOne;
+  return out;
+}
+
+}  // namespace
+
+bool AllFinite(const Eigen::Ref<const Eigen::MatrixXd>& values) {
+  // Contiguous (most are): one pass over every entry.
+  if (values.outerStride() == values.rows()) return (ExponentCarries(values.data(), values.size()) >> 63) == 0;
+  std::uint64_t carries = 0;
+  for (Eigen::Index j = 0; j < values.cols(); ++j) carries |= ExponentCarries(values.col(j).data(), values.rows());
+  return (carries >> 63) == 0;
 }
 
 void ThrowNotFinite(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>& values) {

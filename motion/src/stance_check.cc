@@ -96,7 +96,10 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
   out.qd.reserve(feet.size());
   for (const FootContact& foot : feet) {
     const LegModel& leg = robot.leg(foot.leg);
-    std::optional<RobotContact> contact = MakeLegContact(leg, foot, friction, options.include_leg_gravity, &out.reason);
+    const std::size_t i = contacts.size();
+    LegKinematics* scratch = workspace && i < workspace->kinematics.size() ? &workspace->kinematics[i] : nullptr;
+    std::optional<RobotContact> contact =
+        MakeLegContact(leg, foot, friction, options.include_leg_gravity, &out.reason, scratch);
     if (!contact) return out;
     out.q.push_back(std::move(contact->q));
     out.qd.push_back(foot.qd.value_or(Eigen::VectorXd::Zero(leg.num_joints())));
@@ -146,6 +149,7 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
     out.torques.push_back(h - kin.J_WF.transpose() * lifted.forces[i]);
   }
   if (!out.feasible) out.reason = out.binding + " beyond its limit";
+  if (workspace) workspace->kinematics = std::move(kinematics);
   return out;
 }
 

@@ -187,17 +187,17 @@ SampleVerdict Unanswered(const TrajectorySample& s, const TrajectoryOptions& opt
 
 // One sample's verdict, from its joint angles, speeds and accelerations
 // (per leg) and the CoM's acceleration in the world frame: a joint beyond
-// its speed limit, else CheckStance in the base frame.
+// its speed limit, else CheckStance in the base frame. `feet` is the
+// storage of the feet's contacts, reused from sample to sample.
 SampleVerdict CheckSample(const Robot& robot, const TrajectorySample& s, const Eigen::Matrix3d& R,
                           const std::vector<const Eigen::VectorXd*>& q, const std::vector<const Eigen::VectorXd*>& qd,
                           const std::vector<const Eigen::VectorXd*>& qdd, const Eigen::Vector3d& a_W,
-                          const TrajectoryOptions& options, const ConversionBackend& dd,
-                          StanceCheckWorkspace& workspace) {
+                          const TrajectoryOptions& options, const ConversionBackend& dd, StanceCheckWorkspace& workspace,
+                          std::vector<FootContact>& feet) {
   const Eigen::Matrix3d Rt = R.transpose();
   FrictionCone cone = options.friction;
   cone.normal = Rt * options.friction.normal;
-  std::vector<FootContact> feet;
-  feet.reserve(s.feet.size());
+  feet.clear();
   for (std::size_t i = 0; i < s.feet.size(); ++i) {
     const LegModel& leg = robot.leg(s.feet[i].first);
     if (!leg.SpeedLimitViolation(*qd[i]).empty()) {  // named only then
@@ -291,6 +291,7 @@ TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<Trajecto
   TrajectoryVerdict verdict;
   verdict.samples.reserve(n);
   std::vector<const Eigen::VectorXd*> q, speed, acceleration;  // the sample's feet's
+  std::vector<FootContact> feet;
   for (std::size_t k = 0; k < n; ++k) {
     if (progress) progress(k, n);
     const TrajectorySample& s = samples[k];
@@ -308,7 +309,8 @@ TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<Trajecto
       acceleration.push_back(&qdd[l][k]);
     }
     const Eigen::Vector3d a_W = s.a_WCoM.value_or(Eigen::Vector3d(com_dd[k]));
-    verdict.samples.push_back(CheckSample(robot, s, R[k], q, speed, acceleration, a_W, options, *dd, workspace));
+    verdict.samples.push_back(
+        CheckSample(robot, s, R[k], q, speed, acceleration, a_W, options, *dd, workspace, feet));
   }
   if (progress) progress(n, n);
   verdict.fwp_computations = workspace.exact.computed;

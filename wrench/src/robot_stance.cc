@@ -7,7 +7,7 @@
 namespace actpoly {
 
 std::optional<RobotContact> MakeLegContact(const LegModel& leg, const FootContact& foot, const FrictionCone& friction,
-                                           bool include_leg_gravity, std::string* why) {
+                                           bool include_leg_gravity, std::string* why, LegKinematics* scratch) {
   Eigen::VectorXd q;
   if (foot.q) {
     if (foot.q->size() != leg.num_joints() || !leg.WithinJointLimits(*foot.q)) {
@@ -34,7 +34,8 @@ std::optional<RobotContact> MakeLegContact(const LegModel& leg, const FootContac
       return std::nullopt;
     }
   }
-  LegKinematics kinematics = leg.MakeKinematics();
+  const bool reuse = scratch != nullptr && scratch->J_WF.cols() == leg.num_joints() && scratch->g.size() == leg.num_joints();
+  LegKinematics kinematics = reuse ? std::move(*scratch) : leg.MakeKinematics();
   leg.ComputeDynamics(q, qd, foot.qdd ? *foot.qdd : zero, kinematics);
   // The limits as given, or as the motors allow at these speeds.
   const Eigen::VectorXd& given_min = foot.tau_min ? *foot.tau_min : leg.tau_min();

@@ -65,14 +65,15 @@ struct ExactMarginCache {
 };
 
 /** What a caller checking stance after stance (a motion's samples) keeps
- * between calls: the last exact margin's FWP, the storage of the lifted
- * system, and the last lifted LP, whose optimal basis starts the next
- * stance's solve when it has the same shape (LiftedLp::Update). Verdicts
- * then depend on the stances checked before, within rounding: a caller that
- * needs each stance's answer alone, bit for bit (batches split over
- * threads), passes none. */
+ * between calls: the last exact margin's FWP, the storage of the legs'
+ * kinematics and of the lifted system, and the last lifted LP, whose
+ * optimal basis starts the next stance's solve when it has the same shape
+ * (LiftedLp::Update). Verdicts then depend on the stances checked before,
+ * within rounding: a caller that needs each stance's answer alone, bit for
+ * bit (batches split over threads), passes none. */
 struct StanceCheckWorkspace {
   ExactMarginCache exact;
+  std::vector<LegKinematics> kinematics;
   LiftedSystem system;
   std::optional<LiftedLp> lp;
 };

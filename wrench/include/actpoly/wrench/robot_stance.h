@@ -58,13 +58,16 @@ struct RobotContact {
  * no configuration within the joint limits, or a joint turns (foot.qd) faster
  * than its speed limit (LegModel::qd_max) or than its torque-speed curve can
  * hold (its τ_max(q̇) < τ_min(q̇)), with the reason
- * in *why when why is not null.
+ * in *why when why is not null. `scratch`, when not null and of this leg's
+ * size (an earlier contact's kinematics, say), lends its storage to the
+ * result's kinematics instead of a new LegModel::MakeKinematics().
  * @throws std::invalid_argument for joint angles of the wrong size or
  * outside the joint limits, torque limits of the wrong size, or a moving
  * leg whose model has no inertias (LegModel::ComputeDynamics).
  */
 std::optional<RobotContact> MakeLegContact(const LegModel& leg, const FootContact& foot, const FrictionCone& friction,
-                                           bool include_leg_gravity, std::string* why = nullptr);
+                                           bool include_leg_gravity, std::string* why = nullptr,
+                                           LegKinematics* scratch = nullptr);
 
 /**
  * The contacts of `robot` standing on `feet`, each by MakeLegContact: inverse kinematics for each
