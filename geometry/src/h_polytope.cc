@@ -1,6 +1,8 @@
 #include "actpoly/geometry/h_polytope.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -11,17 +13,32 @@
 namespace actpoly {
 namespace {
 
-// Divides each row of M and its right-hand side by the row's 2-norm.
+// Divides each row of M and its right-hand side by the row's 2-norm, rows
+// a block at a time: the norms accumulated column by column — the same
+// squares summed in the same order as a row's norm(), so the same bits —
+// and the divisions column by column, both across the block's rows.
 void NormaliseRows(std::string_view name, Eigen::MatrixXd& M, Eigen::VectorXd& rhs) {
-  for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    const double norm = M.row(i).norm();
-    if (!(norm > 0.0)) {
+  constexpr Eigen::Index kBlock = 16;
+  std::array<double, kBlock> norm;
+  for (Eigen::Index first = 0; first < M.rows(); first += kBlock) {
+    const Eigen::Index count = std::min(kBlock, M.rows() - first);
+    for (Eigen::Index t = 0; t < count; ++t) norm[t] = 0.0;
+    for (Eigen::Index j = 0; j < M.cols(); ++j) {
+      const double* column = M.col(j).data() + first;
+      for (Eigen::Index t = 0; t < count; ++t) norm[t] += column[t] * column[t];
+    }
+    for (Eigen::Index t = 0; t < count; ++t) {
+      norm[t] = std::sqrt(norm[t]);
+      if (norm[t] > 0.0) continue;
       std::ostringstream message;
-      message << name << " row " << i << " is zero: a zero row carries no half-space";
+      message << name << " row " << first + t << " is zero: a zero row carries no half-space";
       throw std::invalid_argument(message.str());
     }
-    M.row(i) /= norm;
-    rhs(i) /= norm;
+    for (Eigen::Index j = 0; j < M.cols(); ++j) {
+      double* column = M.col(j).data() + first;
+      for (Eigen::Index t = 0; t < count; ++t) column[t] /= norm[t];
+    }
+    for (Eigen::Index t = 0; t < count; ++t) rhs[first + t] /= norm[t];
   }
 }
 

@@ -145,8 +145,8 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
   out.torques.reserve(contacts.size());
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const LegKinematics& kin = kinematics[i];
-    const Eigen::VectorXd h = options.include_leg_gravity ? kin.h : Eigen::VectorXd(kin.h - kin.g);
-    out.torques.push_back(h - kin.J_WF.transpose() * lifted.forces[i]);
+    Eigen::VectorXd& tau = out.torques.emplace_back(kin.h - kin.J_WF.transpose() * lifted.forces[i]);
+    if (!options.include_leg_gravity) tau -= kin.g;
   }
   if (!out.feasible) out.reason = out.binding + " beyond its limit";
   if (workspace) workspace->kinematics = std::move(kinematics);

@@ -58,21 +58,22 @@ void CheckSamples(const std::vector<TrajectorySample>& samples, const Trajectory
 
 // Finite differences of x_k (present where known) at times t_k: central
 // where both neighbours are known, one-sided first-order speeds (and zero
-// accelerations) at the ends of a run, zero for a lone sample.
+// accelerations) at the ends of a run, zero for a lone sample. The second
+// derivatives only when xdd is not null.
 void Differentiate(const std::vector<double>& t, const std::vector<std::optional<Eigen::VectorXd>>& x,
-                   std::vector<Eigen::VectorXd>& xd, std::vector<Eigen::VectorXd>& xdd) {
+                   std::vector<Eigen::VectorXd>& xd, std::vector<Eigen::VectorXd>* xdd) {
   const std::size_t n = t.size();
   xd.assign(n, Eigen::VectorXd());
-  xdd.assign(n, Eigen::VectorXd());
+  if (xdd) xdd->assign(n, Eigen::VectorXd());
   for (std::size_t k = 0; k < n; ++k) {
     if (!x[k]) continue;
     const bool before = k > 0 && x[k - 1], after = k + 1 < n && x[k + 1];
     xd[k] = Eigen::VectorXd::Zero(x[k]->size());
-    xdd[k] = Eigen::VectorXd::Zero(x[k]->size());
+    if (xdd) (*xdd)[k] = Eigen::VectorXd::Zero(x[k]->size());
     if (before && after) {
       const double h1 = t[k] - t[k - 1], h2 = t[k + 1] - t[k];
       xd[k] = (*x[k + 1] - *x[k - 1]) / (h1 + h2);
-      xdd[k] = 2.0 * ((*x[k + 1] - *x[k]) / h2 - (*x[k] - *x[k - 1]) / h1) / (h1 + h2);
+      if (xdd) (*xdd)[k] = 2.0 * ((*x[k + 1] - *x[k]) / h2 - (*x[k] - *x[k - 1]) / h1) / (h1 + h2);
     } else if (after) {
       xd[k] = (*x[k + 1] - *x[k]) / (t[k + 1] - t[k]);
     } else if (before) {
@@ -266,17 +267,20 @@ TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<Trajecto
   const std::size_t legs = robot.legs().size();
   std::vector<std::vector<Eigen::VectorXd>> qd(legs), qdd(legs);
   for (std::size_t l = 0; l < legs; ++l) {
-    Differentiate(times, angles.q[l], qd[l], qdd[l]);
+    // Accelerations only where the leg's dynamics count (CheckSample), else
+    // empty.
+    const LegModel& leg = *robot.legs()[l];
+    const bool dynamic = options.leg_dynamics && leg.has_inertia();
+    Differentiate(times, angles.q[l], qd[l], dynamic ? &qdd[l] : nullptr);
+    if (!dynamic) qdd[l].assign(n, Eigen::VectorXd());
     if (!samples[0].v_WB) continue;
     // Speeds from the twist, accelerations their finite differences.
-    const LegModel& leg = *robot.legs()[l];
     const std::vector<Eigen::VectorXd> from_twist = SpeedsFromTwist(leg, samples, R, angles.q[l]);
     std::vector<std::optional<Eigen::VectorXd>> known(n);
     for (std::size_t k = 0; k < n; ++k) {
       if (angles.q[l][k]) known[k] = from_twist[k];
     }
-    std::vector<Eigen::VectorXd> second;
-    Differentiate(times, known, qdd[l], second);
+    if (dynamic) Differentiate(times, known, qdd[l], nullptr);
     for (std::size_t k = 0; k < n; ++k) {
       if (angles.q[l][k]) qd[l][k] = from_twist[k];
     }
@@ -284,7 +288,7 @@ TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<Trajecto
   std::vector<std::optional<Eigen::VectorXd>> com(n);
   for (std::size_t k = 0; k < n; ++k) com[k] = samples[k].p_WCoM;
   std::vector<Eigen::VectorXd> com_d, com_dd;
-  Differentiate(times, com, com_d, com_dd);
+  Differentiate(times, com, com_d, &com_dd);
 
   const std::unique_ptr<ConversionBackend> dd = MakeBackend("dd");
   StanceCheckWorkspace workspace;
