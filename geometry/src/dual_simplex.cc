@@ -1,6 +1,8 @@
 #include "actpoly/geometry/dual_simplex.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -21,29 +23,30 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // then at most 10); else it refactorises.
 constexpr double kRowReplacementPivot = 0.1;
 
-// For each row i of the n_rows × n_cols column-major M: squares[i] = Σ_j
-// M_ij² and counts[i] = #{j : M_ij ≠ 0}, accumulated column by column.
-ACTPOLY_CLONES void RowSquaresAndCounts(const double* M, Eigen::Index n_rows, Eigen::Index n_cols, double* squares,
-                                        double* counts) {
-  for (Eigen::Index i = 0; i < n_rows; ++i) squares[i] = counts[i] = 0.0;
-  for (Eigen::Index j = 0; j < n_cols; ++j) {
-    const double* column = M + j * n_rows;
-    for (Eigen::Index i = 0; i < n_rows; ++i) {
-      squares[i] += column[i] * column[i];
-      counts[i] += column[i] != 0.0 ? 1.0 : 0.0;
-    }
-  }
+// 1/‖M_i‖ (0 for a zero row).
+double InverseRowNorm(const Eigen::MatrixXd& M, Eigen::Index i) {
+  const double norm = M.row(i).norm();
+  return norm > 0.0 ? 1.0 / norm : 0.0;
 }
 
-// 1/‖M_i‖ of each row (0 for a zero row) into inv_norm, and each row's
-// nonzeros into counts.
-void InverseRowNorms(const Eigen::MatrixXd& M, Eigen::VectorXd& inv_norm, Eigen::VectorXd& counts) {
-  inv_norm.resize(M.rows());
-  counts.resize(M.rows());
-  RowSquaresAndCounts(M.data(), M.rows(), M.cols(), inv_norm.data(), counts.data());
-  // Eigen's packet square roots and divisions (correctly rounded, as the
-  // scalar ones), 1/0 = ∞ masked off.
-  inv_norm = (inv_norm.array() > 0.0).select(inv_norm.array().sqrt().inverse(), 0.0);
+Eigen::VectorXd InverseRowNorms(const Eigen::MatrixXd& M) {
+  Eigen::VectorXd inverse(M.rows());
+  for (Eigen::Index i = 0; i < M.rows(); ++i) inverse[i] = InverseRowNorm(M, i);
+  return inverse;
+}
+
+// differs[i] ← the OR over j of the bits of now(i, j) XOR before(i, j):
+// nonzero exactly when row i changed. Column by column (both are
+// column-major, `now` with outer stride `stride`), integer operations only.
+ACTPOLY_CLONES void RowDifferences(const double* now, Eigen::Index stride, const double* before, Eigen::Index n_rows,
+                                   Eigen::Index n_cols, std::uint64_t* differs) {
+  for (Eigen::Index i = 0; i < n_rows; ++i) differs[i] = 0;
+  for (Eigen::Index j = 0; j < n_cols; ++j) {
+    for (Eigen::Index i = 0; i < n_rows; ++i) {
+      differs[i] |= std::bit_cast<std::uint64_t>(now[i + j * stride]) ^
+                    std::bit_cast<std::uint64_t>(before[i + j * n_rows]);
+    }
+  }
 }
 
 double MaxAbs(const Eigen::Ref<const Eigen::VectorXd>& v) {
@@ -126,8 +129,8 @@ DualSimplex::DualSimplex(Eigen::MatrixXd A, Eigen::MatrixXd C, Eigen::VectorXd l
       sparse_A_(std::make_shared<internal::SparseRows>(A_)),
       sparse_C_(std::make_shared<internal::SparseRows>(C_)) {
   const Eigen::Index n = A_.cols();
-  InverseRowNorms(A_, inv_norm_A_, row_counts_);
-  InverseRowNorms(C_, inv_norm_C_, row_counts_);
+  inv_norm_A_ = InverseRowNorms(A_);
+  inv_norm_C_ = InverseRowNorms(C_);
   internal::CheckSize("C", C_.rows(), C_.cols(), -1, n);
   internal::CheckSize("lower", lower_.rows(), lower_.cols(), n, 1);
   internal::CheckSize("upper", upper_.rows(), upper_.cols(), n, 1);
@@ -183,24 +186,30 @@ void DualSimplex::Update(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen
 }
 
 // M replaces `stored`, whose rows are the constraints from `offset` on: the
-// positions in the basis of the rows that change are appended to changed_;
-// the inverse norms are redone, and the sparse rows' values (their pattern
-// rebuilt only when M's zeros are elsewhere; copied first when another
-// solver shares them).
+// positions in the basis of the rows that change are appended to changed_,
+// and those rows are copied, their inverse norms and sparse values redone
+// (the sparse rows rebuilt when a row's zeros moved; copied first when
+// another solver shares them).
 void DualSimplex::ReplaceRows(const Eigen::Ref<const Eigen::MatrixXd>& M, int offset, Eigen::MatrixXd& stored,
                               Eigen::VectorXd& inv_norm, std::shared_ptr<internal::SparseRows>& sparse) {
-  const Eigen::Index stride = M.outerStride();
+  row_differs_.resize(static_cast<std::size_t>(M.rows()));
+  RowDifferences(M.data(), M.outerStride(), stored.data(), M.rows(), M.cols(), row_differs_.data());
   for (std::size_t k = 0; k < basis_.size(); ++k) {
     const Eigen::Index r = basis_[k] - offset;
-    if (r < 0 || r >= M.rows()) continue;
-    bool differs = false;
-    for (Eigen::Index j = 0; j < M.cols(); ++j) differs |= M.data()[r + j * stride] != stored(r, j);
-    if (differs) changed_.push_back(static_cast<int>(k));
+    if (r >= 0 && r < M.rows() && row_differs_[static_cast<std::size_t>(r)] != 0) {
+      changed_.push_back(static_cast<int>(k));
+    }
   }
-  for (Eigen::Index j = 0; j < M.cols(); ++j) std::copy_n(M.data() + j * stride, M.rows(), stored.col(j).data());
-  InverseRowNorms(stored, inv_norm, row_counts_);
-  if (sparse.use_count() > 1) sparse = std::make_shared<internal::SparseRows>(*sparse);
-  if (!sparse->Refill(stored, row_counts_.data())) sparse = std::make_shared<internal::SparseRows>(stored);
+  bool rebuild = false;
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    if (row_differs_[static_cast<std::size_t>(i)] == 0) continue;
+    stored.row(i) = M.row(i);
+    inv_norm[i] = InverseRowNorm(stored, i);
+    if (rebuild) continue;
+    if (sparse.use_count() > 1) sparse = std::make_shared<internal::SparseRows>(*sparse);
+    rebuild = !sparse->RefillRow(static_cast<int>(i), stored);
+  }
+  if (rebuild) sparse = std::make_shared<internal::SparseRows>(stored);
 }
 
 // x = A_B⁻¹ b_B: x_j is column j of A_B⁻ᵀ dotted with b_B.

@@ -31,18 +31,16 @@ struct SparseRows {
     }
   }
 
-  /** The values of M, a matrix of this one's shape whose row i has
-   * `counts[i]` nonzeros: read at this pattern's positions when M's
-   * nonzeros are where this one's are; false (the values then partly
-   * replaced) when they are not. */
-  bool Refill(const Eigen::MatrixXd& M, const double* counts) {
-    for (int i = 0; i < rows; ++i) {
-      const int count = nonzeros[static_cast<std::size_t>(i)];
-      if (counts[i] != count) return false;
-      for (std::size_t e = First(i); e < First(i) + static_cast<std::size_t>(count); ++e) {
-        value[e] = M(i, column[e]);
-        if (value[e] == 0.0) return false;
-      }
+  /** Row i's values from row i of M (a matrix of this one's shape), read
+   * at this pattern's positions, when M's row has its nonzeros there and
+   * nowhere else; false (the row's values then partly replaced) when not. */
+  bool RefillRow(int i, const Eigen::MatrixXd& M) {
+    int count = 0;
+    for (Eigen::Index j = 0; j < M.cols(); ++j) count += M(i, j) != 0.0;
+    if (count != nonzeros[static_cast<std::size_t>(i)]) return false;
+    for (std::size_t e = First(i); e < First(i) + static_cast<std::size_t>(count); ++e) {
+      value[e] = M(i, column[e]);
+      if (value[e] == 0.0) return false;
     }
     return true;
   }

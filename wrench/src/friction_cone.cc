@@ -65,10 +65,11 @@ HPolytope FrictionCone::ToHPolytope() const {
   const bool lower = f_min > 0.0, upper = std::isfinite(f_max);
   Eigen::MatrixXd A(edges + lower + upper, 3);
   Eigen::VectorXd b = Eigen::VectorXd::Zero(A.rows());
+  const double mu_face = face_mu();
   for (int j = 0; j < edges; ++j) {
     const double theta = 2.0 * std::numbers::pi * j / edges;
     const Eigen::Vector3d u = std::cos(theta) * frame.col(1) + std::sin(theta) * frame.col(2);
-    A.row(j) = (u - face_mu() * n).transpose();
+    A.row(j) = (u - mu_face * n).transpose();
   }
   int row = edges;
   if (lower) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -139,7 +140,7 @@ class DualSimplex {
   int pivots_since_refactor_ = 0;
 
   // Scratch, sized once.
-  Eigen::VectorXd row_counts_;  // nonzeros per row, for the sparse rows
+  std::vector<std::uint64_t> row_differs_;  // per row of the matrix ReplaceRows compares: nonzero where it changed
   Eigen::VectorXd equality_residual_, violation_, alpha_, ratio_, relaxed_ratio_, row_;
   Eigen::MatrixXd A_B_T_;
 
