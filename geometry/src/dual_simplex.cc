@@ -38,15 +38,21 @@ Eigen::VectorXd InverseRowNorms(const Eigen::MatrixXd& M) {
 // differs[i] ← the OR over j of the bits of now(i, j) XOR before(i, j):
 // nonzero exactly when row i changed. Column by column (both are
 // column-major, `now` with outer stride `stride`), integer operations only.
-ACTPOLY_CLONES void RowDifferences(const double* now, Eigen::Index stride, const double* before, Eigen::Index n_rows,
+// Returns whether every entry of `now` is finite (as AllFinite: its
+// exponent bits all set carry into the top bit when 1 is added to them).
+ACTPOLY_CLONES bool RowDifferences(const double* now, Eigen::Index stride, const double* before, Eigen::Index n_rows,
                                    Eigen::Index n_cols, std::uint64_t* differs) {
+  constexpr std::uint64_t kExponent = 0x7ff0000000000000, kExponentOne = 0x0010000000000000;
+  std::uint64_t carries = 0;
   for (Eigen::Index i = 0; i < n_rows; ++i) differs[i] = 0;
   for (Eigen::Index j = 0; j < n_cols; ++j) {
     for (Eigen::Index i = 0; i < n_rows; ++i) {
-      differs[i] |= std::bit_cast<std::uint64_t>(now[i + j * stride]) ^
-                    std::bit_cast<std::uint64_t>(before[i + j * n_rows]);
+      const std::uint64_t bits = std::bit_cast<std::uint64_t>(now[i + j * stride]);
+      differs[i] |= bits ^ std::bit_cast<std::uint64_t>(before[i + j * n_rows]);
+      carries |= (bits & kExponent) + kExponentOne;
     }
   }
+  return (carries >> 63) == 0;
 }
 
 double MaxAbs(const Eigen::Ref<const Eigen::VectorXd>& v) {
@@ -162,15 +168,22 @@ void DualSimplex::Update(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen
   internal::CheckSize("C", C.rows(), C.cols(), C_.rows(), C_.cols());
   internal::CheckSize("lower", lower.rows(), lower.cols(), lower_.size(), 1);
   internal::CheckSize("upper", upper.rows(), upper.cols(), upper_.size(), 1);
-  internal::CheckFinite("A", A);
-  internal::CheckFinite("C", C);
   internal::CheckOrdered("lower", lower, "upper", upper);
+  // Which rows changed, and whether A and C are finite, in one pass each.
+  row_differs_A_.resize(static_cast<std::size_t>(A.rows()));
+  row_differs_C_.resize(static_cast<std::size_t>(C.rows()));
+  if (!RowDifferences(A.data(), A.outerStride(), A_.data(), A.rows(), A.cols(), row_differs_A_.data())) {
+    internal::ThrowNotFinite("A", A);
+  }
+  if (!RowDifferences(C.data(), C.outerStride(), C_.data(), C.rows(), C.cols(), row_differs_C_.data())) {
+    internal::ThrowNotFinite("C", C);
+  }
   lower_ = lower;
   upper_ = upper;
   const int m = static_cast<int>(A_.rows());
   changed_.clear();
-  ReplaceRows(A, 0, A_, inv_norm_A_, sparse_A_);
-  ReplaceRows(C, m, C_, inv_norm_C_, sparse_C_);
+  ReplaceRows(A, 0, row_differs_A_, A_, inv_norm_A_, sparse_A_);
+  ReplaceRows(C, m, row_differs_C_, C_, inv_norm_C_, sparse_C_);
   // Each basic row that changed is swapped into A_B⁻ᵀ as a pivot swaps one
   // in — cheap for the few rows a motion's next sample moves — unless that
   // would reach the refactorisation period or take a small pivot.
@@ -185,26 +198,29 @@ void DualSimplex::Update(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen
   if (refactor && !Refactor()) basis_.clear();
 }
 
-// M replaces `stored`, whose rows are the constraints from `offset` on: the
-// positions in the basis of the rows that change are appended to changed_,
-// and those rows are copied, their inverse norms and sparse values redone
-// (the sparse rows rebuilt when a row's zeros moved; copied first when
-// another solver shares them).
-void DualSimplex::ReplaceRows(const Eigen::Ref<const Eigen::MatrixXd>& M, int offset, Eigen::MatrixXd& stored,
+// M replaces `stored`, whose rows are the constraints from `offset` on and
+// differ where `differs` is nonzero (RowDifferences): the positions in the
+// basis of the rows that change are appended to changed_, and those rows
+// are copied, their inverse norms and sparse values redone (the sparse rows
+// rebuilt when a row's zeros moved; copied first when another solver shares
+// them).
+void DualSimplex::ReplaceRows(const Eigen::Ref<const Eigen::MatrixXd>& M, int offset,
+                              const std::vector<std::uint64_t>& differs, Eigen::MatrixXd& stored,
                               Eigen::VectorXd& inv_norm, std::shared_ptr<internal::SparseRows>& sparse) {
-  row_differs_.resize(static_cast<std::size_t>(M.rows()));
-  RowDifferences(M.data(), M.outerStride(), stored.data(), M.rows(), M.cols(), row_differs_.data());
   for (std::size_t k = 0; k < basis_.size(); ++k) {
     const Eigen::Index r = basis_[k] - offset;
-    if (r >= 0 && r < M.rows() && row_differs_[static_cast<std::size_t>(r)] != 0) {
-      changed_.push_back(static_cast<int>(k));
-    }
+    if (r >= 0 && r < M.rows() && differs[static_cast<std::size_t>(r)] != 0) changed_.push_back(static_cast<int>(k));
   }
   bool rebuild = false;
   for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    if (row_differs_[static_cast<std::size_t>(i)] == 0) continue;
-    stored.row(i) = M.row(i);
-    inv_norm[i] = InverseRowNorm(stored, i);
+    if (differs[static_cast<std::size_t>(i)] == 0) continue;
+    double squares = 0.0;  // summed as InverseRowNorm's norm() sums them
+    for (Eigen::Index j = 0; j < M.cols(); ++j) {
+      const double value = M.data()[i + j * M.outerStride()];
+      stored(i, j) = value;
+      squares += value * value;
+    }
+    inv_norm[i] = squares > 0.0 ? 1.0 / std::sqrt(squares) : 0.0;
     if (rebuild) continue;
     if (sparse.use_count() > 1) sparse = std::make_shared<internal::SparseRows>(*sparse);
     rebuild = !sparse->RefillRow(static_cast<int>(i), stored);

@@ -289,6 +289,9 @@ TEST(DualSimplexTest, UpdatingSomeRowsMatchesAFreshSolveAndLeavesCopiesAlone) {
     EXPECT_LE((A * result.x - b).maxCoeff(), 1e-9) << step;
     EXPECT_LE((C * result.x - d).cwiseAbs().maxCoeff(), 1e-9) << step;
   }
+  Eigen::MatrixXd bad_C = C;
+  bad_C(1, 2) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(drifting.Update(A, bad_C, lower, upper), std::invalid_argument);
   const LinearProgramResult own = copy.Maximise(c, b, d, kRelativeLpTolerance);
   ASSERT_EQ(own.status, LpStatus::kOptimal);
   EXPECT_NEAR(own.value, copy_value, 1e-9);

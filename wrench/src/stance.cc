@@ -40,7 +40,7 @@ std::optional<ForceBox> ParallelepipedBox(const HPolytope& P) {
     if (used[i]) continue;
     int opposite = -1;
     for (int j = i + 1; j < 6 && opposite < 0; ++j) {
-      if (!used[j] && A.row(j) == -A.row(i)) opposite = j;
+      if (!used[j] && A(j, 0) == -A(i, 0) && A.row(j) == -A.row(i)) opposite = j;
     }
     if (opposite < 0 || -b[opposite] > b[i]) return std::nullopt;
     used[i] = used[opposite] = true;

@@ -109,8 +109,8 @@ class DualSimplex {
   int LeavingRow(double bound, bool bland) const;
   double EnteringActivity(int entering, double sign) const;
   bool Refactor();
-  void ReplaceRows(const Eigen::Ref<const Eigen::MatrixXd>& M, int offset, Eigen::MatrixXd& stored,
-                   Eigen::VectorXd& inv_norm, std::shared_ptr<internal::SparseRows>& sparse);
+  void ReplaceRows(const Eigen::Ref<const Eigen::MatrixXd>& M, int offset, const std::vector<std::uint64_t>& differs,
+                   Eigen::MatrixXd& stored, Eigen::VectorXd& inv_norm, std::shared_ptr<internal::SparseRows>& sparse);
   void ReplaceBasicRow(Eigen::Index k);
   void Pivot(int leaving, int entering, double sign, double theta, double a_x);
   void ComputeVertex();
@@ -140,7 +140,7 @@ class DualSimplex {
   int pivots_since_refactor_ = 0;
 
   // Scratch, sized once.
-  std::vector<std::uint64_t> row_differs_;  // per row of the matrix ReplaceRows compares: nonzero where it changed
+  std::vector<std::uint64_t> row_differs_A_, row_differs_C_;  // per row of A, C in Update: nonzero where it changed
   Eigen::VectorXd equality_residual_, violation_, alpha_, ratio_, relaxed_ratio_, row_;
   Eigen::MatrixXd A_B_T_;
 
