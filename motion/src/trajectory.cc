@@ -198,13 +198,26 @@ SampleVerdict CheckSample(const Robot& robot, const TrajectorySample& s, const E
   const Eigen::Matrix3d Rt = R.transpose();
   FrictionCone cone = options.friction;
   cone.normal = Rt * options.friction.normal;
-  feet.clear();
+  // Written over the last sample's contacts, whose vectors keep their
+  // storage: every field as FootContact::AtJointAngles sets it, then the
+  // leg's speeds, accelerations and torque-speed curves where its dynamics
+  // count.
+  feet.resize(s.feet.size(), FootContact("", Eigen::Vector3d::Zero()));
   for (std::size_t i = 0; i < s.feet.size(); ++i) {
     const LegModel& leg = robot.leg(s.feet[i].first);
     if (!leg.SpeedLimitViolation(*qd[i]).empty()) {  // named only then
       return Unanswered(s, options, "leg '" + leg.name() + "': " + leg.SpeedLimitViolation(*qd[i], JointNames(leg)));
     }
-    FootContact& foot = feet.emplace_back(FootContact::AtJointAngles(s.feet[i].first, *q[i], cone));
+    FootContact& foot = feet[i];
+    foot.leg = s.feet[i].first;
+    foot.p_WF.setZero();
+    foot.q = *q[i];
+    foot.friction = cone;
+    foot.tau_min.reset();
+    foot.tau_max.reset();
+    foot.qd.reset();
+    foot.qdd.reset();
+    foot.torque_speed.reset();
     if (options.leg_dynamics && leg.has_inertia()) {
       foot.qd = *qd[i];
       foot.qdd = *qdd[i];
