@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -132,11 +132,11 @@ DualSimplex::DualSimplex(Eigen::MatrixXd A, Eigen::MatrixXd C, Eigen::VectorXd l
       C_(std::move(C)),
       lower_(std::move(lower)),
       upper_(std::move(upper)),
+      inv_norm_A_(InverseRowNorms(A_)),
+      inv_norm_C_(InverseRowNorms(C_)),
       sparse_A_(std::make_shared<internal::SparseRows>(A_)),
       sparse_C_(std::make_shared<internal::SparseRows>(C_)) {
   const Eigen::Index n = A_.cols();
-  inv_norm_A_ = InverseRowNorms(A_);
-  inv_norm_C_ = InverseRowNorms(C_);
   internal::CheckSize("C", C_.rows(), C_.cols(), -1, n);
   internal::CheckSize("lower", lower_.rows(), lower_.cols(), n, 1);
   internal::CheckSize("upper", upper_.rows(), upper_.cols(), n, 1);

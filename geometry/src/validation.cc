@@ -1,7 +1,7 @@
 #include "actpoly/geometry/internal/validation.h"
 
-#include <cmath>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <sstream>

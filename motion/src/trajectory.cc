@@ -193,8 +193,8 @@ SampleVerdict Unanswered(const TrajectorySample& s, const TrajectoryOptions& opt
 SampleVerdict CheckSample(const Robot& robot, const TrajectorySample& s, const Eigen::Matrix3d& R,
                           const std::vector<const Eigen::VectorXd*>& q, const std::vector<const Eigen::VectorXd*>& qd,
                           const std::vector<const Eigen::VectorXd*>& qdd, const Eigen::Vector3d& a_W,
-                          const TrajectoryOptions& options, const ConversionBackend& dd, StanceCheckWorkspace& workspace,
-                          std::vector<FootContact>& feet) {
+                          const TrajectoryOptions& options, const ConversionBackend& dd,
+                          StanceCheckWorkspace& workspace, std::vector<FootContact>& feet) {
   const Eigen::Matrix3d Rt = R.transpose();
   FrictionCone cone = options.friction;
   cone.normal = Rt * options.friction.normal;
@@ -326,8 +326,7 @@ TrajectoryVerdict CheckTrajectory(const Robot& robot, const std::vector<Trajecto
       acceleration.push_back(&qdd[l][k]);
     }
     const Eigen::Vector3d a_W = s.a_WCoM.value_or(Eigen::Vector3d(com_dd[k]));
-    verdict.samples.push_back(
-        CheckSample(robot, s, R[k], q, speed, acceleration, a_W, options, *dd, workspace, feet));
+    verdict.samples.push_back(CheckSample(robot, s, R[k], q, speed, acceleration, a_W, options, *dd, workspace, feet));
   }
   if (progress) progress(n, n);
   verdict.fwp_computations = workspace.exact.computed;

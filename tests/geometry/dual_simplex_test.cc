@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -215,40 +216,69 @@ TEST(DualSimplexTest, StaysAccurateOverALongWarmStream) {
 
 // A sequence of LPs whose matrices drift (as a motion's samples do): after
 // Update each solve starts from the last basis, and matches a fresh solver.
-TEST(DualSimplexTest, UpdatedMatricesKeepTheBasisAndMatchAFreshSolve) {
-  std::mt19937_64 rng(20261218);
-  std::normal_distribution<double> normal;
-  const int n = 7, m = 21, p = 2;
-  Eigen::MatrixXd A(m, n), C(p, n);
-  for (Eigen::Index i = 0; i < A.size(); ++i) A(i) = normal(rng);
-  for (Eigen::Index i = 0; i < C.size(); ++i) C(i) = normal(rng);
-  const Eigen::VectorXd lower = Eigen::VectorXd::Constant(n, -2.0), upper = Eigen::VectorXd::Constant(n, 2.0);
-  const Eigen::VectorXd c = Eigen::VectorXd::Unit(n, 0), b = Eigen::VectorXd::Constant(m, 1.0);
-  const Eigen::VectorXd d = C * Eigen::VectorXd::Constant(n, 0.1);
-  DualSimplex drifting(A, C, lower, upper);
-  ASSERT_EQ(drifting.Maximise(c, b, d, kRelativeLpTolerance).status, LpStatus::kOptimal);
-  const int cold_iterations = drifting.iterations();
-  int warm = 0, warm_iterations = 0;
-  for (int step = 0; step < 20; ++step) {
-    for (Eigen::Index i = 0; i < A.size(); ++i) A(i) += 1e-3 * normal(rng);
+// A bounded LP whose matrices a test then drifts: A dense, or with two
+// nonzeros per row as in a block-sparse lifted system; C dense; a box of
+// ±2, b = 1, d = C·0.1; maximise x_objective.
+struct DriftingLp {
+  DriftingLp(int n, int m, int p, bool sparse, int objective, std::uint64_t seed)
+      : rng(seed),
+        A(Eigen::MatrixXd::Zero(m, n)),
+        C(p, n),
+        lower(Eigen::VectorXd::Constant(n, -2.0)),
+        upper(Eigen::VectorXd::Constant(n, 2.0)),
+        c(Eigen::VectorXd::Unit(n, objective)),
+        b(Eigen::VectorXd::Constant(m, 1.0)) {
+    for (int i = 0; i < m && sparse; ++i) {
+      A(i, i % n) = normal(rng);
+      A(i, (i + 1) % n) = normal(rng);
+    }
+    for (Eigen::Index i = 0; i < A.size() && !sparse; ++i) A(i) = normal(rng);
+    for (Eigen::Index i = 0; i < C.size(); ++i) C(i) = normal(rng);
+    d = C * Eigen::VectorXd::Constant(n, 0.1);
+  }
+  LinearProgramResult Solve(DualSimplex& lp) const { return lp.Maximise(c, b, d, kRelativeLpTolerance); }
+  // The solver after Update to the current matrices answers as a fresh one.
+  void ExpectUpdatedMatchesFresh(DualSimplex& drifting, int step) const {
     drifting.Update(A, C, lower, upper);
-    const LinearProgramResult result = drifting.Maximise(c, b, d, kRelativeLpTolerance);
-    const LinearProgramResult fresh = DualSimplex(A, C, lower, upper).Maximise(c, b, d, kRelativeLpTolerance);
+    const LinearProgramResult result = Solve(drifting);
+    DualSimplex fresh_lp(A, C, lower, upper);
+    const LinearProgramResult fresh = Solve(fresh_lp);
     ASSERT_EQ(result.status, fresh.status) << step;
     ASSERT_EQ(result.status, LpStatus::kOptimal) << step;
     EXPECT_NEAR(result.value, fresh.value, 1e-9) << step;
-    EXPECT_LE((A * result.x - b).maxCoeff(), 1e-9);
+    EXPECT_LE((A * result.x - b).maxCoeff(), 1e-9) << step;
+    EXPECT_LE((C * result.x - d).cwiseAbs().maxCoeff(), 1e-9) << step;
+  }
+
+  std::mt19937_64 rng;
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd A, C;
+  Eigen::VectorXd lower, upper, c, b, d;
+};
+
+TEST(DualSimplexTest, UpdatedMatricesKeepTheBasisAndMatchAFreshSolve) {
+  DriftingLp lp(7, 21, 2, false, 0, 20261218);
+  DualSimplex drifting(lp.A, lp.C, lp.lower, lp.upper);
+  ASSERT_EQ(lp.Solve(drifting).status, LpStatus::kOptimal);
+  const int cold_iterations = drifting.iterations();
+  int warm = 0, warm_iterations = 0;
+  for (int step = 0; step < 20; ++step) {
+    for (Eigen::Index i = 0; i < lp.A.size(); ++i) lp.A(i) += 1e-3 * lp.normal(lp.rng);
+    lp.ExpectUpdatedMatchesFresh(drifting, step);
     warm += drifting.warm_started();
     warm_iterations += drifting.iterations();
   }
   EXPECT_GE(warm, 18);                                   // the drift seldom breaks dual feasibility
   EXPECT_LT(warm_iterations, 20 * cold_iterations / 2);  // and the warm solves pivot far less
   // Other sizes, or bad entries, are refused.
-  EXPECT_THROW(drifting.Update(A.topRows(m - 1), C, lower, upper), std::invalid_argument);
-  EXPECT_THROW(drifting.Update(A, C, upper, lower), std::invalid_argument);
-  Eigen::MatrixXd bad = A;
+  EXPECT_THROW(drifting.Update(lp.A.topRows(20), lp.C, lp.lower, lp.upper), std::invalid_argument);
+  EXPECT_THROW(drifting.Update(lp.A, lp.C, lp.upper, lp.lower), std::invalid_argument);
+  Eigen::MatrixXd bad = lp.A;
   bad(0, 0) = kInf;
-  EXPECT_THROW(drifting.Update(bad, C, lower, upper), std::invalid_argument);
+  EXPECT_THROW(drifting.Update(bad, lp.C, lp.lower, lp.upper), std::invalid_argument);
+  bad = lp.C;
+  bad(1, 2) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(drifting.Update(lp.A, bad, lp.lower, lp.upper), std::invalid_argument);
 }
 
 // Update with a few rows changed, as a motion's next sample changes them:
@@ -256,46 +286,26 @@ TEST(DualSimplexTest, UpdatedMatricesKeepTheBasisAndMatchAFreshSolve) {
 // a row that gains nonzeros rebuilds the sparse rows, and a copy made before
 // keeps answering for its own matrices.
 TEST(DualSimplexTest, UpdatingSomeRowsMatchesAFreshSolveAndLeavesCopiesAlone) {
-  std::mt19937_64 rng(20261219);
-  std::normal_distribution<double> normal;
-  const int n = 6, m = 24, p = 2;
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, n), C(p, n);
-  for (int i = 0; i < m; ++i) {  // two nonzeros per row, as in a block-sparse lifted system
-    A(i, i % n) = normal(rng);
-    A(i, (i + 1) % n) = normal(rng);
-  }
-  for (Eigen::Index i = 0; i < C.size(); ++i) C(i) = normal(rng);
-  const Eigen::VectorXd lower = Eigen::VectorXd::Constant(n, -2.0), upper = Eigen::VectorXd::Constant(n, 2.0);
-  const Eigen::VectorXd c = Eigen::VectorXd::Unit(n, 1), b = Eigen::VectorXd::Constant(m, 1.0);
-  const Eigen::VectorXd d = C * Eigen::VectorXd::Constant(n, 0.1);
-  DualSimplex drifting(A, C, lower, upper);
-  ASSERT_EQ(drifting.Maximise(c, b, d, kRelativeLpTolerance).status, LpStatus::kOptimal);
-  const Eigen::MatrixXd A_0 = A;
+  DriftingLp lp(6, 24, 2, true, 1, 20261219);
+  DualSimplex drifting(lp.A, lp.C, lp.lower, lp.upper);
+  ASSERT_EQ(lp.Solve(drifting).status, LpStatus::kOptimal);
+  const Eigen::MatrixXd A_0 = lp.A;
   DualSimplex copy = drifting;
-  const double copy_value = DualSimplex(A_0, C, lower, upper).Maximise(c, b, d, kRelativeLpTolerance).value;
-  std::uniform_int_distribution<int> row(0, m - 1);
+  DualSimplex fresh_0(A_0, lp.C, lp.lower, lp.upper);
+  const double copy_value = lp.Solve(fresh_0).value;
+  std::uniform_int_distribution<int> row(0, 23);
   for (int step = 0; step < 60; ++step) {
     for (int t = 0; t < 3; ++t) {
-      const int i = row(rng);
-      A(i, i % n) += 1e-3 * normal(rng);
+      const int i = row(lp.rng);
+      lp.A(i, i % 6) += 1e-3 * lp.normal(lp.rng);
     }
-    if (step == 30) A(0, 3) = 0.5;  // row 0 gains a nonzero: three in a row of width two
-    drifting.Update(A, C, lower, upper);
-    const LinearProgramResult result = drifting.Maximise(c, b, d, kRelativeLpTolerance);
-    const LinearProgramResult fresh = DualSimplex(A, C, lower, upper).Maximise(c, b, d, kRelativeLpTolerance);
-    ASSERT_EQ(result.status, fresh.status) << step;
-    ASSERT_EQ(result.status, LpStatus::kOptimal) << step;
-    EXPECT_NEAR(result.value, fresh.value, 1e-9) << step;
-    EXPECT_LE((A * result.x - b).maxCoeff(), 1e-9) << step;
-    EXPECT_LE((C * result.x - d).cwiseAbs().maxCoeff(), 1e-9) << step;
+    if (step == 30) lp.A(0, 3) = 0.5;  // row 0 gains a nonzero: three in a row of width two
+    lp.ExpectUpdatedMatchesFresh(drifting, step);
   }
-  Eigen::MatrixXd bad_C = C;
-  bad_C(1, 2) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(drifting.Update(A, bad_C, lower, upper), std::invalid_argument);
-  const LinearProgramResult own = copy.Maximise(c, b, d, kRelativeLpTolerance);
+  const LinearProgramResult own = lp.Solve(copy);
   ASSERT_EQ(own.status, LpStatus::kOptimal);
   EXPECT_NEAR(own.value, copy_value, 1e-9);
-  EXPECT_LE((A_0 * own.x - b).maxCoeff(), 1e-9);
+  EXPECT_LE((A_0 * own.x - lp.b).maxCoeff(), 1e-9);
 }
 
 TEST(DualSimplexTest, RejectsBadInput) {

@@ -169,5 +169,28 @@ TEST(RobotStanceTest, ACopyOfTheKinematicsDoesNotShareTheLegsScratch) {
   EXPECT_EQ(copy.workspace, nullptr);
 }
 
+// A scratch kinematics lends its storage and changes no bit: one of this
+// leg's, another leg's (a URDF leg's KDL solvers then remade), or one of
+// another size (ignored).
+TEST(RobotStanceTest, AScratchKinematicsChangesNothing) {
+  const Robot urdf = MakeUrdfRobot(UrdfDescription::FromFile(std::string(ACTPOLY_ROBOTS_DIR) + "/hyq.urdf"), "trunk",
+                                   {{"LF", "lf_foot"}, {"RH", "rh_foot"}});
+  const LegModel& lf = urdf.leg("LF");
+  FootContact foot("LF", Eigen::Vector3d(0.35, 0.25, -0.55));
+  foot.qd = Eigen::Vector3d(1.0, -2.0, 3.0);
+  foot.qdd = Eigen::Vector3d(20.0, 10.0, -30.0);
+  const RobotContact fresh = *MakeLegContact(lf, foot, FrictionCone{}, true);
+  LegKinematics own = lf.MakeKinematics(), other = urdf.leg("RH").MakeKinematics();
+  LegKinematics wrong_size;
+  for (LegKinematics* scratch : {&own, &other, &wrong_size}) {
+    const RobotContact lent = *MakeLegContact(lf, foot, FrictionCone{}, true, nullptr, scratch);
+    EXPECT_EQ(lent.kinematics.p_WF, fresh.kinematics.p_WF);
+    EXPECT_EQ(lent.kinematics.J_WF, fresh.kinematics.J_WF);
+    EXPECT_EQ(lent.kinematics.h, fresh.kinematics.h);
+    EXPECT_EQ(lent.contact.actuation.A(), fresh.contact.actuation.A());
+    EXPECT_EQ(lent.contact.actuation.b(), fresh.contact.actuation.b());
+  }
+}
+
 }  // namespace
 }  // namespace actpoly

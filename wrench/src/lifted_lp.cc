@@ -23,9 +23,7 @@ struct LiftedPart {
   Eigen::Matrix<double, 6, 3> G;
 };
 
-Eigen::Index NumRows(const HPolytope* S) {
-  return S == nullptr ? 0 : S->num_inequalities() + 2 * S->num_equalities();
-}
+Eigen::Index NumRows(const HPolytope* S) { return S == nullptr ? 0 : S->num_inequalities() + 2 * S->num_equalities(); }
 
 // The parts stacked into `system`, reusing its storage: rows
 // block-diagonal (equalities as two inequalities each), boxes and wrench

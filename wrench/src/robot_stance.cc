@@ -34,7 +34,8 @@ std::optional<RobotContact> MakeLegContact(const LegModel& leg, const FootContac
       return std::nullopt;
     }
   }
-  const bool reuse = scratch != nullptr && scratch->J_WF.cols() == leg.num_joints() && scratch->g.size() == leg.num_joints();
+  const bool reuse =
+      scratch != nullptr && scratch->J_WF.cols() == leg.num_joints() && scratch->g.size() == leg.num_joints();
   LegKinematics kinematics = reuse ? std::move(*scratch) : leg.MakeKinematics();
   leg.ComputeDynamics(q, qd, foot.qdd ? *foot.qdd : zero, kinematics);
   // The limits as given, or as the motors allow at these speeds.
