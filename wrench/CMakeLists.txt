@@ -8,6 +8,7 @@ actpoly_add_module(actpoly_wrench wrench
   src/margin.cc
   src/minkowski/exact_rows.cc
   src/minkowski/exact_summand.cc
+  src/minkowski/exact_walk.cc
   src/minkowski/facet_enumeration.cc
   src/minkowski/facet_walk.cc
   src/minkowski/ridge_enumerator.cc

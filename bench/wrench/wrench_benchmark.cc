@@ -6,7 +6,7 @@
 // `hyq_symmetric` (the demo's rectangular stance, many degenerate facets),
 // `random` (a random quadruped), and `near_symmetric/<δ>` (the rectangular
 // stance with each foot moved by up to δ m, seed 7: ties the walk cannot
-// settle, so the FWP comes from the exact facet enumeration) and
+// settle, so the FWP comes from the exact walk) and
 // `near_symmetric/encoder` (LF's joint angles rounded to three decimals).
 
 #include <benchmark/benchmark.h>

@@ -25,8 +25,7 @@ tau_min, tau_max : (n,) array
     Joint-torque limits, N m.)doc";
 
 constexpr const char* kSumMethodDoc = R"doc(    "structured" (the Minkowski walk over the summands' faces, with the
-    exact facet enumeration where it meets a tie its tolerances cannot
-    settle), "structured_strict" (the walk, no fallback), "zonotope" (the
+    exact walk where it meets a tie its tolerances cannot settle), "structured_strict" (the walk, no fallback), "zonotope" (the
     closed form for
     parallelepipeds: the AWP of 3-joint legs) or "generic" (the hull of all
     vertex sums by `backend`).)doc";

@@ -24,13 +24,13 @@ namespace {
 std::string Example(const std::string& name) { return std::string(ACTPOLY_SCENARIOS_DIR) + "/" + name; }
 
 // One leg given by encoder-rounded joint angles, a tie the walk cannot
-// settle: the FWP comes from the exact facet enumeration, its answers agree
+// settle: the FWP comes from the exact walk, its answers agree
 // with the lifted LP, and the feasible region is drawn.
 TEST(ScenarioTest, EncoderReadingEndsWithAnswersThatAgree) {
   const Scenario scenario = LoadScenario(std::string(ACTPOLY_SCENARIO_DATA_DIR) + "/hyq_encoder_reading.json");
   const Analysis analysis = Analyze(scenario);
   ASSERT_TRUE(analysis.fwp.succeeded()) << analysis.fwp.diagnostics.message;
-  EXPECT_NE(analysis.fwp.diagnostics.message.find("facets enumerated exactly"), std::string::npos);
+  EXPECT_NE(analysis.fwp.diagnostics.message.find("facets walked exactly"), std::string::npos);
   for (const ComQueryResult& q : analysis.com_queries) {
     ASSERT_TRUE(q.answer.feasible.has_value());
     EXPECT_EQ(*q.answer.feasible, q.answer.lp_feasible) << q.com.transpose();

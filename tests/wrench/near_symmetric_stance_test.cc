@@ -2,8 +2,8 @@
 // real robot's state is: feet moved, joint angles moved or rounded as an
 // encoder reads them, cones tilted, per-leg torque limits and μ, feet nearly
 // collinear or coincident, each by δ from 1e-12 to 1e-3. Every member's
-// FWP comes from the structured route (the walk, or the exact facet
-// enumeration where the walk meets a tie), is valid and complete against
+// FWP comes from the structured route (the floating walk, or the exact
+// walk where it meets a tie), is valid and complete against
 // the vertex sums (DESIGN.md §5) and answers CoM queries as the lifted LP
 // does.
 
@@ -55,11 +55,11 @@ std::vector<Member> Family() {
 
 /** The structured FWP of `stance`: computed, valid and complete against the
  * vertex sums, and answering CoM queries as the lifted LP does. */
-void ExpectStructuredAndCorrect(const Stance& stance, const ConversionBackend& backend, int& enumerated) {
+void ExpectStructuredAndCorrect(const Stance& stance, const ConversionBackend& backend, int& exact) {
   const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, backend);
   ASSERT_EQ(fwp.status, ConversionStatus::kOk) << fwp.diagnostics.message;
   EXPECT_EQ(fwp.diagnostics.backend, "structured");
-  enumerated += fwp.diagnostics.message.find("facets enumerated exactly") != std::string::npos;
+  exact += fwp.diagnostics.message.find("facets walked exactly") != std::string::npos;
   EXPECT_EQ(fwp.dimension(), 6);
   EXPECT_TRUE(testing::IsValidAndSupported(*fwp.h_rep, testing::VertexSums(stance, &ContactSets::feasible), 11, 20));
   LiftedLp lp(stance);
@@ -71,14 +71,14 @@ void ExpectStructuredAndCorrect(const Stance& stance, const ConversionBackend& b
 
 TEST(NearSymmetricStanceTest, StructuredFwpIsCorrect) {
   const auto dd = MakeBackend("dd");
-  int enumerated = 0;
+  int exact = 0;
   for (const Member& member : Family()) {
     SCOPED_TRACE(member.name);
-    ExpectStructuredAndCorrect(testing::NearSymmetricHyQStance(member.near, 7, *dd), *dd, enumerated);
+    ExpectStructuredAndCorrect(testing::NearSymmetricHyQStance(member.near, 7, *dd), *dd, exact);
   }
-  // The walk settles the rest; these need the enumeration.
-  EXPECT_GE(enumerated, 20);
-  RecordProperty("enumerated", enumerated);
+  // The floating walk settles the rest; these need the exact walk.
+  EXPECT_GE(exact, 20);
+  RecordProperty("exact", exact);
   RecordProperty("members", static_cast<int>(Family().size()));
 }
 
@@ -89,7 +89,7 @@ TEST(NearSymmetricStanceTest, RandomMembersAreStructuredAndCorrect) {
   const auto dd = MakeBackend("dd");
   std::mt19937_64 rng(20261218);
   std::uniform_real_distribution<double> exponent(-11.0, -4.0);
-  int enumerated = 0;
+  int exact = 0;
   for (int draw = 0; draw < 6; ++draw) {
     const double size = std::pow(10.0, exponent(rng));
     testing::NearSymmetry near;
@@ -101,9 +101,9 @@ TEST(NearSymmetricStanceTest, RandomMembersAreStructuredAndCorrect) {
     if (family == 4) near.coincident_gap = size;
     const std::uint64_t seed = rng();
     SCOPED_TRACE(::testing::Message() << "family " << family << ", size " << size << ", seed " << seed);
-    ExpectStructuredAndCorrect(testing::NearSymmetricHyQStance(near, seed, *dd), *dd, enumerated);
+    ExpectStructuredAndCorrect(testing::NearSymmetricHyQStance(near, seed, *dd), *dd, exact);
   }
-  RecordProperty("enumerated", enumerated);
+  RecordProperty("exact", exact);
 }
 
 }  // namespace

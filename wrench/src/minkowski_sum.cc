@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "actpoly/geometry/demand.h"
+#include "minkowski/exact_walk.h"
 #include "minkowski/facet_enumeration.h"
 #include "minkowski/facet_walk.h"
 #include "minkowski/section_walk.h"
@@ -129,12 +130,17 @@ Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool wit
   return out;
 }
 
-Conversion EnumeratedMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices) {
+Conversion ExactMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices) {
   Conversion out = CheckedSummands(summands);
   if (out.status != ConversionStatus::kOk) return out;
   minkowski::FacetEnumeration enumeration(summands);
+  // The walk decides a few choices per ridge; a facet it cannot cross from
+  // (not a product) leaves every choice to the enumeration.
+  minkowski::ExactWalk walk(enumeration);
+  const bool walked = walk.Run();
+  if (!walked) enumeration.Clear();
   std::vector<VertexKey> keys;
-  if (!enumeration.Run() || (with_vertices && !enumeration.Vertices(keys, out.incidence.facet_vertices))) {
+  if ((!walked && !enumeration.Run()) || (with_vertices && !enumeration.Vertices(keys, out.incidence.facet_vertices))) {
     out.status = ConversionStatus::kNumericalFailure;
     out.diagnostics.message = "facet enumeration: " + enumeration.message();
     return out;
@@ -148,9 +154,11 @@ Conversion EnumeratedMinkowskiSum(const std::vector<Summand>& summands, bool wit
     b[f] = facets[f].value;
   }
   out.h_rep = HPolytope(std::move(A), std::move(b));
-  out.diagnostics.message = std::to_string(enumeration.leaves()) + " face combinations, " +
-                            std::to_string(enumeration.exact_leaves()) + " decided in rational arithmetic, " +
-                            std::to_string(enumeration.repairs()) + " rows orthogonalised in extended precision";
+  out.diagnostics.message =
+      std::string(walked ? "facets walked exactly (" : "facets enumerated exactly (exact walk: ") +
+      (walked ? "" : walk.message() + "; ") + std::to_string(enumeration.leaves()) + " face combinations, " +
+      std::to_string(enumeration.exact_leaves()) + " decided in rational arithmetic, " +
+      std::to_string(enumeration.repairs()) + " rows orthogonalised in extended precision)";
   if (with_vertices) out.v_rep = VPolytope(enumeration.Points(keys));
   return out;
 }

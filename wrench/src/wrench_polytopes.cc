@@ -69,15 +69,14 @@ Conversion Sum(const Stance& stance, ContactSet set, SumMethod method, const Con
   const std::vector<internal::Summand> summands = internal::StanceSummands(stance, set);
   Conversion result = internal::StructuredMinkowskiSum(summands, with_vertices, workspace);
   if (result.status != ConversionStatus::kNumericalFailure || method == SumMethod::kStructuredStrict) return result;
-  // A near-degenerate tie the walk's tolerances cannot settle: the facet
-  // enumeration decides every tie exactly; failing that (a sum not of full
+  // A near-degenerate tie the walk's tolerances cannot settle: the exact
+  // walk decides every tie exactly; failing that (a sum not of full
   // dimension, or over its budget), the generic hull (verified, exact
   // fallback when needed) when it is small enough to take a second or so.
   std::string why = result.diagnostics.message;
-  Conversion enumerated = internal::EnumeratedMinkowskiSum(summands, with_vertices);
+  Conversion enumerated = internal::ExactMinkowskiSum(summands, with_vertices);
   if (enumerated.status == ConversionStatus::kOk) {
-    enumerated.diagnostics.message =
-        "structured walk failed (" + why + "); facets enumerated exactly (" + enumerated.diagnostics.message + ")";
+    enumerated.diagnostics.message = "structured walk failed (" + why + "); " + enumerated.diagnostics.message;
     return enumerated;
   }
   why += "; " + enumerated.diagnostics.message;

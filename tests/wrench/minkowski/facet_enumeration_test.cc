@@ -81,7 +81,7 @@ TEST(FacetEnumerationTest, VerticesAreTheVertexSumsOnTheFacets) {
   const std::vector<Summand> summands = FwpSummands(stance);
   const Conversion walk = StructuredMinkowskiSum(summands, true);
   ASSERT_EQ(walk.status, ConversionStatus::kOk);
-  const Conversion enumerated = EnumeratedMinkowskiSum(summands, true);
+  const Conversion enumerated = ExactMinkowskiSum(summands, true);
   ASSERT_EQ(enumerated.status, ConversionStatus::kOk) << enumerated.diagnostics.message;
   ASSERT_EQ(enumerated.v_rep->num_vertices(), walk.v_rep->num_vertices());
   for (Eigen::Index v = 0; v < enumerated.v_rep->num_vertices(); ++v) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "actpoly/geometry/demand.h"
 #include "exact_rows.h"
 
 namespace actpoly::internal::minkowski {
@@ -70,6 +71,7 @@ FacetEnumeration::FacetEnumeration(const std::vector<Summand>& summands, const E
       part.options.push_back(option);
     }
   }
+  for (size_t i = 0; i < parts_.size(); ++i) within_[i] = parts_[i].faces.all;
   room_.assign(parts_.size() + 1, 0);
   for (int i = static_cast<int>(parts_.size()) - 1; i >= 0; --i) room_[i] = room_[i + 1] + parts_[i].faces.full * 3;
 }
@@ -89,7 +91,7 @@ double FacetEnumeration::CountLeaves() const {
   return ways[5];
 }
 
-bool FacetEnumeration::Run() {
+bool FacetEnumeration::Check() {
   Eigen::MatrixXd directions(6, 0);
   for (size_t i = 0; i < parts_.size(); ++i) {
     const Part& part = parts_[i];
@@ -105,37 +107,79 @@ bool FacetEnumeration::Run() {
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(directions);
   const Eigen::VectorXd& sigma = svd.singularValues();
   if (sigma.size() < 6 || !(sigma[5] > 1e-9 * sigma[0])) return Fail("the sum is not of full dimension");
+  return true;
+}
+
+bool FacetEnumeration::Run(std::size_t goal) {
+  if (!Check()) return false;
   const double count = CountLeaves();
   if (count > limits_.max_leaves) {
     return Fail("the summands' faces make " + std::to_string(static_cast<long long>(count)) +
                 " combinations, over the enumeration's " + std::to_string(static_cast<long long>(limits_.max_leaves)));
   }
-  return Descend(0, 0, 1.0);
+  goal_ = goal;
+  const bool done = Descend(0, 0, 1.0);
+  goal_ = 0;
+  return done;
+}
+
+void FacetEnumeration::Clear() {
+  facets_.clear();
+  facet_index_.clear();
+  found_.clear();
+  message_.clear();
+}
+
+int FacetEnumeration::OptionOf(int i, Mask m) const {
+  if (std::has_single_bit(m)) return 0;
+  const std::vector<Option>& options = parts_[i].options;
+  for (int o = 1; o < static_cast<int>(options.size()); ++o) {
+    if (options[o].points == m) return o;
+  }
+  return -1;
 }
 
 bool FacetEnumeration::Descend(int i, int rows, double conditioning) {
   if (i == static_cast<int>(parts_.size())) return rows == 5 ? Leaf(conditioning) : true;
   const std::vector<Option>& options = parts_[i].options;
   for (int o = 0; o < static_cast<int>(options.size()); ++o) {
-    const Option& option = options[o];
-    const int total = rows + option.dim;
-    if (total > 5 || total + room_[i + 1] < 5) continue;
+    const int total = rows + options[o].dim;
+    if (total > 5 || total + room_[i + 1] < 5 || (options[o].points & ~within_[i]) != 0) continue;
     chosen_[i] = o;
     double worst = conditioning;
-    bool dependent = false;
-    for (int q = 0; q < option.dim && !dependent; ++q) {
-      const double residual = AddColumn(Q_, rows + q, option.rows[q]);
-      if (residual >= kIllConditioned) {
-        worst = std::min(worst, residual);
-      } else {
-        dependent = !RepairColumn(i, q, rows + q);
-      }
-    }
+    const bool independent = AddRows(i, rows, worst);
     if (!message_.empty()) return false;  // over a budget
-    if (!dependent && !Descend(i + 1, total, worst)) return false;
+    if (independent && !Descend(i + 1, total, worst)) return false;
+    if (goal_ > 0 && facets_.size() >= goal_) return true;
   }
   chosen_[i] = 0;
   return true;
+}
+
+bool FacetEnumeration::AddRows(int i, int rows, double& conditioning) {
+  const Option& option = parts_[i].options[chosen_[i]];
+  for (int q = 0; q < option.dim; ++q) {
+    const double residual = AddColumn(Q_, rows + q, option.rows[q]);
+    if (residual >= kIllConditioned) {
+      conditioning = std::min(conditioning, residual);
+    } else if (!RepairColumn(i, q, rows + q)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool FacetEnumeration::Decide(const std::array<int, kMaxSummands>& options) {
+  found_.clear();
+  double conditioning = 1.0;
+  int rows = 0;
+  for (int i = 0; i < static_cast<int>(parts_.size()); ++i) {
+    chosen_[i] = options[i];
+    if (!AddRows(i, rows, conditioning)) return message_.empty();
+    rows += parts_[i].options[options[i]].dim;
+  }
+  ACTPOLY_DEMAND(rows == 5);
+  return Leaf(conditioning);
 }
 
 bool FacetEnumeration::RepairColumn(int i, int q, int column) {
@@ -145,6 +189,7 @@ bool FacetEnumeration::RepairColumn(int i, int q, int column) {
     return false;
   }
   std::vector<Integer6> before;
+  if (fixed_) before.push_back(fixed_exact_);
   for (int j = 0; j <= i; ++j) {
     const Option& option = parts_[j].options[chosen_[j]];
     for (int p = 0; p < (j == i ? q : option.dim); ++p) before.push_back(option.exact_rows[p]);
@@ -181,10 +226,10 @@ bool FacetEnumeration::Leaf(double conditioning) {
     const Part& part = parts_[i];
     y[i] = part.G.transpose() * n;
     const Option& option = part.options[chosen_[i]];
-    if (option.dim == 0 || option.dim == 3) continue;
+    if (option.dim == 0 || option.points == within_[i]) continue;
     const double tol = bound * part.extent;
     const double base = y[i].dot(part.faces.points.col(option.span[0]));
-    for (Mask m = part.faces.all & ~option.points; m; m &= m - 1) {
+    for (Mask m = within_[i] & ~option.points; m; m &= m - 1) {
       const double value = y[i].dot(part.faces.points.col(std::countr_zero(m))) - base;
       const int wants = value > tol ? -1 : value < -tol ? 1 : 0;
       if (wants == 0) {
@@ -209,7 +254,7 @@ bool FacetEnumeration::Leaf(double conditioning) {
     const double tol = bound * part.extent;
     int best = -1;
     double top = -std::numeric_limits<double>::infinity(), second = top;
-    for (Mask m = part.faces.all; m; m &= m - 1) {
+    for (Mask m = within_[i]; m; m &= m - 1) {
       const double value = sign * y[i].dot(part.faces.points.col(std::countr_zero(m)));
       if (value > top) {
         second = top, top = value, best = std::countr_zero(m);
@@ -241,6 +286,7 @@ bool FacetEnumeration::ExactLeaf(const Vec6& estimate) {
   const int count = static_cast<int>(parts_.size());
   std::array<Integer6, 5> rows;
   int r = 0;
+  if (fixed_) rows[r++] = fixed_exact_;
   for (int i = 0; i < count; ++i) {
     const Option& option = parts_[i].options[chosen_[i]];
     for (int q = 0; q < option.dim; ++q) rows[r++] = option.exact_rows[q];
@@ -251,9 +297,9 @@ bool FacetEnumeration::ExactLeaf(const Vec6& estimate) {
   int sign = 0;
   for (int i = 0; i < count && sign == 0; ++i) {
     const Option& option = parts_[i].options[chosen_[i]];
-    if (option.dim == 0 || option.dim == 3) continue;
+    if (option.dim == 0 || option.points == within_[i]) continue;
     const std::vector<Integer6>& W = Differences(i, option.span[0]);
-    for (Mask m = parts_[i].faces.all & ~option.points; m && sign == 0; m &= m - 1) {
+    for (Mask m = within_[i] & ~option.points; m && sign == 0; m &= m - 1) {
       sign = -SignOfDot(n, W[std::countr_zero(m)]);
     }
   }
@@ -270,8 +316,8 @@ bool FacetEnumeration::ExactFacet(const Integer6& n, int sign, const Vec6& float
   for (int i = 0; i < static_cast<int>(parts_.size()); ++i) {
     const Part& part = parts_[i];
     const Option& option = part.options[chosen_[i]];
-    if (option.dim == 3) {
-      face.masks[i] = part.faces.all;
+    if (option.dim > 0 && option.points == within_[i]) {
+      face.masks[i] = within_[i];
       continue;
     }
     // The support face, from the chosen face's first point, or (a point
@@ -279,16 +325,18 @@ bool FacetEnumeration::ExactFacet(const Integer6& n, int sign, const Vec6& float
     // better.
     int top = option.span[0];
     if (option.dim == 0) {
-      Eigen::Index best = 0;
-      (sign * estimate.transpose() * part.G * part.faces.points).maxCoeff(&best);
-      top = static_cast<int>(best);
+      const Eigen::RowVectorXd values = sign * estimate.transpose() * part.G * part.faces.points;
+      top = std::countr_zero(within_[i]);
+      for (Mask m = within_[i]; m; m &= m - 1) {
+        if (values[std::countr_zero(m)] > values[top]) top = std::countr_zero(m);
+      }
     }
     Mask on = 0;
     for (bool moved = true; moved;) {
       moved = false;
       on = Mask{1} << top;
       const std::vector<Integer6>& W = Differences(i, top);
-      for (Mask m = part.faces.all & ~on; m; m &= m - 1) {
+      for (Mask m = within_[i] & ~on; m; m &= m - 1) {
         const int v = std::countr_zero(m);
         const int side = sign * SignOfDot(n, W[v]);
         if (side > 0 && option.dim > 0) return true;  // the chosen face is not on the support face
@@ -306,11 +354,15 @@ bool FacetEnumeration::ExactFacet(const Integer6& n, int sign, const Vec6& float
 }
 
 void FacetEnumeration::Accept(const FaceKey& face, const Vec6& normal) {
-  const auto [it, inserted] = facet_index_.try_emplace(face, static_cast<int>(facets_.size()));
+  std::vector<EnumeratedFacet>& out = ridges_ ? *ridges_ : facets_;
+  std::unordered_map<FaceKey, int, FaceKeyHash>& index = ridges_ ? ridge_index_ : facet_index_;
+  const auto [it, inserted] = index.try_emplace(face, static_cast<int>(out.size()));
+  if (!ridges_) found_.push_back(it->second);
   if (!inserted) return;
-  EnumeratedFacet& facet = facets_.emplace_back();
+  EnumeratedFacet& facet = out.emplace_back();
   facet.face = face;
   facet.normal = normal;
+  facet.choice = chosen_;
   int dims = 0;
   for (size_t i = 0; i < parts_.size(); ++i) {
     const Part& part = parts_[i];
@@ -318,7 +370,33 @@ void FacetEnumeration::Accept(const FaceKey& face, const Vec6& normal) {
     facet.value += normal.dot(part.G * part.faces.points.col(on));
     dims += part.faces.FaceDimension(face.masks[i]);
   }
-  facet.product = dims == 5;
+  facet.product = dims == 5 - fixed_;
+}
+
+bool FacetEnumeration::Ridges(int f, std::vector<EnumeratedFacet>& ridges) {
+  const EnumeratedFacet& facet = facets_[f];
+  // The facet's normal, exact, from the rows of the choice that proved it.
+  std::array<Integer6, 5> rows;
+  int r = 0;
+  for (size_t i = 0; i < parts_.size(); ++i) {
+    const Option& option = parts_[i].options[facet.choice[i]];
+    for (int q = 0; q < option.dim; ++q) rows[r++] = option.exact_rows[q];
+  }
+  ACTPOLY_DEMAND(IntegerNullVector(rows, &fixed_exact_) == 5);
+  if (UnitDirection(fixed_exact_).dot(facet.normal) < 0.0) {
+    for (mpz_class& x : fixed_exact_) x = -x;
+  }
+  ridges.clear();
+  ridge_index_.clear();
+  ridges_ = &ridges;
+  fixed_ = 1;
+  for (size_t i = 0; i < parts_.size(); ++i) within_[i] = facet.face.masks[i];
+  Q_.col(0) = facet.normal;
+  const bool done = Descend(0, 1, 1.0);
+  for (size_t i = 0; i < parts_.size(); ++i) within_[i] = parts_[i].faces.all;
+  fixed_ = 0;
+  ridges_ = nullptr;
+  return done;
 }
 
 template <typename Visit>

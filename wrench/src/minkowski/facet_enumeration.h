@@ -1,9 +1,9 @@
 #pragma once
 
-// The facets of a full-dimensional Σ_i G_i Q_i (Q_i ⊂ R³) by enumerating
-// the summands' face combinations, each decided exactly: the route the
-// structured sum takes when the walk meets a tie its tolerances cannot
-// settle (near-symmetric stances).
+// The facets of a full-dimensional Σ_i G_i Q_i (Q_i ⊂ R³) from choices of
+// the summands' faces, each decided exactly: every choice (the
+// enumeration), or those the exact walk (exact_walk.h) asks about, with the
+// ridges of a facet from the choices within it.
 
 #include <Eigen/Core>
 #include <array>
@@ -33,14 +33,18 @@ struct EnumerationLimits {
 };
 
 /** A facet: each summand's face on it (its points), the unit outward
- * normal, the support value (normal·x ≤ value on the sum) and whether the
+ * normal, the support value (normal·x ≤ value on the sum), whether the
  * faces' dimensions add up to five (a product facet: every sum of their
- * vertices is a vertex of the sum). */
+ * vertices is a vertex of the sum), and the options of a choice that
+ * proved it (FacetEnumeration::Option numbers: faces whose rows span its
+ * directions). A facet's ridge (FacetEnumeration::Ridges) is described
+ * alike: its normal within the facet, four for five. */
 struct EnumeratedFacet {
   FaceKey face;
   Vec6 normal;
   double value = 0.0;
   bool product = false;
+  std::array<int, kMaxSummands> choice{};
 };
 
 /**
@@ -64,9 +68,51 @@ class FacetEnumeration {
  public:
   FacetEnumeration(const std::vector<Summand>& summands, const EnumerationLimits& limits = {});
 
-  /** Finds every facet; false (with message()) when the sum is not of full
+  /** A face T_i of one summand that a choice may take: its points, its
+   * dimension and its spanning directions G_i e as unit rows. Option 0 of
+   * each summand is "a point": whichever vertex is alone on the support
+   * face at the choice's normal. */
+  struct Option {
+    Mask points = 0;
+    int dim = 0;
+    std::array<int, 4> span{};
+    std::array<Vec6, 3> rows;
+    std::array<Integer6, 3> exact_rows;
+  };
+
+  /** Finds every facet, or stops once `goal` facets are found (0: none
+   * stops it); false (with message()) when the sum is not of full
    * dimension or a limit is reached. */
-  bool Run();
+  bool Run(std::size_t goal = 0);
+
+  /** Whether the sum can be decided here: every summand a bounded polytope
+   * of dimension three, the sum of full dimension (else message()). */
+  bool Check();
+
+  /** Decides one choice of faces, `options[i]` summand i's (their
+   * dimensions adding up to five), as the enumeration decides each of its
+   * own: the facets it proves go into facets(), and their numbers into
+   * found(). False only when a budget is reached (message()). */
+  bool Decide(const std::array<int, kMaxSummands>& options);
+  /** The facets the last Decide proved (none, one, or n and −n). */
+  const std::vector<int>& found() const { return found_; }
+
+  /** The ridges of facet f, by the same enumeration within its faces (the
+   * options inside them, four rows, the facet's normal a fixed fifth):
+   * each one's faces, outward normal within the facet and a choice of
+   * faces whose rows span it. False only when a budget is reached. */
+  bool Ridges(int f, std::vector<EnumeratedFacet>& ridges);
+
+  /** Forgets the facets found (the budgets' counts are kept). */
+  void Clear();
+
+  int num_summands() const { return static_cast<int>(parts_.size()); }
+  const std::vector<Option>& options(int i) const { return parts_[i].options; }
+  /** Summand i's option with vertex set m: 0 for a single vertex, −1 when
+   * m is no face. */
+  int OptionOf(int i, Mask m) const;
+  /** G_i x_v (the exact vertex to the nearest doubles). */
+  Vec6 Point(int i, int v) const { return parts_[i].G * parts_[i].faces.points.col(v); }
 
   const std::string& message() const { return message_; }
   const std::vector<EnumeratedFacet>& facets() const { return facets_; }
@@ -85,15 +131,6 @@ class FacetEnumeration {
   Eigen::MatrixXd Points(const std::vector<VertexKey>& keys) const;
 
  private:
-  /** A face T_i of one summand that a choice may take: its points, its
-   * dimension and its spanning directions G_i e as unit rows. */
-  struct Option {
-    Mask points = 0;
-    int dim = 0;
-    std::array<int, 4> span{};
-    std::array<Vec6, 3> rows;
-    std::array<Integer6, 3> exact_rows;
-  };
   struct Part {
     Eigen::Matrix<double, 6, 3> G;
     ExactSummand faces;
@@ -108,6 +145,10 @@ class FacetEnumeration {
   }
   double CountLeaves() const;
   bool Descend(int i, int rows, double conditioning);
+  /** Adds option chosen_[i]'s rows to Q_ from column `rows`: false when a
+   * row is exactly dependent on those before it (or over a budget, with
+   * message()); `conditioning` is lowered to the smallest residual. */
+  bool AddRows(int i, int rows, double& conditioning);
   bool Leaf(double conditioning);
   /** The choice decided in rational arithmetic; `estimate` is its floating
    * normal (either sign). */
@@ -137,6 +178,16 @@ class FacetEnumeration {
   std::vector<int> room_;          // room_[i]: the most rows summands i … L − 1 can add
   std::vector<EnumeratedFacet> facets_;
   std::unordered_map<FaceKey, int, FaceKeyHash> facet_index_;
+  std::vector<int> found_;
+  std::size_t goal_ = 0;
+  // What Ridges enumerates within: each summand's points, the facet's normal
+  // as the fixed first row (fixed_ = 1; Q_'s first column, fixed_exact_),
+  // and where its ridges go.
+  std::array<Mask, kMaxSummands> within_{};
+  int fixed_ = 0;
+  Integer6 fixed_exact_;
+  std::vector<EnumeratedFacet>* ridges_ = nullptr;
+  std::unordered_map<FaceKey, int, FaceKeyHash> ridge_index_;
   long long leaves_ = 0, exact_leaves_ = 0, repairs_ = 0;
   std::string message_;
 };

@@ -12,11 +12,11 @@ namespace actpoly {
 enum class SumMethod {
   /** The facet-to-facet walk over the contacts' faces (DESIGN.md §4):
    * exact combinatorics, output-sensitive; where it meets a tie its
-   * tolerances cannot settle, the exact facet enumeration (a tenth of a
-   * second or so). */
+   * tolerances cannot settle, the exact walk (tens to hundreds of
+   * milliseconds). */
   kStructured,
   /** The walk alone, for callers on a time budget: where kStructured meets
-   * a tie and enumerates, this returns kNumericalFailure at once. */
+   * a tie and walks exactly, this returns kNumericalFailure at once. */
   kStructuredStrict,
   /** AWP only: every P_i a parallelepiped (n = 3, J invertible), so the AWP
    * is a zonotope with a closed-form H-rep. */
@@ -45,10 +45,11 @@ std::string_view ToString(SumMethod method);
  * method ("structured", "zonotope", "generic_qhull", …).
  *
  * kStructured on a near-degenerate tie the walk's tolerances cannot settle
- * enumerates the facets exactly (the diagnostics say "structured walk
- * failed (…); facets enumerated exactly"; backend "structured"). `backend`
- * forms the hull for kGeneric, and for kStructured when the enumeration
- * fails too (a sum not of full dimension, or over its budget) and there are
+ * walks the facets exactly (the diagnostics say "structured walk failed
+ * (…); facets walked exactly", or "facets enumerated exactly" where the
+ * exact walk stopped and every choice of faces was tried; backend
+ * "structured"). `backend` forms the hull for kGeneric, and for kStructured
+ * when the exact route fails too (a sum not of full dimension, or over its budget) and there are
  * at most kMaxFallbackVertexSums vertex sums: beyond that the generic hull
  * takes seconds to minutes, and kStructured returns kNumericalFailure with
  * the reasons (kGeneric still runs it). Status kEmpty when some F_i is

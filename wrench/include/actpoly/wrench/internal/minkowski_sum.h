@@ -11,7 +11,7 @@ namespace actpoly::internal {
 
 /** One summand G·Q of a Minkowski sum in R⁶: a bounded polytope Q ⊂ R³
  * (its vertices and, for each of its facets, the vertices on it; its
- * inequalities A x ≤ b, which EnumeratedMinkowskiSum decides on) and the
+ * inequalities A x ≤ b, which ExactMinkowskiSum decides on) and the
  * 6×3 map G. */
 struct Summand {
   Eigen::Matrix<double, 6, 3> G;
@@ -50,17 +50,18 @@ Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool wit
                                   SumWorkspace* workspace = nullptr);
 
 /**
- * Σ_i G_i Q_i of full dimension by enumerating the summands' face
- * combinations (minkowski/facet_enumeration.h), each decided exactly on the
- * summands as given: slower than the walk (every combination of faces is
- * tried), and certain where the walk's tolerances meet ties. Returns the
- * H-rep (unit rows) and, when `with_vertices`, the vertices with the facet
- * incidence; kNumericalFailure (why in the message) when the sum is not of
- * full dimension or the enumeration would exceed its budget (combinations,
- * or choices needing rational arithmetic); kUnsupported and kEmpty as
+ * Σ_i G_i Q_i of full dimension, exact on the summands as given: the exact
+ * walk (minkowski/exact_walk.h) decides a few choices of the summands' faces
+ * per ridge, each as the facet enumeration (minkowski/facet_enumeration.h)
+ * decides one; should it stop, the enumeration tries every choice. Slower
+ * than the floating walk, and certain where its tolerances meet ties.
+ * Returns the H-rep (unit rows) and, when `with_vertices`, the vertices with
+ * the facet incidence; kNumericalFailure (why in the message) when the sum
+ * is not of full dimension or a budget would be exceeded (combinations, or
+ * choices needing rational arithmetic); kUnsupported and kEmpty as
  * StructuredMinkowskiSum.
  */
-Conversion EnumeratedMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices);
+Conversion ExactMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices);
 
 /** The polygon in which a plane cuts a sum: the facets it crosses, in
  * counter-clockwise order (rows A x ≤ b), and the corners, in the plane's

@@ -1,0 +1,74 @@
+// The exact walk against the facet enumeration: the same facets (keys and
+// normals) on generic stances and on the near-symmetric ones the floating
+// walk cannot settle, with far fewer choices decided, and on the symmetric
+// stance, whose facets are not all products.
+
+#include "minkowski/exact_walk.h"
+
+#include <gtest/gtest.h>
+
+#include <unordered_map>
+
+#include "actpoly/wrench/internal/stance_summands.h"
+#include "checks.h"
+#include "wrench_cases.h"
+
+namespace actpoly::internal::minkowski {
+namespace {
+
+std::vector<Summand> FwpSummands(const Stance& stance) { return StanceSummands(stance, &ContactSets::feasible); }
+
+/** The walk's facets are the enumeration's: as many, each with the same
+ * exact face and a normal equal to 1e-12. */
+void ExpectSameFacets(const std::vector<Summand>& summands) {
+  FacetEnumeration walked(summands), enumerated(summands);
+  ExactWalk walk(walked);
+  ASSERT_TRUE(walk.Run()) << walk.message();
+  ASSERT_TRUE(enumerated.Run()) << enumerated.message();
+  EXPECT_LT(walked.leaves() * 4, enumerated.leaves());
+  ASSERT_EQ(walked.facets().size(), enumerated.facets().size());
+  std::unordered_map<FaceKey, Vec6, FaceKeyHash> normals;
+  for (const EnumeratedFacet& f : enumerated.facets()) normals.emplace(f.face, f.normal);
+  for (const EnumeratedFacet& f : walked.facets()) {
+    const auto it = normals.find(f.face);
+    ASSERT_NE(it, normals.end());
+    EXPECT_LT((it->second - f.normal).norm(), 1e-12);
+  }
+}
+
+TEST(ExactWalkTest, FindsTheEnumeratedFacetsOnGenericStances) {
+  const auto dd = MakeBackend("dd");
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE(seed);
+    ExpectSameFacets(FwpSummands(testing::RandomQuadrupedStance(4, seed, *dd)));
+  }
+}
+
+TEST(ExactWalkTest, FindsTheEnumeratedFacetsOnNearSymmetricStances) {
+  const auto dd = MakeBackend("dd");
+  for (const testing::NearSymmetry& near :
+       {testing::NearSymmetry{.foot_shift = 1e-9}, testing::NearSymmetry{.foot_shift = 1e-5},
+        testing::NearSymmetry{.joint_decimals = 3}}) {
+    const std::vector<Summand> summands = FwpSummands(testing::NearSymmetricHyQStance(near, 7, *dd));
+    ASSERT_EQ(StructuredMinkowskiSum(summands, false).status, ConversionStatus::kNumericalFailure);
+    ExpectSameFacets(summands);
+  }
+}
+
+// The symmetric stance (its legs' force polytopes from floating IK, so equal
+// only to rounding): facets that are not products, whose ridges come from
+// the enumeration within them, and the enumeration's facets.
+TEST(ExactWalkTest, WalksTheSymmetricStance) {
+  const auto dd = MakeBackend("dd");
+  const std::vector<Summand> summands = FwpSummands(testing::HyQSymmetricStance(*dd));
+  FacetEnumeration facets(summands);
+  ExactWalk walk(facets);
+  ASSERT_TRUE(walk.Run()) << walk.message();
+  int products = 0;
+  for (const EnumeratedFacet& f : facets.facets()) products += f.product;
+  EXPECT_LT(products, static_cast<int>(facets.facets().size()));
+  ExpectSameFacets(summands);
+}
+
+}  // namespace
+}  // namespace actpoly::internal::minkowski
