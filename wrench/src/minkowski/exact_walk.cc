@@ -17,52 +17,75 @@ bool Contains(const FaceKey& big, const FaceKey& small) {
 }  // namespace
 
 bool ExactWalk::Run() {
-  crossed_.clear();
+  sides_.clear();
+  registered_ = 0;
+  degenerate_of_.clear();
+  degenerate_ridges_.clear();
   if (!facets_.Run(1)) return Fail(facets_.message());
   if (facets_.facets().empty()) return Fail("no first facet");
-  const int count = facets_.num_summands();
+  if (!Register()) return false;
   for (size_t f = 0; f < facets_.facets().size(); ++f) {
     const EnumeratedFacet facet = facets_.facets()[f];  // a copy: facets() grows
-    if (!facet.product) {
-      if (!facets_.Ridges(static_cast<int>(f), ridges_)) return Fail(facets_.message());
-      for (const EnumeratedFacet& ridge : ridges_) {
-        if (crossed_.insert(ridge.face).second && !Cross(static_cast<int>(f), facet, ridge)) return false;
+    const bool walked = ForEachRidge(static_cast<int>(f), [&](EnumeratedFacet& ridge, int j) {
+      if (sides_[ridge.face] >= 2) return true;
+      if (j >= 0) CompleteProductRidge(facet, ridge, j);
+      return Cross(static_cast<int>(f), facet, ridge) && Register();
+    });
+    if (!walked) return false;
+  }
+  return true;
+}
+
+bool ExactWalk::Register() {
+  for (; registered_ < facets_.facets().size(); ++registered_) {
+    const int f = static_cast<int>(registered_);
+    degenerate_of_.push_back(-1);
+    if (!facets_.facets()[f].product) {
+      degenerate_of_[f] = static_cast<int>(degenerate_ridges_.size());
+      if (!facets_.Ridges(f, degenerate_ridges_.emplace_back())) return Fail(facets_.message());
+    }
+    ForEachRidge(f, [&](const EnumeratedFacet& ridge, int) {
+      ++sides_[ridge.face];
+      return true;
+    });
+  }
+  return true;
+}
+
+template <typename Visit>
+bool ExactWalk::ForEachRidge(int f, const Visit& visit) {
+  if (degenerate_of_[f] >= 0) {
+    for (EnumeratedFacet& ridge : degenerate_ridges_[degenerate_of_[f]]) {
+      if (!visit(ridge, -1)) return false;
+    }
+    return true;
+  }
+  const FaceKey S = facets_.facets()[f].face;
+  for (int j = 0; j < facets_.num_summands(); ++j) {
+    const std::vector<FacetEnumeration::Option>& options = facets_.options(j);
+    const int dim = options[facets_.OptionOf(j, S.masks[j])].dim;
+    auto visit_face = [&](Mask T) {
+      EnumeratedFacet ridge;
+      ridge.face = S;
+      ridge.face.masks[j] = T;
+      return visit(ridge, j);
+    };
+    if (dim == 1) {
+      for (Mask m = S.masks[j]; m; m &= m - 1) {
+        if (!visit_face(m & -m)) return false;
       }
       continue;
     }
-    // A product facet's ridges: one S_j replaced by a facet T of it, the
-    // ridge's normal the part of S_j's direction off T orthogonal to the
-    // ridge's directions and the facet's normal.
-    for (int j = 0; j < count; ++j) {
-      const std::vector<FacetEnumeration::Option>& options = facets_.options(j);
-      const int dim = options[facets_.OptionOf(j, facet.face.masks[j])].dim;
-      if (dim == 0) continue;
-      auto cross_to = [&](Mask T) {
-        EnumeratedFacet ridge;
-        ridge.face = facet.face;
-        ridge.face.masks[j] = T;
-        if (!crossed_.insert(ridge.face).second) return true;
-        for (int i = 0; i < count; ++i) ridge.choice[i] = facets_.OptionOf(i, ridge.face.masks[i]);
-        ridge.normal = RidgeNormal(facet, ridge, j);
-        return Cross(static_cast<int>(f), facet, ridge);
-      };
-      if (dim == 1) {
-        for (Mask m = facet.face.masks[j]; m; m &= m - 1) {
-          if (!cross_to(m & -m)) return false;
-        }
-        continue;
-      }
-      for (const FacetEnumeration::Option& option : options) {
-        if (option.dim == dim - 1 && (option.points & ~facet.face.masks[j]) == 0 && !cross_to(option.points)) {
-          return false;
-        }
-      }
+    if (dim == 0) continue;
+    for (const FacetEnumeration::Option& option : options) {
+      if (option.dim == dim - 1 && (option.points & ~S.masks[j]) == 0 && !visit_face(option.points)) return false;
     }
   }
   return true;
 }
 
-Vec6 ExactWalk::RidgeNormal(const EnumeratedFacet& facet, const EnumeratedFacet& ridge, int j) const {
+void ExactWalk::CompleteProductRidge(const EnumeratedFacet& facet, EnumeratedFacet& ridge, int j) const {
+  for (int i = 0; i < facets_.num_summands(); ++i) ridge.choice[i] = facets_.OptionOf(i, ridge.face.masks[i]);
   Eigen::Matrix<double, 6, 5> Q;
   int columns = 0;
   auto add = [&](Vec6 w) {
@@ -82,7 +105,7 @@ Vec6 ExactWalk::RidgeNormal(const EnumeratedFacet& facet, const EnumeratedFacet&
   for (int pass = 0; pass < 2; ++pass) {
     for (int p = 0; p < columns; ++p) r -= Q.col(p).dot(r) * Q.col(p);
   }
-  return r.normalized();
+  ridge.normal = r.normalized();
 }
 
 bool ExactWalk::Cross(int f, const EnumeratedFacet& facet, const EnumeratedFacet& ridge) {

@@ -6,7 +6,7 @@
 // route when the floating walk meets a tie its tolerances cannot settle.
 
 #include <string>
-#include <unordered_set>
+#include <unordered_map>
 #include <vector>
 
 #include "face_key.h"
@@ -17,28 +17,32 @@ namespace actpoly::internal::minkowski {
 /**
  * From a first facet (the enumeration's first), every facet is reached
  * across ridges. A product facet's ridges replace one summand face S_j by a
- * facet T of it; the facet across ridge R (faces R_i, independent directions
- * spanning four dimensions) has faces S'_i ⊇ R_i, and among the faces of
- * some Q_k that cover R_k (one dimension more) one lies in S'_k with a
- * direction off R's span (the faces covering R_k in S'_k span S'_k's
- * directions). So the facet is the one that some choice "R with R_k
- * replaced by a face covering it" proves and that contains R, other than
- * the facet crossed from: the crossing decides those choices, in the order
- * a rotation about R would reach them, until one does. Each choice is
- * decided by FacetEnumeration::Decide (a floating normal from its own five
- * rows, comparisons filtered by an error bound, rational arithmetic for the
- * rest), so no tolerance is carried from facet to facet.
+ * facet T of it; a facet whose faces' dimensions add up to more than five
+ * gets its ridges from FacetEnumeration::Ridges (the choices of four rows
+ * inside its faces). Each ridge R comes with a choice T_i ⊆ R_i of faces
+ * whose rows span it. The facet across R has faces S'_i ⊇ R_i, and the
+ * faces of S'_k covering T_k (one dimension more) span S'_k's directions,
+ * so for some k one of them has a direction off R's span, and is not in the
+ * near facet's S_k. So the far facet is the one that some choice "T with
+ * T_k replaced by a face of Q_k covering it, not in S_k" proves and that
+ * contains R, other than the near facet: the crossing decides those
+ * choices, in the order a rotation about R would reach them, until one
+ * does. Each choice is decided by FacetEnumeration::Decide (a floating
+ * normal from its own five rows, comparisons filtered by an error bound,
+ * rational arithmetic for the rest), so no tolerance is carried from facet
+ * to facet, and faces are exact keys.
  *
- * A facet that is not a product (its summand faces' dimensions add up to
- * more than five) ends the walk (false, with message()): its ridges are
- * not listed here, and the caller enumerates every choice instead.
+ * A ridge lies on two facets: every facet found counts itself on each of
+ * its ridges at once, so a ridge is crossed only while one side is
+ * unknown, and each crossing finds a new facet.
  */
 class ExactWalk {
  public:
   explicit ExactWalk(FacetEnumeration& facets) : facets_(facets) {}
 
   /** Finds every facet into the enumeration's facets(); false (with
-   * message()) at a facet that is not a product, or over a budget. */
+   * message()) over a budget, or where a ridge's far facet is not found
+   * (which a correct decision of the choices rules out). */
   bool Run();
 
   const std::string& message() const { return message_; }
@@ -54,6 +58,16 @@ class ExactWalk {
     return false;
   }
 
+  /** Counts the facets found since the last call on their ridges (a
+   * degenerate facet's enumerated and kept); false over a budget. */
+  bool Register();
+
+  /** Calls visit(ridge, j) for each ridge of facet f: a product facet's
+   * replace face j (its choice and normal not yet made: j ≥ 0), a
+   * degenerate facet's are its kept ones (j = −1). False when visit is. */
+  template <typename Visit>
+  bool ForEachRidge(int f, const Visit& visit);
+
   /** Crosses `ridge` (faces R_i, outward normal r within the facet, and a
    * choice T_i ⊆ R_i spanning it) of facet f: the facet across it is found
    * (possibly new). */
@@ -64,16 +78,18 @@ class ExactWalk {
    * ridge that reaches them from the facet's normal. */
   void Candidates(const EnumeratedFacet& facet, const EnumeratedFacet& ridge);
 
-  /** A product facet's ridge replacing S_j by T: its outward normal, the
-   * part of S_j's direction towards T orthogonal to the ridge's directions
-   * and the facet's normal (a floating estimate: it only orders the
-   * candidates). */
-  Vec6 RidgeNormal(const EnumeratedFacet& facet, const EnumeratedFacet& ridge, int j) const;
+  /** A product facet's ridge replacing S_j by T: its choice (the ridge's
+   * own faces) and outward normal, the part of S_j's direction towards T
+   * orthogonal to the ridge's directions and the facet's normal (a floating
+   * estimate: it only orders the candidates). */
+  void CompleteProductRidge(const EnumeratedFacet& facet, EnumeratedFacet& ridge, int j) const;
 
   FacetEnumeration& facets_;
-  std::unordered_set<FaceKey, FaceKeyHash> crossed_;
+  std::unordered_map<FaceKey, int, FaceKeyHash> sides_;  // facets found on each ridge
+  std::size_t registered_ = 0;
+  std::vector<int> degenerate_of_;  // per facet: its kept ridges, or −1
+  std::vector<std::vector<EnumeratedFacet>> degenerate_ridges_;
   std::vector<Candidate> candidates_;
-  std::vector<EnumeratedFacet> ridges_;
   std::string message_;
 };
 
