@@ -20,13 +20,48 @@ constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
  * dependent, ends the choice). */
 constexpr double kIllConditioned = 1e-6;
 
-/** G (x_b − x_a), exactly, as a positive integer multiple. */
-Integer6 ExactRow(const Eigen::Matrix<double, 6, 3>& G, const std::vector<Rational3>& x, int a, int b) {
-  Rational3 e;
-  for (int k = 0; k < 3; ++k) e[k] = x[b][k] - x[a][k];
-  std::array<mpq_class, 6> r;
-  for (int q = 0; q < 6; ++q) r[q] = mpq_class(G(q, 0)) * e[0] + mpq_class(G(q, 1)) * e[1] + mpq_class(G(q, 2)) * e[2];
-  return PositiveIntegerMultiple(r);
+/** The points G x_v as integer vectors M_v over positive denominators d_v
+ * (G scaled by a power of two, x_v = N_v / d_v): G (x_b − x_a) is then a
+ * positive multiple of d_a M_b − d_b M_a, made without a gcd. */
+void LiftPoints(const Eigen::Matrix<double, 6, 3>& G, const std::vector<Rational3>& x, std::vector<Integer6>& M,
+                std::vector<mpz_class>& d) {
+  std::array<mpq_class, 18> g;
+  mpz_class scale = 1;
+  for (int k = 0; k < 18; ++k) {
+    g[k] = G(k % 6, k / 6);
+    mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), g[k].get_den_mpz_t());
+  }
+  std::array<mpz_class, 18> Gi;
+  for (int k = 0; k < 18; ++k) Gi[k] = g[k].get_num() * (scale / g[k].get_den());
+  M.assign(x.size(), {});
+  d.assign(x.size(), 1);
+  for (size_t v = 0; v < x.size(); ++v) {
+    for (const mpq_class& c : x[v]) mpz_lcm(d[v].get_mpz_t(), d[v].get_mpz_t(), c.get_den_mpz_t());
+    std::array<mpz_class, 3> N;
+    for (int k = 0; k < 3; ++k) N[k] = x[v][k].get_num() * (d[v] / x[v][k].get_den());
+    for (int q = 0; q < 6; ++q) M[v][q] = Gi[q] * N[0] + Gi[6 + q] * N[1] + Gi[12 + q] * N[2];
+  }
+}
+
+/** A positive multiple of G (x_b − x_a): d_a M_b − d_b M_a. */
+Integer6 LiftedDifference(const std::vector<Integer6>& M, const std::vector<mpz_class>& d, int a, int b) {
+  Integer6 out;
+  for (int q = 0; q < 6; ++q) {
+    out[q] = d[a] * M[b][q];
+    mpz_submul(out[q].get_mpz_t(), d[b].get_mpz_t(), M[a][q].get_mpz_t());
+  }
+  return out;
+}
+
+/** G (x_b − x_a), exactly, as the primitive positive integer multiple. */
+Integer6 ExactRow(const std::vector<Integer6>& M, const std::vector<mpz_class>& d, int a, int b) {
+  Integer6 out = LiftedDifference(M, d, a, b);
+  mpz_class common = 0;
+  for (const mpz_class& v : out) mpz_gcd(common.get_mpz_t(), common.get_mpz_t(), v.get_mpz_t());
+  if (common > 1) {
+    for (mpz_class& v : out) mpz_divexact(v.get_mpz_t(), v.get_mpz_t(), common.get_mpz_t());
+  }
+  return out;
 }
 
 /** Gram–Schmidt of r against Q's first k columns (twice): the residual's
@@ -60,12 +95,13 @@ FacetEnumeration::FacetEnumeration(const std::vector<Summand>& summands, const E
     }
     part.options.push_back({});
     part.differences.resize(points.cols());
+    LiftPoints(summand.G, part.faces.exact, part.lifted, part.denominators);
     for (const ExactFace& face : part.faces.faces) {
       Option option{face.points, face.dim, face.span, {}, {}};
       for (int q = 1; q <= face.dim; ++q) {
         // The floating row is the exact one rounded, not a difference of
         // rounded points (which a short edge would turn far).
-        option.exact_rows[q - 1] = ExactRow(summand.G, part.faces.exact, face.span[0], face.span[q]);
+        option.exact_rows[q - 1] = ExactRow(part.lifted, part.denominators, face.span[0], face.span[q]);
         option.rows[q - 1] = UnitDirection(option.exact_rows[q - 1]);
       }
       part.options.push_back(option);
@@ -189,7 +225,6 @@ bool FacetEnumeration::RepairColumn(int i, int q, int column) {
     return false;
   }
   std::vector<Integer6> before;
-  if (fixed_) before.push_back(fixed_exact_);
   for (int j = 0; j <= i; ++j) {
     const Option& option = parts_[j].options[chosen_[j]];
     for (int p = 0; p < (j == i ? q : option.dim); ++p) before.push_back(option.exact_rows[p]);
@@ -274,7 +309,7 @@ const std::vector<Integer6>& FacetEnumeration::Differences(int i, int t) {
   if (!out.empty()) return out;
   const Part& part = parts_[i];
   for (size_t v = 0; v < part.faces.exact.size(); ++v)
-    out.push_back(ExactRow(part.G, part.faces.exact, t, static_cast<int>(v)));
+    out.push_back(LiftedDifference(part.lifted, part.denominators, t, static_cast<int>(v)));
   return out;
 }
 
@@ -286,7 +321,11 @@ bool FacetEnumeration::ExactLeaf(const Vec6& estimate) {
   const int count = static_cast<int>(parts_.size());
   std::array<Integer6, 5> rows;
   int r = 0;
-  if (fixed_) rows[r++] = fixed_exact_;
+  // Within a facet (normal n), the points' differences and the rows are
+  // orthogonal to n, and a functional on n⊥ vanishing on the four rows is a
+  // multiple of the ridge's normal's: the null vector of the rows and a
+  // unit row e_a (n_a ≠ 0) is one, and far smaller than with n as a row.
+  if (fixed_) rows[r++] = axis_row_;
   for (int i = 0; i < count; ++i) {
     const Option& option = parts_[i].options[chosen_[i]];
     for (int q = 0; q < option.dim; ++q) rows[r++] = option.exact_rows[q];
@@ -310,7 +349,8 @@ bool FacetEnumeration::ExactLeaf(const Vec6& estimate) {
 }
 
 bool FacetEnumeration::ExactFacet(const Integer6& n, int sign, const Vec6& floating) {
-  const Vec6 unit = UnitDirection(n);
+  Vec6 unit = UnitDirection(n);
+  if (fixed_) unit = (unit - unit.dot(Q_.col(0)) * Q_.col(0)).normalized();  // the ridge's normal, in n⊥
   const Vec6 estimate = floating.dot(unit) < 0.0 ? Vec6(-floating) : floating;
   FaceKey face;
   for (int i = 0; i < static_cast<int>(parts_.size()); ++i) {
@@ -375,17 +415,11 @@ void FacetEnumeration::Accept(const FaceKey& face, const Vec6& normal) {
 
 bool FacetEnumeration::Ridges(int f, std::vector<EnumeratedFacet>& ridges) {
   const EnumeratedFacet& facet = facets_[f];
-  // The facet's normal, exact, from the rows of the choice that proved it.
-  std::array<Integer6, 5> rows;
-  int r = 0;
-  for (size_t i = 0; i < parts_.size(); ++i) {
-    const Option& option = parts_[i].options[facet.choice[i]];
-    for (int q = 0; q < option.dim; ++q) rows[r++] = option.exact_rows[q];
-  }
-  ACTPOLY_DEMAND(IntegerNullVector(rows, &fixed_exact_) == 5);
-  if (UnitDirection(fixed_exact_).dot(facet.normal) < 0.0) {
-    for (mpz_class& x : fixed_exact_) x = -x;
-  }
+  // The normal's largest entry (at least 1/√6, far beyond its error) is
+  // not zero.
+  Eigen::Index axis = 0;
+  facet.normal.cwiseAbs().maxCoeff(&axis);
+  for (Eigen::Index k = 0; k < 6; ++k) axis_row_[k] = k == axis ? 1 : 0;
   ridges.clear();
   ridge_index_.clear();
   ridges_ = &ridges;

@@ -136,6 +136,8 @@ class FacetEnumeration {
     ExactSummand faces;
     std::vector<Option> options;  // options[0]: a point
     double extent = 0.0;
+    std::vector<Integer6> lifted;                    // G x_v as M_v / d_v, M_v integer
+    std::vector<mpz_class> denominators;             // d_v > 0
     std::vector<std::vector<Integer6>> differences;  // made when first needed
   };
 
@@ -161,7 +163,7 @@ class FacetEnumeration {
    * before it, or over the budget (message() set). */
   bool RepairColumn(int i, int q, int column);
   /** G_i (x_v − x_t) for every vertex v of summand i, as positive integer
-   * multiples. */
+   * multiples (not reduced). */
   const std::vector<Integer6>& Differences(int i, int t);
   void Accept(const FaceKey& face, const Vec6& normal);
   /** Calls visit(key) for each sum of one vertex of each of face's faces. */
@@ -181,11 +183,12 @@ class FacetEnumeration {
   std::vector<int> found_;
   std::size_t goal_ = 0;
   // What Ridges enumerates within: each summand's points, the facet's normal
-  // as the fixed first row (fixed_ = 1; Q_'s first column, fixed_exact_),
-  // and where its ridges go.
+  // as the fixed first row (fixed_ = 1; Q_'s first column; in rational
+  // arithmetic the unit row axis_row_ stands for it), and where its ridges
+  // go.
   std::array<Mask, kMaxSummands> within_{};
   int fixed_ = 0;
-  Integer6 fixed_exact_;
+  Integer6 axis_row_;
   std::vector<EnumeratedFacet>* ridges_ = nullptr;
   std::unordered_map<FaceKey, int, FaceKeyHash> ridge_index_;
   long long leaves_ = 0, exact_leaves_ = 0, repairs_ = 0;
