@@ -1,6 +1,7 @@
 // The facet enumeration's integer arithmetic on random small-integer rows,
 // against the definitions: a null vector is orthogonal to every row, ranks
-// count independent rows, a residual is orthogonal to the rows before it.
+// count independent rows, a residual is orthogonal to the rows before it
+// (also within 1e-25 of their span, and zero in it).
 
 #include "minkowski/exact_rows.h"
 
@@ -46,8 +47,14 @@ TEST(ExactRowsTest, ResidualIsOrthogonalToTheRowsBefore) {
     std::vector<Integer6> rows;
     for (int k = 0; k < 1 + trial % 4; ++k) rows.push_back(RandomRow(rng));
     Integer6 r = RandomRow(rng);
+    const Integer6 part = r;  // r's part off the rows' span, up to their multiples
     if (trial % 7 == 0) {
       for (int k = 0; k < 6; ++k) r[k] = 3 * rows[0][k] - 2 * rows.back()[k];  // in their span
+    }
+    if (trial % 7 == 1) {
+      // Within 1e-25 of their span: beyond quadruple precision, so rational.
+      const mpz_class big("10000000000000000000000000");
+      for (int k = 0; k < 6; ++k) r[k] = big * (3 * rows[0][k] - 2 * rows.back()[k]) + r[k];
     }
     if (IntegerRank(rows) != static_cast<int>(rows.size())) continue;
     std::vector<Integer6> all = rows;
@@ -64,7 +71,7 @@ TEST(ExactRowsTest, ResidualIsOrthogonalToTheRowsBefore) {
       EXPECT_NEAR(w.dot(d), 0.0, 1e-13 * d.norm());
     }
     Eigen::Matrix<double, 6, 1> rd;
-    for (int k = 0; k < 6; ++k) rd[k] = r[k].get_d();
+    for (int k = 0; k < 6; ++k) rd[k] = part[k].get_d();
     EXPECT_GT(w.dot(rd), 0.0);
   }
 }

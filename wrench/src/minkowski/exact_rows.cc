@@ -190,7 +190,14 @@ Eigen::Matrix<double, 6, 1> ResidualDirection(const std::vector<Integer6>& rows,
   }
   // |w|² against |r|²: a residual above 1e-20 of r's length is
   // one quadruple precision resolves (its error is ~1e-32 of it).
-  if (Dot(w, w) < static_cast<Quad>(1e-40) * Dot(start, start)) return ExactResidualDirection(rows, r);
+  if (Dot(w, w) < static_cast<Quad>(1e-40) * Dot(start, start)) {
+    // Usually r is in the rows' span exactly (a tie of the data): rank
+    // says so faster than the rational residual.
+    std::vector<Integer6> all = rows;
+    all.push_back(r);
+    if (IntegerRank(all) == static_cast<int>(rows.size())) return Eigen::Matrix<double, 6, 1>::Zero();
+    return ExactResidualDirection(rows, r);
+  }
   Eigen::Matrix<double, 6, 1> out;
   Quad largest = 0;
   for (const Quad x : w) largest = std::max(largest, x < 0 ? -x : x);
