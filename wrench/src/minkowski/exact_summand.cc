@@ -56,6 +56,7 @@ ExactSummand ExactSummandFaces(const Eigen::MatrixXd& A, const Eigen::VectorXd& 
         if (!MeetInAPoint(rows, A, r, s, t)) continue;
         Eigen::Matrix3d M;
         M << A.row(r), A.row(s), A.row(t);
+        const double float_det = M.determinant(), scale = A.row(r).norm() * A.row(s).norm() * A.row(t).norm();
         const Eigen::Vector3d guess = M.inverse() * Eigen::Vector3d(b[r], b[s], b[t]);
         const double slack = ((A * guess - b).array() / A.rowwise().norm().array()).maxCoeff();
         if (slack > 1e-6 * (1.0 + guess.norm())) continue;
@@ -63,9 +64,14 @@ ExactSummand ExactSummandFaces(const Eigen::MatrixXd& A, const Eigen::VectorXd& 
         const mpq_class det = Dot(rows[r], sr);
         Rational3 x;
         for (int k = 0; k < 3; ++k) x[k] = (rhs[r] * sr[k] + rhs[s] * ts[k] + rhs[t] * rs[k]) / det;
+        // A row the floating point finds clearly below the point (the
+        // point's system well conditioned) is not tight; the rest are
+        // decided exactly.
+        const bool conditioned = std::abs(float_det) > 1e-6 * scale;
         Mask on = 0;
         bool inside = true;
         for (int q = 0; q < m && inside; ++q) {
+          if (conditioned && A.row(q).dot(guess) - b[q] < -1e-6 * (1.0 + guess.norm()) * A.row(q).norm()) continue;
           const int side = sgn(Dot(rows[q], x) - rhs[q]);
           inside = side <= 0;
           on |= static_cast<Mask>(side == 0) << q;

@@ -17,6 +17,7 @@ bool Contains(const FaceKey& big, const FaceKey& small) {
 }  // namespace
 
 bool ExactWalk::Run() {
+  ridges_.Clear();
   sides_.clear();
   registered_ = 0;
   degenerate_of_.clear();
@@ -27,7 +28,7 @@ bool ExactWalk::Run() {
   for (size_t f = 0; f < facets_.facets().size(); ++f) {
     const EnumeratedFacet facet = facets_.facets()[f];  // a copy: facets() grows
     const bool walked = ForEachRidge(static_cast<int>(f), [&](EnumeratedFacet& ridge, int j) {
-      if (sides_[ridge.face] >= 2) return true;
+      if (sides_[ridges_.Find(ridge.face)] >= 2) return true;
       if (j >= 0) CompleteProductRidge(facet, ridge, j);
       return Cross(static_cast<int>(f), facet, ridge) && Register();
     });
@@ -45,7 +46,9 @@ bool ExactWalk::Register() {
       if (!facets_.Ridges(f, degenerate_ridges_.emplace_back())) return Fail(facets_.message());
     }
     ForEachRidge(f, [&](const EnumeratedFacet& ridge, int) {
-      ++sides_[ridge.face];
+      const auto [r, inserted] = ridges_.Insert(ridge.face);
+      if (inserted) sides_.push_back(0);
+      ++sides_[r];
       return true;
     });
   }

@@ -6,11 +6,11 @@
 // route when the floating walk meets a tie its tolerances cannot settle.
 
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "face_key.h"
 #include "facet_enumeration.h"
+#include "hash_table.h"
 
 namespace actpoly::internal::minkowski {
 
@@ -85,7 +85,8 @@ class ExactWalk {
   void CompleteProductRidge(const EnumeratedFacet& facet, EnumeratedFacet& ridge, int j) const;
 
   FacetEnumeration& facets_;
-  std::unordered_map<FaceKey, int, FaceKeyHash> sides_;  // facets found on each ridge
+  InternTable<FaceKey, FaceKeyHash> ridges_;  // the ridges of the facets found
+  std::vector<int> sides_;                    // how many of them are on each
   std::size_t registered_ = 0;
   std::vector<int> degenerate_of_;  // per facet: its kept ridges, or −1
   std::vector<std::vector<EnumeratedFacet>> degenerate_ridges_;

@@ -161,7 +161,7 @@ bool FacetEnumeration::Run(std::size_t goal) {
 
 void FacetEnumeration::Clear() {
   facets_.clear();
-  facet_index_.clear();
+  facet_index_.Clear();
   found_.clear();
   message_.clear();
 }
@@ -395,9 +395,9 @@ bool FacetEnumeration::ExactFacet(const Integer6& n, int sign, const Vec6& float
 
 void FacetEnumeration::Accept(const FaceKey& face, const Vec6& normal) {
   std::vector<EnumeratedFacet>& out = ridges_ ? *ridges_ : facets_;
-  std::unordered_map<FaceKey, int, FaceKeyHash>& index = ridges_ ? ridge_index_ : facet_index_;
-  const auto [it, inserted] = index.try_emplace(face, static_cast<int>(out.size()));
-  if (!ridges_) found_.push_back(it->second);
+  InternTable<FaceKey, FaceKeyHash>& index = ridges_ ? ridge_index_ : facet_index_;
+  const auto [number, inserted] = index.Insert(face);  // numbered as `out`
+  if (!ridges_) found_.push_back(number);
   if (!inserted) return;
   EnumeratedFacet& facet = out.emplace_back();
   facet.face = face;
@@ -421,7 +421,7 @@ bool FacetEnumeration::Ridges(int f, std::vector<EnumeratedFacet>& ridges) {
   facet.normal.cwiseAbs().maxCoeff(&axis);
   for (Eigen::Index k = 0; k < 6; ++k) axis_row_[k] = k == axis ? 1 : 0;
   ridges.clear();
-  ridge_index_.clear();
+  ridge_index_.Clear();
   ridges_ = &ridges;
   fixed_ = 1;
   for (size_t i = 0; i < parts_.size(); ++i) within_[i] = facet.face.masks[i];

@@ -15,6 +15,7 @@
 #include "exact_rows.h"
 #include "exact_summand.h"
 #include "face_key.h"
+#include "hash_table.h"
 
 namespace actpoly::internal::minkowski {
 
@@ -179,7 +180,7 @@ class FacetEnumeration {
   Eigen::Matrix<double, 6, 6> Q_;  // orthonormal basis of the chosen rows, in its first columns
   std::vector<int> room_;          // room_[i]: the most rows summands i … L − 1 can add
   std::vector<EnumeratedFacet> facets_;
-  std::unordered_map<FaceKey, int, FaceKeyHash> facet_index_;
+  InternTable<FaceKey, FaceKeyHash> facet_index_;
   std::vector<int> found_;
   std::size_t goal_ = 0;
   // What Ridges enumerates within: each summand's points, the facet's normal
@@ -190,7 +191,7 @@ class FacetEnumeration {
   int fixed_ = 0;
   Integer6 axis_row_;
   std::vector<EnumeratedFacet>* ridges_ = nullptr;
-  std::unordered_map<FaceKey, int, FaceKeyHash> ridge_index_;
+  InternTable<FaceKey, FaceKeyHash> ridge_index_;
   long long leaves_ = 0, exact_leaves_ = 0, repairs_ = 0;
   std::string message_;
 };
