@@ -133,19 +133,20 @@ Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool wit
 Conversion ExactMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices) {
   Conversion out = CheckedSummands(summands);
   if (out.status != ConversionStatus::kOk) return out;
-  minkowski::FacetEnumeration enumeration(summands);
-  // The walk decides a few choices per ridge; a facet it cannot cross from
-  // (not a product) leaves every choice to the enumeration.
-  minkowski::ExactWalk walk(enumeration);
-  const bool walked = walk.Run();
-  if (!walked) enumeration.Clear();
+  minkowski::FacetEnumeration choices(summands);
+  minkowski::ExactWalk walk(choices);
   std::vector<VertexKey> keys;
-  if ((!walked && !enumeration.Run()) || (with_vertices && !enumeration.Vertices(keys, out.incidence.facet_vertices))) {
+  if (!walk.Run()) {
     out.status = ConversionStatus::kNumericalFailure;
-    out.diagnostics.message = "facet enumeration: " + enumeration.message();
+    out.diagnostics.message = "exact walk: " + walk.message();
     return out;
   }
-  const std::vector<minkowski::EnumeratedFacet>& facets = enumeration.facets();
+  if (with_vertices && !choices.Vertices(keys, out.incidence.facet_vertices)) {
+    out.status = ConversionStatus::kNumericalFailure;
+    out.diagnostics.message = "exact walk: " + choices.message();
+    return out;
+  }
+  const std::vector<minkowski::EnumeratedFacet>& facets = choices.facets();
   const Eigen::Index m = static_cast<Eigen::Index>(facets.size());
   Eigen::MatrixXd A(m, 6);
   Eigen::VectorXd b(m);
@@ -154,12 +155,10 @@ Conversion ExactMinkowskiSum(const std::vector<Summand>& summands, bool with_ver
     b[f] = facets[f].value;
   }
   out.h_rep = HPolytope(std::move(A), std::move(b));
-  out.diagnostics.message =
-      std::string(walked ? "facets walked exactly (" : "facets enumerated exactly (exact walk: ") +
-      (walked ? "" : walk.message() + "; ") + std::to_string(enumeration.leaves()) + " face combinations, " +
-      std::to_string(enumeration.exact_leaves()) + " decided in rational arithmetic, " +
-      std::to_string(enumeration.repairs()) + " rows orthogonalised in extended precision)";
-  if (with_vertices) out.v_rep = VPolytope(enumeration.Points(keys));
+  out.diagnostics.message = "facets walked exactly (" + std::to_string(choices.leaves()) + " choices of faces, " +
+                            std::to_string(choices.refined_leaves()) + " beyond double precision, " +
+                            std::to_string(choices.exact_leaves()) + " of them in rational arithmetic)";
+  if (with_vertices) out.v_rep = VPolytope(choices.Points(keys));
   return out;
 }
 

@@ -1,7 +1,8 @@
 // The exact walk against the facet enumeration: the same facets (keys and
 // normals) on generic stances and on the near-symmetric ones the floating
 // walk cannot settle, with far fewer choices decided, and on the symmetric
-// stance, whose facets are not all products.
+// stance, whose facets are not all products; and the same facets whether
+// floating point and double-double or the integers decide the choices.
 
 #include "minkowski/exact_walk.h"
 
@@ -48,10 +49,35 @@ TEST(ExactWalkTest, FindsTheEnumeratedFacetsOnNearSymmetricStances) {
   const auto dd = MakeBackend("dd");
   for (const testing::NearSymmetry& near :
        {testing::NearSymmetry{.foot_shift = 1e-9}, testing::NearSymmetry{.foot_shift = 1e-5},
-        testing::NearSymmetry{.joint_decimals = 3}}) {
+        testing::NearSymmetry{.joint_decimals = 3}, testing::NearSymmetry{.mu_spread = 1e-7}}) {
     const std::vector<Summand> summands = FwpSummands(testing::NearSymmetricHyQStance(near, 7, *dd));
     ASSERT_EQ(StructuredMinkowskiSum(summands, false).status, ConversionStatus::kNumericalFailure);
     ExpectSameFacets(summands);
+  }
+}
+
+// Error bounds a trillion times wider send almost every decision to the
+// integers: the same facets. Legs' cones a hair apart (μ spread by 1e-7)
+// make rows nearly dependent in pairs, whose least singular value is far
+// below any one row's residual against the rows before it.
+TEST(ExactWalkTest, FilteredDecisionsAreTheExactOnes) {
+  const auto dd = MakeBackend("dd");
+  for (const testing::NearSymmetry& near :
+       {testing::NearSymmetry{.mu_spread = 1e-7}, testing::NearSymmetry{.foot_shift = 1e-9}}) {
+    const std::vector<Summand> summands = FwpSummands(testing::NearSymmetricHyQStance(near, 7, *dd));
+    FacetEnumeration filtered(summands), exact(summands, {.max_exact_leaves = 1'000'000, .filter_margin = 1e12});
+    ExactWalk filtered_walk(filtered), exact_walk(exact);
+    ASSERT_TRUE(filtered_walk.Run()) << filtered_walk.message();
+    ASSERT_TRUE(exact_walk.Run()) << exact_walk.message();
+    EXPECT_GT(exact.exact_leaves(), filtered.exact_leaves());
+    ASSERT_EQ(filtered.facets().size(), exact.facets().size());
+    std::unordered_map<FaceKey, Vec6, FaceKeyHash> normals;
+    for (const EnumeratedFacet& f : exact.facets()) normals.emplace(f.face, f.normal);
+    for (const EnumeratedFacet& f : filtered.facets()) {
+      const auto it = normals.find(f.face);
+      ASSERT_NE(it, normals.end());
+      EXPECT_LT((it->second - f.normal).norm(), 1e-12);
+    }
   }
 }
 

@@ -4,6 +4,8 @@
 #include <bit>
 #include <cmath>
 
+#include "actpoly/geometry/demand.h"
+
 namespace actpoly::internal::minkowski {
 namespace {
 
@@ -22,6 +24,7 @@ bool ExactWalk::Run() {
   registered_ = 0;
   degenerate_of_.clear();
   degenerate_ridges_.clear();
+  ACTPOLY_DEMAND(facets_.facets().empty());
   if (!facets_.Run(1)) return Fail(facets_.message());
   if (facets_.facets().empty()) return Fail("no first facet");
   if (!Register()) return false;

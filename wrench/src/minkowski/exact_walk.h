@@ -40,9 +40,10 @@ class ExactWalk {
  public:
   explicit ExactWalk(FacetEnumeration& facets) : facets_(facets) {}
 
-  /** Finds every facet into the enumeration's facets(); false (with
-   * message()) over a budget, or where a ridge's far facet is not found
-   * (which a correct decision of the choices rules out). */
+  /** Finds every facet into the enumeration's facets() (none found
+   * before); false (with message()) over a budget, or where a ridge's far
+   * facet is not found (which a correct decision of the choices rules
+   * out). */
   bool Run();
 
   const std::string& message() const { return message_; }

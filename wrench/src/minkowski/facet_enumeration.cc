@@ -16,9 +16,11 @@ namespace {
 
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 /** A row adding less than this fraction of its length to the rows before
- * it has its residual computed in rational arithmetic (or, exactly
- * dependent, ends the choice). */
+ * it is checked for exact dependence on them (which ends the choice). */
 constexpr double kIllConditioned = 1e-6;
+/** Below this least residual a floating normal (error ε over it) is
+ * remade in double-double before it is kept. */
+constexpr double kAccurateNormal = 1e-4;
 
 /** The points G x_v as integer vectors M_v over positive denominators d_v
  * (G scaled by a power of two, x_v = N_v / d_v): G (x_b − x_a) is then a
@@ -64,14 +66,21 @@ Integer6 ExactRow(const std::vector<Integer6>& M, const std::vector<mpz_class>& 
   return out;
 }
 
-/** Gram–Schmidt of r against Q's first k columns (twice): the residual's
- * length relative to r's, and the new column. */
-double AddColumn(Eigen::Matrix<double, 6, 6>& Q, int k, const Vec6& r) {
+/** Gram–Schmidt of the unit row r against Q's first k columns (twice):
+ * the new column of Q and of the triangular factor R (r = Q R's column k),
+ * and the residual's length. */
+double AddColumn(Eigen::Matrix<double, 6, 6>& Q, Eigen::Matrix<double, 6, 6>& R, int k, const Vec6& r) {
   Vec6 w = r;
+  R.col(k).setZero();
   for (int pass = 0; pass < 2; ++pass) {
-    for (int p = 0; p < k; ++p) w -= Q.col(p).dot(w) * Q.col(p);
+    for (int p = 0; p < k; ++p) {
+      const double c = Q.col(p).dot(w);
+      R(p, k) += c;
+      w -= c * Q.col(p);
+    }
   }
   const double residual = w.norm();
+  R(k, k) = residual;
   if (residual > 0.0) Q.col(k) = w / residual;
   return residual;
 }
@@ -97,11 +106,12 @@ FacetEnumeration::FacetEnumeration(const std::vector<Summand>& summands, const E
     part.differences.resize(points.cols());
     LiftPoints(summand.G, part.faces.exact, part.lifted, part.denominators);
     for (const ExactFace& face : part.faces.faces) {
-      Option option{face.points, face.dim, face.span, {}, {}};
+      Option option{face.points, face.dim, face.span, {}, {}, {}};
       for (int q = 1; q <= face.dim; ++q) {
         // The floating row is the exact one rounded, not a difference of
         // rounded points (which a short edge would turn far).
         option.exact_rows[q - 1] = ExactRow(part.lifted, part.denominators, face.span[0], face.span[q]);
+        option.approx_rows[q - 1] = ToDoubleDouble(option.exact_rows[q - 1]);
         option.rows[q - 1] = UnitDirection(option.exact_rows[q - 1]);
       }
       part.options.push_back(option);
@@ -149,21 +159,14 @@ bool FacetEnumeration::Check() {
 bool FacetEnumeration::Run(std::size_t goal) {
   if (!Check()) return false;
   const double count = CountLeaves();
-  if (count > limits_.max_leaves) {
+  if (goal == 0 && count > limits_.max_leaves) {
     return Fail("the summands' faces make " + std::to_string(static_cast<long long>(count)) +
                 " combinations, over the enumeration's " + std::to_string(static_cast<long long>(limits_.max_leaves)));
   }
   goal_ = goal;
-  const bool done = Descend(0, 0, 1.0);
+  const bool done = Descend(0, 0);
   goal_ = 0;
   return done;
-}
-
-void FacetEnumeration::Clear() {
-  facets_.clear();
-  facet_index_.Clear();
-  found_.clear();
-  message_.clear();
 }
 
 int FacetEnumeration::OptionOf(int i, Mask m) const {
@@ -175,71 +178,61 @@ int FacetEnumeration::OptionOf(int i, Mask m) const {
   return -1;
 }
 
-bool FacetEnumeration::Descend(int i, int rows, double conditioning) {
-  if (i == static_cast<int>(parts_.size())) return rows == 5 ? Leaf(conditioning) : true;
+bool FacetEnumeration::Descend(int i, int rows) {
+  if (i == static_cast<int>(parts_.size())) return rows == 5 ? Leaf() : true;
   const std::vector<Option>& options = parts_[i].options;
   for (int o = 0; o < static_cast<int>(options.size()); ++o) {
     const int total = rows + options[o].dim;
     if (total > 5 || total + room_[i + 1] < 5 || (options[o].points & ~within_[i]) != 0) continue;
     chosen_[i] = o;
-    double worst = conditioning;
-    const bool independent = AddRows(i, rows, worst);
+    const bool independent = AddRows(i, rows);
     if (!message_.empty()) return false;  // over a budget
-    if (independent && !Descend(i + 1, total, worst)) return false;
+    if (independent && !Descend(i + 1, total)) return false;
     if (goal_ > 0 && facets_.size() >= goal_) return true;
   }
   chosen_[i] = 0;
   return true;
 }
 
-bool FacetEnumeration::AddRows(int i, int rows, double& conditioning) {
+bool FacetEnumeration::AddRows(int i, int rows) {
   const Option& option = parts_[i].options[chosen_[i]];
   for (int q = 0; q < option.dim; ++q) {
-    const double residual = AddColumn(Q_, rows + q, option.rows[q]);
-    if (residual >= kIllConditioned) {
-      conditioning = std::min(conditioning, residual);
-    } else if (!RepairColumn(i, q, rows + q)) {
-      return false;
-    }
+    const double residual = AddColumn(Q_, R_, rows + q, option.rows[q]);
+    if (residual < kIllConditioned && Dependent(i, q)) return false;
   }
   return true;
 }
 
 bool FacetEnumeration::Decide(const std::array<int, kMaxSummands>& options) {
   found_.clear();
-  double conditioning = 1.0;
+  if (leaves_ >= limits_.max_leaves) {
+    return Fail("over the budget of " + std::to_string(static_cast<long long>(limits_.max_leaves)) +
+                " choices of faces");
+  }
   int rows = 0;
   for (int i = 0; i < static_cast<int>(parts_.size()); ++i) {
     chosen_[i] = options[i];
-    if (!AddRows(i, rows, conditioning)) return message_.empty();
+    if (!AddRows(i, rows)) return message_.empty();
     rows += parts_[i].options[options[i]].dim;
   }
   ACTPOLY_DEMAND(rows == 5);
-  return Leaf(conditioning);
+  return Leaf();
 }
 
-bool FacetEnumeration::RepairColumn(int i, int q, int column) {
-  if (++repairs_ > limits_.max_repairs) {
-    Fail("over the enumeration's budget of " + std::to_string(limits_.max_repairs) +
-         " rows orthogonalised in extended precision");
-    return false;
+bool FacetEnumeration::Dependent(int i, int q) {
+  if (++rank_checks_ > limits_.max_rank_checks) {
+    Fail("over the budget of " + std::to_string(limits_.max_rank_checks) + " rows checked for dependence");
+    return true;
   }
-  std::vector<Integer6> before;
+  std::vector<Integer6> rows;  // within a facet, all orthogonal to its normal: their rank is theirs
   for (int j = 0; j <= i; ++j) {
     const Option& option = parts_[j].options[chosen_[j]];
-    for (int p = 0; p < (j == i ? q : option.dim); ++p) before.push_back(option.exact_rows[p]);
+    for (int p = 0; p <= (j == i ? q : option.dim - 1); ++p) rows.push_back(option.exact_rows[p]);
   }
-  // The residual's direction, kept orthogonal to the float columns.
-  Vec6 w = ResidualDirection(before, parts_[i].options[chosen_[i]].exact_rows[q]);
-  if (w.isZero()) return false;
-  for (int pass = 0; pass < 2; ++pass) {
-    for (int p = 0; p < column; ++p) w -= Q_.col(p).dot(w) * Q_.col(p);
-  }
-  Q_.col(column) = w.normalized();
-  return true;
+  return IntegerRank(rows) < static_cast<int>(rows.size());
 }
 
-bool FacetEnumeration::Leaf(double conditioning) {
+bool FacetEnumeration::Leaf() {
   ++leaves_;
   // The normal: the unit vector orthogonal to the five rows, from the axis
   // they leave most of.
@@ -250,6 +243,9 @@ bool FacetEnumeration::Leaf(double conditioning) {
     for (int p = 0; p < 5; ++p) n -= Q_.col(p).dot(n) * Q_.col(p);
   }
   n.normalize();
+  // The normal's error is ε over the unit rows' least singular value, which
+  // a row's residual against those before it can far exceed.
+  const double conditioning = LeastSingularValueBound(R_.topLeftCorner<5, 5>());
   const double bound = limits_.filter_margin * 1024 * kEpsilon / conditioning;
   // The sign: the first comparison that decides one; another that decides
   // the other rejects the choice. Undecided comparisons go to rationals.
@@ -300,46 +296,68 @@ bool FacetEnumeration::Leaf(double conditioning) {
     if (second >= top - tol) return ExactLeaf(n);
     face.masks[i] = Mask{1} << best;
   }
+  // The decisions stand; the normal, kept (and a facet's fixed row for its
+  // ridges), is made as accurate as the data where the rows are close.
+  if (conditioning < kAccurateNormal) {
+    FilteredNormal accurate = ChoiceNormal();
+    const Vec6 unit = accurate.Unit();
+    n = unit.dot(n) < 0.0 ? Vec6(-unit) : unit;
+  }
   Accept(face, sign * n);
   return true;
 }
 
-const std::vector<Integer6>& FacetEnumeration::Differences(int i, int t) {
-  std::vector<Integer6>& out = parts_[i].differences[t];
+const std::vector<FacetEnumeration::Difference>& FacetEnumeration::Differences(int i, int t) {
+  std::vector<Difference>& out = parts_[i].differences[t];
   if (!out.empty()) return out;
   const Part& part = parts_[i];
-  for (size_t v = 0; v < part.faces.exact.size(); ++v)
-    out.push_back(LiftedDifference(part.lifted, part.denominators, t, static_cast<int>(v)));
+  for (size_t v = 0; v < part.faces.exact.size(); ++v) {
+    Integer6 exact = LiftedDifference(part.lifted, part.denominators, t, static_cast<int>(v));
+    const DoubleDouble6 approx = ToDoubleDouble(exact);
+    out.push_back({std::move(exact), approx});
+  }
   return out;
 }
 
-bool FacetEnumeration::ExactLeaf(const Vec6& estimate) {
-  if (++exact_leaves_ > limits_.max_exact_leaves) {
-    return Fail("over the enumeration's budget of " + std::to_string(limits_.max_exact_leaves) +
-                " choices decided in rational arithmetic");
-  }
-  const int count = static_cast<int>(parts_.size());
-  std::array<Integer6, 5> rows;
+FilteredNormal FacetEnumeration::ChoiceNormal() const {
+  std::array<const Integer6*, 5> rows;
+  std::array<const DoubleDouble6*, 5> approx;
   int r = 0;
   // Within a facet (normal n), the points' differences and the rows are
   // orthogonal to n, and a functional on n⊥ vanishing on the four rows is a
   // multiple of the ridge's normal's: the null vector of the rows and a
   // unit row e_a (n_a ≠ 0) is one, and far smaller than with n as a row.
-  if (fixed_) rows[r++] = axis_row_;
-  for (int i = 0; i < count; ++i) {
+  if (fixed_) rows[r] = &axis_row_, approx[r++] = &axis_approx_;
+  for (size_t i = 0; i < parts_.size(); ++i) {
     const Option& option = parts_[i].options[chosen_[i]];
-    for (int q = 0; q < option.dim; ++q) rows[r++] = option.exact_rows[q];
+    for (int q = 0; q < option.dim; ++q) rows[r] = &option.exact_rows[q], approx[r++] = &option.approx_rows[q];
   }
-  Integer6 n;
-  if (IntegerNullVector(rows, &n) != 5) return true;
+  return FilteredNormal(rows, approx, limits_.filter_margin);
+}
+
+bool FacetEnumeration::ExactLeaf(const Vec6& estimate) {
+  ++refined_leaves_;
+  FilteredNormal n = ChoiceNormal();
+  const bool decided = DecideExactly(n, estimate);
+  if (n.used_integers() && ++exact_leaves_ > limits_.max_exact_leaves) {
+    return Fail("over the budget of " + std::to_string(limits_.max_exact_leaves) +
+                " choices decided in rational arithmetic");
+  }
+  return decided;
+}
+
+bool FacetEnumeration::DecideExactly(FilteredNormal& n, const Vec6& estimate) {
+  if (!n.Independent()) return true;
+  const int count = static_cast<int>(parts_.size());
   // The sign: the first point off a chosen face decides it.
   int sign = 0;
   for (int i = 0; i < count && sign == 0; ++i) {
     const Option& option = parts_[i].options[chosen_[i]];
     if (option.dim == 0 || option.points == within_[i]) continue;
-    const std::vector<Integer6>& W = Differences(i, option.span[0]);
+    const std::vector<Difference>& W = Differences(i, option.span[0]);
     for (Mask m = within_[i] & ~option.points; m && sign == 0; m &= m - 1) {
-      sign = -SignOfDot(n, W[std::countr_zero(m)]);
+      const Difference& w = W[std::countr_zero(m)];
+      sign = -n.Sign(w.exact, w.approx);
     }
   }
   // No point off a chosen face: the chosen faces' summands lie whole on
@@ -348,8 +366,8 @@ bool FacetEnumeration::ExactLeaf(const Vec6& estimate) {
   return ExactFacet(n, 1, estimate) && ExactFacet(n, -1, estimate);
 }
 
-bool FacetEnumeration::ExactFacet(const Integer6& n, int sign, const Vec6& floating) {
-  Vec6 unit = UnitDirection(n);
+bool FacetEnumeration::ExactFacet(FilteredNormal& n, int sign, const Vec6& floating) {
+  Vec6 unit = n.Unit();
   if (fixed_) unit = (unit - unit.dot(Q_.col(0)) * Q_.col(0)).normalized();  // the ridge's normal, in n⊥
   const Vec6 estimate = floating.dot(unit) < 0.0 ? Vec6(-floating) : floating;
   FaceKey face;
@@ -375,10 +393,10 @@ bool FacetEnumeration::ExactFacet(const Integer6& n, int sign, const Vec6& float
     for (bool moved = true; moved;) {
       moved = false;
       on = Mask{1} << top;
-      const std::vector<Integer6>& W = Differences(i, top);
+      const std::vector<Difference>& W = Differences(i, top);
       for (Mask m = within_[i] & ~on; m; m &= m - 1) {
         const int v = std::countr_zero(m);
-        const int side = sign * SignOfDot(n, W[v]);
+        const int side = sign * n.Sign(W[v].exact, W[v].approx);
         if (side > 0 && option.dim > 0) return true;  // the chosen face is not on the support face
         if (side > 0) {
           top = v, moved = true;
@@ -420,13 +438,15 @@ bool FacetEnumeration::Ridges(int f, std::vector<EnumeratedFacet>& ridges) {
   Eigen::Index axis = 0;
   facet.normal.cwiseAbs().maxCoeff(&axis);
   for (Eigen::Index k = 0; k < 6; ++k) axis_row_[k] = k == axis ? 1 : 0;
+  axis_approx_ = ToDoubleDouble(axis_row_);
   ridges.clear();
   ridge_index_.Clear();
   ridges_ = &ridges;
   fixed_ = 1;
   for (size_t i = 0; i < parts_.size(); ++i) within_[i] = facet.face.masks[i];
   Q_.col(0) = facet.normal;
-  const bool done = Descend(0, 1, 1.0);
+  R_.col(0) = Vec6::Unit(0);
+  const bool done = Descend(0, 1);
   for (size_t i = 0; i < parts_.size(); ++i) within_[i] = parts_[i].faces.all;
   fixed_ = 0;
   ridges_ = nullptr;

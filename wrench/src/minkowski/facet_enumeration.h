@@ -15,21 +15,22 @@
 #include "exact_rows.h"
 #include "exact_summand.h"
 #include "face_key.h"
+#include "filtered_normal.h"
 #include "hash_table.h"
 
 namespace actpoly::internal::minkowski {
 
-/** What an enumeration may spend, so that no sum takes more than about ten
- * seconds: face combinations tried (HyQ's take 174 000, about 0.1 s; with
- * 16-edge cones 5.7 million, 6 s), those decided in rational arithmetic
- * (about 50 µs each) and rows orthogonalised in extended precision (about
- * 20 µs each). `filter_margin` scales the floating decisions' error bound (a
- * test raises it to send more of them to the rational route, which must not
- * change the result). */
+/** What deciding choices may spend, so that no sum takes more than about
+ * ten seconds: choices of faces (an enumeration of every choice of HyQ's
+ * makes 174 000, about 0.1 s; with 16-edge cones 5.7 million, 6 s), those
+ * decided in rational arithmetic (about 30 µs each) and rows checked for
+ * exact dependence (about 5 µs each). `filter_margin` scales the floating
+ * and double-double decisions' error bounds (a test raises it to send more
+ * of them to the slower routes, which must not change the result). */
 struct EnumerationLimits {
   double max_leaves = 1e7;
   long long max_exact_leaves = 20000;
-  long long max_repairs = 100000;
+  long long max_rank_checks = 100000;
   double filter_margin = 1.0;
 };
 
@@ -79,11 +80,13 @@ class FacetEnumeration {
     std::array<int, 4> span{};
     std::array<Vec6, 3> rows;
     std::array<Integer6, 3> exact_rows;
+    std::array<DoubleDouble6, 3> approx_rows;  // exact_rows in double-double
   };
 
   /** Finds every facet, or stops once `goal` facets are found (0: none
-   * stops it); false (with message()) when the sum is not of full
-   * dimension or a limit is reached. */
+   * stops it, and the choices must be within max_leaves); false (with
+   * message()) when the sum is not of full dimension or a limit is
+   * reached. */
   bool Run(std::size_t goal = 0);
 
   /** Whether the sum can be decided here: every summand a bounded polytope
@@ -104,9 +107,6 @@ class FacetEnumeration {
    * faces whose rows span it. False only when a budget is reached. */
   bool Ridges(int f, std::vector<EnumeratedFacet>& ridges);
 
-  /** Forgets the facets found (the budgets' counts are kept). */
-  void Clear();
-
   int num_summands() const { return static_cast<int>(parts_.size()); }
   const std::vector<Option>& options(int i) const { return parts_[i].options; }
   /** Summand i's option with vertex set m: 0 for a single vertex, −1 when
@@ -118,9 +118,12 @@ class FacetEnumeration {
   const std::string& message() const { return message_; }
   const std::vector<EnumeratedFacet>& facets() const { return facets_; }
   long long leaves() const { return leaves_; }
+  /** Choices floating point could not decide, and those of them that
+   * needed rational arithmetic. */
+  long long refined_leaves() const { return refined_leaves_; }
   long long exact_leaves() const { return exact_leaves_; }
-  /** Rows whose residual was computed in extended precision. */
-  long long repairs() const { return repairs_; }
+  /** Rows checked for exact dependence on those before them. */
+  long long rank_checks() const { return rank_checks_; }
 
   /** The vertices of the sum (one point per summand) and each facet's
    * vertices (indices into `keys`); false (with message()) when the rank of
@@ -132,14 +135,19 @@ class FacetEnumeration {
   Eigen::MatrixXd Points(const std::vector<VertexKey>& keys) const;
 
  private:
+  /** G_i (x_v − x_t), a positive integer multiple, and in double-double. */
+  struct Difference {
+    Integer6 exact;
+    DoubleDouble6 approx;
+  };
   struct Part {
     Eigen::Matrix<double, 6, 3> G;
     ExactSummand faces;
     std::vector<Option> options;  // options[0]: a point
     double extent = 0.0;
-    std::vector<Integer6> lifted;                    // G x_v as M_v / d_v, M_v integer
-    std::vector<mpz_class> denominators;             // d_v > 0
-    std::vector<std::vector<Integer6>> differences;  // made when first needed
+    std::vector<Integer6> lifted;                      // G x_v as M_v / d_v, M_v integer
+    std::vector<mpz_class> denominators;               // d_v > 0
+    std::vector<std::vector<Difference>> differences;  // made when first needed
   };
 
   bool Fail(const std::string& why) {
@@ -147,25 +155,27 @@ class FacetEnumeration {
     return false;
   }
   double CountLeaves() const;
-  bool Descend(int i, int rows, double conditioning);
+  bool Descend(int i, int rows);
   /** Adds option chosen_[i]'s rows to Q_ from column `rows`: false when a
    * row is exactly dependent on those before it (or over a budget, with
    * message()); `conditioning` is lowered to the smallest residual. */
-  bool AddRows(int i, int rows, double& conditioning);
-  bool Leaf(double conditioning);
-  /** The choice decided in rational arithmetic; `estimate` is its floating
-   * normal (either sign). */
+  bool AddRows(int i, int rows);
+  bool Leaf();
+  /** The choice decided exactly (in double-double, in rational arithmetic
+   * where that is too close); `estimate` is its floating normal (either
+   * sign). */
   bool ExactLeaf(const Vec6& estimate);
+  /** The chosen rows' normal, filtered (FilteredNormal). */
+  FilteredNormal ChoiceNormal() const;
+  bool DecideExactly(FilteredNormal& n, const Vec6& estimate);
   /** The facet at sign·n, exact, when the chosen faces are on it. */
-  bool ExactFacet(const Integer6& n, int sign, const Vec6& estimate);
-  /** Row q of summand i's choice, column `column` of Q_, added less than
-   * kIllConditioned of its length: its residual in quadruple precision
-   * (ResidualDirection); false when it is exactly dependent on the rows
-   * before it, or over the budget (message() set). */
-  bool RepairColumn(int i, int q, int column);
+  bool ExactFacet(FilteredNormal& n, int sign, const Vec6& estimate);
+  /** Whether row q of summand i's choice is exactly dependent on the rows
+   * before it (true, with message(), over the budget). */
+  bool Dependent(int i, int q);
   /** G_i (x_v − x_t) for every vertex v of summand i, as positive integer
    * multiples (not reduced). */
-  const std::vector<Integer6>& Differences(int i, int t);
+  const std::vector<Difference>& Differences(int i, int t);
   void Accept(const FaceKey& face, const Vec6& normal);
   /** Calls visit(key) for each sum of one vertex of each of face's faces. */
   template <typename Visit>
@@ -178,6 +188,7 @@ class FacetEnumeration {
   EnumerationLimits limits_;
   std::array<int, kMaxSummands> chosen_{};
   Eigen::Matrix<double, 6, 6> Q_;  // orthonormal basis of the chosen rows, in its first columns
+  Eigen::Matrix<double, 6, 6> R_;  // the unit rows' triangular factor: row k = Q_ R_.col(k)
   std::vector<int> room_;          // room_[i]: the most rows summands i … L − 1 can add
   std::vector<EnumeratedFacet> facets_;
   InternTable<FaceKey, FaceKeyHash> facet_index_;
@@ -190,9 +201,10 @@ class FacetEnumeration {
   std::array<Mask, kMaxSummands> within_{};
   int fixed_ = 0;
   Integer6 axis_row_;
+  DoubleDouble6 axis_approx_;
   std::vector<EnumeratedFacet>* ridges_ = nullptr;
   InternTable<FaceKey, FaceKeyHash> ridge_index_;
-  long long leaves_ = 0, exact_leaves_ = 0, repairs_ = 0;
+  long long leaves_ = 0, refined_leaves_ = 0, exact_leaves_ = 0, rank_checks_ = 0;
   std::string message_;
 };
 

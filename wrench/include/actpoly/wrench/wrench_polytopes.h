@@ -46,10 +46,8 @@ std::string_view ToString(SumMethod method);
  *
  * kStructured on a near-degenerate tie the walk's tolerances cannot settle
  * walks the facets exactly (the diagnostics say "structured walk failed
- * (…); facets walked exactly", or "facets enumerated exactly" where the
- * exact walk stopped and every choice of faces was tried; backend
- * "structured"). `backend` forms the hull for kGeneric, and for kStructured
- * when the exact route fails too (a sum not of full dimension, or over its budget) and there are
+ * (…); facets walked exactly"; backend "structured"). `backend` forms the
+ * hull for kGeneric, and for kStructured when the exact walk fails too (a sum not of full dimension, or over its budget) and there are
  * at most kMaxFallbackVertexSums vertex sums: beyond that the generic hull
  * takes seconds to minutes, and kStructured returns kNumericalFailure with
  * the reasons (kGeneric still runs it). Status kEmpty when some F_i is

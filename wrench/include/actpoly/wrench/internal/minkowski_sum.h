@@ -52,14 +52,13 @@ Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool wit
 /**
  * Σ_i G_i Q_i of full dimension, exact on the summands as given: the exact
  * walk (minkowski/exact_walk.h) decides a few choices of the summands' faces
- * per ridge, each as the facet enumeration (minkowski/facet_enumeration.h)
- * decides one; should it stop, the enumeration tries every choice. Slower
- * than the floating walk, and certain where its tolerances meet ties.
- * Returns the H-rep (unit rows) and, when `with_vertices`, the vertices with
- * the facet incidence; kNumericalFailure (why in the message) when the sum
- * is not of full dimension or a budget would be exceeded (combinations, or
- * choices needing rational arithmetic); kUnsupported and kEmpty as
- * StructuredMinkowskiSum.
+ * per ridge (minkowski/facet_enumeration.h decides each). Slower than the
+ * floating walk, and certain where its tolerances meet ties. Returns the
+ * H-rep (unit rows) and, when `with_vertices`, the vertices with the facet
+ * incidence; kNumericalFailure (why in the message) when the sum is not of
+ * full dimension or a budget would be exceeded (choices, choices needing
+ * rational arithmetic, rows in extended precision); kUnsupported and kEmpty
+ * as StructuredMinkowskiSum.
  */
 Conversion ExactMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices);
 
