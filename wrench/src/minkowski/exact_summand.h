@@ -17,7 +17,11 @@
 
 namespace actpoly::internal::minkowski {
 
-using Rational3 = std::array<mpq_class, 3>;
+/** A rational point N / D, D > 0. */
+struct HomogeneousPoint {
+  std::array<mpz_class, 3> N;
+  mpz_class D;
+};
 
 /** A face of dimension ≥ 1: its vertices, and vertices whose differences
  * span it (span[1..dim] − span[0], independent). */
@@ -36,7 +40,7 @@ struct ExactFace {
  */
 struct ExactSummand {
   bool full = false;
-  std::vector<Rational3> exact;
+  std::vector<HomogeneousPoint> exact;
   Eigen::Matrix3Xd points;
   Mask all = 0;
   std::vector<ExactFace> faces;

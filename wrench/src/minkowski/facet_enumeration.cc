@@ -25,7 +25,7 @@ constexpr double kAccurateNormal = 1e-4;
 /** The points G x_v as integer vectors M_v over positive denominators d_v
  * (G scaled by a power of two, x_v = N_v / d_v): G (x_b − x_a) is then a
  * positive multiple of d_a M_b − d_b M_a, made without a gcd. */
-void LiftPoints(const Eigen::Matrix<double, 6, 3>& G, const std::vector<Rational3>& x, std::vector<Integer6>& M,
+void LiftPoints(const Eigen::Matrix<double, 6, 3>& G, const std::vector<HomogeneousPoint>& x, std::vector<Integer6>& M,
                 std::vector<mpz_class>& d) {
   std::array<mpq_class, 18> g;
   mpz_class scale = 1;
@@ -38,9 +38,8 @@ void LiftPoints(const Eigen::Matrix<double, 6, 3>& G, const std::vector<Rational
   M.assign(x.size(), {});
   d.assign(x.size(), 1);
   for (size_t v = 0; v < x.size(); ++v) {
-    for (const mpq_class& c : x[v]) mpz_lcm(d[v].get_mpz_t(), d[v].get_mpz_t(), c.get_den_mpz_t());
-    std::array<mpz_class, 3> N;
-    for (int k = 0; k < 3; ++k) N[k] = x[v][k].get_num() * (d[v] / x[v][k].get_den());
+    d[v] = x[v].D;
+    const std::array<mpz_class, 3>& N = x[v].N;
     for (int q = 0; q < 6; ++q) M[v][q] = Gi[q] * N[0] + Gi[6 + q] * N[1] + Gi[12 + q] * N[2];
   }
 }
