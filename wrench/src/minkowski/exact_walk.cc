@@ -24,6 +24,7 @@ bool ExactWalk::Run() {
   registered_ = 0;
   degenerate_of_.clear();
   degenerate_ridges_.clear();
+  shapes_.clear();
   ACTPOLY_DEMAND(facets_.facets().empty());
   if (!facets_.Run(1)) return Fail(facets_.message());
   if (facets_.facets().empty()) return Fail("no first facet");
@@ -45,8 +46,24 @@ bool ExactWalk::Register() {
     const int f = static_cast<int>(registered_);
     degenerate_of_.push_back(-1);
     if (!facets_.facets()[f].product) {
+      // Facets whose faces differ only in summands that are single points
+      // lie on parallel hyperplanes and have the same ridges but for those
+      // points (the points take no part in deciding them).
+      const FaceKey& S = facets_.facets()[f].face;
+      FaceKey shape = S;
+      for (Mask& m : shape.masks) m = std::has_single_bit(m) ? 0 : m;
+      const auto [known, inserted] = shapes_.try_emplace(shape, static_cast<int>(degenerate_ridges_.size()));
       degenerate_of_[f] = static_cast<int>(degenerate_ridges_.size());
-      if (!facets_.Ridges(f, degenerate_ridges_.emplace_back())) return Fail(facets_.message());
+      std::vector<EnumeratedFacet>& ridges = degenerate_ridges_.emplace_back();
+      if (inserted) {
+        if (!facets_.Ridges(f, ridges)) return Fail(facets_.message());
+      } else {
+        ridges = degenerate_ridges_[known->second];
+        for (EnumeratedFacet& ridge : ridges) {
+          for (int i = 0; i < kMaxSummands; ++i)
+            ridge.face.masks[i] = shape.masks[i] ? ridge.face.masks[i] : S.masks[i];
+        }
+      }
     }
     ForEachRidge(f, [&](const EnumeratedFacet& ridge, int) {
       const auto [r, inserted] = ridges_.Insert(ridge.face);

@@ -6,6 +6,7 @@
 // route when the floating walk meets a tie its tolerances cannot settle.
 
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "face_key.h"
@@ -91,6 +92,7 @@ class ExactWalk {
   std::size_t registered_ = 0;
   std::vector<int> degenerate_of_;  // per facet: its kept ridges, or −1
   std::vector<std::vector<EnumeratedFacet>> degenerate_ridges_;
+  std::unordered_map<FaceKey, int, FaceKeyHash> shapes_;  // a degenerate facet's faces but its points: its ridges
   std::vector<Candidate> candidates_;
   std::string message_;
 };
