@@ -60,11 +60,14 @@ struct EnumeratedFacet {
  *
  * Each choice's normal comes from its own five rows (no error carried from
  * choice to choice) and is decided in floating point when every comparison
- * clears an error bound (1024 ε over the rows' conditioning, times the
- * summand's extent and distance from the origin), else in rational
- * arithmetic; a row nearly dependent on the rows before it has its residual
- * computed in quadruple precision. The result is the exact sum of the
- * summands as their inequalities give them (ExactSummandFaces).
+ * clears an error bound (1024 ε over the rows' conditioning — a lower bound
+ * on their least singular value — times the summand's extent and distance
+ * from the origin), else in double-double, else in rational arithmetic
+ * (FilteredNormal); a row nearly in the span of the rows before it is
+ * checked for exact dependence. The result is the exact sum of the
+ * summands as their inequalities give them (ExactSummandFaces). The
+ * enumeration of every choice is the tests' reference; the exact walk
+ * (exact_walk.h) decides only the choices at each ridge.
  */
 class FacetEnumeration {
  public:
