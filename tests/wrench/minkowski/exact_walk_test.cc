@@ -8,10 +8,9 @@
 
 #include <gtest/gtest.h>
 
-#include <unordered_map>
-
 #include "actpoly/wrench/internal/stance_summands.h"
 #include "checks.h"
+#include "same_facets.h"
 #include "wrench_cases.h"
 
 namespace actpoly::internal::minkowski {
@@ -19,29 +18,21 @@ namespace {
 
 std::vector<Summand> FwpSummands(const Stance& stance) { return StanceSummands(stance, &ContactSets::feasible); }
 
-/** The walk's facets are the enumeration's: as many, each with the same
- * exact face and a normal equal to 1e-12. */
-void ExpectSameFacets(const std::vector<Summand>& summands) {
+/** The walk finds the enumeration's facets, deciding far fewer choices. */
+void ExpectTheEnumeratedFacets(const std::vector<Summand>& summands) {
   FacetEnumeration walked(summands), enumerated(summands);
   ExactWalk walk(walked);
   ASSERT_TRUE(walk.Run()) << walk.message();
   ASSERT_TRUE(enumerated.Run()) << enumerated.message();
   EXPECT_LT(walked.leaves() * 4, enumerated.leaves());
-  ASSERT_EQ(walked.facets().size(), enumerated.facets().size());
-  std::unordered_map<FaceKey, Vec6, FaceKeyHash> normals;
-  for (const EnumeratedFacet& f : enumerated.facets()) normals.emplace(f.face, f.normal);
-  for (const EnumeratedFacet& f : walked.facets()) {
-    const auto it = normals.find(f.face);
-    ASSERT_NE(it, normals.end());
-    EXPECT_LT((it->second - f.normal).norm(), 1e-12);
-  }
+  ExpectSameFacets(walked.facets(), enumerated.facets());
 }
 
 TEST(ExactWalkTest, FindsTheEnumeratedFacetsOnGenericStances) {
   const auto dd = MakeBackend("dd");
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     SCOPED_TRACE(seed);
-    ExpectSameFacets(FwpSummands(testing::RandomQuadrupedStance(4, seed, *dd)));
+    ExpectTheEnumeratedFacets(FwpSummands(testing::RandomQuadrupedStance(4, seed, *dd)));
   }
 }
 
@@ -52,7 +43,7 @@ TEST(ExactWalkTest, FindsTheEnumeratedFacetsOnNearSymmetricStances) {
         testing::NearSymmetry{.joint_decimals = 3}, testing::NearSymmetry{.mu_spread = 1e-7}}) {
     const std::vector<Summand> summands = FwpSummands(testing::NearSymmetricHyQStance(near, 7, *dd));
     ASSERT_EQ(StructuredMinkowskiSum(summands, false).status, ConversionStatus::kNumericalFailure);
-    ExpectSameFacets(summands);
+    ExpectTheEnumeratedFacets(summands);
   }
 }
 
@@ -70,14 +61,7 @@ TEST(ExactWalkTest, FilteredDecisionsAreTheExactOnes) {
     ASSERT_TRUE(filtered_walk.Run()) << filtered_walk.message();
     ASSERT_TRUE(exact_walk.Run()) << exact_walk.message();
     EXPECT_GT(exact.exact_leaves(), filtered.exact_leaves());
-    ASSERT_EQ(filtered.facets().size(), exact.facets().size());
-    std::unordered_map<FaceKey, Vec6, FaceKeyHash> normals;
-    for (const EnumeratedFacet& f : exact.facets()) normals.emplace(f.face, f.normal);
-    for (const EnumeratedFacet& f : filtered.facets()) {
-      const auto it = normals.find(f.face);
-      ASSERT_NE(it, normals.end());
-      EXPECT_LT((it->second - f.normal).norm(), 1e-12);
-    }
+    ExpectSameFacets(filtered.facets(), exact.facets());
   }
 }
 
@@ -93,7 +77,7 @@ TEST(ExactWalkTest, WalksTheSymmetricStance) {
   int products = 0;
   for (const EnumeratedFacet& f : facets.facets()) products += f.product;
   EXPECT_LT(products, static_cast<int>(facets.facets().size()));
-  ExpectSameFacets(summands);
+  ExpectTheEnumeratedFacets(summands);
 }
 
 }  // namespace

@@ -7,11 +7,10 @@
 
 #include <gtest/gtest.h>
 
-#include <unordered_map>
-
 #include "actpoly/geometry/tolerances.h"
 #include "actpoly/wrench/internal/stance_summands.h"
 #include "checks.h"
+#include "same_facets.h"
 #include "wrench_cases.h"
 
 namespace actpoly::internal::minkowski {
@@ -65,14 +64,7 @@ TEST(FacetEnumerationTest, RationalArithmeticAgreesWithTheFilteredDecisions) {
   FacetEnumeration wider(summands, {.max_exact_leaves = 1'000'000, .filter_margin = 1e3});
   ASSERT_TRUE(wider.Run()) << wider.message();
   EXPECT_GT(wider.exact_leaves(), 2 * filtered.exact_leaves());
-  ASSERT_EQ(wider.facets().size(), filtered.facets().size());
-  std::unordered_map<FaceKey, Vec6, FaceKeyHash> normals;
-  for (const EnumeratedFacet& f : filtered.facets()) normals.emplace(f.face, f.normal);
-  for (const EnumeratedFacet& f : wider.facets()) {
-    const auto it = normals.find(f.face);
-    ASSERT_NE(it, normals.end());
-    EXPECT_LT((it->second - f.normal).norm(), 1e-12);
-  }
+  ExpectSameFacets(wider.facets(), filtered.facets());
 }
 
 TEST(FacetEnumerationTest, VerticesAreTheVertexSumsOnTheFacets) {
