@@ -299,7 +299,7 @@ bool FacetEnumeration::Leaf() {
   // ridges), is made as accurate as the data where the rows are close.
   if (conditioning < kAccurateNormal) {
     FilteredNormal accurate = ChoiceNormal();
-    const Vec6 unit = accurate.Unit();
+    const Vec6 unit = Within(accurate.Unit());
     n = unit.dot(n) < 0.0 ? Vec6(-unit) : unit;
   }
   Accept(face, sign * n);
@@ -316,6 +316,13 @@ const std::vector<FacetEnumeration::Difference>& FacetEnumeration::Differences(i
     out.push_back({std::move(exact), approx});
   }
   return out;
+}
+
+Vec6 FacetEnumeration::Within(const Vec6& unit) const {
+  // Within a facet the exact null vector is that of the rows and a unit
+  // row (ChoiceNormal): as a direction, the ridge's normal is its part in
+  // the facet's hyperplane.
+  return fixed_ ? Vec6((unit - unit.dot(Q_.col(0)) * Q_.col(0)).normalized()) : unit;
 }
 
 FilteredNormal FacetEnumeration::ChoiceNormal() const {
@@ -366,8 +373,7 @@ bool FacetEnumeration::DecideExactly(FilteredNormal& n, const Vec6& estimate) {
 }
 
 bool FacetEnumeration::ExactFacet(FilteredNormal& n, int sign, const Vec6& floating) {
-  Vec6 unit = n.Unit();
-  if (fixed_) unit = (unit - unit.dot(Q_.col(0)) * Q_.col(0)).normalized();  // the ridge's normal, in n⊥
+  const Vec6 unit = Within(n.Unit());
   const Vec6 estimate = floating.dot(unit) < 0.0 ? Vec6(-floating) : floating;
   FaceKey face;
   for (int i = 0; i < static_cast<int>(parts_.size()); ++i) {

@@ -170,6 +170,9 @@ class FacetEnumeration {
   bool ExactLeaf(const Vec6& estimate);
   /** The chosen rows' normal, filtered (FilteredNormal). */
   FilteredNormal ChoiceNormal() const;
+  /** Its unit direction as the choice's normal: within a facet, the part
+   * orthogonal to the facet's normal. */
+  Vec6 Within(const Vec6& unit) const;
   bool DecideExactly(FilteredNormal& n, const Vec6& estimate);
   /** The facet at sign·n, exact, when the chosen faces are on it. */
   bool ExactFacet(FilteredNormal& n, int sign, const Vec6& estimate);
