@@ -247,7 +247,7 @@ bool FacetEnumeration::Leaf() {
   const double conditioning = LeastSingularValueBound(R_.topLeftCorner<5, 5>());
   const double bound = limits_.filter_margin * 1024 * kEpsilon / conditioning;
   // The sign: the first comparison that decides one; another that decides
-  // the other rejects the choice. Undecided comparisons go to rationals.
+  // the other rejects the choice. Undecided comparisons go to ExactLeaf.
   int sign = 0;
   bool undecided = false;
   const int count = static_cast<int>(parts_.size());
