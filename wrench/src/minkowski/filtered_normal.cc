@@ -72,6 +72,21 @@ constexpr double kLeastConditioning = 1e-24;
 
 }  // namespace
 
+double LeastSingularValueBound(const Eigen::Matrix<double, 5, 5>& R) {
+  // R⁻¹ column by column, by back substitution (R is upper triangular).
+  double sum = 0.0;
+  for (int c = 0; c < 5; ++c) {
+    std::array<double, 5> x{};
+    for (int r = c; r >= 0; --r) {
+      double t = r == c ? 1.0 : 0.0;
+      for (int k = r + 1; k <= c; ++k) t -= R(r, k) * x[k];
+      x[r] = t / R(r, r);
+      sum += x[r] * x[r];
+    }
+  }
+  return 1.0 / std::sqrt(sum);
+}
+
 DoubleDouble6 ToDoubleDouble(const Integer6& v) {
   long bits = 0;
   for (const mpz_class& x : v) bits = std::max(bits, static_cast<long>(mpz_sizeinbase(x.get_mpz_t(), 2)));
@@ -96,20 +111,26 @@ FilteredNormal::FilteredNormal(const std::array<const Integer6*, 5>& rows,
                                const std::array<const DoubleDouble6*, 5>& approx, double margin)
     : rows_(rows), margin_(margin) {
   // Gram–Schmidt twice, without square roots; R (in double) the unit
-  // rows' triangular factor.
+  // rows' triangular factor, from the first pass's coefficients.
   std::array<DoubleDouble6, 5> basis;
-  std::array<DoubleDouble, 5> squares;
+  std::array<DoubleDouble, 5> inverse;  // 1 / |basis[p]|²
+  std::array<double, 5> norms;          // |basis[p]|
   Eigen::Matrix<double, 5, 5> R = Eigen::Matrix<double, 5, 5>::Zero();
   for (int k = 0; k < 5; ++k) {
     DoubleDouble6 q = *approx[k];
     const double length = Length(q);
-    for (int p = 0; p < k; ++p) R(p, k) = Dot(basis[p], q).hi / std::sqrt(squares[p].hi) / length;
     for (int pass = 0; pass < 2; ++pass) {
-      for (int p = 0; p < k; ++p) Subtract(q, Dot(basis[p], q) / squares[p], basis[p]);
+      for (int p = 0; p < k; ++p) {
+        const DoubleDouble c = Dot(basis[p], q) * inverse[p];
+        if (pass == 0) R(p, k) = c.hi * norms[p] / length;
+        Subtract(q, c, basis[p]);
+      }
     }
     R(k, k) = Length(q) / length;
     basis[k] = q;
-    squares[k] = Dot(q, q);
+    const DoubleDouble square = Dot(q, q);
+    inverse[k] = DoubleDouble{1.0, 0.0} / square;
+    norms[k] = std::sqrt(square.hi);
     if (!(R(k, k) > kLeastConditioning)) return;  // conditioning_ stays 0
   }
   conditioning_ = LeastSingularValueBound(R);
@@ -119,12 +140,12 @@ FilteredNormal::FilteredNormal(const std::array<const Integer6*, 5>& rows,
   double least = INFINITY;
   for (int a = 0; a < 6; ++a) {
     double in_span = 0.0;
-    for (int p = 0; p < 5; ++p) in_span += basis[p][a].hi * basis[p][a].hi / squares[p].hi;
+    for (int p = 0; p < 5; ++p) in_span += basis[p][a].hi * basis[p][a].hi * inverse[p].hi;
     if (in_span < least) least = in_span, axis = a;
   }
   n_[axis] = {1.0, 0.0};
   for (int pass = 0; pass < 2; ++pass) {
-    for (int p = 0; p < 5; ++p) Subtract(n_, Dot(basis[p], n_) / squares[p], basis[p]);
+    for (int p = 0; p < 5; ++p) Subtract(n_, Dot(basis[p], n_) * inverse[p], basis[p]);
   }
   length_ = Length(n_);
 }

@@ -8,7 +8,6 @@
 // double-double settles most, exact ties (n·w = 0) need the integers.
 
 #include <Eigen/Core>
-#include <Eigen/Dense>
 #include <array>
 #include <optional>
 
@@ -20,11 +19,7 @@ namespace actpoly::internal::minkowski {
  * (1 / ‖R⁻¹‖_F): the conditioning of the unit rows it factors, to which a
  * null vector's error is relative (a row's residual against those before
  * it can far exceed it). */
-inline double LeastSingularValueBound(const Eigen::Matrix<double, 5, 5>& R) {
-  const Eigen::Matrix<double, 5, 5> inverse =
-      R.triangularView<Eigen::Upper>().solve(Eigen::Matrix<double, 5, 5>::Identity());
-  return 1.0 / inverse.norm();
-}
+double LeastSingularValueBound(const Eigen::Matrix<double, 5, 5>& R);
 
 /** hi + lo, |lo| ≤ ulp(hi) / 2. */
 struct DoubleDouble {
