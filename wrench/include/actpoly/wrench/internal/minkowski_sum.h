@@ -57,8 +57,8 @@ Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool wit
  * H-rep (unit rows) and, when `with_vertices`, the vertices with the facet
  * incidence; kNumericalFailure (why in the message) when the sum is not of
  * full dimension or a budget would be exceeded (choices, choices needing
- * rational arithmetic, rows in extended precision); kUnsupported and kEmpty
- * as StructuredMinkowskiSum.
+ * rational arithmetic, rows checked for exact dependence); kUnsupported
+ * and kEmpty as StructuredMinkowskiSum.
  */
 Conversion ExactMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices);
 
