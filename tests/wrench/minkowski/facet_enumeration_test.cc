@@ -59,11 +59,12 @@ TEST(FacetEnumerationTest, RationalArithmeticAgreesWithTheFilteredDecisions) {
   ASSERT_TRUE(filtered.Run()) << filtered.message();
   EXPECT_GT(filtered.exact_leaves(), 0);
   EXPECT_TRUE(testing::IsValidAndSupported(Rows(filtered), testing::VertexSums(stance, &ContactSets::feasible), 5, 20));
-  // Error bounds 1000 times wider send many more choices to rationals: the
-  // facets must be the same ones.
+  // Error bounds 1000 times wider send many more choices past floating
+  // point, and more to rationals: the facets must be the same ones.
   FacetEnumeration wider(summands, {.max_exact_leaves = 1'000'000, .filter_margin = 1e3});
   ASSERT_TRUE(wider.Run()) << wider.message();
-  EXPECT_GT(wider.exact_leaves(), 2 * filtered.exact_leaves());
+  EXPECT_GT(wider.refined_leaves(), 2 * filtered.refined_leaves());
+  EXPECT_GT(wider.exact_leaves(), filtered.exact_leaves());
   ExpectSameFacets(wider.facets(), filtered.facets());
 }
 

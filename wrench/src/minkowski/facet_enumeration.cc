@@ -394,10 +394,11 @@ bool FacetEnumeration::ExactFacet(FilteredNormal& n, int sign, const Vec6& float
         if (values[std::countr_zero(m)] > values[top]) top = std::countr_zero(m);
       }
     }
+    // A chosen face's points are on the hyperplane (its rows are on it).
     Mask on = 0;
     for (bool moved = true; moved;) {
       moved = false;
-      on = Mask{1} << top;
+      on = option.dim > 0 ? option.points : Mask{1} << top;
       const std::vector<Difference>& W = Differences(i, top);
       for (Mask m = within_[i] & ~on; m; m &= m - 1) {
         const int v = std::countr_zero(m);
