@@ -13,6 +13,7 @@ actpoly_add_module(actpoly_wrench wrench
   src/minkowski/facet_vertices.cc
   src/minkowski/facet_walk.cc
   src/minkowski/filtered_normal.cc
+  src/minkowski/known_normals.cc
   src/minkowski/ridge_enumerator.cc
   src/minkowski/ridge_table.cc
   src/minkowski/rotation.cc

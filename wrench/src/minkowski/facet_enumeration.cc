@@ -325,7 +325,7 @@ Vec6 FacetEnumeration::Within(const Vec6& unit) const {
   return fixed_ ? Vec6((unit - unit.dot(Q_.col(0)) * Q_.col(0)).normalized()) : unit;
 }
 
-FilteredNormal FacetEnumeration::ChoiceNormal() const {
+FilteredNormal FacetEnumeration::ChoiceNormal() {
   std::array<const Integer6*, 5> rows;
   std::array<const DoubleDouble6*, 5> approx;
   int r = 0;
@@ -338,7 +338,7 @@ FilteredNormal FacetEnumeration::ChoiceNormal() const {
     const Option& option = parts_[i].options[chosen_[i]];
     for (int q = 0; q < option.dim; ++q) rows[r] = &option.exact_rows[q], approx[r++] = &option.approx_rows[q];
   }
-  return FilteredNormal(rows, approx, limits_.filter_margin);
+  return FilteredNormal(rows, approx, known_, limits_.filter_margin);
 }
 
 bool FacetEnumeration::ExactLeaf(const Vec6& estimate) {

@@ -17,6 +17,7 @@
 #include "face_key.h"
 #include "filtered_normal.h"
 #include "hash_table.h"
+#include "known_normals.h"
 
 namespace actpoly::internal::minkowski {
 
@@ -169,7 +170,7 @@ class FacetEnumeration {
    * sign). */
   bool ExactLeaf(const Vec6& estimate);
   /** The chosen rows' normal, filtered (FilteredNormal). */
-  FilteredNormal ChoiceNormal() const;
+  FilteredNormal ChoiceNormal();
   /** Its unit direction as the choice's normal: within a facet, the part
    * orthogonal to the facet's normal. */
   Vec6 Within(const Vec6& unit) const;
@@ -196,6 +197,7 @@ class FacetEnumeration {
   Eigen::Matrix<double, 6, 6> Q_;  // orthonormal basis of the chosen rows, in its first columns
   Eigen::Matrix<double, 6, 6> R_;  // the unit rows' triangular factor: row k = Q_ R_.col(k)
   std::vector<int> room_;          // room_[i]: the most rows summands i … L − 1 can add
+  KnownNormals known_;             // the exact normals made by the decisions
   std::vector<EnumeratedFacet> facets_;
   InternTable<FaceKey, FaceKeyHash> facet_index_;
   std::vector<int> found_;

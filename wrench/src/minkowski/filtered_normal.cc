@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "actpoly/geometry/demand.h"
+
 namespace actpoly::internal::minkowski {
 namespace {
 
@@ -108,8 +110,8 @@ DoubleDouble6 ToDoubleDouble(const Integer6& v) {
 }
 
 FilteredNormal::FilteredNormal(const std::array<const Integer6*, 5>& rows,
-                               const std::array<const DoubleDouble6*, 5>& approx, double margin)
-    : rows_(rows), margin_(margin) {
+                               const std::array<const DoubleDouble6*, 5>& approx, KnownNormals& known, double margin)
+    : rows_(rows), known_(known), margin_(margin) {
   // Gram–Schmidt twice, without square roots; R (in double) the unit
   // rows' triangular factor, from the first pass's coefficients.
   std::array<DoubleDouble6, 5> basis;
@@ -163,31 +165,44 @@ int FilteredNormal::Sign(const Integer6& w, const DoubleDouble6& approx) {
     if (value > bound) return 1;
     if (value < -bound) return -1;
   }
-  return SignOfDot(Exact(), w);
+  Exact();
+  return orientation_ * SignOfDot(*exact_, w);
 }
 
 Eigen::Matrix<double, 6, 1> FilteredNormal::Unit() {
   if (!(conditioning_ > kLeastConditioning)) Exact();
-  if (exact_ && rank_ == 5) return UnitDirection(*exact_);
+  if (exact_) return orientation_ * UnitDirection(*exact_);
+  return Approximate();
+}
+
+Eigen::Matrix<double, 6, 1> FilteredNormal::Approximate() const {
   Eigen::Matrix<double, 6, 1> out;
   for (int k = 0; k < 6; ++k) out[k] = n_[k].hi;
   return out.normalized();
 }
 
-const Integer6& FilteredNormal::Exact() {
-  if (exact_) return *exact_;
-  exact_.emplace();
-  rank_ = IntegerNullVector({*rows_[0], *rows_[1], *rows_[2], *rows_[3], *rows_[4]}, &*exact_);
-  if (rank_ == 5 && conditioning_ > kLeastConditioning) {
-    // Oriented as the double-double normal, whose decisions stand.
-    const Eigen::Matrix<double, 6, 1> unit = UnitDirection(*exact_);
-    double dot = 0.0;
-    for (int k = 0; k < 6; ++k) dot += unit[k] * n_[k].hi;
-    if (dot < 0.0) {
-      for (mpz_class& x : *exact_) x = -x;
+void FilteredNormal::Exact() {
+  if (rank_ >= 0) return;
+  if (conditioning_ > kLeastConditioning) {
+    // Independent rows: a known normal orthogonal to them is theirs.
+    const Eigen::Matrix<double, 6, 1> unit = Approximate();
+    exact_ = known_.Find(unit, rows_);
+    if (!exact_) {
+      Integer6 n;
+      ACTPOLY_DEMAND(IntegerNullVector({*rows_[0], *rows_[1], *rows_[2], *rows_[3], *rows_[4]}, &n) == 5);
+      exact_ = &known_.Insert(std::move(n), unit);
     }
+    rank_ = 5;
+    // Oriented as the double-double normal, whose decisions stand.
+    orientation_ = UnitDirection(*exact_).dot(unit) < 0.0 ? -1 : 1;
+    return;
   }
-  return *exact_;
+  Integer6 n;
+  rank_ = IntegerNullVector({*rows_[0], *rows_[1], *rows_[2], *rows_[3], *rows_[4]}, &n);
+  if (rank_ == 5) {
+    const Eigen::Matrix<double, 6, 1> unit = UnitDirection(n);
+    exact_ = &known_.Insert(std::move(n), unit);
+  }
 }
 
 }  // namespace actpoly::internal::minkowski
