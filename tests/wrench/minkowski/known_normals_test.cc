@@ -27,11 +27,11 @@ std::array<const Integer6*, 5> Pointers(const std::array<Integer6, 5>& rows) {
 TEST(KnownNormalsTest, KeepsTheNormalPrimitiveAndFindsItForItsRows) {
   KnownNormals known;
   const Integer6 n = {6, 12, 18, 0, 0, 0};
-  const Integer6& kept = known.Insert(n, UnitDirection(n));
+  const Integer6& kept = known.Insert(n);
   EXPECT_EQ(kept, (Integer6{1, 2, 3, 0, 0, 0}));
   const std::array<Integer6, 5> rows = RowsOrthogonalTo123();
-  EXPECT_EQ(known.Find(UnitDirection(n), Pointers(rows)), &kept);
-  EXPECT_EQ(known.Find(-UnitDirection(n), Pointers(rows)), &kept);
+  EXPECT_EQ(known.Find(UnitDirection(n), 1e-15, Pointers(rows)), &kept);
+  EXPECT_EQ(known.Find(-UnitDirection(n), 1e-15, Pointers(rows)), &kept);
 }
 
 TEST(KnownNormalsTest, ADirectionAHairAwayIsNotTakenForTheKeptOne) {
@@ -41,20 +41,20 @@ TEST(KnownNormalsTest, ADirectionAHairAwayIsNotTakenForTheKeptOne) {
   // orthogonal to it.
   const mpz_class big("1000000000000000000");
   const Integer6 near = {big, 2 * big, 3 * big + 1, 0, 0, 0};
-  known.Insert(near, UnitDirection(near));
+  known.Insert(near);
   const std::array<Integer6, 5> rows = RowsOrthogonalTo123();
-  EXPECT_EQ(known.Find(UnitDirection(Integer6{1, 2, 3, 0, 0, 0}), Pointers(rows)), nullptr);
+  EXPECT_EQ(known.Find(UnitDirection(Integer6{1, 2, 3, 0, 0, 0}), 1e-15, Pointers(rows)), nullptr);
   // Both are kept and told apart.
-  const Integer6& exact = known.Insert(Integer6{1, 2, 3, 0, 0, 0}, UnitDirection(Integer6{1, 2, 3, 0, 0, 0}));
-  EXPECT_EQ(known.Find(UnitDirection(near), Pointers(rows)), &exact);
+  const Integer6& exact = known.Insert(Integer6{1, 2, 3, 0, 0, 0});
+  EXPECT_EQ(known.Find(UnitDirection(near), 1e-15, Pointers(rows)), &exact);
 }
 
 TEST(KnownNormalsTest, AnotherDirectionIsNotFound) {
   KnownNormals known;
   const Integer6 n = {1, 2, 3, 0, 0, 0};
-  known.Insert(n, UnitDirection(n));
+  known.Insert(n);
   const std::array<Integer6, 5> rows = RowsOrthogonalTo123();
-  EXPECT_EQ(known.Find(UnitDirection(Integer6{0, 0, 0, 1, 0, 0}), Pointers(rows)), nullptr);
+  EXPECT_EQ(known.Find(UnitDirection(Integer6{0, 0, 0, 1, 0, 0}), 1e-15, Pointers(rows)), nullptr);
 }
 
 }  // namespace

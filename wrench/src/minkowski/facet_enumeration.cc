@@ -16,11 +16,17 @@ namespace {
 
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 /** A row adding less than this fraction of its length to the rows before
- * it is checked for exact dependence on them (which ends the choice). */
+ * it is checked for exact dependence on them (which ends the choice)... */
 constexpr double kIllConditioned = 1e-6;
-/** Below this least residual a floating normal (error ε over it) is
- * remade in double-double before it is kept. */
-constexpr double kAccurateNormal = 1e-4;
+/** ... unless the unit rows' conditioning (a lower bound on their least
+ * singular value, which the rows' rounding and Gram–Schmidt's errors move
+ * by some units of ε, and a facet's fixed normal by its error) proves them
+ * independent. */
+constexpr double kIndependent = 1e-10;
+/** A kept facet normal's error (each entry) at most: FilteredNormal keeps
+ * a floating one from rows of conditioning 1e-4 or more (some units of ε
+ * over that). */
+constexpr double kFixedNormalError = 1e-10;
 
 /** The points G x_v as integer vectors M_v over positive denominators d_v
  * (G scaled by a power of two, x_v = N_v / d_v): G (x_b − x_a) is then a
@@ -197,7 +203,7 @@ bool FacetEnumeration::AddRows(int i, int rows) {
   const Option& option = parts_[i].options[chosen_[i]];
   for (int q = 0; q < option.dim; ++q) {
     const double residual = AddColumn(Q_, R_, rows + q, option.rows[q]);
-    if (residual < kIllConditioned && Dependent(i, q)) return false;
+    if (residual < kIllConditioned && Conditioning(rows + q + 1) < kIndependent && Dependent(i, q)) return false;
   }
   return true;
 }
@@ -216,6 +222,12 @@ bool FacetEnumeration::Decide(const std::array<int, kMaxSummands>& options) {
   }
   ACTPOLY_DEMAND(rows == 5);
   return Leaf();
+}
+
+double FacetEnumeration::Conditioning(int count) const {
+  Eigen::Matrix<double, 5, 5> R = Eigen::Matrix<double, 5, 5>::Identity();
+  R.topLeftCorner(count, count) = R_.topLeftCorner(count, count);
+  return LeastSingularValueBound(R);
 }
 
 bool FacetEnumeration::Dependent(int i, int q) {
@@ -244,7 +256,7 @@ bool FacetEnumeration::Leaf() {
   n.normalize();
   // The normal's error is ε over the unit rows' least singular value, which
   // a row's residual against those before it can far exceed.
-  const double conditioning = LeastSingularValueBound(R_.topLeftCorner<5, 5>());
+  const double conditioning = Conditioning(5);
   const double bound = limits_.filter_margin * 1024 * kEpsilon / conditioning;
   // The sign: the first comparison that decides one; another that decides
   // the other rejects the choice. Undecided comparisons go to ExactLeaf.
@@ -271,7 +283,7 @@ bool FacetEnumeration::Leaf() {
       }
     }
   }
-  if (sign == 0 || undecided) return ExactLeaf(n);
+  if (sign == 0 || undecided) return ExactLeaf(n, conditioning);
   FaceKey face;
   for (int i = 0; i < count; ++i) {
     const Part& part = parts_[i];
@@ -292,17 +304,13 @@ bool FacetEnumeration::Leaf() {
         second = std::max(second, value);
       }
     }
-    if (second >= top - tol) return ExactLeaf(n);
+    if (second >= top - tol) return ExactLeaf(n, conditioning);
     face.masks[i] = Mask{1} << best;
   }
   // The decisions stand; the normal, kept (and a facet's fixed row for its
   // ridges), is made as accurate as the data where the rows are close.
-  if (conditioning < kAccurateNormal) {
-    FilteredNormal accurate = ChoiceNormal();
-    const Vec6 unit = Within(accurate.Unit());
-    n = unit.dot(n) < 0.0 ? Vec6(-unit) : unit;
-  }
-  Accept(face, sign * n);
+  const Vec6 unit = Within(ChoiceNormal(n, conditioning).Unit());
+  Accept(face, sign * (unit.dot(n) < 0.0 ? Vec6(-unit) : unit));
   return true;
 }
 
@@ -325,25 +333,33 @@ Vec6 FacetEnumeration::Within(const Vec6& unit) const {
   return fixed_ ? Vec6((unit - unit.dot(Q_.col(0)) * Q_.col(0)).normalized()) : unit;
 }
 
-FilteredNormal FacetEnumeration::ChoiceNormal() {
+FilteredNormal FacetEnumeration::ChoiceNormal(const Vec6& n, double conditioning) {
   std::array<const Integer6*, 5> rows;
   std::array<const DoubleDouble6*, 5> approx;
   int r = 0;
-  // Within a facet (normal n), the points' differences and the rows are
-  // orthogonal to n, and a functional on n⊥ vanishing on the four rows is a
-  // multiple of the ridge's normal's: the null vector of the rows and a
-  // unit row e_a (n_a ≠ 0) is one, and far smaller than with n as a row.
-  if (fixed_) rows[r] = &axis_row_, approx[r++] = &axis_approx_;
+  const double error = 1024 * kEpsilon / conditioning;
+  FloatNormal floating{n, error, n, error, conditioning > kIndependent};
+  if (fixed_) {
+    // Within a facet (normal n_F), the points' differences and the rows
+    // are orthogonal to n_F, and a functional on n_F⊥ vanishing on the four
+    // rows is a multiple of the ridge's normal n's: the null vector of the
+    // rows and a unit row e_a (n_F,a ≠ 0) is one, n_F,a n − n_a n_F, and far
+    // smaller than with n_F as a row. Its direction has n_F's error too.
+    rows[r] = &axis_row_, approx[r++] = &axis_approx_;
+    const Vec6 normal = Q_.col(0);
+    floating.lookup = (normal[axis_] * n - n[axis_] * normal).normalized();  // |·| ≥ |n_F,a| ≥ 1/√6
+    floating.lookup_error = 8 * error + kFixedNormalError;
+  }
   for (size_t i = 0; i < parts_.size(); ++i) {
     const Option& option = parts_[i].options[chosen_[i]];
     for (int q = 0; q < option.dim; ++q) rows[r] = &option.exact_rows[q], approx[r++] = &option.approx_rows[q];
   }
-  return FilteredNormal(rows, approx, known_, limits_.filter_margin);
+  return FilteredNormal(rows, approx, floating, known_, limits_.filter_margin);
 }
 
-bool FacetEnumeration::ExactLeaf(const Vec6& estimate) {
+bool FacetEnumeration::ExactLeaf(const Vec6& estimate, double conditioning) {
   ++refined_leaves_;
-  FilteredNormal n = ChoiceNormal();
+  FilteredNormal n = ChoiceNormal(estimate, conditioning);
   const bool decided = DecideExactly(n, estimate);
   if (n.used_integers() && ++exact_leaves_ > limits_.max_exact_leaves) {
     return Fail("over the budget of " + std::to_string(limits_.max_exact_leaves) +
@@ -441,9 +457,8 @@ bool FacetEnumeration::Ridges(int f, std::vector<EnumeratedFacet>& ridges) {
   const EnumeratedFacet& facet = facets_[f];
   // The normal's largest entry (at least 1/√6, far beyond its error) is
   // not zero.
-  Eigen::Index axis = 0;
-  facet.normal.cwiseAbs().maxCoeff(&axis);
-  for (Eigen::Index k = 0; k < 6; ++k) axis_row_[k] = k == axis ? 1 : 0;
+  facet.normal.cwiseAbs().maxCoeff(&axis_);
+  for (Eigen::Index k = 0; k < 6; ++k) axis_row_[k] = k == axis_ ? 1 : 0;
   axis_approx_ = ToDoubleDouble(axis_row_);
   ridges.clear();
   ridge_index_.Clear();

@@ -162,21 +162,27 @@ class FacetEnumeration {
   bool Descend(int i, int rows);
   /** Adds option chosen_[i]'s rows to Q_ from column `rows`: false when a
    * row is exactly dependent on those before it (or over a budget, with
-   * message()); `conditioning` is lowered to the smallest residual. */
+   * message()). */
   bool AddRows(int i, int rows);
   bool Leaf();
-  /** The choice decided exactly (in double-double, in rational arithmetic
-   * where that is too close); `estimate` is its floating normal (either
-   * sign). */
-  bool ExactLeaf(const Vec6& estimate);
-  /** The chosen rows' normal, filtered (FilteredNormal). */
-  FilteredNormal ChoiceNormal();
+  /** The choice decided exactly (the signs floating point leaves in
+   * double-double, in rational arithmetic where that is too close);
+   * `estimate` is its floating normal (either sign), `conditioning` the
+   * unit rows' (Conditioning(5)). */
+  bool ExactLeaf(const Vec6& estimate, double conditioning);
+  /** The chosen rows' normal, filtered (FilteredNormal), from n, their
+   * floating normal (within a facet, the part orthogonal to the facet's
+   * normal), and the unit rows' conditioning. */
+  FilteredNormal ChoiceNormal(const Vec6& n, double conditioning);
   /** Its unit direction as the choice's normal: within a facet, the part
    * orthogonal to the facet's normal. */
   Vec6 Within(const Vec6& unit) const;
   bool DecideExactly(FilteredNormal& n, const Vec6& estimate);
   /** The facet at sign·n, exact, when the chosen faces are on it. */
   bool ExactFacet(FilteredNormal& n, int sign, const Vec6& estimate);
+  /** A lower bound on the least singular value of the first `count` unit
+   * rows (those of R_'s leading block; at most five). */
+  double Conditioning(int count) const;
   /** Whether row q of summand i's choice is exactly dependent on the rows
    * before it (true, with message(), over the budget). */
   bool Dependent(int i, int q);
@@ -208,6 +214,7 @@ class FacetEnumeration {
   // go.
   std::array<Mask, kMaxSummands> within_{};
   int fixed_ = 0;
+  Eigen::Index axis_ = 0;
   Integer6 axis_row_;
   DoubleDouble6 axis_approx_;
   std::vector<EnumeratedFacet>* ridges_ = nullptr;

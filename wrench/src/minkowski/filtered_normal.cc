@@ -69,6 +69,14 @@ void Subtract(DoubleDouble6& a, DoubleDouble f, const DoubleDouble6& b) {
  * of some hundred operations makes. */
 constexpr double kRelativeError = 0x1p-96;
 
+/** A floating normal with an error below this is exact enough to find a
+ * known normal by (KnownNormals rounds directions to 2⁻²⁰)... */
+constexpr double kFindable = 1e-8;
+/** ... and one within this (the rows' conditioning 1e-4 or more: its
+ * true error some units of ε over that) is kept as the normal's direction;
+ * a less accurate one is remade in double-double. */
+constexpr double kAccurate = 1024 * 0x1p-52 / 1e-4;
+
 /** Below this conditioning the double-double normal decides nothing. */
 constexpr double kLeastConditioning = 1e-24;
 
@@ -110,8 +118,15 @@ DoubleDouble6 ToDoubleDouble(const Integer6& v) {
 }
 
 FilteredNormal::FilteredNormal(const std::array<const Integer6*, 5>& rows,
-                               const std::array<const DoubleDouble6*, 5>& approx, KnownNormals& known, double margin)
-    : rows_(rows), known_(known), margin_(margin) {
+                               const std::array<const DoubleDouble6*, 5>& approx, const FloatNormal& floating,
+                               KnownNormals& known, double margin)
+    : rows_(rows), approx_(approx), floating_(floating), known_(known), margin_(margin) {
+  floating_.error *= margin;
+}
+
+void FilteredNormal::Refine() {
+  if (refined_) return;
+  refined_ = true;
   // Gram–Schmidt twice, without square roots; R (in double) the unit
   // rows' triangular factor, from the first pass's coefficients.
   std::array<DoubleDouble6, 5> basis;
@@ -119,7 +134,7 @@ FilteredNormal::FilteredNormal(const std::array<const Integer6*, 5>& rows,
   std::array<double, 5> norms;          // |basis[p]|
   Eigen::Matrix<double, 5, 5> R = Eigen::Matrix<double, 5, 5>::Zero();
   for (int k = 0; k < 5; ++k) {
-    DoubleDouble6 q = *approx[k];
+    DoubleDouble6 q = *approx_[k];
     const double length = Length(q);
     for (int pass = 0; pass < 2; ++pass) {
       for (int p = 0; p < k; ++p) {
@@ -150,16 +165,46 @@ FilteredNormal::FilteredNormal(const std::array<const Integer6*, 5>& rows,
     for (int p = 0; p < 5; ++p) Subtract(n_, Dot(basis[p], n_) * inverse[p], basis[p]);
   }
   length_ = Length(n_);
+  if (floating_.error < 1.0 && Approximate().dot(floating_.unit) < 0.0) {
+    for (DoubleDouble& x : n_) x = -x;
+  }
+}
+
+int FilteredNormal::OrientationOf(const Eigen::Matrix<double, 6, 1>& unit) const {
+  // The floating direction where it decides (error below 1: the
+  // directions' cosine is then far from 0), else the double-double one.
+  if (floating_.error < 1.0) return unit.dot(floating_.unit) < 0.0 ? -1 : 1;
+  if (refined_ && conditioning_ > kLeastConditioning) return unit.dot(Approximate()) < 0.0 ? -1 : 1;
+  return 1;
+}
+
+bool FilteredNormal::Refined() {
+  Refine();
+  return conditioning_ > kLeastConditioning;
 }
 
 bool FilteredNormal::Independent() {
-  if (conditioning_ > kLeastConditioning) return true;
+  if (floating_.independent || Refined()) return true;
   Exact();
   return rank_ == 5;
 }
 
 int FilteredNormal::Sign(const Integer6& w, const DoubleDouble6& approx) {
-  if (conditioning_ > kLeastConditioning) {
+  if (floating_.error < 1.0) {
+    double value = 0.0;
+    for (int k = 0; k < 6; ++k) value += floating_.unit[k] * approx[k].hi;
+    const double bound = floating_.error * Length(approx);
+    if (value > bound) return 1;
+    if (value < -bound) return -1;
+    // A tie of the data (the common case here) needs the integers: a
+    // normal known already spares the double-double one.
+    if (!looked_up_ && floating_.independent && floating_.lookup_error < kFindable) {
+      looked_up_ = true;
+      exact_ = known_.Find(floating_.lookup, floating_.lookup_error, rows_);
+      if (exact_) rank_ = 5, orientation_ = OrientationOf(UnitDirection(*exact_));
+    }
+  }
+  if (!exact_ && Refined()) {
     const double value = Dot(n_, approx).hi;
     const double bound = margin_ * kRelativeError * length_ * Length(approx) / conditioning_;
     if (value > bound) return 1;
@@ -170,9 +215,11 @@ int FilteredNormal::Sign(const Integer6& w, const DoubleDouble6& approx) {
 }
 
 Eigen::Matrix<double, 6, 1> FilteredNormal::Unit() {
-  if (!(conditioning_ > kLeastConditioning)) Exact();
   if (exact_) return orientation_ * UnitDirection(*exact_);
-  return Approximate();
+  if (floating_.error < kAccurate) return floating_.unit;
+  if (Refined()) return Approximate();
+  Exact();
+  return orientation_ * UnitDirection(*exact_);
 }
 
 Eigen::Matrix<double, 6, 1> FilteredNormal::Approximate() const {
@@ -183,26 +230,25 @@ Eigen::Matrix<double, 6, 1> FilteredNormal::Approximate() const {
 
 void FilteredNormal::Exact() {
   if (rank_ >= 0) return;
-  if (conditioning_ > kLeastConditioning) {
+  if (floating_.independent || Refined()) {
     // Independent rows: a known normal orthogonal to them is theirs.
-    const Eigen::Matrix<double, 6, 1> unit = Approximate();
-    exact_ = known_.Find(unit, rows_);
+    if (refined_ && conditioning_ > kLeastConditioning) {
+      exact_ = known_.Find(Approximate(), 0.0, rows_);
+    } else if (!looked_up_) {
+      exact_ = known_.Find(floating_.lookup, floating_.lookup_error, rows_);
+    }
     if (!exact_) {
       Integer6 n;
       ACTPOLY_DEMAND(IntegerNullVector({*rows_[0], *rows_[1], *rows_[2], *rows_[3], *rows_[4]}, &n) == 5);
-      exact_ = &known_.Insert(std::move(n), unit);
+      exact_ = &known_.Insert(std::move(n));
     }
     rank_ = 5;
-    // Oriented as the double-double normal, whose decisions stand.
-    orientation_ = UnitDirection(*exact_).dot(unit) < 0.0 ? -1 : 1;
+    orientation_ = OrientationOf(UnitDirection(*exact_));
     return;
   }
   Integer6 n;
   rank_ = IntegerNullVector({*rows_[0], *rows_[1], *rows_[2], *rows_[3], *rows_[4]}, &n);
-  if (rank_ == 5) {
-    const Eigen::Matrix<double, 6, 1> unit = UnitDirection(n);
-    exact_ = &known_.Insert(std::move(n), unit);
-  }
+  if (rank_ == 5) exact_ = &known_.Insert(std::move(n));
 }
 
 }  // namespace actpoly::internal::minkowski

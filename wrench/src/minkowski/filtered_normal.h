@@ -1,14 +1,15 @@
 #pragma once
 
-// The normal of five integer rows for exact sign decisions: their null
-// vector in double-double arithmetic (about 106 bits), each sign n·w taken
-// from it when it clears an error bound, else from the exact null vector,
-// when first needed found among those known or made (KnownNormals). The choices of faces that floating point cannot
-// settle have rows nearly dependent or points nearly on the hyperplane;
-// double-double settles most, exact ties (n·w = 0) need the integers.
+// The normal of five integer rows for exact sign decisions, each sign n·w
+// taken from the floating normal when it clears its error bound, else from
+// their null vector in double-double arithmetic (about 106 bits), else
+// from the exact null vector. Ties of the data (n·w = 0) need the
+// integers, and the choices of faces on one hyperplane share its exact
+// normal (KnownNormals): one found already spares the double-double one.
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 
 #include "exact_rows.h"
 #include "known_normals.h"
@@ -33,15 +34,35 @@ using DoubleDouble6 = std::array<DoubleDouble, 6>;
  * units) keep their own precision. */
 DoubleDouble6 ToDoubleDouble(const Integer6& v);
 
+/** The five rows' null vector in doubles, as the caller made it. */
+struct FloatNormal {
+  /** The direction the signs are taken from (and n oriented by), and its
+   * error per unit length of the vectors compared with it (≥ 1: it
+   * decides nothing). Within a facet, where the rows include a unit row
+   * standing for the facet's normal, it is the ridge's normal, a multiple
+   * of the rows' null vector on the facet's directions. */
+  Eigen::Matrix<double, 6, 1> unit;
+  double error = INFINITY;
+  /** The rows' null vector's direction, to find a known one by, and its
+   * error (each entry). */
+  Eigen::Matrix<double, 6, 1> lookup;
+  double lookup_error = INFINITY;
+  /** Whether the conditioning proves the rows independent. */
+  bool independent = false;
+};
+
 /** The null vector n of five rows (integers and their double-double
- * forms, which must stay alive), of either sign, fixed once made; its
- * exact form is found in or kept in `known`. `margin` scales the error
- * bound (a test raises it to send more signs to the integers, which must
- * not change them). */
+ * forms, which must stay alive), oriented as the floating one where that
+ * decides anything. Each sign n·w is taken at the first of three levels
+ * that clears its error bound: the floating normal, the double-double one
+ * (made when first needed) and the exact one (found among the `known`
+ * normals, or made and kept there). `margin` scales the bounds (a test
+ * raises it to send more signs to the slower levels, which must not change
+ * them). */
 class FilteredNormal {
  public:
   FilteredNormal(const std::array<const Integer6*, 5>& rows, const std::array<const DoubleDouble6*, 5>& approx,
-                 KnownNormals& known, double margin = 1.0);
+                 const FloatNormal& floating, KnownNormals& known, double margin = 1.0);
 
   /** Whether the rows are independent (exactly). */
   bool Independent();
@@ -56,17 +77,26 @@ class FilteredNormal {
   Eigen::Matrix<double, 6, 1> Unit();
 
  private:
+  /** Makes the double-double normal (once). */
+  void Refine();
   /** Finds or makes the exact null vector (exact_, with orientation_
-   * making it the double-double one's sign), or learns the rows' rank is
-   * less than five. */
+   * making it n's sign), or learns the rows' rank is less than five. */
   void Exact();
+  /** Whether the double-double normal decides anything (made first). */
+  bool Refined();
   /** The double-double normal's direction in doubles. */
   Eigen::Matrix<double, 6, 1> Approximate() const;
+  /** +1 or −1: the sign making a direction n's. */
+  int OrientationOf(const Eigen::Matrix<double, 6, 1>& unit) const;
 
   std::array<const Integer6*, 5> rows_;
+  std::array<const DoubleDouble6*, 5> approx_;
+  FloatNormal floating_;
   KnownNormals& known_;
   double margin_;
-  DoubleDouble6 n_{};
+  bool looked_up_ = false;  // among the known normals, by the floating one
+  bool refined_ = false;
+  DoubleDouble6 n_{};        // oriented as floating_ where that decides
   double length_ = 0.0;      // |n|, roughly
   double conditioning_ = 0;  // LeastSingularValueBound of the unit rows
   const Integer6* exact_ = nullptr;

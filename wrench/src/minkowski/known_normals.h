@@ -18,13 +18,14 @@ namespace actpoly::internal::minkowski {
 class KnownNormals {
  public:
   /** A kept normal orthogonal to each of the rows, exactly, whose
-   * direction rounds as `unit`'s (either sign); null if none. With the
-   * rows independent it is their null vector. */
-  const Integer6* Find(const Eigen::Matrix<double, 6, 1>& unit, const std::array<const Integer6*, 5>& rows) const;
+   * direction rounds as `unit`'s and is within `error` of it (each entry;
+   * either sign); null if none. With the rows independent it is their null
+   * vector. */
+  const Integer6* Find(const Eigen::Matrix<double, 6, 1>& unit, double error,
+                       const std::array<const Integer6*, 5>& rows) const;
 
-  /** Keeps n (non-zero), divided by the gcd of its entries, under the
-   * direction `unit` (either sign, to double precision); the kept one. */
-  const Integer6& Insert(Integer6 n, const Eigen::Matrix<double, 6, 1>& unit);
+  /** Keeps n (non-zero), divided by the gcd of its entries; the kept one. */
+  const Integer6& Insert(Integer6 n);
 
  private:
   struct Known {
