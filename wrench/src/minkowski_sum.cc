@@ -1,6 +1,7 @@
 #include "actpoly/wrench/internal/minkowski_sum.h"
 
 #include <algorithm>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -130,22 +131,22 @@ Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool wit
   return out;
 }
 
-Conversion ExactMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices) {
+Conversion ExactMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices, SumWorkspace* workspace) {
   Conversion out = CheckedSummands(summands);
   if (out.status != ConversionStatus::kOk) return out;
-  minkowski::FacetEnumeration choices(summands);
-  minkowski::ExactWalk walk(choices);
+  std::unique_ptr<minkowski::ExactWorkspace> own;
+  if (!workspace) own = std::make_unique<minkowski::ExactWorkspace>();
+  minkowski::ExactWorkspace& tables = workspace ? workspace->exact() : *own;
+  minkowski::FacetEnumeration& choices = tables.choices;
+  minkowski::ExactWalk& walk = tables.walk;
+  choices.Reset(summands);
   std::vector<VertexKey> keys;
   if (!walk.Run()) {
     out.status = ConversionStatus::kNumericalFailure;
     out.diagnostics.message = "exact walk: " + walk.message();
     return out;
   }
-  if (with_vertices && !choices.Vertices(keys, out.incidence.facet_vertices)) {
-    out.status = ConversionStatus::kNumericalFailure;
-    out.diagnostics.message = "exact walk: " + choices.message();
-    return out;
-  }
+  if (with_vertices) choices.Vertices(keys, out.incidence.facet_vertices);
   const std::vector<minkowski::EnumeratedFacet>& facets = choices.facets();
   const Eigen::Index m = static_cast<Eigen::Index>(facets.size());
   Eigen::MatrixXd A(m, 6);

@@ -1,5 +1,6 @@
 #include "actpoly/wrench/sum_workspace.h"
 
+#include "minkowski/exact_walk.h"
 #include "minkowski/facet_walk.h"
 
 namespace actpoly {
@@ -8,5 +9,10 @@ SumWorkspace::SumWorkspace() : walk_(std::make_unique<internal::minkowski::WalkW
 SumWorkspace::~SumWorkspace() = default;
 SumWorkspace::SumWorkspace(SumWorkspace&&) noexcept = default;
 SumWorkspace& SumWorkspace::operator=(SumWorkspace&&) noexcept = default;
+
+internal::minkowski::ExactWorkspace& SumWorkspace::exact() {
+  if (!exact_) exact_ = std::make_unique<internal::minkowski::ExactWorkspace>();
+  return *exact_;
+}
 
 }  // namespace actpoly

@@ -74,7 +74,7 @@ Conversion Sum(const Stance& stance, ContactSet set, SumMethod method, const Con
   // dimension, or over its budget), the generic hull (verified, exact
   // fallback when needed) when it is small enough to take a second or so.
   std::string why = result.diagnostics.message;
-  Conversion enumerated = internal::ExactMinkowskiSum(summands, with_vertices);
+  Conversion enumerated = internal::ExactMinkowskiSum(summands, with_vertices, workspace);
   if (enumerated.status == ConversionStatus::kOk) {
     enumerated.diagnostics.message = "structured walk failed (" + why + "); " + enumerated.diagnostics.message;
     return enumerated;

@@ -2,13 +2,16 @@
 // normals) on generic stances and on the near-symmetric ones the floating
 // walk cannot settle, with far fewer choices decided, and on the symmetric
 // stance, whose facets are not all products; and the same facets whether
-// floating point and double-double or the integers decide the choices.
+// floating point and double-double or the integers decide the choices,
+// and whether the walk's tables are fresh or kept from another sum.
 
 #include "minkowski/exact_walk.h"
 
 #include <gtest/gtest.h>
 
+#include "actpoly/wrench/internal/minkowski_sum.h"
 #include "actpoly/wrench/internal/stance_summands.h"
+#include "actpoly/wrench/sum_workspace.h"
 #include "checks.h"
 #include "same_facets.h"
 #include "wrench_cases.h"
@@ -78,6 +81,27 @@ TEST(ExactWalkTest, WalksTheSymmetricStance) {
   for (const EnumeratedFacet& f : facets.facets()) products += f.product;
   EXPECT_LT(products, static_cast<int>(facets.facets().size()));
   ExpectTheEnumeratedFacets(summands);
+}
+
+// A workspace kept from sum to sum (a controller's) gives each sum the
+// facets (and vertices) a fresh walk gives it, to the bit, whatever came
+// before.
+TEST(ExactWalkTest, AKeptWorkspaceGivesWhatAFreshWalkGives) {
+  const auto dd = MakeBackend("dd");
+  SumWorkspace workspace;
+  for (const testing::NearSymmetry& near :
+       {testing::NearSymmetry{.foot_shift = 1e-9}, testing::NearSymmetry{.mu_spread = 1e-7},
+        testing::NearSymmetry{.foot_shift = 1e-9}, testing::NearSymmetry{.joint_decimals = 3}}) {
+    const std::vector<Summand> summands = FwpSummands(testing::NearSymmetricHyQStance(near, 7, *dd));
+    const Conversion fresh = ExactMinkowskiSum(summands, true);
+    const Conversion kept = ExactMinkowskiSum(summands, true, &workspace);
+    ASSERT_EQ(fresh.status, ConversionStatus::kOk) << fresh.diagnostics.message;
+    ASSERT_EQ(kept.status, ConversionStatus::kOk) << kept.diagnostics.message;
+    EXPECT_EQ(kept.h_rep->A(), fresh.h_rep->A());
+    EXPECT_EQ(kept.h_rep->b(), fresh.h_rep->b());
+    EXPECT_EQ(kept.v_rep->vertices(), fresh.v_rep->vertices());
+    EXPECT_EQ(kept.diagnostics.message, fresh.diagnostics.message);
+  }
 }
 
 }  // namespace

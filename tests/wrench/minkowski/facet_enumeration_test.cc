@@ -1,11 +1,14 @@
 // The facet enumeration against the walk on generic stances (the same
-// facets and vertices), and on a near-symmetric stance that the walk cannot
-// settle: valid and complete against the vertex sums, and the same facets
-// whether floating decisions or rational arithmetic settle the close calls.
+// facets and vertices), and on near-symmetric stances that the walk cannot
+// settle: valid and complete against the vertex sums, the same facets
+// whether floating decisions or rational arithmetic settle the close calls,
+// and vertices on their facets giving the vertex sums' support function.
 
 #include "minkowski/facet_enumeration.h"
 
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "actpoly/geometry/tolerances.h"
 #include "actpoly/wrench/internal/stance_summands.h"
@@ -26,6 +29,16 @@ HPolytope Rows(const FacetEnumeration& e) {
     b[static_cast<Eigen::Index>(f)] = e.facets()[f].value;
   }
   return HPolytope(A, b);
+}
+
+/** Each facet's vertices lie on it. */
+void ExpectVerticesOnTheirFacets(const Conversion& sum) {
+  const double scale = DataScale(sum.v_rep->vertices());
+  for (int f = 0; f < sum.incidence.num_facets(); ++f) {
+    for (int v : sum.incidence.facet_vertices[f]) {
+      EXPECT_NEAR(sum.h_rep->A().row(f).dot(sum.v_rep->vertices().col(v)), sum.h_rep->b()[f], 1e-9 * scale);
+    }
+  }
 }
 
 TEST(FacetEnumerationTest, FindsTheWalksFacetsOnGenericStances) {
@@ -68,6 +81,9 @@ TEST(FacetEnumerationTest, RationalArithmeticAgreesWithTheFilteredDecisions) {
   ExpectSameFacets(wider.facets(), filtered.facets());
 }
 
+// The exact route's vertices are the floating walk's on a random stance,
+// where the members of the cones' degenerate facets are vertices or not by
+// exact ranks of their facets' normals; and they lie on their facets.
 TEST(FacetEnumerationTest, VerticesAreTheVertexSumsOnTheFacets) {
   const auto dd = MakeBackend("dd");
   const Stance stance = testing::RandomQuadrupedStance(4, 4, *dd);
@@ -82,11 +98,28 @@ TEST(FacetEnumerationTest, VerticesAreTheVertexSumsOnTheFacets) {
         (walk.v_rep->vertices().colwise() - enumerated.v_rep->vertices().col(v)).colwise().norm().minCoeff();
     EXPECT_LT(near, 1e-9 * DataScale(walk.v_rep->vertices()));
   }
-  // Each facet's vertices lie on it.
-  for (int f = 0; f < enumerated.incidence.num_facets(); ++f) {
-    for (int v : enumerated.incidence.facet_vertices[f]) {
-      EXPECT_NEAR(enumerated.h_rep->A().row(f).dot(enumerated.v_rep->vertices().col(v)), enumerated.h_rep->b()[f],
-                  1e-9 * DataScale(walk.v_rep->vertices()));
+  ExpectVerticesOnTheirFacets(enumerated);
+}
+
+// Near-symmetric stances, whose facet normals through a member can be
+// nearly dependent (the floating ranks cannot tell): the vertices lie on
+// their facets and give the vertex sums' support function.
+TEST(FacetEnumerationTest, VerticesOfNearSymmetricStancesAreComplete) {
+  const auto dd = MakeBackend("dd");
+  for (const testing::NearSymmetry& near :
+       {testing::NearSymmetry{.foot_shift = 1e-9}, testing::NearSymmetry{.mu_spread = 1e-7}}) {
+    const Stance stance = testing::NearSymmetricHyQStance(near, 7, *dd);
+    const Conversion exact = ExactMinkowskiSum(FwpSummands(stance), true);
+    ASSERT_EQ(exact.status, ConversionStatus::kOk) << exact.diagnostics.message;
+    ExpectVerticesOnTheirFacets(exact);
+    const Eigen::MatrixXd sums = testing::VertexSums(stance, &ContactSets::feasible).vertices();
+    const double scale = DataScale(sums);
+    std::mt19937 rng(5);
+    std::normal_distribution<double> normal;
+    for (int trial = 0; trial < 50; ++trial) {
+      const Eigen::VectorXd u = Eigen::VectorXd::NullaryExpr(6, [&] { return normal(rng); });
+      EXPECT_NEAR((u.transpose() * exact.v_rep->vertices()).maxCoeff(), (u.transpose() * sums).maxCoeff(),
+                  1e-9 * scale * u.norm());
     }
   }
 }

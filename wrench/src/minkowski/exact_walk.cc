@@ -23,8 +23,9 @@ bool ExactWalk::Run() {
   sides_.clear();
   registered_ = 0;
   degenerate_of_.clear();
-  degenerate_ridges_.clear();
-  shapes_.clear();
+  degenerate_count_ = 0;
+  shapes_.Clear();
+  shape_ridges_.clear();
   ACTPOLY_DEMAND(facets_.facets().empty());
   if (!facets_.Run(1)) return Fail(facets_.message());
   if (facets_.facets().empty()) return Fail("no first facet");
@@ -52,13 +53,14 @@ bool ExactWalk::Register() {
       const FaceKey& S = facets_.facets()[f].face;
       FaceKey shape = S;
       for (Mask& m : shape.masks) m = std::has_single_bit(m) ? 0 : m;
-      const auto [known, inserted] = shapes_.try_emplace(shape, static_cast<int>(degenerate_ridges_.size()));
-      degenerate_of_[f] = static_cast<int>(degenerate_ridges_.size());
-      std::vector<EnumeratedFacet>& ridges = degenerate_ridges_.emplace_back();
+      const auto [id, inserted] = shapes_.Insert(shape);
+      degenerate_of_[f] = degenerate_count_;
+      std::vector<EnumeratedFacet>& ridges = NextDegenerate();
       if (inserted) {
+        shape_ridges_.push_back(degenerate_of_[f]);
         if (!facets_.Ridges(f, ridges)) return Fail(facets_.message());
       } else {
-        ridges = degenerate_ridges_[known->second];
+        ridges = degenerate_ridges_[shape_ridges_[id]];
         for (EnumeratedFacet& ridge : ridges) {
           for (int i = 0; i < kMaxSummands; ++i)
             ridge.face.masks[i] = shape.masks[i] ? ridge.face.masks[i] : S.masks[i];
@@ -73,6 +75,13 @@ bool ExactWalk::Register() {
     });
   }
   return true;
+}
+
+std::vector<EnumeratedFacet>& ExactWalk::NextDegenerate() {
+  if (degenerate_count_ == static_cast<int>(degenerate_ridges_.size())) degenerate_ridges_.emplace_back();
+  std::vector<EnumeratedFacet>& ridges = degenerate_ridges_[degenerate_count_++];
+  ridges.clear();
+  return ridges;
 }
 
 template <typename Visit>

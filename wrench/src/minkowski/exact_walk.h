@@ -6,7 +6,6 @@
 // route when the floating walk meets a tie its tolerances cannot settle.
 
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "face_key.h"
@@ -50,6 +49,9 @@ class ExactWalk {
   const std::string& message() const { return message_; }
 
  private:
+  /** The next list of kept ridges, empty. */
+  std::vector<EnumeratedFacet>& NextDegenerate();
+
   struct Candidate {
     double order;  // −cot θ, θ the angle of the rotation about the ridge that reaches the face
     int summand, option;
@@ -91,10 +93,21 @@ class ExactWalk {
   std::vector<int> sides_;                    // how many of them are on each
   std::size_t registered_ = 0;
   std::vector<int> degenerate_of_;  // per facet: its kept ridges, or −1
+  // The kept ridges: the first degenerate_count_ lists (the others are
+  // memory kept for the next sum).
   std::vector<std::vector<EnumeratedFacet>> degenerate_ridges_;
-  std::unordered_map<FaceKey, int, FaceKeyHash> shapes_;  // a degenerate facet's faces but its points: its ridges
+  int degenerate_count_ = 0;
+  InternTable<FaceKey, FaceKeyHash> shapes_;  // a degenerate facet's faces but its points…
+  std::vector<int> shape_ridges_;             // … and its kept ridges, by shape
   std::vector<Candidate> candidates_;
   std::string message_;
+};
+
+/** The exact route's tables, kept from sum to sum (SumWorkspace owns one):
+ * `choices` is Reset on each sum's summands, then walked. */
+struct ExactWorkspace {
+  FacetEnumeration choices;
+  ExactWalk walk{choices};
 };
 
 }  // namespace actpoly::internal::minkowski

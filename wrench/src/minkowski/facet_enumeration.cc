@@ -23,10 +23,6 @@ constexpr double kIllConditioned = 1e-6;
  * by some units of ε, and a facet's fixed normal by its error) proves them
  * independent. */
 constexpr double kIndependent = 1e-10;
-/** A kept facet normal's error (each entry) at most: FilteredNormal keeps
- * a floating one from rows of conditioning 1e-4 or more (some units of ε
- * over that). */
-constexpr double kFixedNormalError = 1e-10;
 
 /** The points G x_v as integer vectors M_v over positive denominators d_v
  * (G scaled by a power of two, x_v = N_v / d_v): G (x_b − x_a) is then a
@@ -92,8 +88,15 @@ double AddColumn(Eigen::Matrix<double, 6, 6>& Q, Eigen::Matrix<double, 6, 6>& R,
 
 }  // namespace
 
-FacetEnumeration::FacetEnumeration(const std::vector<Summand>& summands, const EnumerationLimits& limits)
-    : limits_(limits) {
+void FacetEnumeration::Reset(const std::vector<Summand>& summands, const EnumerationLimits& limits) {
+  limits_ = limits;
+  parts_.clear();
+  known_.Clear();
+  facets_.clear();
+  facet_index_.Clear();
+  found_.clear();
+  leaves_ = refined_leaves_ = exact_leaves_ = rank_checks_ = 0;
+  message_.clear();
   for (const Summand& summand : summands) {
     Part& part = parts_.emplace_back();
     part.G = summand.G;
@@ -348,7 +351,7 @@ FilteredNormal FacetEnumeration::ChoiceNormal(const Vec6& n, double conditioning
     rows[r] = &axis_row_, approx[r++] = &axis_approx_;
     const Vec6 normal = Q_.col(0);
     floating.lookup = (normal[axis_] * n - n[axis_] * normal).normalized();  // |·| ≥ |n_F,a| ≥ 1/√6
-    floating.lookup_error = 8 * error + kFixedNormalError;
+    floating.lookup_error = 8 * error + kKeptNormalError;
   }
   for (size_t i = 0; i < parts_.size(); ++i) {
     const Option& option = parts_[i].options[chosen_[i]];

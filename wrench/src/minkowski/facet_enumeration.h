@@ -72,7 +72,13 @@ struct EnumeratedFacet {
  */
 class FacetEnumeration {
  public:
-  FacetEnumeration(const std::vector<Summand>& summands, const EnumerationLimits& limits = {});
+  FacetEnumeration() = default;
+  FacetEnumeration(const std::vector<Summand>& summands, const EnumerationLimits& limits = {}) {
+    Reset(summands, limits);
+  }
+  /** Starts over on `summands`, no facet found, keeping the tables'
+   * memory (a workspace's enumeration, sum after sum). */
+  void Reset(const std::vector<Summand>& summands, const EnumerationLimits& limits = {});
 
   /** A face T_i of one summand that a choice may take: its points, its
    * dimension and its spanning directions G_i e as unit rows. Option 0 of
@@ -130,9 +136,8 @@ class FacetEnumeration {
   long long rank_checks() const { return rank_checks_; }
 
   /** The vertices of the sum (one point per summand) and each facet's
-   * vertices (indices into `keys`); false (with message()) when the rank of
-   * a vertex's facet normals cannot be decided. */
-  bool Vertices(std::vector<VertexKey>& keys, std::vector<std::vector<int>>& on_facet);
+   * vertices (indices into `keys`). */
+  void Vertices(std::vector<VertexKey>& keys, std::vector<std::vector<int>>& on_facet);
 
   /** The points Σ_i G_i x_i of vertex keys (x_i the vertices of the exact
    * summands, to the nearest double), one column each. */
@@ -153,6 +158,11 @@ class FacetEnumeration {
     std::vector<mpz_class> denominators;               // d_v > 0
     std::vector<std::vector<Difference>> differences;  // made when first needed
   };
+
+  /** A kept facet normal's error (each entry) at most: FilteredNormal
+   * keeps a floating one from rows of conditioning 1e-4 or more (some units
+   * of ε over that). */
+  static constexpr double kKeptNormalError = 1e-10;
 
   bool Fail(const std::string& why) {
     message_ = why;
@@ -193,9 +203,12 @@ class FacetEnumeration {
   /** Calls visit(key) for each sum of one vertex of each of face's faces. */
   template <typename Visit>
   void ForEachMember(const FaceKey& face, const Visit& visit) const;
-  /** The rank of the normals of the facets through vertex sum `key` (5
-   * standing for "less than six"); −1 when too close to call. */
-  int NormalRank(const VertexKey& key) const;
+  /** Whether the normals of the facets through vertex sum `key` span R⁶
+   * (decided exactly where floating point is not far from it). */
+  bool NormalsSpan(const VertexKey& key);
+  /** Facet f's exact normal (a multiple), from the rows of the choice that
+   * proved it. */
+  const Integer6& ExactNormal(int f);
 
   std::vector<Part> parts_;
   EnumerationLimits limits_;

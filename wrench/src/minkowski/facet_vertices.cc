@@ -7,6 +7,7 @@
 #include <bit>
 #include <unordered_map>
 
+#include "actpoly/geometry/demand.h"
 #include "facet_enumeration.h"
 
 namespace actpoly::internal::minkowski {
@@ -34,23 +35,45 @@ void FacetEnumeration::ForEachMember(const FaceKey& face, const Visit& visit) co
   }
 }
 
-int FacetEnumeration::NormalRank(const VertexKey& key) const {
+const Integer6& FacetEnumeration::ExactNormal(int f) {
+  const EnumeratedFacet& facet = facets_[f];
+  std::array<const Integer6*, 5> rows;
+  int r = 0;
+  for (size_t i = 0; i < parts_.size(); ++i) {
+    const Option& option = parts_[i].options[facet.choice[i]];
+    for (int q = 0; q < option.dim; ++q) rows[r++] = &option.exact_rows[q];
+  }
+  ACTPOLY_DEMAND(r == 5);
+  if (const Integer6* known = known_.Find(facet.normal, kKeptNormalError, rows)) return *known;
+  Integer6 n;
+  ACTPOLY_DEMAND(IntegerNullVector({*rows[0], *rows[1], *rows[2], *rows[3], *rows[4]}, &n) == 5);
+  return known_.Insert(std::move(n));
+}
+
+bool FacetEnumeration::NormalsSpan(const VertexKey& key) {
   std::vector<int> through;
   for (int f = 0; f < static_cast<int>(facets_.size()); ++f) {
     bool on = true;
     for (size_t i = 0; i < parts_.size() && on; ++i) on = (facets_[f].face.masks[i] >> key[i]) & 1;
     if (on) through.push_back(f);
   }
-  if (through.size() < 6) return static_cast<int>(through.size());
+  if (through.size() < 6) return false;
   Eigen::MatrixXd N(6, static_cast<Eigen::Index>(through.size()));
   for (size_t c = 0; c < through.size(); ++c) N.col(static_cast<Eigen::Index>(c)) = facets_[through[c]].normal;
+  // Far beyond the kept normals' errors: rank six. Else exactly, from the
+  // normals of the choices that proved the facets.
   const Eigen::VectorXd sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(N).singularValues();
-  if (sigma[5] > 1e-7 * sigma[0]) return 6;
-  if (sigma[5] < 1e-12 * sigma[0]) return 5;
-  return -1;
+  if (sigma[5] > 1e-7 * sigma[0]) return true;
+  std::vector<Integer6> independent;
+  for (int f : through) {
+    independent.push_back(ExactNormal(f));
+    if (IntegerRank(independent) < static_cast<int>(independent.size())) independent.pop_back();
+    if (independent.size() == 6) return true;
+  }
+  return false;
 }
 
-bool FacetEnumeration::Vertices(std::vector<VertexKey>& keys, std::vector<std::vector<int>>& on_facet) {
+void FacetEnumeration::Vertices(std::vector<VertexKey>& keys, std::vector<std::vector<int>>& on_facet) {
   keys.clear();
   on_facet.assign(facets_.size(), {});
   std::unordered_map<VertexKey, int, VertexKeyHash> index;
@@ -67,7 +90,6 @@ bool FacetEnumeration::Vertices(std::vector<VertexKey>& keys, std::vector<std::v
   // A degenerate facet's member is a vertex when the normals of the facets
   // through it span R⁶.
   std::unordered_map<VertexKey, bool, VertexKeyHash> decided;
-  bool undecidable = false;
   for (size_t f = 0; f < facets_.size(); ++f) {
     if (facets_[f].product) continue;
     ForEachMember(facets_[f].face, [&](const VertexKey& key) {
@@ -76,17 +98,11 @@ bool FacetEnumeration::Vertices(std::vector<VertexKey>& keys, std::vector<std::v
         return;
       }
       auto [it, inserted] = decided.try_emplace(key, false);
-      if (inserted) {
-        const int rank = NormalRank(key);
-        undecidable |= rank < 0;
-        it->second = rank == 6;
-      }
+      if (inserted) it->second = NormalsSpan(key);
       if (it->second) on_facet[f].push_back(add(key));
     });
   }
   for (std::vector<int>& on : on_facet) std::sort(on.begin(), on.end());
-  if (undecidable) return Fail("the rank of a vertex's facet normals is too close to call");
-  return true;
 }
 
 Eigen::MatrixXd FacetEnumeration::Points(const std::vector<VertexKey>& keys) const {

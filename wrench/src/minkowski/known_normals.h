@@ -24,6 +24,12 @@ class KnownNormals {
   const Integer6* Find(const Eigen::Matrix<double, 6, 1>& unit, double error,
                        const std::array<const Integer6*, 5>& rows) const;
 
+  /** Forgets every normal. */
+  void Clear() {
+    index_.Clear();
+    known_.clear();
+  }
+
   /** Keeps n (non-zero), divided by the gcd of its entries; the kept one. */
   const Integer6& Insert(Integer6 n);
 

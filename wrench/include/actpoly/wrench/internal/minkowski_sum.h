@@ -58,9 +58,11 @@ Conversion StructuredMinkowskiSum(const std::vector<Summand>& summands, bool wit
  * incidence; kNumericalFailure (why in the message) when the sum is not of
  * full dimension or a budget would be exceeded (choices, choices needing
  * rational arithmetic, rows checked for exact dependence); kUnsupported
- * and kEmpty as StructuredMinkowskiSum.
+ * and kEmpty as StructuredMinkowskiSum. The walk's tables are
+ * `workspace`'s, or the call's own when it is null.
  */
-Conversion ExactMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices);
+Conversion ExactMinkowskiSum(const std::vector<Summand>& summands, bool with_vertices,
+                             SumWorkspace* workspace = nullptr);
 
 /** The polygon in which a plane cuts a sum: the facets it crosses, in
  * counter-clockwise order (rows A x ≤ b), and the corners, in the plane's
