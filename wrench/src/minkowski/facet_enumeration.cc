@@ -360,7 +360,22 @@ FilteredNormal FacetEnumeration::ChoiceNormal(const Vec6& n, double conditioning
   return FilteredNormal(rows, approx, floating, known_, limits_.filter_margin);
 }
 
+bool FacetEnumeration::InKnownRidge() const {
+  for (const EnumeratedFacet& ridge : *ridges_) {
+    bool inside = true, partial = false;
+    for (size_t i = 0; i < parts_.size() && inside; ++i) {
+      const Option& option = parts_[i].options[chosen_[i]];
+      if (option.dim == 0) continue;
+      inside = (option.points & ~ridge.face.masks[i]) == 0;
+      partial |= ridge.face.masks[i] != within_[i];
+    }
+    if (inside && partial) return true;
+  }
+  return false;
+}
+
 bool FacetEnumeration::ExactLeaf(const Vec6& estimate, double conditioning) {
+  if (ridges_ && InKnownRidge()) return true;
   ++refined_leaves_;
   FilteredNormal n = ChoiceNormal(estimate, conditioning);
   const bool decided = DecideExactly(n, estimate);

@@ -180,6 +180,12 @@ class FacetEnumeration {
    * `estimate` is its floating normal (either sign), `conditioning` the
    * unit rows' (Conditioning(5)). */
   bool ExactLeaf(const Vec6& estimate, double conditioning);
+  /** Within a facet, whether the chosen faces of positive dimension lie
+   * in a ridge found already, one of whose faces is not the facet's whole
+   * face: their rows span that ridge, so the choice proves it again (its
+   * faces there are the ridge's) or nothing (at the opposite normal such a
+   * face would have to be the ridge's and its opposite's at once). */
+  bool InKnownRidge() const;
   /** The chosen rows' normal, filtered (FilteredNormal), from n, their
    * floating normal (within a facet, the part orthogonal to the facet's
    * normal), and the unit rows' conditioning. */
