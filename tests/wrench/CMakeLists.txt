@@ -14,7 +14,7 @@ actpoly_add_test(wrench_property_test
 actpoly_add_test(minkowski_test
   SOURCES minkowski/exact_rows_test.cc minkowski/exact_summand_test.cc minkowski/exact_walk_test.cc
     minkowski/facet_enumeration_test.cc minkowski/facet_walk_test.cc minkowski/hash_table_test.cc
-    minkowski/known_normals_test.cc
+    minkowski/filtered_normal_test.cc minkowski/known_normals_test.cc
     minkowski/ridge_enumerator_test.cc
     minkowski/ridge_table_test.cc minkowski/rotation_test.cc minkowski/section_walk_test.cc
     minkowski/summand_faces_test.cc

@@ -38,15 +38,6 @@ DoubleDouble operator*(DoubleDouble x, DoubleDouble y) {
   return QuickTwoSum(p, e);
 }
 
-DoubleDouble operator/(DoubleDouble x, DoubleDouble y) {
-  const double q1 = x.hi / y.hi;
-  DoubleDouble r = x + -(DoubleDouble{q1, 0.0} * y);
-  const double q2 = r.hi / y.hi;
-  r = r + -(DoubleDouble{q2, 0.0} * y);
-  const double q3 = r.hi / y.hi;
-  return QuickTwoSum(q1, q2) + DoubleDouble{q3, 0.0};
-}
-
 DoubleDouble Dot(const DoubleDouble6& a, const DoubleDouble6& b) {
   DoubleDouble sum;
   for (int k = 0; k < 6; ++k) sum = sum + a[k] * b[k];
@@ -59,15 +50,18 @@ double Length(const DoubleDouble6& a) {
   return std::sqrt(sum);
 }
 
-/** a −= f b. */
-void Subtract(DoubleDouble6& a, DoubleDouble f, const DoubleDouble6& b) {
-  for (int k = 0; k < 6; ++k) a[k] = a[k] + -(f * b[k]);
-}
-
-/** What a double-double decision's error may be, relative to |n| |w| over
- * the rows' conditioning: generous against the few units of 2⁻¹⁰⁶ each
- * of some hundred operations makes. */
-constexpr double kRelativeError = 0x1p-96;
+/** What the exact unit rows' least singular value may fall below the one
+ * of their doubles' Gram–Schmidt factor: the rows' rounding (each entry to
+ * 2⁻⁵², so some 1e-15 in all) and the factors' errors, generously. */
+constexpr double kRowsRounding = 1e-14;
+/** A double-double dot product's error relative to the vectors' lengths
+ * (some units of 2⁻¹⁰⁶ per term), generously. */
+constexpr double kDotRounding = 0x1p-98;
+/** The double-double normal is corrected until its angle to the exact one
+ * is below this, or for this many steps (each squares the relative error,
+ * from ε over the rows' conditioning). */
+constexpr double kEnough = 1e-28;
+constexpr int kSteps = 3;
 
 /** A floating normal with an error below this is exact enough to find a
  * known normal by (KnownNormals rounds directions to 2⁻²⁰)... */
@@ -77,8 +71,9 @@ constexpr double kFindable = 1e-8;
  * a less accurate one is remade in double-double. */
 constexpr double kAccurate = 1024 * 0x1p-52 / 1e-4;
 
-/** Below this conditioning the double-double normal decides nothing. */
-constexpr double kLeastConditioning = 1e-24;
+/** A double-double normal within this of the exact one is kept as the
+ * normal's direction; a less accurate one is made exact. */
+constexpr double kAccurateRefined = 1e-15;
 
 }  // namespace
 
@@ -127,44 +122,57 @@ FilteredNormal::FilteredNormal(const std::array<const Integer6*, 5>& rows,
 void FilteredNormal::Refine() {
   if (refined_) return;
   refined_ = true;
-  // Gram–Schmidt twice, without square roots; R (in double) the unit
-  // rows' triangular factor, from the first pass's coefficients.
-  std::array<DoubleDouble6, 5> basis;
-  std::array<DoubleDouble, 5> inverse;  // 1 / |basis[p]|²
-  std::array<double, 5> norms;          // |basis[p]|
+  // The unit rows in doubles and their Gram–Schmidt factors (twice): a
+  // lower bound on the exact unit rows' least singular value (theirs less
+  // the rows' rounding), and the corrections of the null vector.
+  Eigen::Matrix<double, 6, 5> Q;
   Eigen::Matrix<double, 5, 5> R = Eigen::Matrix<double, 5, 5>::Zero();
+  std::array<double, 5> scale;  // 1 / |row|
   for (int k = 0; k < 5; ++k) {
-    DoubleDouble6 q = *approx_[k];
-    const double length = Length(q);
+    Eigen::Matrix<double, 6, 1> w;
+    for (int e = 0; e < 6; ++e) w[e] = (*approx_[k])[e].hi;
+    scale[k] = 1.0 / w.norm();
+    w *= scale[k];
     for (int pass = 0; pass < 2; ++pass) {
       for (int p = 0; p < k; ++p) {
-        const DoubleDouble c = Dot(basis[p], q) * inverse[p];
-        if (pass == 0) R(p, k) = c.hi * norms[p] / length;
-        Subtract(q, c, basis[p]);
+        const double c = Q.col(p).dot(w);
+        R(p, k) += c;
+        w -= c * Q.col(p);
       }
     }
-    R(k, k) = Length(q) / length;
-    basis[k] = q;
-    const DoubleDouble square = Dot(q, q);
-    inverse[k] = DoubleDouble{1.0, 0.0} / square;
-    norms[k] = std::sqrt(square.hi);
-    if (!(R(k, k) > kLeastConditioning)) return;  // conditioning_ stays 0
+    R(k, k) = w.norm();
+    if (!(R(k, k) > kRowsRounding)) return;  // nothing proved
+    Q.col(k) = w / R(k, k);
   }
-  conditioning_ = LeastSingularValueBound(R);
-  if (!(conditioning_ > kLeastConditioning)) return;
-  // n from the axis the rows leave most of.
-  int axis = 0;
-  double least = INFINITY;
-  for (int a = 0; a < 6; ++a) {
-    double in_span = 0.0;
-    for (int p = 0; p < 5; ++p) in_span += basis[p][a].hi * basis[p][a].hi * inverse[p].hi;
-    if (in_span < least) least = in_span, axis = a;
+  least_ = LeastSingularValueBound(R) - kRowsRounding;
+  if (!(least_ > 0.0)) return;
+  // The floating null vector (from the axis the rows leave most of), then
+  // corrected by the residuals A n (in double-double) mapped back through
+  // the factors, −Q R⁻ᵀ (A n), until they are as small as double-double
+  // makes them. The residual bounds the angle to the exact null vector:
+  // sin θ ≤ |A n| / (σ_min |n|).
+  Eigen::Index axis = 0;
+  Q.rowwise().squaredNorm().minCoeff(&axis);
+  Eigen::Matrix<double, 6, 1> start = Eigen::Matrix<double, 6, 1>::Unit(axis);
+  for (int pass = 0; pass < 2; ++pass) start -= Q * (Q.transpose() * start);
+  start.normalize();
+  for (int k = 0; k < 6; ++k) n_[k] = {start[k], 0.0};
+  for (int step = 0;; ++step) {
+    Eigen::Matrix<double, 5, 1> residual;
+    for (int k = 0; k < 5; ++k) residual[k] = (Dot(*approx_[k], n_) * DoubleDouble{scale[k], 0.0}).hi;
+    length_ = Length(n_);
+    error_ = (residual.norm() + kDotRounding) / (least_ * length_);
+    if (error_ < kEnough || step == kSteps) break;
+    // R⁻ᵀ by forward substitution (Rᵀ is lower triangular).
+    Eigen::Matrix<double, 5, 1> z;
+    for (int k = 0; k < 5; ++k) {
+      double t = -residual[k];
+      for (int p = 0; p < k; ++p) t -= R(p, k) * z[p];
+      z[k] = t / R(k, k);
+    }
+    const Eigen::Matrix<double, 6, 1> correction = Q * z;
+    for (int k = 0; k < 6; ++k) n_[k] = n_[k] + DoubleDouble{correction[k], 0.0};
   }
-  n_[axis] = {1.0, 0.0};
-  for (int pass = 0; pass < 2; ++pass) {
-    for (int p = 0; p < 5; ++p) Subtract(n_, Dot(basis[p], n_) * inverse[p], basis[p]);
-  }
-  length_ = Length(n_);
   if (floating_.error < 1.0 && Approximate().dot(floating_.unit) < 0.0) {
     for (DoubleDouble& x : n_) x = -x;
   }
@@ -174,13 +182,13 @@ int FilteredNormal::OrientationOf(const Eigen::Matrix<double, 6, 1>& unit) const
   // The floating direction where it decides (error below 1: the
   // directions' cosine is then far from 0), else the double-double one.
   if (floating_.error < 1.0) return unit.dot(floating_.unit) < 0.0 ? -1 : 1;
-  if (refined_ && conditioning_ > kLeastConditioning) return unit.dot(Approximate()) < 0.0 ? -1 : 1;
+  if (refined_ && error_ < 0.5) return unit.dot(Approximate()) < 0.0 ? -1 : 1;
   return 1;
 }
 
 bool FilteredNormal::Refined() {
   Refine();
-  return conditioning_ > kLeastConditioning;
+  return least_ > 0.0;
 }
 
 bool FilteredNormal::Independent() {
@@ -206,7 +214,7 @@ int FilteredNormal::Sign(const Integer6& w, const DoubleDouble6& approx) {
   }
   if (!exact_ && Refined()) {
     const double value = Dot(n_, approx).hi;
-    const double bound = margin_ * kRelativeError * length_ * Length(approx) / conditioning_;
+    const double bound = margin_ * (error_ + kDotRounding) * length_ * Length(approx);
     if (value > bound) return 1;
     if (value < -bound) return -1;
   }
@@ -217,7 +225,7 @@ int FilteredNormal::Sign(const Integer6& w, const DoubleDouble6& approx) {
 Eigen::Matrix<double, 6, 1> FilteredNormal::Unit() {
   if (exact_) return orientation_ * UnitDirection(*exact_);
   if (floating_.error < kAccurate) return floating_.unit;
-  if (Refined()) return Approximate();
+  if (Refined() && error_ < kAccurateRefined) return Approximate();
   Exact();
   return orientation_ * UnitDirection(*exact_);
 }
@@ -232,8 +240,8 @@ void FilteredNormal::Exact() {
   if (rank_ >= 0) return;
   if (floating_.independent || Refined()) {
     // Independent rows: a known normal orthogonal to them is theirs.
-    if (refined_ && conditioning_ > kLeastConditioning) {
-      exact_ = known_.Find(Approximate(), 0.0, rows_);
+    if (refined_ && error_ < kFindable) {
+      exact_ = known_.Find(Approximate(), error_, rows_);
     } else if (!looked_up_) {
       exact_ = known_.Find(floating_.lookup, floating_.lookup_error, rows_);
     }

@@ -77,12 +77,15 @@ class FilteredNormal {
   Eigen::Matrix<double, 6, 1> Unit();
 
  private:
-  /** Makes the double-double normal (once). */
+  /** Makes the double-double normal (once): the floating one corrected
+   * by its residuals on the rows, with a bound on its angle to the exact
+   * one from the rows' least singular value. */
   void Refine();
   /** Finds or makes the exact null vector (exact_, with orientation_
    * making it n's sign), or learns the rows' rank is less than five. */
   void Exact();
-  /** Whether the double-double normal decides anything (made first). */
+  /** Makes the double-double normal (once); whether it was made, the rows
+   * proved independent. */
   bool Refined();
   /** The double-double normal's direction in doubles. */
   Eigen::Matrix<double, 6, 1> Approximate() const;
@@ -98,7 +101,8 @@ class FilteredNormal {
   bool refined_ = false;
   DoubleDouble6 n_{};        // oriented as floating_ where that decides
   double length_ = 0.0;      // |n|, roughly
-  double conditioning_ = 0;  // LeastSingularValueBound of the unit rows
+  double least_ = 0.0;       // ≤ the exact unit rows' least singular value (0: not proved)
+  double error_ = INFINITY;  // ≥ the sine of n's angle to the exact null vector
   const Integer6* exact_ = nullptr;
   int orientation_ = 1;
   int rank_ = -1;  // of the rows, once known exactly
