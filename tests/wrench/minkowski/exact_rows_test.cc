@@ -40,5 +40,30 @@ TEST(ExactRowsTest, NullVectorIsOrthogonalToEveryRow) {
   EXPECT_GT(full, 300);
 }
 
+// Rows of some 200 bits (as a wrench's lifted rows are), with one made a
+// combination of others, or a multiple of one: the rank counts the
+// independent rows (full rank is decided modulo a prime first).
+TEST(ExactRowsTest, RankOfLargeRowsCountsIndependentOnes) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Integer6> rows(5);
+    for (Integer6& r : rows) {
+      r = RandomRow(rng);
+      for (mpz_class& v : r) v = v * (mpz_class(1) << 200) + RandomRow(rng)[0] * (mpz_class(1) << 100) + 7;
+    }
+    const int count = 2 + trial % 4;
+    rows.resize(count);
+    EXPECT_EQ(IntegerRank(rows), count);
+    // The last row a combination of the others (a multiple of the first
+    // when there are two).
+    Integer6& last = rows.back();
+    for (int k = 0; k < 6; ++k) {
+      last[k] = 3 * rows[0][k];
+      for (int r = 1; r + 1 < count; ++r) last[k] -= (r + 1) * rows[r][k];
+    }
+    EXPECT_EQ(IntegerRank(rows), count - 1);
+  }
+}
+
 }  // namespace
 }  // namespace actpoly::internal::minkowski

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstdint>
 
 #include "actpoly/geometry/demand.h"
 
@@ -15,6 +16,42 @@ int SignOfDot(const Integer6& a, const Integer6& b) {
 }
 
 namespace {
+
+__extension__ typedef unsigned __int128 Wide;
+
+/** The Mersenne prime 2⁶¹ − 1, whose products reduce by shifts. */
+constexpr std::uint64_t kPrime = (std::uint64_t{1} << 61) - 1;
+
+std::uint64_t Reduce(Wide x) {
+  const std::uint64_t folded = static_cast<std::uint64_t>(x & kPrime) + static_cast<std::uint64_t>(x >> 61);
+  const std::uint64_t once = (folded & kPrime) + (folded >> 61);
+  return once >= kPrime ? once - kPrime : once;
+}
+
+/** The rank of the rows modulo kPrime (at most their rank): fraction-free
+ * elimination, each row scaled by the pivot, which is not zero. */
+int RankModPrime(const std::vector<Integer6>& rows) {
+  std::array<std::array<std::uint64_t, 6>, 6> M;
+  const int count = static_cast<int>(rows.size());
+  for (int r = 0; r < count; ++r) {
+    for (int k = 0; k < 6; ++k) M[r][k] = mpz_fdiv_ui(rows[r][k].get_mpz_t(), kPrime);
+  }
+  int rank = 0;
+  for (int c = 0; c < 6 && rank < count; ++c) {
+    int p = rank;
+    while (p < count && M[p][c] == 0) ++p;
+    if (p == count) continue;
+    std::swap(M[p], M[rank]);
+    for (int r = rank + 1; r < count; ++r) {
+      const std::uint64_t factor = kPrime - M[r][c];  // −M[r][c]
+      for (int k = c; k < 6; ++k) {
+        M[r][k] = Reduce(static_cast<Wide>(M[r][k]) * M[rank][c] + static_cast<Wide>(factor) * M[rank][k]);
+      }
+    }
+    ++rank;
+  }
+  return rank;
+}
 
 /** Bareiss' fraction-free elimination of `count` rows in place: the rank,
  * and the pivot columns in order. */
@@ -67,6 +104,9 @@ int IntegerNullVector(std::array<Integer6, 5> rows, Integer6* n) {
 
 int IntegerRank(const std::vector<Integer6>& rows) {
   ACTPOLY_DEMAND(rows.size() <= 6);
+  // Full rank modulo a prime is full rank: most rows checked are
+  // independent, and this spares their elimination in big integers.
+  if (RankModPrime(rows) == static_cast<int>(rows.size())) return static_cast<int>(rows.size());
   std::array<Integer6, 6> M;
   std::copy(rows.begin(), rows.end(), M.begin());
   std::array<int, 6> pivot_cols{};
