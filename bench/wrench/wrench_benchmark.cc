@@ -5,8 +5,10 @@
 // Fixtures: `hyq` (HyQ, feet near (±0.3, ±0.2, −0.5) m, slightly uneven),
 // `hyq_symmetric` (the demo's rectangular stance, many degenerate facets),
 // `random` (a random quadruped), and `near_symmetric/<δ>` (the rectangular
-// stance with each foot moved by up to δ m, seed 7: ties the walk cannot
-// settle, so the FWP comes from the exact walk) and
+// stance with each foot moved by up to δ m, seed 7: from 1e-9 to 1e-5 ties
+// the walk cannot settle, so the FWP comes from the exact walk; at 1e-12
+// the walk's tolerances take the stance for the rectangle, at 1e-3 it is
+// generic) and
 // `near_symmetric/encoder` (LF's joint angles rounded to three decimals).
 
 #include <benchmark/benchmark.h>
@@ -41,7 +43,8 @@ const Stance& Fixture(const std::string& name) {
   static const Stance symmetric = testing::HyQSymmetricStance(Dd());
   static const std::map<std::string, Stance> near = [] {
     std::map<std::string, Stance> stances;
-    for (const auto& [key, shift] : {std::pair{"1e-9", 1e-9}, {"1e-7", 1e-7}, {"1e-5", 1e-5}}) {
+    for (const auto& [key, shift] :
+         {std::pair{"1e-12", 1e-12}, {"1e-9", 1e-9}, {"1e-7", 1e-7}, {"1e-5", 1e-5}, {"1e-3", 1e-3}}) {
       stances.emplace(std::string("near_symmetric/") + key,
                       testing::NearSymmetricHyQStance({.foot_shift = shift}, 7, Dd()));
     }
@@ -108,11 +111,15 @@ BENCHMARK_CAPTURE(BM_FWP, generic_qhull/hyq_symmetric, SumMethod::kGeneric, "qhu
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK_CAPTURE(BM_FWP, structured/random, SumMethod::kStructured, "dd", "random")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FWP, structured/near_symmetric/1e-12, SumMethod::kStructured, "dd", "near_symmetric/1e-12")
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FWP, structured/near_symmetric/1e-9, SumMethod::kStructured, "dd", "near_symmetric/1e-9")
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FWP, structured/near_symmetric/1e-7, SumMethod::kStructured, "dd", "near_symmetric/1e-7")
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FWP, structured/near_symmetric/1e-5, SumMethod::kStructured, "dd", "near_symmetric/1e-5")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FWP, structured/near_symmetric/1e-3, SumMethod::kStructured, "dd", "near_symmetric/1e-3")
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FWP, structured/near_symmetric/encoder, SumMethod::kStructured, "dd", "near_symmetric/encoder")
     ->Unit(benchmark::kMillisecond);
