@@ -12,8 +12,8 @@ namespace actpoly {
 enum class SumMethod {
   /** The facet-to-facet walk over the contacts' faces (DESIGN.md §4):
    * exact combinatorics, output-sensitive; where it meets a tie its
-   * tolerances cannot settle, the exact walk (tens to hundreds of
-   * milliseconds). */
+   * tolerances cannot settle, the exact walk (on HyQ 9–28 ms,
+   * against 4 ms). */
   kStructured,
   /** The walk alone, for callers on a time budget: where kStructured meets
    * a tie and walks exactly, this returns kNumericalFailure at once. */
