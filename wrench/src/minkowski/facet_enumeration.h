@@ -24,7 +24,7 @@ namespace actpoly::internal::minkowski {
 /** What deciding choices may spend, so that no sum takes more than about
  * ten seconds: choices of faces (an enumeration of every choice of HyQ's
  * makes 174 000, about 0.1 s; with 16-edge cones 5.7 million, 6 s), those
- * decided in rational arithmetic (about 30 µs each) and rows checked for
+ * decided in rational arithmetic (up to some 30 µs each) and rows checked for
  * exact dependence (about 5 µs each). `filter_margin` scales the floating
  * and double-double decisions' error bounds (a test raises it to send more
  * of them to the slower routes, which must not change the result). */
