@@ -10,6 +10,7 @@ actpoly_add_module(actpoly_wrench wrench
   src/minkowski/exact_summand.cc
   src/minkowski/exact_walk.cc
   src/minkowski/facet_enumeration.cc
+  src/minkowski/facet_ridges.cc
   src/minkowski/facet_vertices.cc
   src/minkowski/facet_walk.cc
   src/minkowski/filtered_normal.cc

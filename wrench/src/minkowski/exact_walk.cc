@@ -162,9 +162,9 @@ void ExactWalk::Candidates(const EnumeratedFacet& facet, const EnumeratedFacet& 
     const Mask T = chosen.dim == 0 ? ridge.face.masks[k] & -ridge.face.masks[k] : chosen.points;
     const Mask S = facet.face.masks[k];
     const Vec6 base = facets_.Point(k, std::countr_zero(T));
-    for (int o = 1; o < static_cast<int>(options.size()); ++o) {
+    for (int o : facets_.Covering(k, ridge.choice[k], T)) {
       const FacetEnumeration::Option& option = options[o];
-      if (option.dim != chosen.dim + 1 || (option.points & T) != T || (option.points & ~S) == 0) continue;
+      if ((option.points & ~S) == 0) continue;
       // The rotation n cos θ + r sin θ reaches the face's points off the
       // facet when a cos θ + b sin θ = 0, a = (x − base)·n < 0 and
       // b = (x − base)·r: cot θ = b / −a, the larger the sooner.

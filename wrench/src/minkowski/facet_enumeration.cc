@@ -124,6 +124,18 @@ void FacetEnumeration::Reset(const std::vector<Summand>& summands, const Enumera
       }
       part.options.push_back(option);
     }
+    part.covering.assign(part.options.size(), {});
+    part.vertex_covering.assign(points.cols(), {});
+    for (int o = 1; o < static_cast<int>(part.options.size()); ++o) {
+      const Option& above = part.options[o];
+      for (int a = 1; a < static_cast<int>(part.options.size()); ++a) {
+        const Option& face = part.options[a];
+        if (face.dim + 1 == above.dim && (above.points & face.points) == face.points) part.covering[a].push_back(o);
+      }
+      if (above.dim == 1) {
+        for (Mask m = above.points; m; m &= m - 1) part.vertex_covering[std::countr_zero(m)].push_back(o);
+      }
+    }
   }
   for (size_t i = 0; i < parts_.size(); ++i) within_[i] = parts_[i].faces.all;
   room_.assign(parts_.size() + 1, 0);
@@ -360,20 +372,6 @@ FilteredNormal FacetEnumeration::ChoiceNormal(const Vec6& n, double conditioning
   return FilteredNormal(rows, approx, floating, known_, limits_.filter_margin);
 }
 
-bool FacetEnumeration::InKnownRidge() const {
-  for (const EnumeratedFacet& ridge : *ridges_) {
-    bool inside = true, partial = false;
-    for (size_t i = 0; i < parts_.size() && inside; ++i) {
-      const Option& option = parts_[i].options[chosen_[i]];
-      if (option.dim == 0) continue;
-      inside = (option.points & ~ridge.face.masks[i]) == 0;
-      partial |= ridge.face.masks[i] != within_[i];
-    }
-    if (inside && partial) return true;
-  }
-  return false;
-}
-
 bool FacetEnumeration::ExactLeaf(const Vec6& estimate, double conditioning) {
   if (ridges_ && InKnownRidge()) return true;
   ++refined_leaves_;
@@ -469,27 +467,6 @@ void FacetEnumeration::Accept(const FaceKey& face, const Vec6& normal) {
     dims += part.faces.FaceDimension(face.masks[i]);
   }
   facet.product = dims == 5 - fixed_;
-}
-
-bool FacetEnumeration::Ridges(int f, std::vector<EnumeratedFacet>& ridges) {
-  const EnumeratedFacet& facet = facets_[f];
-  // The normal's largest entry (at least 1/√6, far beyond its error) is
-  // not zero.
-  facet.normal.cwiseAbs().maxCoeff(&axis_);
-  for (Eigen::Index k = 0; k < 6; ++k) axis_row_[k] = k == axis_ ? 1 : 0;
-  axis_approx_ = ToDoubleDouble(axis_row_);
-  ridges.clear();
-  ridge_index_.Clear();
-  ridges_ = &ridges;
-  fixed_ = 1;
-  for (size_t i = 0; i < parts_.size(); ++i) within_[i] = facet.face.masks[i];
-  Q_.col(0) = facet.normal;
-  R_.col(0) = Vec6::Unit(0);
-  const bool done = Descend(0, 1);
-  for (size_t i = 0; i < parts_.size(); ++i) within_[i] = parts_[i].faces.all;
-  fixed_ = 0;
-  ridges_ = nullptr;
-  return done;
 }
 
 }  // namespace actpoly::internal::minkowski

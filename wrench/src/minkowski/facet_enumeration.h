@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <bit>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -119,6 +120,12 @@ class FacetEnumeration {
 
   int num_summands() const { return static_cast<int>(parts_.size()); }
   const std::vector<Option>& options(int i) const { return parts_[i].options; }
+  /** The options of summand i one dimension above a face and containing
+   * it: the face of `option`, or the vertex T when that is a point. */
+  const std::vector<int>& Covering(int i, int option, Mask T) const {
+    const Part& part = parts_[i];
+    return part.options[option].dim == 0 ? part.vertex_covering[std::countr_zero(T)] : part.covering[option];
+  }
   /** Summand i's option with vertex set m: 0 for a single vertex, −1 when
    * m is no face. */
   int OptionOf(int i, Mask m) const;
@@ -153,6 +160,9 @@ class FacetEnumeration {
     Eigen::Matrix<double, 6, 3> G;
     ExactSummand faces;
     std::vector<Option> options;  // options[0]: a point
+    // The options one dimension above each option's face, and each
+    // vertex's, that contain it.
+    std::vector<std::vector<int>> covering, vertex_covering;
     double extent = 0.0;
     std::vector<Integer6> lifted;                      // G x_v as M_v / d_v, M_v integer
     std::vector<mpz_class> denominators;               // d_v > 0
