@@ -39,6 +39,11 @@ if(ACTPOLY_BUILD_TESTS)
       OUTPUT_STRIP_TRAILING_WHITESPACE)
     list(APPEND python_environment "LD_PRELOAD=${asan}:${ubsan}" "ASAN_OPTIONS=detect_leaks=0")
   endif()
+  if(ACTPOLY_SANITIZE_THREAD)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libtsan.so OUTPUT_VARIABLE tsan
+      OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_environment "LD_PRELOAD=${tsan}")
+  endif()
   add_test(NAME Python.Pytest COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
            ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   add_test(NAME Python.HyQDemoExample COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/hyq_demo.py
@@ -48,6 +53,14 @@ if(ACTPOLY_BUILD_TESTS)
            --count 20000 --shard-size 5000)
   set_tests_properties(Python.Pytest Python.HyQDemoExample Python.DaskDatasetExample PROPERTIES
                        ENVIRONMENT "${python_environment}")
+  if(ACTPOLY_SANITIZE_THREAD)
+    # The threaded suite's share of Python: the calls that release the GIL,
+    # from several Python threads and on several threads each, and the Dask
+    # layer's worker code (tests/test_scale.py; Python.Pytest runs it too).
+    add_test(NAME Python.Threads COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+             ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_scale.py)
+    set_tests_properties(Python.Threads PROPERTIES LABELS threads ENVIRONMENT "${python_environment}")
+  endif()
   if(NOT ACTPOLY_SANITIZE)
     # The package as `pip install .` builds it: a Release build of its own
     # (minutes; not instrumented, so not part of the sanitized suite).

@@ -2,14 +2,29 @@ find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 include(GoogleTest)
 
-# actpoly_add_test(NAME SOURCES... LIBS ...): one GoogleTest binary, each
-# test case registered with ctest.
+# actpoly_add_test(NAME SOURCES... LIBS ... [THREADED filter]): one
+# GoogleTest binary, each test case registered with ctest. THREADED names, as
+# a --gtest_filter, the cases that run code on more than one thread. Under
+# ACTPOLY_SANITIZE_THREAD only those cases are registered, with the label
+# `threads`, and a binary without any is not built by default.
+# Property tests (rapidcheck) draw their cases from ACTPOLY_RC_PARAMS, set
+# on every test: a plain `ctest` runs the same cases every time, and a
+# failure prints the seed and the minimised case.
+set(ACTPOLY_RC_PARAMS "seed=20261214 max_success=300" CACHE STRING
+    "rapidcheck's parameters for the property tests (RC_PARAMS)")
 function(actpoly_add_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBS")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "THREADED" "SOURCES;LIBS")
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE ${arg_LIBS} actpoly_test_cases GTest::gtest GTest::gtest_main)
   actpoly_target_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(NOT ACTPOLY_SANITIZE_THREAD)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RC_PARAMS=${ACTPOLY_RC_PARAMS}")
+  elseif(arg_THREADED)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER ${arg_THREADED}
+                         PROPERTIES LABELS threads ENVIRONMENT "RC_PARAMS=${ACTPOLY_RC_PARAMS}")
+  else()
+    set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
 endfunction()
 
 add_subdirectory(geometry)

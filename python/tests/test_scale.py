@@ -67,6 +67,51 @@ def test_a_dataset_file_holds_the_labels_and_its_spec(serial, tmp_path):
         actpoly.sample_stances({"robot": "hyq", "feet": {"LF": [0.35, 0.25, -0.55]}, "mu": [1.0, 0.2]})
 
 
+def test_calls_from_several_python_threads_give_the_serial_labels(serial, tmp_path):
+    # Each call releases the GIL and labels on two threads of its own, while
+    # the others run: the batch, the arrays' labelling, a dataset file and
+    # the Dask tasks' own functions, as a threaded worker would run them.
+    spec_text = actpoly.distributed._spec_text(SPEC)
+    feet = {leg: serial["feet"][:400, i, :] for i, leg in enumerate(serial["legs"])}
+    alone = actpoly.label_stances(actpoly.make_hyq(), feet, serial["com"][:400], 85.0, roll=serial["roll"][:400],
+                                  pitch=serial["pitch"][:400], mu=serial["mu"][:400],
+                                  torque_scale=serial["torque_scale"][:400])
+    calls = {
+        "sample": lambda: actpoly.sample_stances(SPEC, first=400, count=400, threads=2),
+        "shard": lambda: actpoly.distributed._label_shard(spec_text, 800, 400, 2),
+        "file": lambda: actpoly.distributed._write_shard(spec_text, 0, 400, 2, str(tmp_path)),
+        "arrays": lambda: actpoly.label_stances(actpoly.make_hyq(), feet, serial["com"][:400], 85.0,
+                                                roll=serial["roll"][:400], pitch=serial["pitch"][:400],
+                                                mu=serial["mu"][:400], torque_scale=serial["torque_scale"][:400],
+                                                threads=2),
+    }
+    results, errors = {}, []
+
+    def run(name):
+        try:
+            results[name] = calls[name]()
+        except Exception as error:  # noqa: BLE001 - reported below, with the call's name
+            errors.append((name, error))
+
+    threads = [threading.Thread(target=run, args=(name,)) for name in calls]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert not errors, errors
+    def rows(first):
+        return {key: serial[key][first:first + 400] for key in COLUMNS + ["binding", "reason"]}
+
+    assert_same(rows(400), results["sample"])
+    assert_same(rows(800), results["shard"])
+    with h5py.File(tmp_path / results["file"]["path"], "r") as f:
+        for key in COLUMNS:
+            assert np.array_equal(f[key][()], serial[key][:400], equal_nan=f[key].dtype.kind == "f"), key
+    for field in ("feasible", "margin", "max_normal_force"):
+        assert np.array_equal(getattr(results["arrays"], field), getattr(alone, field), equal_nan=True), field
+    assert results["arrays"].binding == alone.binding
+
+
 @pytest.fixture(scope="module")
 def client():
     import distributed

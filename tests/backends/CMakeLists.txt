@@ -5,7 +5,8 @@ actpoly_add_test(backends_test
     dd_backend_test.cc
     regression_test.cc
     registry_test.cc
-  LIBS actpoly::backends actpoly_test_checks rapidcheck)
+  LIBS actpoly::backends actpoly_test_checks rapidcheck
+  THREADED DdBackendTest.IsSafeToCallFromTwoThreadsAtOnce)
 
 actpoly_add_test(backends_property_test
   SOURCES
