@@ -4,12 +4,11 @@ actpoly_add_test(plot_test
   LIBS actpoly::plot PkgConfig::CAIRO_FOR_TESTS)
 
 # The main job: the HyQ demo runs, agrees with its independent routes
-# (exit code 0) and writes its figure.
+# (exit code 0) and writes its figure, a fresh PNG.
+set(run_command ${PROJECT_SOURCE_DIR}/tests/scenario/run_command.cmake)
 add_test(NAME CliDemo.RunsAndWritesTheFigure
-  COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR} $<TARGET_FILE:actpoly_cli> demo -o cli_demo.png)
-add_test(NAME CliDemo.FigureIsAValidPng
-  COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/cli_demo.png)
-set_tests_properties(CliDemo.FigureIsAValidPng PROPERTIES DEPENDS CliDemo.RunsAndWritesTheFigure
-  PASS_REGULAR_EXPRESSION "PNG")
-add_test(NAME CliDemo.UnknownBackendIsBadInput COMMAND actpoly_cli demo --backend nonesuch -o unused.png)
-set_tests_properties(CliDemo.UnknownBackendIsBadInput PROPERTIES WILL_FAIL TRUE)
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;demo;-o;${CMAKE_CURRENT_BINARY_DIR}/cli_demo.png"
+          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${CMAKE_CURRENT_BINARY_DIR}/cli_demo.png" -P ${run_command})
+add_test(NAME CliDemo.UnknownBackendIsBadInput
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;demo;--backend;nonesuch;-o;${CMAKE_CURRENT_BINARY_DIR}/unused.png"
+          -DEXPECT_EXIT=2 "-DEXPECT_STDERR=nonesuch" -DEXPECT_NO_FILE=${CMAKE_CURRENT_BINARY_DIR}/unused.png -P ${run_command})

@@ -23,44 +23,44 @@ add_test(NAME Cli.AnalyzeWritesTheResultAndTheFigure
 add_test(NAME Cli.AnalyzeReadsAUrdfRobot
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;analyze;${scenarios}/solo12_urdf.json;-o;${out}/solo_result.json"
           -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/solo_result.json" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-add_test(NAME Cli.CheckPrintsTheQueryTable COMMAND actpoly_cli check ${scenarios}/jacobians.json --quiet)
-set_tests_properties(Cli.CheckPrintsTheQueryTable PROPERTIES PASS_REGULAR_EXPRESSION "CoM \\[m\\] +FWP +LP")
+add_test(NAME Cli.CheckPrintsTheQueryTable
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;check;${scenarios}/jacobians.json;--quiet"
+          -DEXPECT_EXIT=0 "-DEXPECT_STDOUT=CoM \\[m\\] +FWP +LP" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 add_test(NAME Cli.OptimiserOnTwoFeetSaysInfeasibleEverywhere
-  COMMAND actpoly_cli check ${CMAKE_CURRENT_SOURCE_DIR}/data/two_feet_optimise.json --quiet)
-set_tests_properties(Cli.OptimiserOnTwoFeetSaysInfeasibleEverywhere PROPERTIES
-  PASS_REGULAR_EXPRESSION "infeasible everywhere searched: no CoM within the search box can stand")
-add_test(NAME Cli.CheckRunsTheStanceOptimiser COMMAND actpoly_cli check ${scenarios}/hyq_optimise.json --quiet)
-set_tests_properties(Cli.CheckRunsTheStanceOptimiser PROPERTIES
-  PASS_REGULAR_EXPRESSION "best CoM \\([-0-9. ]+\\) m: margin [-0-9.]+ N \\(from [-0-9.]+ N at the start\\), [0-9]+ evaluations")
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;check;${CMAKE_CURRENT_SOURCE_DIR}/data/two_feet_optimise.json;--quiet"
+          -DEXPECT_EXIT=0 "-DEXPECT_STDOUT=infeasible everywhere searched: no CoM within the search box can stand"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+add_test(NAME Cli.CheckRunsTheStanceOptimiser
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;check;${scenarios}/hyq_optimise.json;--quiet"
+          -DEXPECT_EXIT=0
+          "-DEXPECT_STDOUT=best CoM \\([-0-9. ]+\\) m: margin [-0-9.]+ N \\(from [-0-9.]+ N at the start\\), [0-9]+ evaluations"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 # Trajectories: the crawl pushed out of its support says when and why it
 # fails, and writes its result and its figure.
 set(trajectories ${PROJECT_SOURCE_DIR}/examples/trajectories)
 add_test(NAME Cli.TrajectorySaysWhenAndWhyTheCrawlFails
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;trajectory;${trajectories}/hyq_crawl_pushed_out.json;-o;${out}/crawl_result.json;--plot;${out}/crawl_margin.png;--top-view;${out}/crawl_top.svg;--quiet"
-          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/crawl_result.json;${out}/crawl_margin.png;${out}/crawl_top.svg" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-set_tests_properties(Cli.TrajectorySaysWhenAndWhyTheCrawlFails PROPERTIES
-  PASS_REGULAR_EXPRESSION "infeasible from t = 0.35 s: [LR][FH] [^\n]* beyond its limit")
+          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/crawl_result.json;${out}/crawl_margin.png;${out}/crawl_top.svg" "-DEXPECT_STDOUT=infeasible from t = 0.35 s: [LR][FH] [^\n]* beyond its limit"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 
 # `actpoly force-map`: HyQ's LF foot over a grid, both heat maps written and
 # the reachable count reported.
 add_test(NAME Cli.ForceMapWritesBothHeatMaps
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;force-map;${PROJECT_SOURCE_DIR}/examples/scenarios/hyq_stance.json;--leg;LF;-o;${out}/lf_force.png;--margin;${out}/lf_margin.svg;--cells;21"
-          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/lf_force.png;${out}/lf_margin.svg" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-set_tests_properties(Cli.ForceMapWritesBothHeatMaps PROPERTIES
-  PASS_REGULAR_EXPRESSION "LF: [0-9]+ of 441 foot positions reachable; the largest normal force, [0-9.]+ N, at x = ")
+          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/lf_force.png;${out}/lf_margin.svg" "-DEXPECT_STDOUT=LF: [0-9]+ of 441 foot positions reachable; the largest normal force, [0-9.]+ N, at x = "
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 add_test(NAME Cli.ForceMapOfALegNotInTheStanceIsBadInput
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;force-map;${PROJECT_SOURCE_DIR}/examples/scenarios/hyq_stance.json;--leg;XX;-o;${out}/xx_force.png"
-          -DEXPECT_EXIT=2 -DEXPECT_NO_FILE=${out}/xx_force.png -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-set_tests_properties(Cli.ForceMapOfALegNotInTheStanceIsBadInput PROPERTIES
-  PASS_REGULAR_EXPRESSION "--leg XX is not among the contacts")
+          -DEXPECT_EXIT=2 -DEXPECT_NO_FILE=${out}/xx_force.png "-DEXPECT_STDERR=--leg XX is not among the contacts"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 
 # `actpoly sample`: the example spec's stances labelled on two threads, as HDF5.
 set(datasets ${PROJECT_SOURCE_DIR}/examples/datasets)
 add_test(NAME Cli.SampleWritesALabelledDataset
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;sample;${datasets}/hyq_stances.json;-o;${out}/stances.h5;--count;500;--threads;2;--quiet"
-          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/stances.h5" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-set_tests_properties(Cli.SampleWritesALabelledDataset PROPERTIES
-  PASS_REGULAR_EXPRESSION "500 stances \\(0 … 499, seed 20261218\\): [0-9]+ feasible")
+          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/stances.h5" "-DEXPECT_STDOUT=500 stances \\(0 … 499, seed 20261218\\): [0-9]+ feasible"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+set_tests_properties(Cli.SampleWritesALabelledDataset PROPERTIES LABELS threads)
 add_test(NAME Cli.SampleIntoAMissingFolderLeavesNothing
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;sample;${datasets}/hyq_stances.json;-o;${out}/no/such/folder/stances.h5;--count;5;--quiet"
           -DEXPECT_EXIT=2 "-DEXPECT_STDERR=could not write .*no directory" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
@@ -71,8 +71,8 @@ add_test(NAME Cli.ViewWritesTheStancePage
           -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/stance.html" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 add_test(NAME Cli.ViewWritesTheMotionPage
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;view;${trajectories}/hyq_trot.json;-o;${out}/trot.html"
-          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/trot.html" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-set_tests_properties(Cli.ViewWritesTheMotionPage PROPERTIES PASS_REGULAR_EXPRESSION "201 frames\\) is in ")
+          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/trot.html" "-DEXPECT_STDOUT=201 frames\\) is in "
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 add_test(NAME Cli.ViewWithoutThreeJsLeavesNoPage
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;view;${scenarios}/hyq_stance.json;-o;${out}/no_three.html;--three-js;${out}/no_such_folder"
           -DEXPECT_EXIT=2 "-DEXPECT_STDERR=three.js is not at .*libjs-three" -DEXPECT_NO_FILE=${out}/no_three.html

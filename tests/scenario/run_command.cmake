@@ -1,8 +1,13 @@
-# cmake -DCOMMAND="a;b;c" -DEXPECT_EXIT=N [-DEXPECT_STDERR=regex]
-#       [-DEXPECT_FILES="f1;f2"] [-DEXPECT_NO_FILE=f] -P run_command.cmake
-# Runs COMMAND and fails unless its exit code is EXPECT_EXIT, its stderr
-# matches EXPECT_STDERR, the EXPECT_FILES exist (nonempty) and
-# EXPECT_NO_FILE does not.
+# cmake -DCOMMAND="a;b;c" -DEXPECT_EXIT=N [-DEXPECT_STDOUT=regex]
+#       [-DEXPECT_STDERR=regex] [-DEXPECT_FILES="f1;f2"] [-DEXPECT_NO_FILE=f]
+#       -P run_command.cmake
+# Runs COMMAND and fails unless its exit code is EXPECT_EXIT, its stdout
+# matches EXPECT_STDOUT, its stderr matches EXPECT_STDERR, the EXPECT_FILES
+# exist afresh (each is removed first), nonempty, and a .png among them
+# starts with the PNG signature, and EXPECT_NO_FILE does not exist. Every
+# expectation is checked here, so a test that runs this script must not set
+# PASS_REGULAR_EXPRESSION (which would pass on the printed output alone,
+# whatever the exit code).
 if(DEFINED EXPECT_NO_FILE)
   file(REMOVE "${EXPECT_NO_FILE}")
 endif()
@@ -14,6 +19,9 @@ message("${out}${err}")
 if(NOT code EQUAL EXPECT_EXIT)
   message(FATAL_ERROR "exit code ${code}, expected ${EXPECT_EXIT}")
 endif()
+if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
+  message(FATAL_ERROR "stdout does not match '${EXPECT_STDOUT}'")
+endif()
 if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
   message(FATAL_ERROR "stderr does not match '${EXPECT_STDERR}'")
 endif()
@@ -24,6 +32,12 @@ foreach(f IN LISTS EXPECT_FILES)
   file(SIZE "${f}" size)
   if(size EQUAL 0)
     message(FATAL_ERROR "${f} is empty")
+  endif()
+  if(f MATCHES "\\.png$")
+    file(READ "${f}" signature LIMIT 8 HEX)
+    if(NOT signature STREQUAL "89504e470d0a1a0a")
+      message(FATAL_ERROR "${f} is not a PNG (it starts with ${signature})")
+    endif()
   endif()
 endforeach()
 if(DEFINED EXPECT_NO_FILE AND EXISTS "${EXPECT_NO_FILE}")
