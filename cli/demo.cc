@@ -80,7 +80,7 @@ int RunDemo(const std::string& figure_path, const std::string& backend_name, std
       << "\n\n";
 
   const Clock::time_point stance_start = Clock::now();
-  const std::vector<RobotContact> contacts = MakeRobotContacts(hyq, feet, friction, true);
+  const std::vector<RobotContact> contacts = MakeRobotContacts(hyq, feet, friction, kDefaultGravity);
   const Stance stance(Contacts(contacts), p_WO, *backend);
   const double stance_us = MicrosecondsSince(stance_start);
   out << "contact  foot [m]                   q (HAA, HFE, KFE) [rad]   P vertices/facets  F = P ∩ C vertices/facets\n";

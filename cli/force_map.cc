@@ -49,6 +49,8 @@ int RunForceMap(const ForceMapRequest& request, std::ostream& out) {
     foot = kinematics.p_WF;
   }
   StanceCheckOptions options;
+  options.mass = *scenario.mass;
+  options.gravity = scenario.gravity;  // the legs' own weight under the scenario's gravity too
   options.include_leg_gravity = scenario.include_leg_gravity;
   const Wrench w = RequiredWrench(*scenario.mass, scenario.com, Eigen::Vector3d::Zero(), scenario.gravity);
   const auto dd = MakeBackend("dd");

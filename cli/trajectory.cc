@@ -33,7 +33,7 @@ MarginPlot Plot(const TrajectoryFile& file, const TrajectoryVerdict& verdict) {
     std::size_t k = 0;
     while (verdict.samples[k].t != first) ++k;
     const SampleVerdict& s = verdict.samples[k];
-    const bool before = k > 0 && verdict.samples[k - 1].feasible && s.binding.empty();
+    const bool before = k > 0 && verdict.samples[k - 1].feasible && s.binding.empty() && !s.contacts.empty();
     plot.infeasible.push_back({{first, last}, before ? verdict.samples[k - 1].binding : s.reason});
   }
   return plot;
@@ -93,11 +93,22 @@ int RunTrajectory(const TrajectoryRequest& request, std::ostream& out) {
   }
   out << "least margin ";
   if (std::isfinite(verdict.min_margin)) {
-    out << verdict.min_margin << " N";
+    out << verdict.min_margin << " N at t = " << verdict.min_margin_time << " s";
   } else {
-    out << "none (no forces make the wrench)";
+    out << "none";
   }
-  out << " at t = " << verdict.min_margin_time << " s\n";
+  if (verdict.samples_without_margin > 0) {
+    const auto flying = std::count_if(verdict.samples.begin(), verdict.samples.end(),
+                                      [](const SampleVerdict& s) { return s.contacts.empty(); });
+    out << " (" << verdict.samples_without_margin << " of " << verdict.samples.size() << " samples without one: ";
+    if (flying > 0) out << flying << " in flight";
+    if (flying > 0 && flying < verdict.samples_without_margin) out << "; ";
+    if (flying < verdict.samples_without_margin) {
+      out << verdict.samples_without_margin - flying << " that no forces within the legs' boxes can hold";
+    }
+    out << ")";
+  }
+  out << "\n";
   return 0;
 }
 

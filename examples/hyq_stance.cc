@@ -12,7 +12,7 @@ int main() {
   const Robot hyq = MakeHyQ(HyQDefaultTorqueLimits());  // 50/100/100 N·m
   const std::vector<FootContact> feet = {{"LF", {0.35, 0.25, -0.55}}, {"RF", {0.35, -0.25, -0.55}},
                                          {"LH", {-0.35, 0.25, -0.55}}, {"RH", {-0.35, -0.25, -0.55}}};
-  const Stance stance(Contacts(MakeRobotContacts(hyq, feet, FrictionCone{}, true)), Eigen::Vector3d::Zero(), *dd);
+  const Stance stance(Contacts(MakeRobotContacts(hyq, feet, FrictionCone{}, kDefaultGravity)), Eigen::Vector3d::Zero(), *dd);
   const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *dd);  // exact facets
   const Wrench w = RequiredWrench(hyq.mass(), Eigen::Vector3d(0.1, 0.0, 0.0), stance.p_WO());
   std::cout << fwp.h_rep->Contains(w, 1e-9) << " " << Margin(*fwp.h_rep, w).margin << " N\n";

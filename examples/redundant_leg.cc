@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   const std::vector<RobotContact> contacts =
       MakeRobotContacts(robot, {{"LF", {0.35, 0.25, -0.55}}, {"RF", {0.35, -0.25, -0.55}},
                                 {"LH", {-0.35, 0.25, -0.55}}, {"RH", {-0.35, -0.25, -0.55}}},
-                        FrictionCone{}, true);
+                        FrictionCone{}, kDefaultGravity);
   bool agree = true;
   for (const RobotContact& c : contacts) {
     const LegModel& leg = robot.leg(c.contact.name);

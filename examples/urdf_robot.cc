@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   std::cout << solo.name() << ": " << solo.mass() << " kg, 2.7 N·m joints\n";
   bool ok = true;
   for (const bool leg_gravity : {false, true}) {
-    const Stance stance(Contacts(MakeRobotContacts(solo, feet, friction, leg_gravity)), Eigen::Vector3d::Zero(), *dd);
+    const Stance stance(Contacts(MakeRobotContacts(solo, feet, friction, LegGravity(leg_gravity, kDefaultGravity))), Eigen::Vector3d::Zero(), *dd);
     const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *dd);
     const Conversion awp = ComputeAWP(stance, SumMethod::kZonotope, *dd);
     const bool feasible = fwp.succeeded() && fwp.h_rep->Contains(w, 1e-9);

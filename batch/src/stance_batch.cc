@@ -38,7 +38,8 @@ void CheckStanceCase(const Robot& robot, const StanceCase& s, std::size_t k) {
 // limits scaled, the static wrench of the CoM about the base origin.
 SampleVerdict LabelStance(const Robot& robot, const StanceCase& s, const StanceCheckOptions& options,
                           const ConversionBackend& dd) {
-  const Eigen::Matrix3d Rt = s.R_WB.normalized().toRotationMatrix().transpose();
+  const Eigen::Matrix3d R = s.R_WB.normalized().toRotationMatrix();
+  const Eigen::Matrix3d Rt = R.transpose();
   FrictionCone cone = options.friction;
   cone.mu = s.mu;
   cone.normal = Rt * options.friction.normal;
@@ -54,7 +55,7 @@ SampleVerdict LabelStance(const Robot& robot, const StanceCase& s, const StanceC
       RequiredWrench(options.mass, Rt * (s.p_WCoM - s.p_WB), Eigen::Vector3d::Zero(), Rt * options.gravity);
   StanceCheckOptions with_forces = options;
   with_forces.max_normal_force = true;  // a column of every dataset
-  return CheckStance(robot, feet, w, cone, with_forces, dd);
+  return CheckStance(robot, feet, w, cone, R, with_forces, dd);
 }
 
 }  // namespace

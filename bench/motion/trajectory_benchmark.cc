@@ -78,8 +78,8 @@ void BM_Trajectory(benchmark::State& state, const std::string& robot, const std:
         feet.push_back(FootContact::AtJointAngles(s.feet[i].first, *s.joint_positions[i]));
       }
       LiftedSystem system;
-      MakeLiftedSystem(Contacts(MakeRobotContacts(model, feet, options.friction, true)), Eigen::Vector3d::Zero(),
-                       system);
+      MakeLiftedSystem(Contacts(MakeRobotContacts(model, feet, options.friction, kDefaultGravity)),
+                       Eigen::Vector3d::Zero(), system);
       const Wrench w = RequiredWrench(kMass, s.p_WCoM - s.p_WB, Eigen::Vector3d::Zero(), options.gravity);
       const Eigen::VectorXd zero = Eigen::VectorXd::Zero(system.A.cols());
       feasible += testing::SolveWithGlpk(zero, system.A, system.b, system.G, w).status == LpStatus::kOptimal;

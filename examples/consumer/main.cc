@@ -15,7 +15,7 @@ int main() {
   const std::vector<FootContact> feet = {{"LF", {0.35, 0.25, -0.55}}, {"RF", {0.35, -0.25, -0.55}},
                                          {"LH", {-0.35, 0.25, -0.55}}, {"RH", {-0.35, -0.25, -0.55}}};
   const auto backend = MakeBackend("dd");
-  const Stance stance(Contacts(MakeRobotContacts(hyq, feet, FrictionCone{}, true)), Eigen::Vector3d::Zero(), *backend);
+  const Stance stance(Contacts(MakeRobotContacts(hyq, feet, FrictionCone{}, kDefaultGravity)), Eigen::Vector3d::Zero(), *backend);
   const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *backend);
   const Wrench w = RequiredWrench(hyq.mass(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   const bool feasible = fwp.succeeded() && fwp.h_rep->Contains(w, 1e-9);

@@ -27,7 +27,7 @@ void DemandCallbackResult(const Eigen::MatrixBase<Derived>& value, Eigen::Index 
 
 CallbackLeg::CallbackLeg(std::string name, Position foot_position, Jacobian foot_jacobian, Eigen::VectorXd q_min,
                          Eigen::VectorXd q_max, Eigen::VectorXd tau_min, Eigen::VectorXd tau_max,
-                         Torques gravity_torques, InertialTorques inertial_torques)
+                         GravityTorques gravity_torques, InertialTorques inertial_torques)
     : LegModel(std::move(name), std::move(q_min), std::move(q_max), std::move(tau_min), std::move(tau_max)),
       foot_position_(std::move(foot_position)),
       foot_jacobian_(std::move(foot_jacobian)),
@@ -66,13 +66,17 @@ void CallbackLeg::DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinem
   DemandCallbackResult(J, 3, num_joints(), name(), "foot_jacobian");
   out.p_WF = p;
   out.J_WF = J;
-  if (gravity_torques_) {
-    const Eigen::VectorXd g = gravity_torques_(q_copy);
-    DemandCallbackResult(g, num_joints(), 1, name(), "gravity_torques");
-    out.g = g;
-  } else {
+}
+
+void CallbackLeg::DoGravityTorques(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Vector3d& gravity,
+                                   LegKinematics& out) const {
+  if (!gravity_torques_) {
     out.g.setZero();
+    return;
   }
+  const Eigen::VectorXd g = gravity_torques_(q, gravity);
+  DemandCallbackResult(g, num_joints(), 1, name(), "gravity_torques");
+  out.g = g;
 }
 
 IkResult CallbackLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::VectorXd* seed) const {

@@ -70,7 +70,6 @@ void HyQLeg::DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics
   const double dvx2 = -l2 * c12, dvz2 = l2 * s12;
   out.J_WF.col(1) << dvx1, -dvz1 * s_phi, dvz1 * c_phi;
   out.J_WF.col(2) << dvx2, -dvz2 * s_phi, dvz2 * c_phi;
-  out.g.setZero();
 }
 
 Eigen::Matrix3Xd HyQLeg::DoJointPoints(const Eigen::Ref<const Eigen::VectorXd>& q) const {

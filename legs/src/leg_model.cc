@@ -46,21 +46,47 @@ LegKinematics LegModel::MakeKinematics() const {
   return out;
 }
 
-void LegModel::Compute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const {
+void LegModel::Compute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out,
+                       const Eigen::Vector3d& gravity) const {
   if (q.size() != num_joints()) {
     std::ostringstream message;
     message << "leg '" << name_ << "': q has " << q.size() << " entries, the leg has " << num_joints() << " joints";
     throw std::invalid_argument(message.str());
   }
   internal::CheckFinite("q", q);
+  internal::CheckFinite("gravity", gravity);
   if (out.J_WF.cols() != num_joints() || out.g.size() != num_joints()) {
     throw std::invalid_argument("leg '" + name_ + "': the LegKinematics was not made by this leg's MakeKinematics()");
   }
   DoCompute(q, out);
+  DoGravityTorques(q, gravity, out);
+}
+
+void LegModel::DoGravityTorques(const Eigen::Ref<const Eigen::VectorXd>&, const Eigen::Vector3d&,
+                                LegKinematics& out) const {
+  out.g.setZero();
+}
+
+std::shared_ptr<const LegModel> LegModel::WithTorqueLimits(const Eigen::VectorXd& tau_min,
+                                                           const Eigen::VectorXd& tau_max) const {
+  try {
+    internal::CheckSize("tau_min", tau_min.rows(), tau_min.cols(), num_joints(), 1);
+    internal::CheckSize("tau_max", tau_max.rows(), tau_max.cols(), num_joints(), 1);
+    internal::CheckFinite("tau_min", tau_min);
+    internal::CheckFinite("tau_max", tau_max);
+    internal::CheckOrdered("tau_min", tau_min, "tau_max", tau_max);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("leg '" + name_ + "': " + e.what());
+  }
+  std::unique_ptr<LegModel> copy = DoClone();
+  copy->tau_min_ = tau_min;
+  copy->tau_max_ = tau_max;
+  return copy;
 }
 
 void LegModel::ComputeDynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
-                               const Eigen::Ref<const Eigen::VectorXd>& qdd, LegKinematics& out) const {
+                               const Eigen::Ref<const Eigen::VectorXd>& qdd, const Eigen::Vector3d& gravity,
+                               LegKinematics& out) const {
   const auto check = [&](const char* label, const Eigen::Ref<const Eigen::VectorXd>& v) {
     if (v.size() != num_joints()) {
       std::ostringstream message;
@@ -72,7 +98,7 @@ void LegModel::ComputeDynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const
   };
   check("qd", qd);
   check("qdd", qdd);
-  Compute(q, out);
+  Compute(q, out, gravity);
   if (qd.isZero(0.0) && qdd.isZero(0.0)) {
     out.h = out.g;
     return;

@@ -37,6 +37,16 @@ const LegModel& Robot::leg(std::string_view name) const {
   throw std::invalid_argument("robot '" + name_ + "' has no leg '" + std::string(name) + "' (legs: " + known + ")");
 }
 
+Robot WithTorqueLimits(const Robot& robot, const std::map<std::string, TorqueLimits>& limits) {
+  for (const auto& entry : limits) (void)robot.leg(entry.first);  // throws, listing the legs
+  std::vector<std::shared_ptr<const LegModel>> legs;
+  for (const std::shared_ptr<const LegModel>& leg : robot.legs()) {
+    const auto given = limits.find(leg->name());
+    legs.push_back(given == limits.end() ? leg : leg->WithTorqueLimits(given->second.tau_min, given->second.tau_max));
+  }
+  return Robot(robot.name(), std::move(legs), robot.mass());
+}
+
 Robot MakeHyQ(const Eigen::Vector3d& tau_limit) {
   constexpr double kHyQMass = 85.0;  // kg (Semini et al., 2011)
   std::vector<std::shared_ptr<const LegModel>> legs;

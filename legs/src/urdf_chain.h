@@ -16,7 +16,6 @@ namespace actpoly {
 struct UrdfLeg::Chain {
   std::uint64_t id = 0;  // never reused: tells a workspace which chain it was made for
   KDL::Chain kdl;
-  KDL::Vector gravity;
   std::vector<std::string> joint_names;
   Eigen::VectorXd q_min, q_max, tau_min, tau_max, qd_max;
   double mass = 0.0;

@@ -138,8 +138,7 @@ KDL::Joint ToKdlJoint(const urdf::Joint& joint) {
 std::atomic<std::uint64_t> next_chain_id{1};
 
 std::shared_ptr<const UrdfLeg::Chain> BuildChain(const UrdfDescription::Model& model, const std::string& leg,
-                                                 const std::string& base_link, const std::string& foot_link,
-                                                 const UrdfLegOptions& options) {
+                                                 const std::string& base_link, const std::string& foot_link) {
   const urdf::ModelInterface& urdf = *model.urdf;
   const std::string where = "leg '" + leg + "' of urdf '" + model.source + "': ";
   for (const std::string* name : {&base_link, &foot_link}) {
@@ -147,7 +146,6 @@ std::shared_ptr<const UrdfLeg::Chain> BuildChain(const UrdfDescription::Model& m
       throw std::invalid_argument(where + "no link '" + *name + "' (links: " + KnownLinks(urdf) + ")");
     }
   }
-  internal::CheckFinite("options.gravity", options.gravity);
   // The path up from the foot must reach the base: a serial chain down the tree.
   std::vector<urdf::LinkConstSharedPtr> path;  // foot first
   for (urdf::LinkConstSharedPtr link = urdf.getLink(foot_link); link->name != base_link;) {
@@ -162,7 +160,6 @@ std::shared_ptr<const UrdfLeg::Chain> BuildChain(const UrdfDescription::Model& m
 
   auto chain = std::make_shared<UrdfLeg::Chain>();
   chain->id = next_chain_id.fetch_add(1);
-  chain->gravity = KDL::Vector(options.gravity.x(), options.gravity.y(), options.gravity.z());
   std::vector<double> q_min, q_max, effort, velocity;
   for (auto it = path.rbegin(); it != path.rend(); ++it) {
     const urdf::Link& link = **it;
@@ -217,7 +214,9 @@ struct Workspace final : LegWorkspace {
         mass(chain.kdl.getNrOfJoints()),
         fk(kdl),
         jac(kdl),
-        dynamics(kdl, chain.gravity) {}
+        dynamics(kdl, KDL::Vector(0.0, 0.0, 1.0)),
+        dynamics_x(kdl, KDL::Vector(1.0, 0.0, 0.0)),
+        dynamics_y(kdl, KDL::Vector(0.0, 1.0, 0.0)) {}
   Workspace(const Workspace&) = delete;
   Workspace& operator=(const Workspace&) = delete;
   std::uint64_t chain_id;
@@ -230,10 +229,12 @@ struct Workspace final : LegWorkspace {
   KDL::JntSpaceInertiaMatrix mass;
   KDL::ChainFkSolverPos_recursive fk;
   KDL::ChainJntToJacSolver jac;
-  KDL::ChainDynParam dynamics;
+  // M(q), c(q, q̇) and the gravity torques of a unit gravity along z; the
+  // other two along x and y (g is linear in the gravity vector).
+  KDL::ChainDynParam dynamics, dynamics_x, dynamics_y;
 };
 
-void Evaluate(const UrdfLeg::Chain& chain, Workspace& ws, const double* q, LegKinematics& out, bool with_gravity) {
+void Evaluate(const UrdfLeg::Chain& chain, Workspace& ws, const double* q, LegKinematics& out) {
   const int n = static_cast<int>(chain.joint_names.size());
   for (int j = 0; j < n; ++j) ws.q(j) = q[j];
   const int fk = ws.fk.JntToCart(ws.q, ws.foot);
@@ -244,10 +245,6 @@ void Evaluate(const UrdfLeg::Chain& chain, Workspace& ws, const double* q, LegKi
   }
   out.p_WF = Eigen::Vector3d(ws.foot.p.x(), ws.foot.p.y(), ws.foot.p.z());
   out.J_WF = ws.jacobian.data.topRows<3>();
-  if (!with_gravity) return;
-  const int gravity = ws.dynamics.JntToGravity(ws.q, ws.gravity_torques);
-  if (gravity < 0) throw std::logic_error("KDL's gravity torques failed with status " + std::to_string(gravity));
-  out.g = ws.gravity_torques.data;
 }
 
 struct IkProblem {
@@ -259,7 +256,7 @@ struct IkProblem {
 
 double IkObjective(unsigned n, const double* q, double* gradient, void* data) {
   IkProblem& problem = *static_cast<IkProblem*>(data);
-  Evaluate(*problem.chain, *problem.workspace, q, *problem.kinematics, false);
+  Evaluate(*problem.chain, *problem.workspace, q, *problem.kinematics);
   const Eigen::Vector3d error = problem.kinematics->p_WF - problem.target;
   if (gradient != nullptr) Eigen::Map<Eigen::VectorXd>(gradient, n) = problem.kinematics->J_WF.transpose() * error;
   return 0.5 * error.squaredNorm();
@@ -273,7 +270,7 @@ bool NewtonFromSeed(IkProblem& problem, const Eigen::VectorXd& q_min, const Eige
                     double& residual) {
   constexpr int kSteps = 8;
   for (int step = 0;; ++step) {
-    Evaluate(*problem.chain, *problem.workspace, q.data(), *problem.kinematics, false);
+    Evaluate(*problem.chain, *problem.workspace, q.data(), *problem.kinematics);
     const Eigen::Vector3d error = problem.target - problem.kinematics->p_WF;
     residual = error.norm();
     if (residual <= kFootPositionTolerance) return true;
@@ -306,8 +303,8 @@ const std::string& UrdfDescription::source() const { return model_->source; }
 double UrdfDescription::total_mass() const { return model_->total_mass; }
 
 UrdfLeg::UrdfLeg(const UrdfDescription& urdf, std::string name, const std::string& base_link,
-                 const std::string& foot_link, const UrdfLegOptions& options)
-    : UrdfLeg(BuildChain(*urdf.model_, name, base_link, foot_link, options), std::move(name)) {}
+                 const std::string& foot_link)
+    : UrdfLeg(BuildChain(*urdf.model_, name, base_link, foot_link), std::move(name)) {}
 
 UrdfLeg::UrdfLeg(std::shared_ptr<const Chain> chain, std::string name)
     : LegModel(std::move(name), chain->q_min, chain->q_max, chain->tau_min, chain->tau_max, chain->qd_max),
@@ -325,7 +322,21 @@ void UrdfLeg::DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematic
     ws = static_cast<Workspace*>(out.workspace.get());
   }
   const Eigen::VectorXd q_copy = q;  // contiguous
-  Evaluate(*chain_, *ws, q_copy.data(), out, true);
+  Evaluate(*chain_, *ws, q_copy.data(), out);
+}
+
+void UrdfLeg::DoGravityTorques(const Eigen::Ref<const Eigen::VectorXd>&, const Eigen::Vector3d& gravity,
+                               LegKinematics& out) const {
+  // DoCompute has just put q into the workspace's KDL arrays.
+  auto& ws = static_cast<Workspace&>(*out.workspace);
+  out.g.setZero();
+  KDL::ChainDynParam* per_axis[3] = {&ws.dynamics_x, &ws.dynamics_y, &ws.dynamics};
+  for (int axis = 0; axis < 3; ++axis) {
+    if (gravity[axis] == 0.0) continue;
+    const int status = per_axis[axis]->JntToGravity(ws.q, ws.gravity_torques);
+    if (status < 0) throw std::logic_error("KDL's gravity torques failed with status " + std::to_string(status));
+    out.g += gravity[axis] * ws.gravity_torques.data;
+  }
 }
 
 bool UrdfLeg::DoHasInertia() const { return chain_->mass > 0.0; }
@@ -419,10 +430,10 @@ IkResult UrdfLeg::DoInverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::
 }
 
 Robot MakeUrdfRobot(const UrdfDescription& urdf, const std::string& base_link,
-                    const std::vector<std::pair<std::string, std::string>>& feet, const UrdfLegOptions& options) {
+                    const std::vector<std::pair<std::string, std::string>>& feet) {
   if (feet.empty()) throw std::invalid_argument("urdf '" + urdf.source() + "': feet must name at least one foot link");
   std::vector<std::shared_ptr<const LegModel>> legs;
-  for (const auto& [leg, foot] : feet) legs.push_back(std::make_shared<UrdfLeg>(urdf, leg, base_link, foot, options));
+  for (const auto& [leg, foot] : feet) legs.push_back(std::make_shared<UrdfLeg>(urdf, leg, base_link, foot));
   return Robot(urdf.robot_name(), std::move(legs), urdf.total_mass());
 }
 

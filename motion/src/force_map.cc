@@ -33,7 +33,8 @@ ForceMap LegForceMap(const Robot& robot, const std::string& leg, const std::vect
   for (int r = 0; r < n; ++r) {
     for (int c = 0; c < n; ++c) {
       foot.p_WF = Eigen::Vector3d(map.x[c], grid.centre.y(), map.z[r]);
-      const SampleVerdict verdict = CheckStance(robot, stance, w, friction, with_forces, dd);
+      const SampleVerdict verdict =
+          CheckStance(robot, stance, w, friction, Eigen::Matrix3d::Identity(), with_forces, dd);
       if (verdict.q.size() != stance.size()) continue;  // a foot out of reach
       map.max_normal_force(r, c) = verdict.max_normal_force[moved];
       map.margin(r, c) = verdict.margin;

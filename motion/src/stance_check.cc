@@ -1,7 +1,10 @@
 #include "actpoly/motion/stance_check.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 
 #include "actpoly/geometry/dual_simplex.h"
 #include "actpoly/geometry/tolerances.h"
@@ -17,24 +20,73 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // The lifted LP's slack is capped; high enough that no real margin meets it.
 constexpr double kSlackCap = 1e9;  // N
 
-// The limit with the least slack at the LP's forces: its contact and its
-// row of the lifted system.
-std::string Binding(const Robot& robot, const LiftedSystem& system, const std::vector<Contact>& contacts,
-                    const std::vector<LegKinematics>& kinematics, const std::vector<Eigen::Vector3d>& forces) {
+// Every limit whose slack at the LP's forces is within kBindingTolerance of
+// the least, named, by contact in the stance's order and within a contact in
+// Limit's order; a contact that would have to pull (f·n < 0, beyond the same
+// tolerance) with one of its friction faces among them is named once for
+// that, not by its faces.
+std::vector<std::string> BindingLimits(const Robot& robot, const LiftedSystem& system,
+                                       const std::vector<Contact>& contacts,
+                                       const std::vector<LegKinematics>& kinematics,
+                                       const std::vector<Eigen::Vector3d>& forces) {
   double least = kInfinity;
-  int contact = -1;
-  Eigen::Index row = -1;
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const Eigen::Index column = 3 * static_cast<Eigen::Index>(i);
     for (Eigen::Index r = system.first_row[i]; r < system.EndRow(i); ++r) {
-      const double slack = system.b[r] - system.A.block<1, 3>(r, column).dot(forces[i].transpose());
-      if (slack < least) least = slack, contact = static_cast<int>(i), row = r;
+      least = std::min(least, system.b[r] - system.A.block<1, 3>(r, column).dot(forces[i].transpose()));
     }
   }
-  if (contact < 0) return "";
-  const Contact& c = contacts[contact];
-  return LimitName(c.name, c.friction, kinematics[contact].J_WF, system.A.block<1, 3>(row, 3 * contact).transpose(),
-                   JointNames(robot.leg(c.name)));
+  std::vector<std::string> names;
+  if (!std::isfinite(least)) return names;
+  const double within = least + kBindingTolerance * std::max(1.0, std::abs(least));
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const Contact& c = contacts[i];
+    const Eigen::Index column = 3 * static_cast<Eigen::Index>(i);
+    std::vector<Limit> tight;
+    for (Eigen::Index r = system.first_row[i]; r < system.EndRow(i); ++r) {
+      const Eigen::Vector3d a = system.A.block<1, 3>(r, column).transpose();
+      if (system.b[r] - a.dot(forces[i]) > within) continue;
+      tight.push_back(IdentifyLimit(c.name, c.friction, kinematics[i].J_WF, a, JointNames(robot.leg(c.name))));
+    }
+    std::sort(tight.begin(), tight.end());
+    const double f_n = forces[i].dot(c.friction.Frame().col(0));
+    bool pull_named = false;
+    for (const Limit& limit : tight) {
+      if (limit.kind == Limit::Kind::kFrictionFace && f_n < -(within - least)) {
+        if (!pull_named) {
+          std::ostringstream pull;
+          pull << std::setprecision(4) << c.name << " would have to pull (f_n = " << f_n << " N)";
+          names.push_back(pull.str());
+          pull_named = true;
+        }
+        continue;
+      }
+      names.push_back(limit.name);
+    }
+  }
+  return names;
+}
+
+// The names joined by ", ".
+std::string Joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& name : names) out += (out.empty() ? "" : ", ") + name;
+  return out;
+}
+
+// Why a stance whose binding limits are `names` is infeasible: the pulling
+// contacts, then the limits the forces go beyond.
+std::string Infeasibility(const std::vector<std::string>& names) {
+  std::vector<std::string> pulls, beyond;
+  for (const std::string& name : names) {
+    (name.find(" would have to pull ") != std::string::npos ? pulls : beyond).push_back(name);
+  }
+  std::string reason = Joined(pulls);
+  if (!beyond.empty()) {
+    reason += (reason.empty() ? "" : "; ") + Joined(beyond) +
+              (beyond.size() == 1 ? " beyond its limit" : " beyond their limits");
+  }
+  return reason;
 }
 
 // The largest n·f that contact i's limits allow within its box: 0 when they
@@ -77,17 +129,40 @@ double ExactMargin(const Stance& stance, const Wrench& w, const ConversionBacken
   return cache.fwp ? Margin(*cache.fwp, w).margin : std::numeric_limits<double>::quiet_NaN();
 }
 
+// A flight phase's verdict: feasible when the wrench the CoM's motion needs
+// is zero within kFlightTolerance (the CoM falls freely, the angular
+// momentum stays), its margin +∞ (no limit applies); else infeasible, −∞,
+// saying how far the motion is from falling freely.
+SampleVerdict Flight(const Wrench& w, const StanceCheckOptions& options) {
+  SampleVerdict out;
+  const double weight = options.mass * options.gravity.norm();
+  const double force = w.head<3>().norm(), moment = w.tail<3>().norm();
+  // The moment's bound is the force's over a lever of 1 m.
+  out.feasible = force <= kFlightTolerance * weight && moment <= kFlightTolerance * weight;
+  out.margin = out.feasible ? kInfinity : -kInfinity;
+  if (options.exact_margin) out.exact_margin = out.margin;
+  if (!out.feasible) {
+    std::ostringstream reason;
+    reason << std::setprecision(4) << "no foot is in contact (a flight phase), so the CoM must fall freely (a = g) "
+           << "with its angular momentum constant; this motion needs " << force << " N and " << moment
+           << " N·m from the ground";
+    out.reason = reason.str();
+  }
+  return out;
+}
+
 }  // namespace
 
 SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& feet, const Wrench& w,
-                          const FrictionCone& friction, const StanceCheckOptions& options, const ConversionBackend& dd,
-                          StanceCheckWorkspace* workspace) {
+                          const FrictionCone& friction, const Eigen::Matrix3d& R_WB, const StanceCheckOptions& options,
+                          const ConversionBackend& dd, StanceCheckWorkspace* workspace) {
   SampleVerdict out;
   out.margin = -kInfinity;
   if (options.exact_margin) out.exact_margin = -kInfinity;
   out.contacts.reserve(feet.size());
   for (const FootContact& foot : feet) out.contacts.push_back(foot.leg);
   // Each leg's contact, and its kinematics for the torques and the names.
+  const Eigen::Vector3d leg_gravity = LegGravity(options.include_leg_gravity, R_WB.transpose() * options.gravity);
   std::vector<Contact> contacts;
   std::vector<LegKinematics> kinematics;
   contacts.reserve(feet.size());
@@ -98,18 +173,14 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
     const LegModel& leg = robot.leg(foot.leg);
     const std::size_t i = contacts.size();
     LegKinematics* scratch = workspace && i < workspace->kinematics.size() ? &workspace->kinematics[i] : nullptr;
-    std::optional<RobotContact> contact =
-        MakeLegContact(leg, foot, friction, options.include_leg_gravity, &out.reason, scratch);
+    std::optional<RobotContact> contact = MakeLegContact(leg, foot, friction, leg_gravity, &out.reason, scratch);
     if (!contact) return out;
     out.q.push_back(std::move(contact->q));
     out.qd.push_back(foot.qd.value_or(Eigen::VectorXd::Zero(leg.num_joints())));
     contacts.push_back(std::move(contact->contact));
     kinematics.push_back(std::move(contact->kinematics));
   }
-  if (contacts.empty()) {
-    out.reason = "no foot is in contact (a flight phase)";
-    return out;
-  }
+  if (contacts.empty()) return Flight(w, options);
   // The lifted system without converting any set when the legs allow it
   // (the per-sample path); the Stance's conversions when they do not, or
   // when the exact FWP is wanted.
@@ -141,14 +212,14 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
   out.feasible = lifted.feasible;
   out.margin = lifted.slack;
   out.forces = lifted.forces;
-  out.binding = Binding(robot, system, contacts, kinematics, lifted.forces);
+  const std::vector<std::string> binding = BindingLimits(robot, system, contacts, kinematics, lifted.forces);
+  out.binding = Joined(binding);
   out.torques.reserve(contacts.size());
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const LegKinematics& kin = kinematics[i];
-    Eigen::VectorXd& tau = out.torques.emplace_back(kin.h - kin.J_WF.transpose() * lifted.forces[i]);
-    if (!options.include_leg_gravity) tau -= kin.g;
+    out.torques.push_back(kin.h - kin.J_WF.transpose() * lifted.forces[i]);
   }
-  if (!out.feasible) out.reason = out.binding + " beyond its limit";
+  if (!out.feasible) out.reason = Infeasibility(binding);
   if (workspace) workspace->kinematics = std::move(kinematics);
   return out;
 }

@@ -21,7 +21,8 @@ Region PhaseRegion(const Robot& robot, const TrajectorySample& s, const SampleVe
   cone.normal = R.transpose() * options.friction.normal;
   std::vector<FootContact> feet;
   for (std::size_t i = 0; i < s.feet.size(); ++i) feet.push_back(FootContact::AtJointAngles(s.feet[i].first, v.q[i]));
-  const Stance stance(Contacts(MakeRobotContacts(robot, feet, cone, options.include_leg_gravity)),
+  const Stance stance(Contacts(MakeRobotContacts(
+                          robot, feet, cone, LegGravity(options.include_leg_gravity, R.transpose() * options.gravity))),
                       Eigen::Vector3d::Zero(), dd);
   const Eigen::Vector3d com_B = R.transpose() * (s.p_WCoM - s.p_WB);
   RegionQuery query;

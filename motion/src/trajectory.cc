@@ -56,28 +56,40 @@ void CheckSamples(const std::vector<TrajectorySample>& samples, const Trajectory
   }
 }
 
+// The second derivative at the three known samples a < b < c of the
+// parabola through them (exact for a quadratic motion).
+Eigen::VectorXd SecondDifference(const std::vector<double>& t, const std::vector<std::optional<Eigen::VectorXd>>& x,
+                                 std::size_t a, std::size_t b, std::size_t c) {
+  const double h1 = t[b] - t[a], h2 = t[c] - t[b];
+  return 2.0 * ((*x[c] - *x[b]) / h2 - (*x[b] - *x[a]) / h1) / (h1 + h2);
+}
+
 // Finite differences of x_k (present where known) at times t_k: central
-// where both neighbours are known, one-sided first-order speeds (and zero
-// accelerations) at the ends of a run, zero for a lone sample. The second
-// derivatives only when xdd is not null.
+// where both neighbours are known; at the ends of a run, one-sided
+// first-order speeds and the second difference of the run's first (or
+// last) three samples (zero for a run of two); zero for a lone sample. The
+// second derivatives only when xdd is not null.
 void Differentiate(const std::vector<double>& t, const std::vector<std::optional<Eigen::VectorXd>>& x,
                    std::vector<Eigen::VectorXd>& xd, std::vector<Eigen::VectorXd>* xdd) {
   const std::size_t n = t.size();
   xd.assign(n, Eigen::VectorXd());
   if (xdd) xdd->assign(n, Eigen::VectorXd());
+  const auto known = [&](std::size_t k) { return k < n && x[k].has_value(); };
   for (std::size_t k = 0; k < n; ++k) {
     if (!x[k]) continue;
-    const bool before = k > 0 && x[k - 1], after = k + 1 < n && x[k + 1];
+    const bool before = k > 0 && known(k - 1), after = known(k + 1);
     xd[k] = Eigen::VectorXd::Zero(x[k]->size());
     if (xdd) (*xdd)[k] = Eigen::VectorXd::Zero(x[k]->size());
     if (before && after) {
       const double h1 = t[k] - t[k - 1], h2 = t[k + 1] - t[k];
       xd[k] = (*x[k + 1] - *x[k - 1]) / (h1 + h2);
-      if (xdd) (*xdd)[k] = 2.0 * ((*x[k + 1] - *x[k]) / h2 - (*x[k] - *x[k - 1]) / h1) / (h1 + h2);
+      if (xdd) (*xdd)[k] = SecondDifference(t, x, k - 1, k, k + 1);
     } else if (after) {
       xd[k] = (*x[k + 1] - *x[k]) / (t[k + 1] - t[k]);
+      if (xdd && known(k + 2)) (*xdd)[k] = SecondDifference(t, x, k, k + 1, k + 2);
     } else if (before) {
       xd[k] = (*x[k] - *x[k - 1]) / (t[k] - t[k - 1]);
+      if (xdd && k >= 2 && known(k - 2)) (*xdd)[k] = SecondDifference(t, x, k - 2, k - 1, k);
     }
   }
 }
@@ -175,12 +187,17 @@ std::vector<Eigen::VectorXd> SpeedsFromTwist(const LegModel& leg, const std::vec
   return qd;
 }
 
-// The verdict of a sample that is not checked, and why.
-SampleVerdict Unanswered(const TrajectorySample& s, const TrajectoryOptions& options, std::string reason) {
+// The verdict of a sample that is not checked, and why: with its feet's
+// joint angles and speeds when they are known.
+SampleVerdict Unanswered(const TrajectorySample& s, const TrajectoryOptions& options, std::string reason,
+                         const std::vector<const Eigen::VectorXd*>& q = {},
+                         const std::vector<const Eigen::VectorXd*>& qd = {}) {
   SampleVerdict out;
   out.t = s.t;
   out.margin = -kInfinity;
   for (const auto& foot : s.feet) out.contacts.push_back(foot.first);
+  for (const Eigen::VectorXd* angles : q) out.q.push_back(*angles);
+  for (const Eigen::VectorXd* speeds : qd) out.qd.push_back(*speeds);
   out.reason = std::move(reason);
   if (options.exact_margin) out.exact_margin = -kInfinity;
   return out;
@@ -206,7 +223,8 @@ SampleVerdict CheckSample(const Robot& robot, const TrajectorySample& s, const E
   for (std::size_t i = 0; i < s.feet.size(); ++i) {
     const LegModel& leg = robot.leg(s.feet[i].first);
     if (!leg.SpeedLimitViolation(*qd[i]).empty()) {  // named only then
-      return Unanswered(s, options, "leg '" + leg.name() + "': " + leg.SpeedLimitViolation(*qd[i], JointNames(leg)));
+      return Unanswered(s, options, "leg '" + leg.name() + "': " + leg.SpeedLimitViolation(*qd[i], JointNames(leg)), q,
+                        qd);
     }
     FootContact& foot = feet[i];
     foot.leg = s.feet[i].first;
@@ -228,8 +246,11 @@ SampleVerdict CheckSample(const Robot& robot, const TrajectorySample& s, const E
   }
   const Wrench w = RequiredWrench(options.mass, Rt * (s.p_WCoM - s.p_WB), Eigen::Vector3d::Zero(), Rt * options.gravity,
                                   Rt * a_W, Rt * s.angular_momentum_rate);
-  SampleVerdict out = CheckStance(robot, feet, w, cone, options, dd, &workspace);
+  SampleVerdict out = CheckStance(robot, feet, w, cone, R, options, dd, &workspace);
   out.t = s.t;
+  // The speeds the speed limits were checked at, whether or not the legs'
+  // dynamics counted (CheckStance knows them only when they did).
+  for (std::size_t i = 0; i < out.qd.size(); ++i) out.qd[i] = *qd[i];
   return out;
 }
 
@@ -237,9 +258,14 @@ SampleVerdict CheckSample(const Robot& robot, const TrajectorySample& s, const E
 void Summarise(TrajectoryVerdict& verdict) {
   const std::vector<SampleVerdict>& samples = verdict.samples;
   verdict.min_margin = kInfinity;
+  verdict.samples_without_margin = 0;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const SampleVerdict& s = samples[k];
-    if (s.margin < verdict.min_margin) verdict.min_margin = s.margin, verdict.min_margin_time = s.t;
+    if (!std::isfinite(s.margin)) {
+      ++verdict.samples_without_margin;
+    } else if (s.margin < verdict.min_margin) {
+      verdict.min_margin = s.margin, verdict.min_margin_time = s.t;
+    }
     if (!s.feasible) {
       if (k > 0 && !samples[k - 1].feasible) {
         verdict.infeasible_intervals.back().second = s.t;
@@ -250,14 +276,19 @@ void Summarise(TrajectoryVerdict& verdict) {
     if (s.feasible || verdict.first_infeasible) continue;
     verdict.first_infeasible = s.t;
     verdict.first_reason = s.reason;
-    // A sample whose wrench no forces make names no limit: say which bound
+    // A stance whose wrench no forces make names no limit: say which bound
     // the sample before, when that one was feasible.
-    if (s.binding.empty() && k > 0 && samples[k - 1].feasible && !samples[k - 1].binding.empty()) {
+    if (s.binding.empty() && !s.contacts.empty() && k > 0 && samples[k - 1].feasible &&
+        !samples[k - 1].binding.empty()) {
       std::ostringstream reason;
       reason << s.reason << " (the last feasible sample, t = " << samples[k - 1].t << " s, was bound by "
              << samples[k - 1].binding << ")";
       verdict.first_reason = reason.str();
     }
+  }
+  if (verdict.samples_without_margin == static_cast<int>(samples.size())) {
+    verdict.min_margin = -kInfinity;
+    verdict.min_margin_time = samples.front().t;
   }
 }
 

@@ -55,6 +55,24 @@ inline void Text(cairo_t* cr, double x, double y, const std::string& text, doubl
   cairo_show_text(cr, text.c_str());
 }
 
+/** `text` cut at a character boundary and ended with "…" until it is at
+ * most `width` wide at font size `size` (the whole text when it fits). */
+inline std::string Elided(cairo_t* cr, std::string text, double size, double width) {
+  cairo_set_font_size(cr, size);
+  const auto fits = [&](const std::string& t) {
+    cairo_text_extents_t extents;
+    cairo_text_extents(cr, t.c_str(), &extents);
+    return extents.x_advance <= width;
+  };
+  if (fits(text)) return text;
+  while (!text.empty()) {  // one character at a time: its continuation bytes, then its first
+    while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80) text.pop_back();
+    if (!text.empty()) text.pop_back();
+    if (fits(text + "…")) return text + "…";
+  }
+  return "";
+}
+
 /** A tick spacing of 1, 2 or 5 × 10^k giving about `count` ticks over
  * `span` (> 0), and the printf format that shows it ("%.2f" for 0.05). */
 inline double NiceStep(double span, int count, char (&format)[16]) {

@@ -10,6 +10,7 @@
 namespace actpoly {
 namespace {
 
+using internal::Elided;
 using internal::Text;
 
 void Check(const MarginPlot& plot) {
@@ -48,7 +49,7 @@ void Draw(cairo_t* cr, const MarginPlot& plot) {
     cairo_rectangle(cr, a, top, b - a, bottom - top);
     cairo_fill(cr);
     cairo_set_source_rgb(cr, 0.6, 0.05, 0.05);
-    Text(cr, a + 4, top + 16, label, 12);
+    Text(cr, a + 4, top + 16, Elided(cr, label, 12, right - a - 8), 12);
   }
   // Frame, zero line, ticks.
   cairo_set_source_rgb(cr, 0, 0, 0);

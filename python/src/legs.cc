@@ -32,17 +32,20 @@ positions and Jacobians are in the base frame, at the foot point.
                              "bool: whether compute_dynamics can move the leg (the model has link inertias)")
       .def(
           "compute",
-          [](const LegModel& leg, const Eigen::VectorXd& q) {
+          [](const LegModel& leg, const Eigen::VectorXd& q, const Eigen::Vector3d& gravity) {
             LegKinematics k = leg.MakeKinematics();
-            leg.Compute(q, k);
+            leg.Compute(q, k, gravity);
             return py::make_tuple(Eigen::Vector3d(k.p_WF), Eigen::MatrixXd(k.J_WF), Eigen::VectorXd(k.g));
           },
-          "q"_a, R"doc(Forward kinematics and gravity torques at joint angles q.
+          "q"_a, "gravity"_a = kDefaultGravity, R"doc(Forward kinematics and gravity torques at joint angles q.
 
 Parameters
 ----------
 q : (n,) array
     Joint angles, rad.
+gravity : (3,) array, default [0, 0, -9.81]
+    The gravity vector in the base frame (the world's, as a tilted base
+    sees it), m/s^2: the gravity torques g are those it causes.
 
 Returns
 -------
@@ -55,12 +58,14 @@ g : (n,) array
 )doc")
       .def(
           "compute_dynamics",
-          [](const LegModel& leg, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
+          [](const LegModel& leg, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+             const Eigen::Vector3d& gravity) {
             LegKinematics k = leg.MakeKinematics();
-            leg.ComputeDynamics(q, qd, qdd, k);
+            leg.ComputeDynamics(q, qd, qdd, gravity, k);
             return Eigen::VectorXd(k.h);
           },
-          "q"_a, "qd"_a, "qdd"_a, R"doc(The torques the leg's own motion needs: h = M(q) qdd + c(q, qd) + g(q).
+          "q"_a, "qd"_a, "qdd"_a, "gravity"_a = kDefaultGravity,
+          R"doc(The torques the leg's own motion needs: h = M(q) qdd + c(q, qd) + g(q).
 
 Raises ValueError for a moving leg whose model has no inertias
 (`has_inertia` is False).
@@ -73,6 +78,8 @@ qd : (n,) array
     Joint velocities, rad/s.
 qdd : (n,) array
     Joint accelerations, rad/s^2.
+gravity : (3,) array, default [0, 0, -9.81]
+    The gravity vector in the base frame, m/s^2, for g(q).
 
 Returns
 -------
@@ -134,14 +141,15 @@ q_min, q_max : (n,) array
 tau_min, tau_max : (n,) array
     Joint-torque limits, N m.
 gravity_torques : callable, optional
-    q -> (n,) gravity torques g(q), N m (zero when not given).
+    (q, gravity) -> (n,) gravity torques g(q) under the gravity vector
+    gravity (base frame, m/s^2), N m (zero when not given).
 inertial_torques : callable, optional
     (q, qd, qdd) -> (n,) M(q) qdd + c(q, qd), N m (the leg cannot move
     without it).
 )doc")
       .def(py::init([](std::string name, CallbackLeg::Position p, CallbackLeg::Jacobian J, Eigen::VectorXd q_min,
-                       Eigen::VectorXd q_max, Eigen::VectorXd tau_min, Eigen::VectorXd tau_max, CallbackLeg::Torques g,
-                       CallbackLeg::InertialTorques inertial) {
+                       Eigen::VectorXd q_max, Eigen::VectorXd tau_min, Eigen::VectorXd tau_max,
+                       CallbackLeg::GravityTorques g, CallbackLeg::InertialTorques inertial) {
              return std::make_shared<CallbackLeg>(std::move(name), std::move(p), std::move(J), std::move(q_min),
                                                   std::move(q_max), std::move(tau_min), std::move(tau_max),
                                                   std::move(g), std::move(inertial));
@@ -227,7 +235,7 @@ Robot
 )doc");
   m.def(
       "load_urdf_robot",
-      [](const std::string& path, const std::string& base, const py::object& feet, bool gravity) {
+      [](const std::string& path, const std::string& base, const py::object& feet) {
         std::vector<std::pair<std::string, std::string>> chains;
         if (py::isinstance<py::dict>(feet)) {
           for (const auto& [leg, link] : py::reinterpret_borrow<py::dict>(feet)) {
@@ -236,11 +244,9 @@ Robot
         } else {
           chains = py::cast<std::vector<std::pair<std::string, std::string>>>(feet);
         }
-        UrdfLegOptions options;
-        if (!gravity) options.gravity.setZero();
-        return std::make_shared<Robot>(MakeUrdfRobot(UrdfDescription::FromFile(path), base, chains, options));
+        return std::make_shared<Robot>(MakeUrdfRobot(UrdfDescription::FromFile(path), base, chains));
       },
-      "path"_a, "base_link"_a, "feet"_a, "leg_gravity"_a = true, R"doc(A robot from a URDF file, one leg per foot link.
+      "path"_a, "base_link"_a, "feet"_a, R"doc(A robot from a URDF file, one leg per foot link.
 
 Each leg is the chain from `base_link` to its foot link (KDL kinematics and
 dynamics, the URDF's joint and effort limits).
@@ -253,8 +259,6 @@ base_link : str
     The link the legs hang from (the base frame).
 feet : dict or list of pairs
     {leg name: foot link} or [(leg name, foot link), ...].
-leg_gravity : bool, default True
-    Whether the legs' gravity torques are computed (False: zero).
 
 Returns
 -------

@@ -21,6 +21,7 @@ struct TrajectoryCheck {
   std::optional<double> first_infeasible;
   std::string first_reason;
   double min_margin = 0.0, min_margin_time = 0.0;
+  int samples_without_margin = 0;
   Eigen::VectorXd exact_margin;
   int fwp_computations = 0;
 };
@@ -89,6 +90,7 @@ TrajectoryCheck Arrays(const Eigen::VectorXd& t, const TrajectoryVerdict& verdic
                         verdict.first_reason,
                         verdict.min_margin,
                         verdict.min_margin_time,
+                        verdict.samples_without_margin,
                         Eigen::VectorXd::Constant(t.size(), std::numeric_limits<double>::quiet_NaN()),
                         verdict.fwp_computations};
   for (std::size_t k = 0; k < verdict.samples.size(); ++k) {
@@ -116,8 +118,11 @@ void BindTrajectoryCheck(py::module_& m) {
       .def_readonly("first_infeasible", &TrajectoryCheck::first_infeasible,
                     "float or None: the first infeasible sample's time, s")
       .def_readonly("first_reason", &TrajectoryCheck::first_reason, "str: why that sample is infeasible")
-      .def_readonly("min_margin", &TrajectoryCheck::min_margin, "float: the smallest margin, N")
+      .def_readonly("min_margin", &TrajectoryCheck::min_margin,
+                    "float: the smallest finite margin, N (-inf when no sample has one)")
       .def_readonly("min_margin_time", &TrajectoryCheck::min_margin_time, "float: where it is, s")
+      .def_readonly("samples_without_margin", &TrajectoryCheck::samples_without_margin,
+                    "int: how many samples have no finite margin (no forces make their wrench)")
       .def_readonly("exact_margin", &TrajectoryCheck::exact_margin,
                     "(n,) array: each sample's margin in the exact FWP, N (NaN unless asked for)")
       .def_readonly("fwp_computations", &TrajectoryCheck::fwp_computations,

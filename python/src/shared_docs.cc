@@ -37,7 +37,9 @@ constexpr std::array kSharedParameters = {
     SharedParameter{"reference_point", R"(reference_point : (3,) array, default zeros
     O, the point (world frame, m) the wrenches' moments are taken about.)"},
     SharedParameter{"gravity", R"(gravity : (3,) array, default [0, 0, -9.81]
-    The gravity vector, m/s^2.)"},
+    The gravity vector in the frame of the feet, m/s^2 (for a tilted base,
+    the world's gravity as the base sees it); the legs' own gravity torques
+    are taken under it too.)"},
     SharedParameter{"wrench", R"(wrench : (6,) array
     The wrench about O, [N; N m].)"},
     SharedParameter{"tol", R"(tol : float, default 1e-9

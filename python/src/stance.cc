@@ -168,13 +168,14 @@ void BindStance(py::module_& m) {
   m.def(
       "robot_stance",
       [](const Robot& robot, const py::object& feet, const FrictionCone& friction, bool include_leg_gravity,
-         const Eigen::Vector3d& p_WO, const std::string& backend) {
+         const Eigen::Vector3d& gravity, const Eigen::Vector3d& p_WO, const std::string& backend) {
         std::vector<FootContact> foot_contacts;
         for (const auto& [leg, p] : FeetArgument(feet)) foot_contacts.emplace_back(leg, p);
-        return Stance(Contacts(MakeRobotContacts(robot, foot_contacts, friction, include_leg_gravity)), p_WO,
-                      *MakeBackend(backend));
+        return Stance(
+            Contacts(MakeRobotContacts(robot, foot_contacts, friction, LegGravity(include_leg_gravity, gravity))), p_WO,
+            *MakeBackend(backend));
       },
-      "robot"_a, "feet"_a, "friction"_a = FrictionCone{}, "include_leg_gravity"_a = true,
+      "robot"_a, "feet"_a, "friction"_a = FrictionCone{}, "include_leg_gravity"_a = true, "gravity"_a = kDefaultGravity,
       "reference_point"_a = Eigen::Vector3d::Zero(), "backend"_a = "dd",
       Doc(R"doc(The stance of a robot on its feet: IK, Jacobians and each leg's force sets.
 
@@ -184,6 +185,7 @@ Parameters
 {feet}
 {friction}
 {include_leg_gravity}
+{gravity}
 {reference_point}
 {backend}
 

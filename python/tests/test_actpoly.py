@@ -190,6 +190,12 @@ def test_urdf_robot_loads_with_leg_gravity():
     p, _, g = robot.leg("LF").compute(q)
     assert np.allclose(p, [0.35, 0.25, -0.55], atol=1e-9)
     assert np.linalg.norm(g) > 1.0
+    # g is linear in the gravity vector: the same leg on Mars, and with the
+    # base turned upside down.
+    _, _, g_mars = robot.leg("LF").compute(q, gravity=[0.0, 0.0, -3.71])
+    assert np.allclose(g_mars, g * 3.71 / 9.81, rtol=1e-12, atol=1e-12)
+    _, _, g_flipped = robot.leg("LF").compute(q, gravity=[0.0, 0.0, 9.81])
+    assert np.allclose(g_flipped, -g, rtol=1e-12, atol=1e-12)
 
 
 def test_three_leg_fwp_matches_the_generic_hull_and_queries_agree():

@@ -33,7 +33,8 @@ std::vector<ResolvedContact> ResolveContacts(const Scenario& scenario) {
     std::string why;
     std::optional<RobotContact> contact;
     try {
-      contact = MakeLegContact(scenario.robot->leg(c.leg), FootOf(c), c.friction, scenario.include_leg_gravity, &why);
+      contact = MakeLegContact(scenario.robot->leg(c.leg), FootOf(c), c.friction,
+                               LegGravity(scenario.include_leg_gravity, scenario.gravity), &why);
     } catch (const std::invalid_argument& error) {
       throw std::invalid_argument(where + error.what());
     }

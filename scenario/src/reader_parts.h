@@ -22,8 +22,13 @@ Json ParseDocument(const std::string& json_text, const std::string& source, cons
  * (the defaults). */
 FrictionCone ReadFriction(const Node& node, FrictionCone cone);
 
-/** The robot ("hyq", with torque_limits when a list, or {"urdf", "base",
- * "feet"} relative to `directory`), and in *spec its JSON as written back. */
+/** The robot of a scenario, trajectory or sampling spec — "hyq", or
+ * {"urdf", "base", "feet"} relative to `directory` — with the file's
+ * `torque_limits` on its legs when given: a list, the symmetric limits ±τ
+ * of every joint of every leg (every leg with as many joints as the list
+ * has entries, each > 0), or {leg: {"min": […], "max": […]}} for the legs
+ * named. In *spec the robot's JSON as written back. Every error names the
+ * file, the JSON path and the value. */
 std::shared_ptr<const Robot> ReadRobot(const Node& node, const std::optional<Node>& torque_limits,
                                        const std::string& directory, std::string* spec);
 

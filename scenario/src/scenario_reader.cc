@@ -71,40 +71,6 @@ ScenarioContact ReadContact(const Node& node, const Scenario& scenario, const Fr
   return contact;
 }
 
-// Per-leg torque limits {"LF": {"min": […], "max": […]}} for a robot, or a
-// list for every contact of a URDF robot.
-void ApplyTorqueLimits(const std::optional<Node>& torque_limits, Scenario& scenario) {
-  if (torque_limits && torque_limits->IsObject()) {
-    if (!scenario.robot) torque_limits->Fail("per-leg limits need a robot; give torque_min/torque_max per contact");
-    for (const auto& item : torque_limits->json().items()) {
-      const std::string& leg = item.key();
-      const Node entry = (*torque_limits)[leg];
-      entry.ExpectObject({"min", "max"});
-      bool used = false;
-      for (ScenarioContact& contact : scenario.contacts) {
-        if (contact.leg != leg) continue;
-        contact.torque_min = entry["min"].Vector();
-        contact.torque_max = entry["max"].Vector();
-        if (contact.torque_min->size() != contact.torque_max->size()) entry.Fail("min and max differ in length");
-        for (Eigen::Index j = 0; j < contact.torque_min->size(); ++j) {
-          if ((*contact.torque_min)[j] > (*contact.torque_max)[j]) {
-            entry.Fail("min[" + std::to_string(j) + "] = " + Json((*contact.torque_min)[j]).dump() + " exceeds max[" +
-                       std::to_string(j) + "] = " + Json((*contact.torque_max)[j]).dump());
-          }
-        }
-        used = true;
-      }
-      if (!used) entry.Fail("no contact uses leg '" + leg + "'");
-    }
-  } else if (torque_limits && scenario.robot && scenario.robot->name() != "hyq") {
-    const Eigen::VectorXd tau = torque_limits->Vector();
-    for (ScenarioContact& contact : scenario.contacts) {
-      contact.torque_max = tau;
-      contact.torque_min = -tau;
-    }
-  }
-}
-
 // The queries, each checked against what it needs (a mass, a robot).
 void ReadQueries(const Node& queries, const Node& root, Scenario& scenario) {
   queries.ExpectObject({"wrenches", "com_positions", "feasible_region", "optimise_stance"});
@@ -160,12 +126,15 @@ Scenario ParseScenario(const std::string& json_text, const std::string& source, 
                      "include_leg_gravity", "backend", "contacts", "queries"});
   Scenario scenario;
   scenario.source = source;
+  // With a robot its legs take the torque limits (ReadRobot); without one a
+  // list is every contact's that gives none of its own.
   const std::optional<Node> torque_limits = root.Find("torque_limits");
-  if (torque_limits && !torque_limits->IsArray() && !torque_limits->IsObject()) {
-    torque_limits->Fail("must be a list (symmetric limits) or {leg: {\"min\": […], \"max\": […]}}");
-  }
   if (auto robot = root.Find("robot")) {
     scenario.robot = ReadRobot(*robot, torque_limits, directory, &scenario.robot_json);
+  } else if (torque_limits && !torque_limits->IsArray()) {
+    torque_limits->Fail(torque_limits->IsObject()
+                            ? "per-leg limits need a robot; give torque_min/torque_max per contact"
+                            : "must be a list (symmetric limits) or {leg: {\"min\": […], \"max\": […]}}");
   }
   if (auto mass = root.Find("mass")) scenario.mass = mass->Positive();
   if (auto com = root.Find("com")) scenario.com = com->Vector(3);
@@ -192,7 +161,6 @@ Scenario ParseScenario(const std::string& json_text, const std::string& source, 
   for (const Node& node : contacts) {
     scenario.contacts.push_back(ReadContact(node, scenario, defaults, torque_limits));
   }
-  ApplyTorqueLimits(torque_limits, scenario);
 
   if (auto queries = root.Find("queries")) ReadQueries(*queries, root, scenario);
   return scenario;

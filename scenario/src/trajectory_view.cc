@@ -59,14 +59,17 @@ std::vector<std::optional<Stance>> SampleStances(const TrajectoryFile& file, con
     const TrajectorySample& sample = file.samples[k];
     const SampleVerdict& s = verdict.samples[k];
     if (sample.feet.empty() || s.q.size() != sample.feet.size()) continue;
+    const Eigen::Matrix3d Rt = sample.R_WB.normalized().toRotationMatrix().transpose();
     FrictionCone cone = file.options.friction;
-    cone.normal = sample.R_WB.normalized().toRotationMatrix().transpose() * file.options.friction.normal;
+    cone.normal = Rt * file.options.friction.normal;
     std::vector<FootContact> feet;
     for (std::size_t i = 0; i < sample.feet.size(); ++i) {
       feet.push_back(FootContact::AtJointAngles(sample.feet[i].first, s.q[i]));
     }
-    stances[k].emplace(Contacts(MakeRobotContacts(*file.robot, feet, cone, file.options.include_leg_gravity)),
-                       Eigen::Vector3d::Zero(), dd);
+    stances[k].emplace(
+        Contacts(MakeRobotContacts(*file.robot, feet, cone,
+                                   LegGravity(file.options.include_leg_gravity, Rt * file.options.gravity))),
+        Eigen::Vector3d::Zero(), dd);
   }
   return stances;
 }

@@ -35,6 +35,7 @@ std::string TrajectoryVerdictJson(const TrajectoryFile& file, const TrajectoryVe
               {"first_reason", verdict.first_reason},
               {"min_margin", number(verdict.min_margin)},
               {"min_margin_time", verdict.min_margin_time},
+              {"samples_without_margin", verdict.samples_without_margin},
               {"infeasible_intervals", std::move(intervals)},
               {"samples", std::move(samples)}};
   if (file.options.exact_margin) result["fwp_computations"] = verdict.fwp_computations;

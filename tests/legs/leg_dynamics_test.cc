@@ -1,8 +1,9 @@
 // LegModel::ComputeDynamics: h = M(q)q̈ + c(q, q̇) + g(q) of every shipped
-// URDF leg against KDL's recursive Newton–Euler, the static case exactly
-// g, and the models without inertias.
+// URDF leg against KDL's recursive Newton–Euler under the gravity a tilted
+// base sees, the static case exactly g, and the models without inertias.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <random>
 
@@ -35,7 +36,13 @@ TEST(LegDynamicsTest, UrdfLegsMatchKdlsRecursiveNewtonEuler) {
       const auto& leg = dynamic_cast<const UrdfLeg&>(*model);
       ASSERT_TRUE(leg.has_inertia()) << file;
       const UrdfLeg::Chain& chain = leg.chain();
-      KDL::ChainIdSolver_RNE rne(chain.kdl, chain.gravity);
+      // Gravity as a base pitched by 0.4 rad and rolled by −0.25 rad sees it.
+      const Eigen::Vector3d gravity =
+          (Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(-0.25, Eigen::Vector3d::UnitX()))
+              .toRotationMatrix()
+              .transpose() *
+          kDefaultGravity;
+      KDL::ChainIdSolver_RNE rne(chain.kdl, KDL::Vector(gravity.x(), gravity.y(), gravity.z()));
       const int n = leg.num_joints();
       KDL::JntArray q(n), qd(n), qdd(n), torques(n);
       KDL::Wrenches no_contact(chain.kdl.getNrOfSegments(), KDL::Wrench::Zero());
@@ -49,11 +56,11 @@ TEST(LegDynamicsTest, UrdfLegsMatchKdlsRecursiveNewtonEuler) {
         qd.data = speeds;
         qdd.data = accelerations;
         ASSERT_GE(rne.CartToJnt(q, qd, qdd, no_contact, torques), 0);
-        leg.ComputeDynamics(q.data, qd.data, qdd.data, k);
+        leg.ComputeDynamics(q.data, qd.data, qdd.data, gravity, k);
         const double scale = std::max(1.0, torques.data.cwiseAbs().maxCoeff());
         EXPECT_LT((k.h - torques.data).cwiseAbs().maxCoeff(), 1e-9 * scale) << file << " " << leg.name();
         // At rest the same call gives g exactly: the static analysis.
-        leg.ComputeDynamics(q.data, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), k);
+        leg.ComputeDynamics(q.data, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), gravity, k);
         EXPECT_EQ(k.h, k.g);
       }
     }
@@ -65,16 +72,16 @@ TEST(LegDynamicsTest, ModelsWithoutInertiasKnowOnlyTheStaticCase) {
   EXPECT_FALSE(leg.has_inertia());
   LegKinematics k = leg.MakeKinematics();
   const Eigen::Vector3d q(0.0, 0.7, -1.4);
-  leg.ComputeDynamics(q, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), k);
+  leg.ComputeDynamics(q, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), kDefaultGravity, k);
   EXPECT_EQ(k.h, k.g);
   try {
-    leg.ComputeDynamics(q, Eigen::Vector3d(0, 1, 0), Eigen::Vector3d::Zero(), k);
+    leg.ComputeDynamics(q, Eigen::Vector3d(0, 1, 0), Eigen::Vector3d::Zero(), kDefaultGravity, k);
     ADD_FAILURE() << "a moving massless leg accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("no link inertias"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(leg.ComputeDynamics(q, Eigen::Vector2d::Zero(), Eigen::Vector3d::Zero(), k), std::invalid_argument);
-  EXPECT_THROW(leg.ComputeDynamics(q, Eigen::Vector3d(NAN, 0, 0), Eigen::Vector3d::Zero(), k), std::invalid_argument);
+  EXPECT_THROW(leg.ComputeDynamics(q, Eigen::Vector2d::Zero(), Eigen::Vector3d::Zero(), kDefaultGravity, k), std::invalid_argument);
+  EXPECT_THROW(leg.ComputeDynamics(q, Eigen::Vector3d(NAN, 0, 0), Eigen::Vector3d::Zero(), kDefaultGravity, k), std::invalid_argument);
 }
 
 TEST(LegDynamicsTest, ACallbackLegAddsItsInertialTorquesToGravity) {
@@ -89,14 +96,16 @@ TEST(LegDynamicsTest, ACallbackLegAddsItsInertialTorquesToGravity) {
       },
       Eigen::VectorXd::Constant(1, -3), Eigen::VectorXd::Constant(1, 3), Eigen::VectorXd::Constant(1, -50),
       Eigen::VectorXd::Constant(1, 50),
-      [&](const Eigen::VectorXd& q) { return Eigen::VectorXd::Constant(1, m * gravity * l * std::cos(q[0])); },
+      [&](const Eigen::VectorXd& q, const Eigen::Vector3d& g) {
+        return Eigen::VectorXd::Constant(1, -m * g.z() * l * std::cos(q[0]));
+      },
       [&](const Eigen::VectorXd&, const Eigen::VectorXd&, const Eigen::VectorXd& qdd) {
         return Eigen::VectorXd(m * l * l * qdd);
       });
   ASSERT_TRUE(leg.has_inertia());
   LegKinematics k = leg.MakeKinematics();
   leg.ComputeDynamics(Eigen::VectorXd::Constant(1, 0.3), Eigen::VectorXd::Constant(1, 2.0),
-                      Eigen::VectorXd::Constant(1, 4.0), k);
+                      Eigen::VectorXd::Constant(1, 4.0), kDefaultGravity, k);
   EXPECT_NEAR(k.h[0], m * l * l * 4.0 + m * gravity * l * std::cos(0.3), 1e-12);
 }
 

@@ -141,27 +141,37 @@ TEST(UrdfLegTest, KdlGravityTorquesMatchAHandComputation) {
   EXPECT_EQ(leg.tau_max(), Eigen::Vector2d(40, 30));
   LegKinematics k = leg.MakeKinematics();
   std::mt19937 rng(13);
+  std::uniform_real_distribution<double> component(-12.0, 12.0);
   for (int trial = 0; trial < 50; ++trial) {
     const Eigen::VectorXd q = RandomConfiguration(leg, rng);
-    leg.Compute(q, k);
-    // Link direction d(θ) = (−sin θ, 0, −cos θ); potential V = 9.81 Σ m z, so
-    // g = ∂V/∂q: the motor sits on the thigh 0.1 m down its axis.
-    constexpr double g0 = 9.81;
+    // Standard gravity, then a gravity vector of any direction (a tilted
+    // base sees the world's gravity turned): g is its own everywhere.
+    const Eigen::Vector3d standard(0.0, 0.0, -9.81);
+    const Eigen::Vector3d turned(component(rng), component(rng), component(rng));
+    for (const Eigen::Vector3d& gravity : {standard, turned}) {
+      leg.Compute(q, k, gravity);
+      // Link direction d(θ) = (−sin θ, 0, −cos θ); potential V = −Σ m γ·p,
+      // so g = ∂V/∂q = Σ m c (γ_x cos θ − γ_z sin θ) over the links below
+      // each joint (γ_y turns no joint about y): the motor sits on the thigh
+      // 0.1 m down its axis.
+      const auto f = [&](double theta) { return gravity.x() * std::cos(theta) - gravity.z() * std::sin(theta); };
+      const Eigen::Vector2d expected(
+          kM1 * kC1 * f(q[0]) + kMotor * kMotorAt * f(q[0]) + kM2 * (kL1 * f(q[0]) + kC2 * f(q[0] + q[1])),
+          kM2 * kC2 * f(q[0] + q[1]));
+      EXPECT_LT((k.g - expected).norm(), 1e-12) << "q = " << q.transpose() << ", gravity " << gravity.transpose();
+    }
     const double s1 = std::sin(q[0]), s12 = std::sin(q[0] + q[1]);
-    const Eigen::Vector2d expected(g0 * (kM1 * kC1 * s1 + kMotor * kMotorAt * s1 + kM2 * (kL1 * s1 + kC2 * s12)),
-                                   g0 * kM2 * kC2 * s12);
-    EXPECT_LT((k.g - expected).norm(), 1e-12) << "q = " << q.transpose();
     const Eigen::Vector3d foot(0.1 - kL1 * s1 - 0.3 * s12, 0.2, -kL1 * std::cos(q[0]) - 0.3 * std::cos(q[0] + q[1]));
     EXPECT_LT((k.p_WF - foot).norm(), 1e-15);
   }
 }
 
-TEST(UrdfLegTest, GravityTorquesCanBeSwitchedOff) {
-  const UrdfLeg leg(UrdfDescription::FromString(TwoLinkUrdf()), "two_link", "base", "foot",
-                    {.gravity = Eigen::Vector3d::Zero()});
+TEST(UrdfLegTest, NoGravityGivesNoGravityTorques) {
+  const UrdfLeg leg(UrdfDescription::FromString(TwoLinkUrdf()), "two_link", "base", "foot");
   LegKinematics k = leg.MakeKinematics();
-  leg.Compute(Eigen::Vector2d(0.4, 0.7), k);
+  leg.Compute(Eigen::Vector2d(0.4, 0.7), k, Eigen::Vector3d::Zero());
   EXPECT_EQ(k.g, Eigen::Vector2d::Zero());
+  EXPECT_THROW(leg.Compute(Eigen::Vector2d(0.4, 0.7), k, Eigen::Vector3d(0, NAN, 0)), std::invalid_argument);
 }
 
 TEST(UrdfLegTest, ContinuousAndPrismaticJointsAreRead) {

@@ -31,7 +31,7 @@ TEST(ForceMapTest, TheMiddleCellIsTheStanceAndUnreachableCellsHaveNoValue) {
   EXPECT_DOUBLE_EQ(map.z[0], grid.centre.z() - 0.3);
   StanceCheckOptions options;
   options.max_normal_force = true;
-  const SampleVerdict here = CheckStance(hyq, feet, w, FrictionCone{}, options, *dd);
+  const SampleVerdict here = CheckStance(hyq, feet, w, FrictionCone{}, Eigen::Matrix3d::Identity(), options, *dd);
   EXPECT_EQ(map.max_normal_force(4, 4), here.max_normal_force[0]);
   EXPECT_EQ(map.margin(4, 4), here.margin);
   int reachable = 0;

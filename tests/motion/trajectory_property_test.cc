@@ -55,18 +55,19 @@ RC_GTEST_PROP(TrajectoryPropertyTest, EveryTenthSampleAgreesWithTheExactFwp, ())
     for (std::size_t i = 0; i < v.contacts.size(); ++i) {
       stance_feet.push_back(FootContact::AtJointAngles(v.contacts[i], v.q[i], cone));
     }
-    const Stance stance(Contacts(MakeRobotContacts(hyq, stance_feet, cone, true)), Eigen::Vector3d::Zero(), *dd);
+    const Stance stance(Contacts(MakeRobotContacts(hyq, stance_feet, cone, kDefaultGravity)), Eigen::Vector3d::Zero(), *dd);
     const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *dd);
     if (!fwp.succeeded()) {
       RC_TAG("FWP not computed");
       continue;
     }
     // The check's CoM acceleration is by finite differences (central inside,
-    // zero at the ends): the wrench it used, rebuilt from the CoM path.
+    // at the ends the second difference of the three nearest samples): the
+    // wrench it used, rebuilt from the CoM path.
     const double h = 0.01;
-    const Eigen::Vector3d a = k > 0 && k < 40
-                                  ? Eigen::Vector3d((samples[k + 1].p_WCoM - 2.0 * s.p_WCoM + samples[k - 1].p_WCoM) / (h * h))
-                                  : Eigen::Vector3d::Zero();
+    const int middle = std::clamp(k, 1, 39);
+    const Eigen::Vector3d a(
+        (samples[middle + 1].p_WCoM - 2.0 * samples[middle].p_WCoM + samples[middle - 1].p_WCoM) / (h * h));
     const Wrench used =
         RequiredWrench(options.mass, Rt * (s.p_WCoM - s.p_WB), Eigen::Vector3d::Zero(), Rt * options.gravity, Rt * a);
     const double margin = Margin(*fwp.h_rep, used).margin;

@@ -1,6 +1,6 @@
 find_package(nlohmann_json 3 REQUIRED)
 actpoly_add_test(scenario_test
-  SOURCES scenario_test.cc
+  SOURCES robot_section_test.cc scenario_test.cc
   LIBS actpoly::scenario actpoly::backends actpoly_wrench_cases nlohmann_json::nlohmann_json)
 find_package(rapidcheck REQUIRED)
 actpoly_add_test(scenario_property_test
@@ -41,6 +41,18 @@ set(trajectories ${PROJECT_SOURCE_DIR}/examples/trajectories)
 add_test(NAME Cli.TrajectorySaysWhenAndWhyTheCrawlFails
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;trajectory;${trajectories}/hyq_crawl_pushed_out.json;-o;${out}/crawl_result.json;--plot;${out}/crawl_margin.png;--top-view;${out}/crawl_top.svg;--quiet"
           -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/crawl_result.json;${out}/crawl_margin.png;${out}/crawl_top.svg" "-DEXPECT_STDOUT=infeasible from t = 0.35 s: [LR][FH] [^\n]* beyond its limit"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+
+# A hop with a flight phase passes (the CoM falls freely in the air); the
+# same schedule hovering in the air fails at the first flight sample.
+add_test(NAME Cli.TrajectoryWithAFlightPhasePasses
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;trajectory;${trajectories}/hyq_hop.json;--quiet"
+          -DEXPECT_EXIT=0 "-DEXPECT_STDOUT=105 samples, t = 0 … 0.261162 s: feasible throughout\nleast margin [0-9.]+ N at t = [0-9.]+ s \\(24 of 105 samples without one: 24 in flight\\)"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+add_test(NAME Cli.TrajectoryThatHoversFails
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;trajectory;${trajectories}/hyq_hover.json;--quiet"
+          -DEXPECT_EXIT=0
+          "-DEXPECT_STDOUT=infeasible from t = 0.1 s: no foot is in contact \\(a flight phase\\), so the CoM must fall freely .* needs 833.9 N"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
 
 # `actpoly force-map`: HyQ's LF foot over a grid, both heat maps written and

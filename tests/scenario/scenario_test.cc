@@ -168,7 +168,8 @@ TEST(ScenarioTest, HyQExampleMatchesTheStanceBuiltInCode) {
                                          {"LH", {-0.35, 0.25, -0.55}},
                                          {"RH", {-0.35, -0.25, -0.55}, slippery}};
   const auto dd = MakeBackend("dd");
-  const Stance stance(Contacts(MakeRobotContacts(hyq, feet, FrictionCone{}, true)), Eigen::Vector3d::Zero(), *dd);
+  const Stance stance(Contacts(MakeRobotContacts(hyq, feet, FrictionCone{}, kDefaultGravity)), Eigen::Vector3d::Zero(),
+                      *dd);
   const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *dd);
   ASSERT_EQ(analysis.fwp.status, ConversionStatus::kOk) << analysis.fwp.diagnostics.message;
   EXPECT_TRUE(testing::SameFacets(*analysis.fwp.h_rep, *fwp.h_rep, 1e-9));

@@ -103,7 +103,8 @@ Stance HyQStance(int legs, const ConversionBackend& backend, const FrictionCone&
   const char* names[] = {"LF", "RF", "LH", "RH"};
   std::vector<FootContact> feet;
   for (int i = 0; i < legs; ++i) feet.push_back({names[i], HyQFeet()[i], std::nullopt});
-  return Stance(Contacts(MakeRobotContacts(DefaultHyQ(), feet, friction, true)), Eigen::Vector3d::Zero(), backend);
+  return Stance(Contacts(MakeRobotContacts(DefaultHyQ(), feet, friction, kDefaultGravity)), Eigen::Vector3d::Zero(),
+                backend);
 }
 
 Stance HyQSymmetricStance(const ConversionBackend& backend) {
@@ -111,8 +112,8 @@ Stance HyQSymmetricStance(const ConversionBackend& backend) {
                                          {"RF", {0.35, -0.25, -0.55}, std::nullopt},
                                          {"LH", {-0.35, 0.25, -0.55}, std::nullopt},
                                          {"RH", {-0.35, -0.25, -0.55}, std::nullopt}};
-  return Stance(Contacts(MakeRobotContacts(DefaultHyQ(), feet, FrictionCone{}, true)), Eigen::Vector3d::Zero(),
-                backend);
+  return Stance(Contacts(MakeRobotContacts(DefaultHyQ(), feet, FrictionCone{}, kDefaultGravity)),
+                Eigen::Vector3d::Zero(), backend);
 }
 
 Stance NearSymmetricHyQStance(const NearSymmetry& near, std::uint64_t seed, const ConversionBackend& backend) {
@@ -158,7 +159,8 @@ Stance NearSymmetricHyQStance(const NearSymmetry& near, std::uint64_t seed, cons
     contact.tau_max = limit;
     feet.push_back(contact);
   }
-  return Stance(Contacts(MakeRobotContacts(hyq, feet, FrictionCone{}, true)), Eigen::Vector3d::Zero(), backend);
+  return Stance(Contacts(MakeRobotContacts(hyq, feet, FrictionCone{}, kDefaultGravity)), Eigen::Vector3d::Zero(),
+                backend);
 }
 
 }  // namespace actpoly::testing

@@ -200,7 +200,7 @@ TEST_F(FeasibleRegionTest, LargeTorqueLimitsGiveTheSupportRegion) {
   std::vector<FootContact> feet;
   const char* names[] = {"LF", "RF", "LH", "RH"};
   for (int i = 0; i < 4; ++i) feet.push_back({names[i], testing::HyQFeet()[i], std::nullopt});
-  const Stance stance(Contacts(MakeRobotContacts(strong, feet, FrictionCone{}, true)), Eigen::Vector3d::Zero(), *dd_);
+  const Stance stance(Contacts(MakeRobotContacts(strong, feet, FrictionCone{}, kDefaultGravity)), Eigen::Vector3d::Zero(), *dd_);
   const Region feasible = RegionByProjection(stance, ContactLimits::kFrictionAndActuation, HyQQuery());
   const Region support = RegionByProjection(stance, ContactLimits::kFrictionOnly, HyQQuery());
   ASSERT_EQ(feasible.status, Region::Status::kOk);

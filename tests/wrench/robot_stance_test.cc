@@ -31,11 +31,12 @@ std::string Message(const auto& call) {
 TEST(RobotStanceTest, AFootAndTheJointAnglesThatPutItThereGiveOneContact) {
   const LegModel& leg = HyQ().leg("LF");
   const Eigen::Vector3d foot(0.35, 0.25, -0.55);
-  const std::optional<RobotContact> by_position = MakeLegContact(leg, FootContact("LF", foot), FrictionCone{}, true);
+  const std::optional<RobotContact> by_position =
+      MakeLegContact(leg, FootContact("LF", foot), FrictionCone{}, kDefaultGravity);
   ASSERT_TRUE(by_position);
   EXPECT_TRUE(by_position->kinematics.p_WF.isApprox(foot, 1e-9));
   const std::optional<RobotContact> by_angles =
-      MakeLegContact(leg, FootContact::AtJointAngles("LF", by_position->q), FrictionCone{}, true);
+      MakeLegContact(leg, FootContact::AtJointAngles("LF", by_position->q), FrictionCone{}, kDefaultGravity);
   ASSERT_TRUE(by_angles);
   EXPECT_TRUE(by_angles->contact.p_WC.isApprox(by_position->contact.p_WC, 1e-12));
   EXPECT_TRUE(by_angles->kinematics.J_WF.isApprox(by_position->kinematics.J_WF, 1e-12));
@@ -49,14 +50,14 @@ TEST(RobotStanceTest, LegGravityAndTorqueOverridesShiftTheActuationSet) {
                                    {{"RH", "rh_foot"}});
   const LegModel& leg = urdf.leg("RH");
   FootContact foot("RH", Eigen::Vector3d(-0.35, -0.25, -0.55));
-  const RobotContact without = *MakeLegContact(leg, foot, FrictionCone{}, false);
-  const RobotContact with = *MakeLegContact(leg, foot, FrictionCone{}, true);
+  const RobotContact without = *MakeLegContact(leg, foot, FrictionCone{}, Eigen::Vector3d::Zero());
+  const RobotContact with = *MakeLegContact(leg, foot, FrictionCone{}, kDefaultGravity);
   ASSERT_GT(with.kinematics.g.norm(), 0.1);
   EXPECT_TRUE(with.contact.actuation.A().isApprox(without.contact.actuation.A()));
   EXPECT_FALSE(with.contact.actuation.b().isApprox(without.contact.actuation.b()));
   foot.tau_max = 2.0 * leg.tau_max();
   foot.tau_min = 2.0 * leg.tau_min();
-  const RobotContact doubled = *MakeLegContact(leg, foot, FrictionCone{}, false);
+  const RobotContact doubled = *MakeLegContact(leg, foot, FrictionCone{}, Eigen::Vector3d::Zero());
   EXPECT_TRUE(doubled.contact.actuation.b().isApprox(2.0 * without.contact.actuation.b(), 1e-9));
 }
 
@@ -65,14 +66,14 @@ TEST(RobotStanceTest, AMovingLegCarriesItsInertialTorques) {
                                    {{"LF", "lf_foot"}});
   const LegModel& leg = urdf.leg("LF");
   FootContact foot("LF", Eigen::Vector3d(0.35, 0.25, -0.55));
-  const RobotContact still = *MakeLegContact(leg, foot, FrictionCone{}, true);
+  const RobotContact still = *MakeLegContact(leg, foot, FrictionCone{}, kDefaultGravity);
   foot.qd = Eigen::Vector3d::Zero();
   foot.qdd = Eigen::Vector3d::Zero();
-  const RobotContact at_rest = *MakeLegContact(leg, foot, FrictionCone{}, true);
+  const RobotContact at_rest = *MakeLegContact(leg, foot, FrictionCone{}, kDefaultGravity);
   EXPECT_EQ(at_rest.contact.actuation.b(), still.contact.actuation.b());  // the static analysis, bit for bit
   foot.qd = Eigen::Vector3d(1.0, -2.0, 3.0);
   foot.qdd = Eigen::Vector3d(20.0, 10.0, -30.0);
-  const RobotContact moving = *MakeLegContact(leg, foot, FrictionCone{}, true);
+  const RobotContact moving = *MakeLegContact(leg, foot, FrictionCone{}, kDefaultGravity);
   EXPECT_TRUE(moving.contact.actuation.A().isApprox(still.contact.actuation.A()));
   // Rows [−J_jᵀ; J_jᵀ] f ≤ [τ_max − h; h − τ_min]_j: the pair of joint j
   // moves by ∓(h − g)_j, and keeps its width.
@@ -86,14 +87,14 @@ TEST(RobotStanceTest, AMovingLegCarriesItsInertialTorques) {
 TEST(RobotStanceTest, TorqueSpeedCurvesGiveTheLimitsAtTheJointsSpeeds) {
   const LegModel& leg = HyQ().leg("LF");
   const Eigen::Vector3d p(0.35, 0.25, -0.55);
-  const RobotContact still = *MakeLegContact(leg, FootContact("LF", p), FrictionCone{}, true);
+  const RobotContact still = *MakeLegContact(leg, FootContact("LF", p), FrictionCone{}, kDefaultGravity);
   // Curves whose static limit is the leg's own (HyQ's limits are symmetric).
   std::vector<TorqueSpeedCurve> curves;
   for (int j = 0; j < 3; ++j)
     curves.push_back(TorqueSpeedCurve::MotorLine(2.0 * leg.tau_max()[j], 12.0, leg.tau_max()[j]));
   FootContact foot = FootContact::AtJointAngles("LF", still.q);
   foot.torque_speed = curves;
-  const RobotContact at_rest = *MakeLegContact(leg, foot, FrictionCone{}, true);
+  const RobotContact at_rest = *MakeLegContact(leg, foot, FrictionCone{}, kDefaultGravity);
   EXPECT_EQ(at_rest.contact.actuation.b(), still.contact.actuation.b());
   // The force polytope only shrinks as the joints turn faster: same rows,
   // right-hand sides no larger (the leg's h held at g, so that only the
@@ -119,51 +120,55 @@ TEST(RobotStanceTest, TorqueSpeedCurvesGiveTheLimitsAtTheJointsSpeeds) {
   racing.qd = Eigen::Vector3d(0.0, 10.0, 0.0);
   racing.qdd = Eigen::Vector3d::Zero();
   std::string why;
-  EXPECT_FALSE(MakeLegContact(urdf.leg("LF"), racing, FrictionCone{}, true, &why));
+  EXPECT_FALSE(MakeLegContact(urdf.leg("LF"), racing, FrictionCone{}, kDefaultGravity, &why));
   EXPECT_NE(why.find("joint 1 at 10 rad/s turns faster than its motor holds"), std::string::npos) << why;
   // Beyond the joint's own speed limit (<limit velocity="12">): that reason.
   racing.qd = Eigen::Vector3d(0.0, 40.0, 0.0);
-  EXPECT_FALSE(MakeLegContact(urdf.leg("LF"), racing, FrictionCone{}, true, &why));
+  EXPECT_FALSE(MakeLegContact(urdf.leg("LF"), racing, FrictionCone{}, kDefaultGravity, &why));
   EXPECT_EQ(why, "leg 'LF': joint 1 turns at 40 rad/s, beyond its speed limit of 12 rad/s");
 }
 
 TEST(RobotStanceTest, OutOfReachIsAnOutcomeAndBadArgumentsThrow) {
   const LegModel& leg = HyQ().leg("LF");
   std::string why;
-  EXPECT_FALSE(MakeLegContact(leg, FootContact("LF", Eigen::Vector3d(0.35, 0.25, -1.5)), FrictionCone{}, true, &why));
+  EXPECT_FALSE(
+      MakeLegContact(leg, FootContact("LF", Eigen::Vector3d(0.35, 0.25, -1.5)), FrictionCone{}, kDefaultGravity, &why));
   EXPECT_FALSE(why.empty());
   EXPECT_NE(Message([&] {
-              (void)MakeLegContact(leg, FootContact::AtJointAngles("LF", Eigen::Vector2d(0, 0)), FrictionCone{}, true);
+              (void)MakeLegContact(leg, FootContact::AtJointAngles("LF", Eigen::Vector2d(0, 0)), FrictionCone{},
+                                   kDefaultGravity);
             }).find("joint_positions"),
             std::string::npos);
   EXPECT_NE(Message([&] {
               (void)MakeLegContact(leg, FootContact::AtJointAngles("LF", Eigen::Vector3d(0, 0, 9)), FrictionCone{},
-                                   true);
+                                   kDefaultGravity);
             }).find("within"),
             std::string::npos);
   FootContact short_limits("LF", Eigen::Vector3d(0.35, 0.25, -0.55));
   short_limits.tau_max = Eigen::Vector2d(1, 1);
-  EXPECT_NE(Message([&] { (void)MakeLegContact(leg, short_limits, FrictionCone{}, true); }).find("3 entries"),
-            std::string::npos);
+  EXPECT_NE(
+      Message([&] { (void)MakeLegContact(leg, short_limits, FrictionCone{}, kDefaultGravity); }).find("3 entries"),
+      std::string::npos);
 }
 
 TEST(RobotStanceTest, RobotContactsRefuseRepeatedAndUnknownLegs) {
   const std::vector<FootContact> twice{FootContact("LF", Eigen::Vector3d(0.35, 0.25, -0.55)),
                                        FootContact("LF", Eigen::Vector3d(0.35, 0.25, -0.5))};
-  EXPECT_NE(Message([&] { (void)MakeRobotContacts(HyQ(), twice, FrictionCone{}, true); }).find("twice"),
+  EXPECT_NE(Message([&] { (void)MakeRobotContacts(HyQ(), twice, FrictionCone{}, kDefaultGravity); }).find("twice"),
             std::string::npos);
   const std::vector<FootContact> unknown{FootContact("XX", Eigen::Vector3d(0.35, 0.25, -0.55))};
-  EXPECT_NE(Message([&] { (void)MakeRobotContacts(HyQ(), unknown, FrictionCone{}, true); }).find("no leg 'XX'"),
-            std::string::npos);
+  EXPECT_NE(
+      Message([&] { (void)MakeRobotContacts(HyQ(), unknown, FrictionCone{}, kDefaultGravity); }).find("no leg 'XX'"),
+      std::string::npos);
   const std::vector<FootContact> far{FootContact("LF", Eigen::Vector3d(0.35, 0.25, -1.5))};
-  EXPECT_FALSE(MaybeRobotContacts(HyQ(), far, FrictionCone{}, true));
-  EXPECT_THROW((void)MakeRobotContacts(HyQ(), far, FrictionCone{}, true), std::invalid_argument);
-  EXPECT_EQ(Contacts(MakeRobotContacts(HyQ(), {twice[0]}, FrictionCone{}, true)).size(), 1u);
+  EXPECT_FALSE(MaybeRobotContacts(HyQ(), far, FrictionCone{}, kDefaultGravity));
+  EXPECT_THROW((void)MakeRobotContacts(HyQ(), far, FrictionCone{}, kDefaultGravity), std::invalid_argument);
+  EXPECT_EQ(Contacts(MakeRobotContacts(HyQ(), {twice[0]}, FrictionCone{}, kDefaultGravity)).size(), 1u);
 }
 
 TEST(RobotStanceTest, ACopyOfTheKinematicsDoesNotShareTheLegsScratch) {
-  const RobotContact contact =
-      *MakeLegContact(HyQ().leg("LF"), FootContact("LF", Eigen::Vector3d(0.35, 0.25, -0.55)), FrictionCone{}, true);
+  const RobotContact contact = *MakeLegContact(HyQ().leg("LF"), FootContact("LF", Eigen::Vector3d(0.35, 0.25, -0.55)),
+                                               FrictionCone{}, kDefaultGravity);
   const LegKinematics copy = contact.kinematics;
   EXPECT_TRUE(copy.J_WF.isApprox(contact.kinematics.J_WF));
   EXPECT_EQ(copy.workspace, nullptr);
@@ -179,11 +184,11 @@ TEST(RobotStanceTest, AScratchKinematicsChangesNothing) {
   FootContact foot("LF", Eigen::Vector3d(0.35, 0.25, -0.55));
   foot.qd = Eigen::Vector3d(1.0, -2.0, 3.0);
   foot.qdd = Eigen::Vector3d(20.0, 10.0, -30.0);
-  const RobotContact fresh = *MakeLegContact(lf, foot, FrictionCone{}, true);
+  const RobotContact fresh = *MakeLegContact(lf, foot, FrictionCone{}, kDefaultGravity);
   LegKinematics own = lf.MakeKinematics(), other = urdf.leg("RH").MakeKinematics();
   LegKinematics wrong_size;
   for (LegKinematics* scratch : {&own, &other, &wrong_size}) {
-    const RobotContact lent = *MakeLegContact(lf, foot, FrictionCone{}, true, nullptr, scratch);
+    const RobotContact lent = *MakeLegContact(lf, foot, FrictionCone{}, kDefaultGravity, nullptr, scratch);
     EXPECT_EQ(lent.kinematics.p_WF, fresh.kinematics.p_WF);
     EXPECT_EQ(lent.kinematics.J_WF, fresh.kinematics.J_WF);
     EXPECT_EQ(lent.kinematics.h, fresh.kinematics.h);

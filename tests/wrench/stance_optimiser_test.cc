@@ -75,7 +75,7 @@ TEST_F(StanceOptimiserTest, TheReturnedMarginIsRecheckedFromScratch) {
   std::vector<FootContact> feet = standing.feet;
   for (FootContact& foot : feet) foot.p_WF -= shift;
   const std::unique_ptr<ConversionBackend> qhull = MakeBackend("qhull");
-  const Stance stance(Contacts(MakeRobotContacts(hyq_, feet, FrictionCone{}, true)), standing.p_WO, *qhull);
+  const Stance stance(Contacts(MakeRobotContacts(hyq_, feet, FrictionCone{}, kDefaultGravity)), standing.p_WO, *qhull);
   const Conversion fwp = ComputeFWP(stance, SumMethod::kStructured, *qhull);
   ASSERT_EQ(fwp.status, ConversionStatus::kOk);
   const double margin = Margin(*fwp.h_rep, RequiredWrench(kMass, standing.p_WCoM, standing.p_WO)).margin;

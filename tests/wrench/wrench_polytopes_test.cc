@@ -106,8 +106,8 @@ TEST_F(WrenchPolytopesTest, HyQUrdfStanceMatchesTheAnalyticOne) {
   std::vector<FootContact> feet;
   for (int i = 0; i < 4; ++i) feet.push_back({urdf.legs()[i]->name(), testing::HyQFeet()[i]});
   const Stance analytic = testing::HyQStance(4, *dd_);
-  const Stance massless(Contacts(MakeRobotContacts(urdf, feet, FrictionCone{}, false)), Eigen::Vector3d::Zero(), *dd_);
-  const std::vector<RobotContact> heavy = MakeRobotContacts(urdf, feet, FrictionCone{}, true);
+  const Stance massless(Contacts(MakeRobotContacts(urdf, feet, FrictionCone{}, Eigen::Vector3d::Zero())), Eigen::Vector3d::Zero(), *dd_);
+  const std::vector<RobotContact> heavy = MakeRobotContacts(urdf, feet, FrictionCone{}, kDefaultGravity);
   const Stance with_masses(Contacts(heavy), Eigen::Vector3d::Zero(), *dd_);
   const Conversion expected = ComputeFWP(analytic, SumMethod::kStructured, *dd_);
   const Conversion fwp = ComputeFWP(massless, SumMethod::kStructured, *dd_);
@@ -244,7 +244,7 @@ TEST_F(WrenchPolytopesTest, TheStrictStructuredSumNeverRunsTheGenericHull) {
     std::vector<FootContact> feet = {{"LF", {0.33, 0.22, -0.55}}, {"RF", {0.33, -0.22, -0.55}},
                                      {"LH", {-0.28, 0.22, -0.55}}, {"RH", {-0.28, -0.22, -0.55}}};
     for (FootContact& foot : feet) foot.p_WF -= shift;
-    return Stance(Contacts(MakeRobotContacts(hyq, feet, FrictionCone{}, true)), Eigen::Vector3d::Zero(), *dd_);
+    return Stance(Contacts(MakeRobotContacts(hyq, feet, FrictionCone{}, kDefaultGravity)), Eigen::Vector3d::Zero(), *dd_);
   };
   const Conversion tie = ComputeFWP(stance_at({-0.1, 0.0, 0.05}), SumMethod::kStructuredStrict, *dd_);
   if (tie.status == ConversionStatus::kNumericalFailure) {

@@ -7,7 +7,8 @@
 namespace actpoly {
 
 std::optional<RobotContact> MakeLegContact(const LegModel& leg, const FootContact& foot, const FrictionCone& friction,
-                                           bool include_leg_gravity, std::string* why, LegKinematics* scratch) {
+                                           const Eigen::Vector3d& leg_gravity, std::string* why,
+                                           LegKinematics* scratch) {
   Eigen::VectorXd q;
   if (foot.q) {
     if (foot.q->size() != leg.num_joints() || !leg.WithinJointLimits(*foot.q)) {
@@ -37,7 +38,7 @@ std::optional<RobotContact> MakeLegContact(const LegModel& leg, const FootContac
   const bool reuse =
       scratch != nullptr && scratch->J_WF.cols() == leg.num_joints() && scratch->g.size() == leg.num_joints();
   LegKinematics kinematics = reuse ? std::move(*scratch) : leg.MakeKinematics();
-  leg.ComputeDynamics(q, qd, foot.qdd ? *foot.qdd : zero, kinematics);
+  leg.ComputeDynamics(q, qd, foot.qdd ? *foot.qdd : zero, leg_gravity, kinematics);
   // The limits as given, or as the motors allow at these speeds.
   const Eigen::VectorXd& given_min = foot.tau_min ? *foot.tau_min : leg.tau_min();
   const Eigen::VectorXd& given_max = foot.tau_max ? *foot.tau_max : leg.tau_max();
@@ -69,22 +70,20 @@ std::optional<RobotContact> MakeLegContact(const LegModel& leg, const FootContac
     throw std::invalid_argument("leg '" + foot.leg + "': torque limits must have " + std::to_string(leg.num_joints()) +
                                 " entries");
   }
-  HPolytope P = include_leg_gravity
-                    ? ActuationHRepresentation(kinematics.J_WF, kinematics.h, tau_min, tau_max)
-                    : ActuationHRepresentation(kinematics.J_WF, kinematics.h - kinematics.g, tau_min, tau_max);
+  HPolytope P = ActuationHRepresentation(kinematics.J_WF, kinematics.h, tau_min, tau_max);
   Contact contact{foot.leg, kinematics.p_WF, std::move(P), foot.friction.value_or(friction)};
   return RobotContact{std::move(contact), std::move(q), std::move(kinematics)};
 }
 
 std::optional<std::vector<RobotContact>> MaybeRobotContacts(const Robot& robot, const std::vector<FootContact>& feet,
-                                                            const FrictionCone& friction, bool include_leg_gravity,
-                                                            std::string* why) {
+                                                            const FrictionCone& friction,
+                                                            const Eigen::Vector3d& leg_gravity, std::string* why) {
   std::vector<RobotContact> contacts;
   for (const FootContact& foot : feet) {
     for (const RobotContact& c : contacts) {
       if (c.contact.name == foot.leg) throw std::invalid_argument("leg '" + foot.leg + "' is in the stance twice");
     }
-    std::optional<RobotContact> contact = MakeLegContact(robot.leg(foot.leg), foot, friction, include_leg_gravity, why);
+    std::optional<RobotContact> contact = MakeLegContact(robot.leg(foot.leg), foot, friction, leg_gravity, why);
     if (!contact) return std::nullopt;
     contacts.push_back(std::move(*contact));
   }
@@ -92,10 +91,9 @@ std::optional<std::vector<RobotContact>> MaybeRobotContacts(const Robot& robot, 
 }
 
 std::vector<RobotContact> MakeRobotContacts(const Robot& robot, const std::vector<FootContact>& feet,
-                                            const FrictionCone& friction, bool include_leg_gravity) {
+                                            const FrictionCone& friction, const Eigen::Vector3d& leg_gravity) {
   std::string why;
-  std::optional<std::vector<RobotContact>> contacts =
-      MaybeRobotContacts(robot, feet, friction, include_leg_gravity, &why);
+  std::optional<std::vector<RobotContact>> contacts = MaybeRobotContacts(robot, feet, friction, leg_gravity, &why);
   if (!contacts) throw std::invalid_argument(why);
   return std::move(*contacts);
 }

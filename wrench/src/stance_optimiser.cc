@@ -79,8 +79,8 @@ double StaticMargin(const StandingRobot& standing, const Eigen::Vector3d& shift,
   for (int attempt = 0; attempt < kStructuredAttempts; ++attempt) {
     std::vector<FootContact> feet = standing.feet;
     for (FootContact& foot : feet) foot.p_WF -= shift + attempt * kNudge;
-    const std::optional<std::vector<RobotContact>> contacts =
-        MaybeRobotContacts(standing.robot, feet, standing.friction, standing.include_leg_gravity);
+    const std::optional<std::vector<RobotContact>> contacts = MaybeRobotContacts(
+        standing.robot, feet, standing.friction, LegGravity(standing.include_leg_gravity, standing.gravity));
     if (!contacts) return -std::numeric_limits<double>::infinity();
     if (q != nullptr) {
       q->clear();
@@ -107,7 +107,8 @@ StanceOptimum OptimiseStance(const StandingRobot& standing, const ConversionBack
   // The start: its feet must be reachable, and every argument error throws
   // here — candidates differ only in the shift, so no exception can cross
   // NLopt's C frames from Evaluate.
-  (void)MakeRobotContacts(standing.robot, standing.feet, standing.friction, standing.include_leg_gravity);
+  (void)MakeRobotContacts(standing.robot, standing.feet, standing.friction,
+                          LegGravity(standing.include_leg_gravity, standing.gravity));
   StanceOptimum result;
   result.initial_margin = StaticMargin(standing, Eigen::Vector3d::Zero(), backend, options.characteristic_length);
 

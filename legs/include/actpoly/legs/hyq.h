@@ -56,6 +56,7 @@ class HyQLeg final : public LegModel {
 
  protected:
   void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const final;
+  std::unique_ptr<LegModel> DoClone() const final { return std::make_unique<HyQLeg>(*this); }
   IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::VectorXd* seed) const final;
   /** The HAA, HFE and KFE axis points. */
   Eigen::Matrix3Xd DoJointPoints(const Eigen::Ref<const Eigen::VectorXd>& q) const final;

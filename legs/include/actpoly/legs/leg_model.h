@@ -9,6 +9,11 @@
 
 namespace actpoly {
 
+/** The gravity vector (m/s²) where none is given: standard gravity along
+ * −z. A leg's gravity torques take the world's gravity as the base frame
+ * sees it, R_WBᵀ g⃗, which is this only for a level base. */
+inline const Eigen::Vector3d kDefaultGravity(0.0, 0.0, -9.81);
+
 /** Scratch memory a leg model keeps per LegKinematics (a URDF leg's KDL
  * solvers, say): each model that needs one derives its own. */
 struct LegWorkspace {
@@ -18,10 +23,11 @@ struct LegWorkspace {
 /**
  * What one leg's kinematics give at a configuration q, in caller storage: the
  * foot position p_WF, the 3×n linear foot Jacobian J_WF = ∂p_WF/∂q, the
- * gravity torques g(q) of the leg's own links (zero when the model has no
- * masses) and, from ComputeDynamics, the torques its motion needs without
- * contact forces, h = M(q)q̈ + c(q, q̇) + g(q) (the seed's Eq. 3 with the
- * base held fixed). All in the base frame W; m, rad, N·m.
+ * gravity torques g(q) of the leg's own links under the gravity vector the
+ * call was given (zero when the model has no masses) and, from
+ * ComputeDynamics, the torques its motion needs without contact forces,
+ * h = M(q)q̈ + c(q, q̇) + g(q) (Orsolino et al.'s Eq. 3 with the base held
+ * fixed). All in the base frame W; m, rad, N·m.
  *
  * Make one with LegModel::MakeKinematics() and reuse it: LegModel::Compute
  * writes into it without allocating.
@@ -98,18 +104,30 @@ class LegModel {
   /** Storage sized for this leg. */
   LegKinematics MakeKinematics() const;
 
-  /** Fills p_WF, J_WF and g at q.
+  /** Fills p_WF, J_WF and g at q, g for the gravity vector gravity
+   * (m/s², base frame: the world's gravity as the base sees it, R_WBᵀ g⃗;
+   * zero for no gravity torques).
    * @throws std::invalid_argument if q has the wrong size or a non-finite entry,
-   * or if out was not made by MakeKinematics() of a leg with n joints. */
-  void Compute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const;
+   * gravity a non-finite entry, or if out was not made by MakeKinematics()
+   * of a leg with n joints. */
+  void Compute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out,
+               const Eigen::Vector3d& gravity = kDefaultGravity) const;
 
-  /** Compute at q, and h = M(q)q̈ + c(q, q̇) + g(q) at the joint speeds q̇
-   * (rad/s) and accelerations q̈ (rad/s²). At q̇ = q̈ = 0, h = g exactly
-   * (the static analysis).
+  /** Compute at q under gravity, and h = M(q)q̈ + c(q, q̇) + g(q) at the
+   * joint speeds q̇ (rad/s) and accelerations q̈ (rad/s²). At q̇ = q̈ = 0,
+   * h = g exactly (the static analysis).
    * @throws std::invalid_argument for wrong sizes or non-finite entries, and
    * for q̇ or q̈ ≠ 0 on a model without link inertias (has_inertia()). */
   void ComputeDynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
-                       const Eigen::Ref<const Eigen::VectorXd>& qdd, LegKinematics& out) const;
+                       const Eigen::Ref<const Eigen::VectorXd>& qdd, const Eigen::Vector3d& gravity,
+                       LegKinematics& out) const;
+
+  /** This model with the torque limits τ_min ≤ τ ≤ τ_max (N·m) instead of
+   * its own, all else the same (a copy: the original is unchanged).
+   * @throws std::invalid_argument naming the leg and the entry for a size
+   * other than the joints', a non-finite entry, or τ_min > τ_max. */
+  std::shared_ptr<const LegModel> WithTorqueLimits(const Eigen::VectorXd& tau_min,
+                                                   const Eigen::VectorXd& tau_max) const;
 
   /** The leg's links at q, for drawing: the points from its first joint to
    * the foot (3 × k, base frame, m; the foot last) — each joint's origin for
@@ -152,7 +170,14 @@ class LegModel {
 
   /** Scratch for LegKinematics::workspace; none by default. */
   virtual std::unique_ptr<LegWorkspace> DoMakeWorkspace() const { return nullptr; }
+  /** p_WF and J_WF at q (the inverse kinematics' step, without g). */
   virtual void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const = 0;
+  /** out.g at q under gravity (checked finite), after DoCompute(q, out);
+   * zero by default (a model without masses). */
+  virtual void DoGravityTorques(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Vector3d& gravity,
+                                LegKinematics& out) const;
+  /** A copy of this model (its concrete type), for WithTorqueLimits. */
+  virtual std::unique_ptr<LegModel> DoClone() const = 0;
   /** `seed`: checked, or null. */
   virtual IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::VectorXd* seed) const = 0;
   virtual bool DoHasInertia() const { return false; }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -35,6 +36,17 @@ class Robot {
   std::vector<std::shared_ptr<const LegModel>> legs_;
   double mass_;
 };
+
+/** Torque limits of one leg: τ_min ≤ τ ≤ τ_max per joint (N·m). */
+struct TorqueLimits {
+  Eigen::VectorXd tau_min, tau_max;
+};
+
+/** `robot` with the legs named in `limits` given those torque limits
+ * (LegModel::WithTorqueLimits), the other legs shared as they are.
+ * @throws std::invalid_argument for a leg the robot does not have (listing
+ * its legs), or limits that LegModel::WithTorqueLimits refuses. */
+Robot WithTorqueLimits(const Robot& robot, const std::map<std::string, TorqueLimits>& limits);
 
 /** HyQ (IIT): legs LF, RF, LH, RH (analytic HyQLeg models) with the given
  * (HAA, HFE, KFE) torque limits, and its published mass of 85 kg. */

@@ -44,13 +44,6 @@ class UrdfDescription {
   friend class UrdfLeg;
 };
 
-/** How a UrdfLeg computes gravity torques. */
-struct UrdfLegOptions {
-  /** The gravity vector in the base frame (m/s²) for g(q); zero turns the
-   * leg's gravity torques off. */
-  Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
-};
-
 /**
  * One leg of a URDF robot: the serial chain from `base_link` (the base frame
  * W) down the kinematic tree to `foot_link`, whose origin is the foot point.
@@ -58,7 +51,9 @@ struct UrdfLegOptions {
  * Kinematics and dynamics by Orocos KDL: foot position by
  * ChainFkSolverPos_recursive, J_WF from ChainJntToJacSolver (its linear
  * rows: reference point at the foot, base-frame axes), g(q) by
- * ChainDynParam::JntToGravity from the links' masses and centres of mass.
+ * ChainDynParam::JntToGravity from the links' masses and centres of mass —
+ * per axis of the gravity vector the call gives (g is linear in it), one
+ * evaluation per nonzero component.
  * Fixed joints are folded into the chain; links hanging off the chain by
  * fixed joints count towards its masses. Revolute, continuous (limits ±∞) and
  * prismatic joints, with axes in any direction; joint limits, the torque
@@ -79,8 +74,7 @@ class UrdfLeg final : public LegModel {
    * links), `foot_link` is not below `base_link` (no serial path down the
    * tree), the chain has a floating or planar joint, or a moving joint has no
    * positive effort limit. */
-  UrdfLeg(const UrdfDescription& urdf, std::string name, const std::string& base_link, const std::string& foot_link,
-          const UrdfLegOptions& options = {});
+  UrdfLeg(const UrdfDescription& urdf, std::string name, const std::string& base_link, const std::string& foot_link);
 
   /** The moving joints from base to foot, in q's order. */
   const std::vector<std::string>& joint_names() const;
@@ -94,6 +88,9 @@ class UrdfLeg final : public LegModel {
  protected:
   std::unique_ptr<LegWorkspace> DoMakeWorkspace() const final;
   void DoCompute(const Eigen::Ref<const Eigen::VectorXd>& q, LegKinematics& out) const final;
+  void DoGravityTorques(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Vector3d& gravity,
+                        LegKinematics& out) const final;
+  std::unique_ptr<LegModel> DoClone() const final { return std::make_unique<UrdfLeg>(*this); }
   IkResult DoInverseKinematics(const Eigen::Vector3d& p_WF, const Eigen::VectorXd* seed) const final;
   /** The frame at the end of each segment before the foot's (KDL's
    * ChainFkSolverPos_recursive to each). */
@@ -114,6 +111,6 @@ class UrdfLeg final : public LegModel {
  * `feet` (leg name, foot link), with the URDF's total mass.
  * @throws std::invalid_argument as UrdfLeg does, or for no feet. */
 Robot MakeUrdfRobot(const UrdfDescription& urdf, const std::string& base_link,
-                    const std::vector<std::pair<std::string, std::string>>& feet, const UrdfLegOptions& options = {});
+                    const std::vector<std::pair<std::string, std::string>>& feet);
 
 }  // namespace actpoly

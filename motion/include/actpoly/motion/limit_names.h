@@ -15,13 +15,36 @@ namespace actpoly {
  * (then "joint j"). */
 std::vector<std::string> JointNames(const LegModel& leg);
 
+/** Which limit of a contact a row is, and its name for a person. */
+struct Limit {
+  enum class Kind { kJointTorque, kFrictionFace, kNormalForce, kOther };
+  Kind kind = Kind::kOther;
+  int index = 0;       ///< the joint, or the friction face
+  bool upper = false;  ///< a torque (or the normal force) at its maximum
+  std::string name;
+  /** The order limits are listed in: joint torques by joint (minimum
+   * first), friction faces by face, normal-force bounds, anything else. */
+  bool operator<(const Limit& other) const {
+    if (kind != other.kind) return kind < other.kind;
+    if (index != other.index) return index < other.index;
+    return upper < other.upper;
+  }
+};
+
 /** The limit of contact `contact` (friction cone `friction`, foot Jacobian
  * J) whose row has unit outward normal `a` (a row of ContactSets::limits or
  * of F's H-rep): "RH joint 2 torque at its maximum" (a row ∓J_jᵀ f ≤ …), "LF
  * friction face 3" (a face of the cone), "LF normal force at its minimum"
  * (the cone's f_min or f_max); "LF force limit" when none matches. */
-std::string LimitName(const std::string& contact, const FrictionCone& friction,
-                      const Eigen::Matrix<double, 3, Eigen::Dynamic>& J, const Eigen::Vector3d& a,
-                      const std::vector<std::string>& joint_names = {});
+Limit IdentifyLimit(const std::string& contact, const FrictionCone& friction,
+                    const Eigen::Matrix<double, 3, Eigen::Dynamic>& J, const Eigen::Vector3d& a,
+                    const std::vector<std::string>& joint_names = {});
+
+/** IdentifyLimit's name. */
+inline std::string LimitName(const std::string& contact, const FrictionCone& friction,
+                             const Eigen::Matrix<double, 3, Eigen::Dynamic>& J, const Eigen::Vector3d& a,
+                             const std::vector<std::string>& joint_names = {}) {
+  return IdentifyLimit(contact, friction, J, a, joint_names).name;
+}
 
 }  // namespace actpoly

@@ -29,17 +29,37 @@ struct StanceCheckOptions {
   bool max_normal_force = false;
 };
 
+/** The limits that bind at the lifted LP's optimum: every row whose slack
+ * is within this much of the least (relative to max(1, |least slack|), the
+ * slacks in N) — ties the rounding of one build would break otherwise. */
+inline constexpr double kBindingTolerance = 1e-6;
+
+/** With no foot in contact (a flight phase) a stance is feasible when the
+ * wrench its CoM's motion needs is zero within this fraction of the weight
+ * m‖g⃗‖: a force of at most kFlightTolerance·m‖g⃗‖ (N) and a moment about the
+ * base origin of at most kFlightTolerance·m‖g⃗‖·1 m (N·m). For HyQ, 0.83 N
+ * and 0.83 N·m: the CoM's acceleration within 0.01 m/s² of g⃗. */
+inline constexpr double kFlightTolerance = 1e-3;
+
 /** One stance's (or one motion sample's) verdict. `margin` is the largest
  * slack (N) that every torque and friction row of every contact keeps at
  * once (the lifted LP with an unbounded slack): positive inside, negative by
  * how much the worst row must give; −∞ when no forces within the boxes of
  * the legs' actuation polytopes (ContactSets::box) make the wrench, or the
- * stance could not be set up (then `reason` says why). */
+ * stance could not be set up (then `reason` says why); +∞ in a flight phase
+ * whose CoM falls freely (no limit applies). */
 struct SampleVerdict {
   double t = 0.0;  ///< the sample's time (0 for a stance)
   bool feasible = false;
   double margin = 0.0;
-  std::string binding;                   ///< the limit that sets the margin, named for a person
+  /** Every limit that sets the margin (within kBindingTolerance), named for
+   * a person and joined by ", ": by contact in the stance's order, and
+   * within a contact its joints' torque limits (by joint, minimum first),
+   * then its friction faces, then its normal-force bounds (Limit's order).
+   * A contact that would have to pull
+   * (f·n < 0) is named so, "LF would have to pull (f_n = −7.04 N)", instead
+   * of by its friction faces. */
+  std::string binding;
   std::string reason;                    ///< why the stance is infeasible, when it is
   std::vector<std::string> contacts;     ///< the legs in contact
   std::vector<Eigen::Vector3d> forces;   ///< per contact, base frame (N), when the LP solved
@@ -82,18 +102,25 @@ struct StanceCheckWorkspace {
  * The verdict of one stance about the base origin: each foot of `feet`
  * (base frame; by inverse kinematics, or at given joint angles with their
  * speeds and accelerations for a moving leg) becomes a contact with its
- * force sets (MakeLegContact, friction in the base frame), then the lifted
+ * force sets (MakeLegContact, friction in the base frame, the legs' own
+ * gravity torques under R_WBᵀ options.gravity when
+ * options.include_leg_gravity: R_WB is the base's orientation in the frame
+ * options.gravity is given in, the identity when that is the base frame),
+ * then the lifted
  * LP decides whether forces within every limit make the wrench `w` (about
  * the base origin, base frame), with the largest common slack, the limit
  * that binds, the forces and the torques τ = h − Jᵀ f that realise them.
+ * With no foot in contact (a flight phase) the stance is feasible exactly
+ * when w is zero within kFlightTolerance, its margin then +∞ (no limit
+ * applies), else −∞ with the force and moment the motion would need.
  * Converts no set when every leg's P is a parallelepiped (MakeLiftedSystem
  * of the contacts), except for options.exact_margin. Never throws for a
- * stance that cannot be set up (a foot out of reach, a flight phase): the
+ * stance that cannot be set up (a foot out of reach): the
  * verdict says why. `workspace` (when given) carries the FWP and the LP's
  * basis to the next stance.
  */
 SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& feet, const Wrench& w,
-                          const FrictionCone& friction, const StanceCheckOptions& options, const ConversionBackend& dd,
-                          StanceCheckWorkspace* workspace = nullptr);
+                          const FrictionCone& friction, const Eigen::Matrix3d& R_WB, const StanceCheckOptions& options,
+                          const ConversionBackend& dd, StanceCheckWorkspace* workspace = nullptr);
 
 }  // namespace actpoly

@@ -17,7 +17,9 @@ namespace actpoly {
 
 /** One sample of a motion, in the world frame (m, s): the CoM, optionally
  * its acceleration and the angular-momentum rate about it (else the
- * acceleration by finite differences and L̇ = 0), the base pose, and the
+ * acceleration by finite differences — central inside, and at the first and
+ * last samples the second difference of the three nearest, zero for a
+ * motion of two samples — and L̇ = 0), the base pose, and the
  * feet in contact with their world positions (the other legs swing and
  * take no force). */
 struct TrajectorySample {
@@ -59,7 +61,12 @@ struct TrajectoryVerdict {
   std::vector<SampleVerdict> samples;
   std::optional<double> first_infeasible;  ///< the first infeasible sample's time
   std::string first_reason;                ///< and why (with the limit that bound the sample before)
+  /** The least finite margin of the samples (N) and its sample's time; −∞
+   * (at the first sample) when no sample has one. */
   double min_margin = 0.0, min_margin_time = 0.0;
+  /** How many samples have no finite margin (no forces within the boxes
+   * make their wrench, or they could not be set up). */
+  int samples_without_margin = 0;
   std::vector<std::pair<double, double>> infeasible_intervals;  ///< [first, last] sample times of each run
   /** With exact_margin: the FWPs summed — one per change of stance, reused
    * over the samples where the contacts and their limits stay the same. */
@@ -72,7 +79,9 @@ struct TrajectoryVerdict {
  * kinematics (each leg's search starting from its angles at the sample
  * before, when it was down), q̇ from the base's twist (TrajectorySample::v_WB)
  * or, like q̈, by finite differences (central where both neighbours have the
- * leg in contact, one-sided at a contact's ends: first-order q̇ and q̈ = 0), each leg's force set with h = M q̈ + c + g (or
+ * leg in contact; at a contact's ends first-order one-sided q̇, and q̈ the
+ * second difference of the contact's first or last three samples, 0 for a
+ * contact of two), each leg's force set with h = M q̈ + c + g (or
  * g), the wrench the CoM motion requires about the base origin, and the
  * lifted LP's largest common slack. A joint beyond its speed limit
  * (LegModel::qd_max, a URDF's <limit velocity>) makes the sample infeasible

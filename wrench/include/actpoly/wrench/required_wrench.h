@@ -4,12 +4,11 @@
 
 #include <Eigen/Core>
 
+#include "actpoly/legs/leg_model.h"  // kDefaultGravity
+
 namespace actpoly {
 
 using Wrench = Eigen::Matrix<double, 6, 1>;
-
-/** The default gravity vector g⃗ (m/s², base frame, z up). */
-inline const Eigen::Vector3d kDefaultGravity(0.0, 0.0, -9.81);
 
 /** The default characteristic length L (m) that scales moments for margins:
  * a wrench is compared as [f ; m/L]. 1 m leaves moments as they are. */

@@ -40,6 +40,13 @@ struct FootContact {
   std::optional<Eigen::VectorXd> tau_min, tau_max;
 };
 
+/** The gravity vector the legs' own links feel, as MakeLegContact takes
+ * it: `gravity_B` (the world's gravity in the base frame, R_WBᵀ g⃗) when
+ * `include` is set, else zero. */
+inline Eigen::Vector3d LegGravity(bool include, const Eigen::Vector3d& gravity_B) {
+  return include ? gravity_B : Eigen::Vector3d::Zero();
+}
+
 /** A contact of a robot with what its kinematics gave: the joint angles
  * (IK) and the foot Jacobian and gravity torques there. */
 struct RobotContact {
@@ -53,7 +60,9 @@ struct RobotContact {
  * angles (inverse kinematics, or foot.q), the Jacobian and gravity torques
  * there, and the exact actuation H-rep τ_min ≤ h − Jᵀ f ≤ τ_max, h = g(q)
  * for a static leg and M(q)q̈ + c(q, q̇) + g(q) for a moving one (foot.qd,
- * foot.qdd); g(q) only when include_leg_gravity. The torque limits are
+ * foot.qdd); g(q) under `leg_gravity`, the gravity vector the base frame
+ * sees (m/s²: R_WBᵀ g⃗, kDefaultGravity for a level base; zero leaves the
+ * legs' own weight out). The torque limits are
  * foot.torque_speed's at foot.qd when given. std::nullopt when the IK finds
  * no configuration within the joint limits, or a joint turns (foot.qd) faster
  * than its speed limit (LegModel::qd_max) or than its torque-speed curve can
@@ -66,25 +75,26 @@ struct RobotContact {
  * leg whose model has no inertias (LegModel::ComputeDynamics).
  */
 std::optional<RobotContact> MakeLegContact(const LegModel& leg, const FootContact& foot, const FrictionCone& friction,
-                                           bool include_leg_gravity, std::string* why = nullptr,
+                                           const Eigen::Vector3d& leg_gravity, std::string* why = nullptr,
                                            LegKinematics* scratch = nullptr);
 
 /**
  * The contacts of `robot` standing on `feet`, each by MakeLegContact: inverse kinematics for each
  * foot, the Jacobian there, and the exact actuation H-rep
- * τ_min ≤ g(q) − Jᵀ f ≤ τ_max (g(q) only when include_leg_gravity).
+ * τ_min ≤ g(q) − Jᵀ f ≤ τ_max (g(q) under leg_gravity, as MakeLegContact).
  * @throws std::invalid_argument for an unknown leg, a leg used twice, torque
  * limits of the wrong size, or a foot its leg cannot reach (the IK's
  * message, with the numbers).
  */
 std::vector<RobotContact> MakeRobotContacts(const Robot& robot, const std::vector<FootContact>& feet,
-                                            const FrictionCone& friction, bool include_leg_gravity);
+                                            const FrictionCone& friction, const Eigen::Vector3d& leg_gravity);
 
 /** MakeRobotContacts, with a foot out of reach (or reachable only outside
  * the joint limits) an expected outcome: std::nullopt, and the IK's message
  * in *why when why is not null. Unknown and repeated legs still throw. */
 std::optional<std::vector<RobotContact>> MaybeRobotContacts(const Robot& robot, const std::vector<FootContact>& feet,
-                                                            const FrictionCone& friction, bool include_leg_gravity,
+                                                            const FrictionCone& friction,
+                                                            const Eigen::Vector3d& leg_gravity,
                                                             std::string* why = nullptr);
 
 /** The contacts of MakeRobotContacts, for a Stance. */
