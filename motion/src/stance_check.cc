@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "actpoly/geometry/dual_simplex.h"
@@ -29,30 +30,35 @@ std::vector<std::string> BindingLimits(const Robot& robot, const LiftedSystem& s
                                        const std::vector<Contact>& contacts,
                                        const std::vector<LegKinematics>& kinematics,
                                        const std::vector<Eigen::Vector3d>& forces) {
-  double least = kInfinity;
+  Eigen::VectorXd slack(system.A.rows());
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const Eigen::Index column = 3 * static_cast<Eigen::Index>(i);
     for (Eigen::Index r = system.first_row[i]; r < system.EndRow(i); ++r) {
-      least = std::min(least, system.b[r] - system.A.block<1, 3>(r, column).dot(forces[i].transpose()));
+      slack[r] = system.b[r] - system.A.block<1, 3>(r, column).dot(forces[i].transpose());
     }
   }
   std::vector<std::string> names;
+  if (slack.size() == 0) return names;
+  const double least = slack.minCoeff();
   if (!std::isfinite(least)) return names;
-  const double within = least + kBindingTolerance * std::max(1.0, std::abs(least));
+  const double tolerance = kBindingTolerance * std::max(1.0, std::abs(least));
+  std::vector<Limit> tight;
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const Contact& c = contacts[i];
     const Eigen::Index column = 3 * static_cast<Eigen::Index>(i);
-    std::vector<Limit> tight;
+    std::optional<LimitNamer> namer;  // made only for a contact with a tight row
+    tight.clear();
     for (Eigen::Index r = system.first_row[i]; r < system.EndRow(i); ++r) {
-      const Eigen::Vector3d a = system.A.block<1, 3>(r, column).transpose();
-      if (system.b[r] - a.dot(forces[i]) > within) continue;
-      tight.push_back(IdentifyLimit(c.name, c.friction, kinematics[i].J_WF, a, JointNames(robot.leg(c.name))));
+      if (slack[r] > least + tolerance) continue;
+      if (!namer) namer.emplace(c.name, c.friction, kinematics[i].J_WF, JointNames(robot.leg(c.name)));
+      tight.push_back(namer->Identify(system.A.block<1, 3>(r, column).transpose()));
     }
     std::sort(tight.begin(), tight.end());
+    if (tight.empty()) continue;
     const double f_n = forces[i].dot(c.friction.Frame().col(0));
     bool pull_named = false;
-    for (const Limit& limit : tight) {
-      if (limit.kind == Limit::Kind::kFrictionFace && f_n < -(within - least)) {
+    for (Limit& limit : tight) {
+      if (limit.kind == Limit::Kind::kFrictionFace && f_n < -tolerance) {
         if (!pull_named) {
           std::ostringstream pull;
           pull << std::setprecision(4) << c.name << " would have to pull (f_n = " << f_n << " N)";
@@ -61,7 +67,7 @@ std::vector<std::string> BindingLimits(const Robot& robot, const LiftedSystem& s
         }
         continue;
       }
-      names.push_back(limit.name);
+      names.push_back(std::move(limit.name));
     }
   }
   return names;
@@ -69,8 +75,14 @@ std::vector<std::string> BindingLimits(const Robot& robot, const LiftedSystem& s
 
 // The names joined by ", ".
 std::string Joined(const std::vector<std::string>& names) {
+  std::size_t length = 0;
+  for (const std::string& name : names) length += name.size() + 2;
   std::string out;
-  for (const std::string& name : names) out += (out.empty() ? "" : ", ") + name;
+  out.reserve(length);
+  for (const std::string& name : names) {
+    if (!out.empty()) out += ", ";
+    out += name;
+  }
   return out;
 }
 

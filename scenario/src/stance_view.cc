@@ -129,7 +129,8 @@ SceneView StanceScene(const Scenario& scenario, const Analysis& analysis) {
       scene.lines.push_back(edge);
     }
     scene.lines.push_back(ring);
-    const auto limit = [&](const Eigen::Vector3d& a) { return LimitName(c.name, c.friction, J, a, joints); };
+    const LimitNamer namer(c.name, c.friction, J, joints);
+    const auto limit = [&](const Eigen::Vector3d& a) { return namer.Identify(a).name; };
     if (internal::Drawable(c.actuation)) {
       SceneMesh P = internal::FacetMesh(c.actuation, c.p_WC, scale, limit);
       P.layer = "actuation P";

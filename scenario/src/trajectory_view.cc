@@ -135,10 +135,9 @@ SceneView TrajectoryScene(const TrajectoryFile& file, const TrajectoryVerdict& v
         const LegModel& model = file.robot->leg(leg);
         LegKinematics kinematics = model.MakeKinematics();
         model.Compute(s.q[i], kinematics);
-        const std::vector<std::string> joints = JointNames(model);
-        SceneMesh F = internal::FacetMesh(c.feasible, Eigen::Vector3d::Zero(), scale, [&](const Eigen::Vector3d& a) {
-          return LimitName(c.name, c.friction, kinematics.J_WF, a, joints);
-        });
+        const LimitNamer namer(c.name, c.friction, kinematics.J_WF, JointNames(model));
+        SceneMesh F = internal::FacetMesh(c.feasible, Eigen::Vector3d::Zero(), scale,
+                                          [&](const Eigen::Vector3d& a) { return namer.Identify(a).name; });
         F.vertices = (R * F.vertices).colwise() + p;  // at the foot, in the world
         F.layer = "feasible forces F";
         frame.meshes.push_back(F);

@@ -31,20 +31,26 @@ struct Limit {
   }
 };
 
-/** The limit of contact `contact` (friction cone `friction`, foot Jacobian
- * J) whose row has unit outward normal `a` (a row of ContactSets::limits or
- * of F's H-rep): "RH joint 2 torque at its maximum" (a row ∓J_jᵀ f ≤ …), "LF
- * friction face 3" (a face of the cone), "LF normal force at its minimum"
- * (the cone's f_min or f_max); "LF force limit" when none matches. */
-Limit IdentifyLimit(const std::string& contact, const FrictionCone& friction,
-                    const Eigen::Matrix<double, 3, Eigen::Dynamic>& J, const Eigen::Vector3d& a,
-                    const std::vector<std::string>& joint_names = {});
+/** Names the limits of one contact (friction cone `friction`, foot
+ * Jacobian J) by their rows' unit outward normals `a` (rows of
+ * ContactSets::limits or of F's H-rep): "RH joint 2 torque at its maximum"
+ * (a row ∓J_jᵀ f ≤ …), "LF friction face 3" (a face of the cone), "LF
+ * normal force at its minimum" (the cone's f_min or f_max); "LF force
+ * limit" when none matches. What every row is compared with is made once. */
+class LimitNamer {
+ public:
+  LimitNamer(std::string contact, const FrictionCone& friction, const Eigen::Matrix<double, 3, Eigen::Dynamic>& J,
+             std::vector<std::string> joint_names = {});
+  Limit Identify(const Eigen::Vector3d& a) const;
 
-/** IdentifyLimit's name. */
-inline std::string LimitName(const std::string& contact, const FrictionCone& friction,
-                             const Eigen::Matrix<double, 3, Eigen::Dynamic>& J, const Eigen::Vector3d& a,
-                             const std::vector<std::string>& joint_names = {}) {
-  return IdentifyLimit(contact, friction, J, a, joint_names).name;
-}
+ private:
+  std::string contact_;
+  Eigen::Matrix3d frame_;  ///< the cone's (n, t₁, t₂)
+  double face_mu_;         ///< μ' of its faces
+  int edges_;
+  bool lower_, upper_;  ///< whether the cone bounds n·f below (f_min > 0) and above (f_max < ∞)
+  Eigen::Matrix<double, 3, Eigen::Dynamic> joint_directions_;  ///< J's unit columns (zero where J's is)
+  std::vector<std::string> joint_names_;
+};
 
 }  // namespace actpoly
