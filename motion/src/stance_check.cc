@@ -26,10 +26,15 @@ constexpr double kSlackCap = 1e9;  // N
 // Limit's order; a contact that would have to pull (f·n < 0, beyond the same
 // tolerance) with one of its friction faces among them is named once for
 // that, not by its faces.
-std::vector<std::string> BindingLimits(const Robot& robot, const LiftedSystem& system,
-                                       const std::vector<Contact>& contacts,
-                                       const std::vector<LegKinematics>& kinematics,
-                                       const std::vector<Eigen::Vector3d>& forces) {
+struct BindingLimit {
+  std::string name;
+  bool pull = false;  ///< a contact that would have to pull
+};
+
+std::vector<BindingLimit> BindingLimits(const Robot& robot, const LiftedSystem& system,
+                                        const std::vector<Contact>& contacts,
+                                        const std::vector<LegKinematics>& kinematics,
+                                        const std::vector<Eigen::Vector3d>& forces) {
   Eigen::VectorXd slack(system.A.rows());
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const Eigen::Index column = 3 * static_cast<Eigen::Index>(i);
@@ -37,7 +42,7 @@ std::vector<std::string> BindingLimits(const Robot& robot, const LiftedSystem& s
       slack[r] = system.b[r] - system.A.block<1, 3>(r, column).dot(forces[i].transpose());
     }
   }
-  std::vector<std::string> names;
+  std::vector<BindingLimit> names;
   if (slack.size() == 0) return names;
   const double least = slack.minCoeff();
   if (!std::isfinite(least)) return names;
@@ -53,8 +58,8 @@ std::vector<std::string> BindingLimits(const Robot& robot, const LiftedSystem& s
       if (!namer) namer.emplace(c.name, c.friction, kinematics[i].J_WF, JointNames(robot.leg(c.name)));
       tight.push_back(namer->Identify(system.A.block<1, 3>(r, column).transpose()));
     }
-    std::sort(tight.begin(), tight.end());
     if (tight.empty()) continue;
+    std::sort(tight.begin(), tight.end());
     const double f_n = forces[i].dot(c.friction.Frame().col(0));
     bool pull_named = false;
     for (Limit& limit : tight) {
@@ -62,41 +67,40 @@ std::vector<std::string> BindingLimits(const Robot& robot, const LiftedSystem& s
         if (!pull_named) {
           std::ostringstream pull;
           pull << std::setprecision(4) << c.name << " would have to pull (f_n = " << f_n << " N)";
-          names.push_back(pull.str());
+          names.push_back({pull.str(), true});
           pull_named = true;
         }
         continue;
       }
-      names.push_back(std::move(limit.name));
+      names.push_back({std::move(limit.name), false});
     }
   }
   return names;
 }
 
-// The names joined by ", ".
-std::string Joined(const std::vector<std::string>& names) {
+// The names of `limits` (all, or only those that are pulls or not) joined
+// by ", ".
+std::string Joined(const std::vector<BindingLimit>& limits, std::optional<bool> pull = std::nullopt) {
   std::size_t length = 0;
-  for (const std::string& name : names) length += name.size() + 2;
+  for (const BindingLimit& limit : limits) length += limit.name.size() + 2;
   std::string out;
   out.reserve(length);
-  for (const std::string& name : names) {
+  for (const BindingLimit& limit : limits) {
+    if (pull && limit.pull != *pull) continue;
     if (!out.empty()) out += ", ";
-    out += name;
+    out += limit.name;
   }
   return out;
 }
 
-// Why a stance whose binding limits are `names` is infeasible: the pulling
+// Why a stance whose binding limits are `limits` is infeasible: the pulling
 // contacts, then the limits the forces go beyond.
-std::string Infeasibility(const std::vector<std::string>& names) {
-  std::vector<std::string> pulls, beyond;
-  for (const std::string& name : names) {
-    (name.find(" would have to pull ") != std::string::npos ? pulls : beyond).push_back(name);
-  }
-  std::string reason = Joined(pulls);
-  if (!beyond.empty()) {
-    reason += (reason.empty() ? "" : "; ") + Joined(beyond) +
-              (beyond.size() == 1 ? " beyond its limit" : " beyond their limits");
+std::string Infeasibility(const std::vector<BindingLimit>& limits) {
+  const auto beyond = std::count_if(limits.begin(), limits.end(), [](const BindingLimit& l) { return !l.pull; });
+  std::string reason = Joined(limits, true);
+  if (beyond > 0) {
+    reason += (reason.empty() ? "" : "; ") + Joined(limits, false) +
+              (beyond == 1 ? " beyond its limit" : " beyond their limits");
   }
   return reason;
 }
@@ -224,7 +228,7 @@ SampleVerdict CheckStance(const Robot& robot, const std::vector<FootContact>& fe
   out.feasible = lifted.feasible;
   out.margin = lifted.slack;
   out.forces = lifted.forces;
-  const std::vector<std::string> binding = BindingLimits(robot, system, contacts, kinematics, lifted.forces);
+  const std::vector<BindingLimit> binding = BindingLimits(robot, system, contacts, kinematics, lifted.forces);
   out.binding = Joined(binding);
   out.torques.reserve(contacts.size());
   for (std::size_t i = 0; i < contacts.size(); ++i) {
