@@ -99,6 +99,22 @@ def test_the_shipped_trot_is_its_scripts_output_and_feasible_throughout(tmp_path
     assert sum(s["feasible"] for s in samples) == sum(len(s["feet"]) == 4 for s in trot["samples"])
 
 
+def test_the_hop_passes_its_flight_and_the_hover_fails_at_lift_off(tmp_path):
+    # examples/trajectories/make_hop.py writes hyq_hop.json and hyq_hover.json.
+    folder = os.path.join(SOURCE, "examples", "trajectories")
+    hop, hover = tmp_path / "hop.json", tmp_path / "hover.json"
+    subprocess.run([sys.executable, os.path.join(folder, "make_hop.py"), str(hop), "--hover", str(hover)], check=True)
+    assert hop.read_text() == open(os.path.join(folder, "hyq_hop.json")).read()
+    assert hover.read_text() == open(os.path.join(folder, "hyq_hover.json")).read()
+    result = actpoly.check_trajectory_file(str(hop))
+    flying = [not s["contacts"] for s in result["samples"]]
+    assert result["feasible"] and sum(flying) == result["samples_without_margin"] == 24
+    assert all(s["feasible"] and s["margin"] is None for s, f in zip(result["samples"], flying) if f)
+    failed = actpoly.check_trajectory_file(str(hover))
+    assert not failed["feasible"] and failed["first_infeasible"] == pytest.approx(0.1)
+    assert failed["first_reason"].startswith("no foot is in contact (a flight phase)")
+
+
 def test_the_solo_push_off_fails_only_once_its_motors_speeds_count(tmp_path):
     # examples/trajectories/make_push_off.py writes solo_push_off.json.
     folder = os.path.join(SOURCE, "examples", "trajectories")
