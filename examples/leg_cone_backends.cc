@@ -1,6 +1,6 @@
 // The backend demo: one leg's feasible contact forces — the force
 // parallelepiped of a 3-DOF leg intersected with a 4-sided friction pyramid
-// (DESIGN.md §1) — converted from H- to V-representation by every registered
+// (docs/design.md §1) — converted from H- to V-representation by every registered
 // backend, timed, and checked against an exact computation.
 
 #include <algorithm>

@@ -45,7 +45,7 @@ DdOutput<T> RunCone(const std::vector<T>& M, int m, int D, DdArithmetic<T> arith
   }
 }
 
-// DESIGN.md §4 verification: every ray satisfies every row, its zero set is
+// docs/design.md §4 verification: every ray satisfies every row, its zero set is
 // exactly the rows it makes numerically tight, and it is tight at ≥ D − 1
 // rows (the tight count of an extreme ray). kD is D at compile time, or 0.
 template <int kD>

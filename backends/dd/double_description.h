@@ -19,7 +19,7 @@
  * on the scalar (double, or mpq_class for exact arithmetic) and on the
  * dimension (a compile-time D for the fast paths, 0 for a run-time one).
  *
- * Techniques (DESIGN.md §4): rays stored contiguously, zero sets as machine
+ * Techniques (docs/design.md §4): rays stored contiguously, zero sets as machine
  * words compared with popcount, the combinatorial adjacency test with the
  * D − 2 cardinality prefilter, rows inserted in index order after an initial
  * simplicial cone.

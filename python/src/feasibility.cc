@@ -74,7 +74,7 @@ void BindFeasibility(py::module_& m) {
         "angular_momentum_rate"_a = Eigen::Vector3d::Zero(),
         Doc(R"doc(The wrench the contacts must produce about O.
 
-w = [m (a - g); (c - o) x m (a - g) + dL/dt] (DESIGN.md §1).
+w = [m (a - g); (c - o) x m (a - g) + dL/dt] (docs/design.md §1).
 
 Parameters
 ----------
@@ -167,7 +167,7 @@ float
       "stance"_a, "wrench"_a, "tol"_a = kRelativeQueryTolerance,
       Doc(R"doc(Whether a wrench is feasible, by the lifted LP.
 
-No H-rep: an LP over the contact forces (DESIGN.md §4). For many queries on
+No H-rep: an LP over the contact forces (docs/design.md §4). For many queries on
 one stance, `LiftedLp` keeps its basis warm.
 
 Parameters

@@ -1,5 +1,5 @@
 // Property tests over random inputs: round trips, the
-// three checks of DESIGN.md §5, and exact agreement on integer inputs.
+// three checks of docs/design.md §5, and exact agreement on integer inputs.
 // Run with a fixed seed in CI: RC_PARAMS="seed=…" (scripts/test sets it);
 // a failure prints the seed and the shrunk case.
 
@@ -51,7 +51,7 @@ RC_GTEST_PROP(ConversionPropertyTest, RandomPointCloudsRoundTrip, ()) {
     RC_ASSERT(v.status == ConversionStatus::kOk);
     RC_ASSERT(testing::SameSupport(*v.v_rep, *h.v_rep, 50, 9, 1e-7));
     // An exact fallback on rounded data may split a degenerate vertex into
-    // close ones (DESIGN.md §4); otherwise the lists themselves agree.
+    // close ones (docs/design.md §4); otherwise the lists themselves agree.
     if (!v.diagnostics.exact_fallback && !h.diagnostics.exact_fallback) {
       RC_ASSERT(testing::SameColumnSet(v.v_rep->vertices(), h.v_rep->vertices(), 1e-6));
       RC_ASSERT(v.h_rep->num_inequalities() == h.h_rep->num_inequalities());
@@ -99,7 +99,7 @@ RC_GTEST_PROP(ConversionPropertyTest, RandomHRepresentationsRoundTrip, ()) {
 }
 
 // dd, dd_exact and cdd_exact on one exact input: each result correct by
-// DESIGN.md §5, and all of them equal to the last bit.
+// docs/design.md §5, and all of them equal to the last bit.
 template <typename Input, typename Convert, typename Check>
 void RequireExactAgreement(const Input& input, Convert convert, Check check) {
   std::vector<std::string> names = {"dd", "dd_exact"};

@@ -6,7 +6,7 @@ actpoly_target_warnings(actpoly_test_cases)
 
 if(ACTPOLY_BUILD_TESTS)
   find_package(GTest REQUIRED)
-  # The correctness checks of DESIGN.md §5 as GoogleTest assertions.
+  # The correctness checks of docs/design.md §5 as GoogleTest assertions.
   add_library(actpoly_test_checks STATIC checks.cc)
   target_link_libraries(actpoly_test_checks PUBLIC actpoly_test_cases actpoly::backend_interface GTest::gtest)
   actpoly_target_warnings(actpoly_test_checks)

@@ -16,7 +16,7 @@
 
 namespace actpoly::testing {
 
-/** The leg-like force polytope of DESIGN.md §1 for one 3-DOF leg with g = 0:
+/** The leg-like force polytope of docs/design.md §1 for one 3-DOF leg with g = 0:
  * the parallelepiped { f : |J_iᵀ f| ≤ τ_max,i } of a fixed, well-conditioned
  * Jacobian (entries ~0.3 m) and torque limits (50, 100, 100) N·m, intersected
  * with the inner friction pyramid of `edges` faces, μ = 0.8, normal +z:
@@ -42,7 +42,7 @@ Eigen::MatrixXd SpherePoints(int dimension, int n, unsigned seed);
 Eigen::MatrixXd ZonotopeSums(const Eigen::MatrixXd& generators);
 
 /** The 6-D wrench sums Σ_i G_i v_i over all vertex combinations of `legs`
- * (3 or 4) leg force parallelepipeds of a quadruped (DESIGN.md §1): feet near
+ * (3 or 4) leg force parallelepipeds of a quadruped (docs/design.md §1): feet near
  * (±0.35, ±0.2, −0.5) m, torque limits of order 100 N·m, Jacobian entries of
  * order 0.3 m, seeded; 8^legs points, the V-rep of the zonotope
  * Σ_i G_i P_i with its non-extreme points. `generators` receives the

@@ -5,7 +5,7 @@
 #include "actpoly/backends/conversion.h"
 
 /** @file
- * The three correctness checks of DESIGN.md §5 applied to one conversion
+ * The three correctness checks of docs/design.md §5 applied to one conversion
  * result, against its input: validity, tightness, support-function
  * completeness, plus the consistency of the reported incidence.
  */

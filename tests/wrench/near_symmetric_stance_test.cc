@@ -4,7 +4,7 @@
 // collinear or coincident, each by δ from 1e-12 to 1e-3. Every member's
 // FWP comes from the structured route (the floating walk, or the exact
 // walk where it meets a tie), is valid and complete against
-// the vertex sums (DESIGN.md §5) and answers CoM queries as the lifted LP
+// the vertex sums (docs/design.md §5) and answers CoM queries as the lifted LP
 // does.
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // Property tests for the wrench polytopes: random stances
 // of 1–4 contacts with random feet, normals, μ, k, Jacobians and torque
-// limits. The structured sum must pass the checks of DESIGN.md §5 against
+// limits. The structured sum must pass the checks of docs/design.md §5 against
 // the vertex sums, and agree with the generic hull facet for facet.
 
 #include <gtest/gtest.h>
@@ -23,7 +23,7 @@ using testing::SameFacets;
 using testing::VertexSums;
 
 /** The structured FWP (with vertices) of a stance whose force sets are all
- * non-empty against its vertex sums: the checks of DESIGN.md §5, and the
+ * non-empty against its vertex sums: the checks of docs/design.md §5, and the
  * generic hull facet for facet when there are few enough sums. */
 void CheckStructuredFwp(const Stance& stance, const Conversion& fwp, const ConversionBackend& qhull) {
   const int contacts = stance.num_contacts();
@@ -37,7 +37,7 @@ void CheckStructuredFwp(const Stance& stance, const Conversion& fwp, const Conve
   RC_ASSERT(static_cast<bool>(checks));
   // The generic hull of every vertex sum by qhull, which merges coplanar
   // facets (an exact hull of these rounded sums would split them into
-  // slivers, DESIGN.md §4). qhull may give up on a near-degenerate input:
+  // slivers, docs/design.md §4). qhull may give up on a near-degenerate input:
   // that is tagged, not counted as agreement.
   if (sums.num_vertices() > 600) {
     RC_TAG("too many vertex sums for the generic route");

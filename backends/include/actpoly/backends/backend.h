@@ -26,7 +26,7 @@ struct BackendCapabilities {
 };
 
 /**
- * A conversion between H- and V-representations (DESIGN.md §2–§3).
+ * A conversion between H- and V-representations (docs/design.md §2–§3).
  *
  * The public methods do what every backend shares: argument checks, trivial
  * cases (empty V-rep, a single point, equalities, lineality), the reduction of

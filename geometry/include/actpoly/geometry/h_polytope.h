@@ -9,7 +9,7 @@ namespace actpoly {
 /**
  * A polyhedron in H-representation, P = { x ∈ Rᵈ : A x ≤ b, C x = d }.
  *
- * Invariants (DESIGN.md §2), established by the constructor:
+ * Invariants (docs/design.md §2), established by the constructor:
  * - every row of A and of C has unit 2-norm (the row and its right-hand side
  *   are divided by the row's norm), so a residual bᵢ − aᵢᵀx is a distance;
  * - every entry is finite.

@@ -78,7 +78,7 @@ struct IkResult {
 };
 
 /**
- * An immutable model of one serial leg with n joints (DESIGN.md §1): joint
+ * An immutable model of one serial leg with n joints (docs/design.md §1): joint
  * limits q_min ≤ q ≤ q_max (rad), joint-torque limits τ_min ≤ τ ≤ τ_max
  * (N·m), forward kinematics, the linear foot Jacobian, gravity torques and
  * inverse kinematics.

@@ -22,7 +22,7 @@ struct StanceCheckOptions {
   FrictionCone friction;                      ///< its normal in the world frame
   bool include_leg_gravity = true;
   /** Also the exact FWP margin (the structured Minkowski sum's H-rep and
-   * Margin, DESIGN.md §4): SampleVerdict::exact_margin. */
+   * Margin, docs/design.md §4): SampleVerdict::exact_margin. */
   bool exact_margin = false;
   /** Also each contact's largest normal force (a small LP per contact):
    * SampleVerdict::max_normal_force. */

@@ -74,7 +74,7 @@ struct TrajectoryVerdict {
 };
 
 /**
- * Checks a motion sample by sample (DESIGN.md §1 with the seed's Eq. 3): the
+ * Checks a motion sample by sample (docs/design.md §1 with the seed's Eq. 3): the
  * feet into the base frame, the joint angles as given or by inverse
  * kinematics (each leg's search starting from its angles at the sample
  * before, when it was down), q̇ from the base's twist (TrajectorySample::v_WB)

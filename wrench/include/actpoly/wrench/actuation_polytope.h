@@ -8,7 +8,7 @@
 
 namespace actpoly {
 
-/** How a leg's actuation polytope is computed (DESIGN.md §1). */
+/** How a leg's actuation polytope is computed (docs/design.md §1). */
 enum class ActuationMethod {
   /** Seed Eq. 5: f_k = J⁻ᵀ(g − τ_k) over the 2ⁿ torque-box vertices τ_k;
    * n = 3 and J invertible only. */

@@ -24,7 +24,7 @@ struct Region {
   std::string message;  ///< why, when not kOk; from a stance's preimage, why it cut the whole H-rep
 };
 
-/** What the CoM must satisfy (DESIGN.md §1): mass m (kg), the CoM height z
+/** What the CoM must satisfy (docs/design.md §1): mass m (kg), the CoM height z
  * (m) and gravity g⃗; the required wrench is static, w_req(x, y) =
  * [−m g⃗ ; ((x, y, z) − o) × (−m g⃗)]. */
 struct RegionQuery {

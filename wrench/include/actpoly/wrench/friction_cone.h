@@ -8,7 +8,7 @@
 
 namespace actpoly {
 
-/** Which pyramid stands in for the circular friction cone (DESIGN.md §1). */
+/** Which pyramid stands in for the circular friction cone (docs/design.md §1). */
 enum class ConeApproximation {
   /** Edges on the cone, faces inside it: μ' = μ cos(π/k). Conservative; the
    * default (pymanoid's convention). */

@@ -1,7 +1,7 @@
 #pragma once
 
 // The lifted LP: is a wrench feasible, and by which contact forces
-// (DESIGN.md §4).
+// (docs/design.md §4).
 
 #include <Eigen/Core>
 #include <optional>
@@ -43,7 +43,7 @@ LiftedSystem MakeLiftedSystem(const Stance& stance, ContactLimits limits = Conta
  * @throws std::invalid_argument as the Stance constructor. */
 bool MakeLiftedSystem(const std::vector<Contact>& contacts, const Eigen::Vector3d& p_WO, LiftedSystem& system);
 
-/** The lifted LP "∃ f_i ∈ F_i with Σ G_i f_i = w" (DESIGN.md §4). */
+/** The lifted LP "∃ f_i ∈ F_i with Σ G_i f_i = w" (docs/design.md §4). */
 struct LiftedContainment {
   LpStatus status = LpStatus::kInfeasible;  ///< kOptimal: feasible
   bool feasible = false;
@@ -56,7 +56,7 @@ struct LiftedContainment {
 
 /**
  * The lifted LP of a stance, set up once and solved for a stream of wrenches
- * (DESIGN.md §4): variables f_1…f_L and a slack t; rows A_i f_i + t ≤ b_i
+ * (docs/design.md §4): variables f_1…f_L and a slack t; rows A_i f_i + t ≤ b_i
  * (A_i the unit rows of P_i ∩ C_i); f_i within ContactSets::box;
  * t ≤ slack_cap; Σ G_i f_i = w; maximise t. w is feasible iff t* ≥ −tol.
  * Solved by geometry's DualSimplex: each solve starts from the previous

@@ -1,7 +1,7 @@
 #pragma once
 
 // A wrench against an H-rep: membership of a batch, the margin, the
-// scaling along a direction (DESIGN.md §1).
+// scaling along a direction (docs/design.md §1).
 
 #include <vector>
 
@@ -15,7 +15,7 @@ namespace actpoly {
  * equality of P within tol: one matrix product for the batch. */
 std::vector<bool> ContainsBatch(const HPolytope& P, const Eigen::Ref<const Eigen::MatrixXd>& W, double tol);
 
-/** The margin of a wrench in an H-rep (DESIGN.md §1). */
+/** The margin of a wrench in an H-rep (docs/design.md §1). */
 struct WrenchMargin {
   /** min_j (b_j − a_jᵀw)/‖a_j‖ in the scaled metric [f ; m/L]: the distance
    * to the boundary (N), positive inside, negative outside; −∞ when w

@@ -1,6 +1,6 @@
 #pragma once
 
-// The wrench a CoM motion requires (DESIGN.md §1).
+// The wrench a CoM motion requires (docs/design.md §1).
 
 #include <Eigen/Core>
 
@@ -16,7 +16,7 @@ inline constexpr double kDefaultCharacteristicLength = 1.0;
 
 /** The wrench the contacts must produce about O for a robot of mass m (kg)
  * with its CoM at c (m), gravity g⃗, CoM acceleration a and angular-momentum
- * rate L̇ (DESIGN.md §1):
+ * rate L̇ (docs/design.md §1):
  *   w_req = [ m(a − g⃗) ; (c − o) × m(a − g⃗) + L̇ ].
  * @throws std::invalid_argument for a non-finite argument or m ≤ 0. */
 Wrench RequiredWrench(double mass, const Eigen::Vector3d& p_WCoM, const Eigen::Vector3d& p_WO,

@@ -77,7 +77,7 @@ struct ContactSets {
 
 /**
  * A stance: the active contacts and the reference point O about which
- * moments are taken (DESIGN.md §1). Constructing it converts every P and F
+ * moments are taken (docs/design.md §1). Constructing it converts every P and F
  * with the named backend, once.
  */
 class Stance {

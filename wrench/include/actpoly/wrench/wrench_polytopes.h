@@ -10,7 +10,7 @@ namespace actpoly {
 
 /** How a Minkowski sum of the contacts' sets is formed. */
 enum class SumMethod {
-  /** The facet-to-facet walk over the contacts' faces (DESIGN.md §4):
+  /** The facet-to-facet walk over the contacts' faces (docs/design.md §4):
    * exact combinatorics, output-sensitive; where it meets a tie its
    * tolerances cannot settle, the exact walk (on HyQ 9–28 ms,
    * against 4 ms). */
@@ -36,7 +36,7 @@ std::string_view ToString(SumMethod method);
 
 /**
  * The wrench polytopes of a stance, in R⁶ = [force (N); moment about O
- * (N·m)] (DESIGN.md §1):
+ * (N·m)] (docs/design.md §1):
  *   AWP = Σ G_i P_i,  FWP = Σ G_i F_i,  CWC = Σ G_i C_i.
  * The result is a Conversion: status, the H-rep (unit rows; the affine
  * hull's equalities for a lower-dimensional sum — one contact: 3-D, two:

@@ -27,7 +27,7 @@ inline constexpr int kMaxSummands = 8;
 inline constexpr int kMaxSummandVertices = 64;
 
 /**
- * Σ_i G_i Q_i by walking from facet to facet (DESIGN.md §4). A face of the
+ * Σ_i G_i Q_i by walking from facet to facet (docs/design.md §4). A face of the
  * sum is the tuple (S_1, …, S_L) of the summands' faces that maximise the
  * same direction; it is a facet when its directions span the sum's affine
  * hull minus one. From one facet, each ridge (a facet of the facet: when the
