@@ -27,6 +27,18 @@ function(actpoly_add_test name)
   endif()
 endfunction()
 
+# actpoly_cli_test(NAME ARGS args... EXIT code [STDOUT regex] [STDERR regex]
+#                  [FILES files...] [NO_FILE file]): `actpoly args...` run by
+# tests/scenario/run_command.cmake, which checks the exit code and every
+# expectation given (and so must not be paired with PASS_REGULAR_EXPRESSION).
+function(actpoly_cli_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;STDOUT;STDERR;NO_FILE" "ARGS;FILES")
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;${arg_ARGS}" -DEXPECT_EXIT=${arg_EXIT}
+            "-DEXPECT_STDOUT=${arg_STDOUT}" "-DEXPECT_STDERR=${arg_STDERR}" "-DEXPECT_FILES=${arg_FILES}"
+            "-DEXPECT_NO_FILE=${arg_NO_FILE}" -P ${PROJECT_SOURCE_DIR}/tests/scenario/run_command.cmake)
+endfunction()
+
 add_subdirectory(geometry)
 add_subdirectory(backends)
 add_subdirectory(legs)

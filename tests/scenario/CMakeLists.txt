@@ -16,79 +16,87 @@ target_compile_definitions(scenario_test PRIVATE
 # is exit code 2 with the JSON path named, and no result file.
 set(scenarios ${PROJECT_SOURCE_DIR}/examples/scenarios)
 set(out ${CMAKE_CURRENT_BINARY_DIR})
-add_test(NAME Cli.AnalyzeWritesTheResultAndTheFigure
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;analyze;${scenarios}/hyq_stance.json;-o;${out}/hyq_result.json;--plot;${out}/hyq_regions.svg;--plot-forces;${out}/hyq_forces_"
-          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/hyq_result.json;${out}/hyq_regions.svg;${out}/hyq_forces_LF.png;${out}/hyq_forces_RH.png"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-add_test(NAME Cli.AnalyzeReadsAUrdfRobot
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;analyze;${scenarios}/solo12_urdf.json;-o;${out}/solo_result.json"
-          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/solo_result.json" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-add_test(NAME Cli.CheckPrintsTheQueryTable
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;check;${scenarios}/jacobians.json;--quiet"
-          -DEXPECT_EXIT=0 "-DEXPECT_STDOUT=CoM \\[m\\] +FWP +LP" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-add_test(NAME Cli.OptimiserOnTwoFeetSaysInfeasibleEverywhere
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;check;${CMAKE_CURRENT_SOURCE_DIR}/data/two_feet_optimise.json;--quiet"
-          -DEXPECT_EXIT=0 "-DEXPECT_STDOUT=infeasible everywhere searched: no CoM within the search box can stand"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-add_test(NAME Cli.CheckRunsTheStanceOptimiser
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;check;${scenarios}/hyq_optimise.json;--quiet"
-          -DEXPECT_EXIT=0
-          "-DEXPECT_STDOUT=best CoM \\([-0-9. ]+\\) m: margin [-0-9.]+ N \\(from [-0-9.]+ N at the start\\), [0-9]+ evaluations"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+actpoly_cli_test(Cli.AnalyzeWritesTheResultAndTheFigure
+  ARGS analyze ${scenarios}/hyq_stance.json -o ${out}/hyq_result.json --plot ${out}/hyq_regions.svg --plot-forces ${out}/hyq_forces_
+  EXIT 0
+  FILES ${out}/hyq_result.json ${out}/hyq_regions.svg ${out}/hyq_forces_LF.png ${out}/hyq_forces_RH.png)
+actpoly_cli_test(Cli.AnalyzeReadsAUrdfRobot
+  ARGS analyze ${scenarios}/solo12_urdf.json -o ${out}/solo_result.json
+  EXIT 0
+  FILES ${out}/solo_result.json)
+actpoly_cli_test(Cli.CheckPrintsTheQueryTable
+  ARGS check ${scenarios}/jacobians.json --quiet
+  EXIT 0
+  STDOUT "CoM \\[m\\] +FWP +LP")
+actpoly_cli_test(Cli.OptimiserOnTwoFeetSaysInfeasibleEverywhere
+  ARGS check ${CMAKE_CURRENT_SOURCE_DIR}/data/two_feet_optimise.json --quiet
+  EXIT 0
+  STDOUT "infeasible everywhere searched: no CoM within the search box can stand")
+actpoly_cli_test(Cli.CheckRunsTheStanceOptimiser
+  ARGS check ${scenarios}/hyq_optimise.json --quiet
+  EXIT 0
+  STDOUT "best CoM \\([-0-9. ]+\\) m: margin [-0-9.]+ N \\(from [-0-9.]+ N at the start\\), [0-9]+ evaluations")
 # Trajectories: the crawl pushed out of its support says when and why it
 # fails, and writes its result and its figure.
 set(trajectories ${PROJECT_SOURCE_DIR}/examples/trajectories)
-add_test(NAME Cli.TrajectorySaysWhenAndWhyTheCrawlFails
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;trajectory;${trajectories}/hyq_crawl_pushed_out.json;-o;${out}/crawl_result.json;--plot;${out}/crawl_margin.png;--top-view;${out}/crawl_top.svg;--quiet"
-          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/crawl_result.json;${out}/crawl_margin.png;${out}/crawl_top.svg" "-DEXPECT_STDOUT=infeasible from t = 0.35 s: [LR][FH] [^\n]* beyond its limit"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+actpoly_cli_test(Cli.TrajectorySaysWhenAndWhyTheCrawlFails
+  ARGS trajectory ${trajectories}/hyq_crawl_pushed_out.json -o ${out}/crawl_result.json --plot ${out}/crawl_margin.png --top-view ${out}/crawl_top.svg --quiet
+  EXIT 0
+  FILES ${out}/crawl_result.json ${out}/crawl_margin.png ${out}/crawl_top.svg
+  STDOUT "infeasible from t = 0.35 s: [LR][FH] [^\n]* beyond its limit")
 
 # A hop with a flight phase passes (the CoM falls freely in the air); the
 # same schedule hovering in the air fails at the first flight sample.
-add_test(NAME Cli.TrajectoryWithAFlightPhasePasses
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;trajectory;${trajectories}/hyq_hop.json;--quiet"
-          -DEXPECT_EXIT=0 "-DEXPECT_STDOUT=105 samples, t = 0 … 0.261162 s: feasible throughout\nleast margin [0-9.]+ N at t = [0-9.]+ s \\(24 of 105 samples without one: 24 in flight\\)"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-add_test(NAME Cli.TrajectoryThatHoversFails
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;trajectory;${trajectories}/hyq_hover.json;--quiet"
-          -DEXPECT_EXIT=0
-          "-DEXPECT_STDOUT=infeasible from t = 0.1 s: no foot is in contact \\(a flight phase\\), so the CoM must fall freely .* needs 833.9 N"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+actpoly_cli_test(Cli.TrajectoryWithAFlightPhasePasses
+  ARGS trajectory ${trajectories}/hyq_hop.json --quiet
+  EXIT 0
+  STDOUT "105 samples, t = 0 … 0.261162 s: feasible throughout\nleast margin [0-9.]+ N at t = [0-9.]+ s \\(24 of 105 samples without one: 24 in flight\\)")
+actpoly_cli_test(Cli.TrajectoryThatHoversFails
+  ARGS trajectory ${trajectories}/hyq_hover.json --quiet
+  EXIT 0
+  STDOUT "infeasible from t = 0.1 s: no foot is in contact \\(a flight phase\\), so the CoM must fall freely .* needs 833.9 N")
 
 # `actpoly force-map`: HyQ's LF foot over a grid, both heat maps written and
 # the reachable count reported.
-add_test(NAME Cli.ForceMapWritesBothHeatMaps
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;force-map;${PROJECT_SOURCE_DIR}/examples/scenarios/hyq_stance.json;--leg;LF;-o;${out}/lf_force.png;--margin;${out}/lf_margin.svg;--cells;21"
-          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/lf_force.png;${out}/lf_margin.svg" "-DEXPECT_STDOUT=LF: [0-9]+ of 441 foot positions reachable; the largest normal force, [0-9.]+ N, at x = "
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-add_test(NAME Cli.ForceMapOfALegNotInTheStanceIsBadInput
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;force-map;${PROJECT_SOURCE_DIR}/examples/scenarios/hyq_stance.json;--leg;XX;-o;${out}/xx_force.png"
-          -DEXPECT_EXIT=2 -DEXPECT_NO_FILE=${out}/xx_force.png "-DEXPECT_STDERR=--leg XX is not among the contacts"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+actpoly_cli_test(Cli.ForceMapWritesBothHeatMaps
+  ARGS force-map ${PROJECT_SOURCE_DIR}/examples/scenarios/hyq_stance.json --leg LF -o ${out}/lf_force.png --margin ${out}/lf_margin.svg --cells 21
+  EXIT 0
+  FILES ${out}/lf_force.png ${out}/lf_margin.svg
+  STDOUT "LF: [0-9]+ of 441 foot positions reachable; the largest normal force, [0-9.]+ N, at x = ")
+actpoly_cli_test(Cli.ForceMapOfALegNotInTheStanceIsBadInput
+  ARGS force-map ${PROJECT_SOURCE_DIR}/examples/scenarios/hyq_stance.json --leg XX -o ${out}/xx_force.png
+  EXIT 2
+  NO_FILE ${out}/xx_force.png
+  STDERR "--leg XX is not among the contacts")
 
 # `actpoly sample`: the example spec's stances labelled on two threads, as HDF5.
 set(datasets ${PROJECT_SOURCE_DIR}/examples/datasets)
-add_test(NAME Cli.SampleWritesALabelledDataset
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;sample;${datasets}/hyq_stances.json;-o;${out}/stances.h5;--count;500;--threads;2;--quiet"
-          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/stances.h5" "-DEXPECT_STDOUT=500 stances \\(0 … 499, seed 20261218\\): [0-9]+ feasible"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+actpoly_cli_test(Cli.SampleWritesALabelledDataset
+  ARGS sample ${datasets}/hyq_stances.json -o ${out}/stances.h5 --count 500 --threads 2 --quiet
+  EXIT 0
+  FILES ${out}/stances.h5
+  STDOUT "500 stances \\(0 … 499, seed 20261218\\): [0-9]+ feasible")
 set_tests_properties(Cli.SampleWritesALabelledDataset PROPERTIES LABELS threads)
-add_test(NAME Cli.SampleIntoAMissingFolderLeavesNothing
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;sample;${datasets}/hyq_stances.json;-o;${out}/no/such/folder/stances.h5;--count;5;--quiet"
-          -DEXPECT_EXIT=2 "-DEXPECT_STDERR=could not write .*no directory" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+actpoly_cli_test(Cli.SampleIntoAMissingFolderLeavesNothing
+  ARGS sample ${datasets}/hyq_stances.json -o ${out}/no/such/folder/stances.h5 --count 5 --quiet
+  EXIT 2
+  STDERR "could not write .*no directory")
 
 # `actpoly view`: the HyQ stance as one HTML page; without three.js, a clear error and no page.
-add_test(NAME Cli.ViewWritesTheStancePage
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;view;${scenarios}/hyq_stance.json;-o;${out}/stance.html"
-          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/stance.html" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-add_test(NAME Cli.ViewWritesTheMotionPage
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;view;${trajectories}/hyq_trot.json;-o;${out}/trot.html"
-          -DEXPECT_EXIT=0 "-DEXPECT_FILES=${out}/trot.html" "-DEXPECT_STDOUT=201 frames\\) is in "
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-add_test(NAME Cli.ViewWithoutThreeJsLeavesNoPage
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;view;${scenarios}/hyq_stance.json;-o;${out}/no_three.html;--three-js;${out}/no_such_folder"
-          -DEXPECT_EXIT=2 "-DEXPECT_STDERR=three.js is not at .*libjs-three" -DEXPECT_NO_FILE=${out}/no_three.html
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+actpoly_cli_test(Cli.ViewWritesTheStancePage
+  ARGS view ${scenarios}/hyq_stance.json -o ${out}/stance.html
+  EXIT 0
+  FILES ${out}/stance.html)
+actpoly_cli_test(Cli.ViewWritesTheMotionPage
+  ARGS view ${trajectories}/hyq_trot.json -o ${out}/trot.html
+  EXIT 0
+  FILES ${out}/trot.html
+  STDOUT "201 frames\\) is in ")
+actpoly_cli_test(Cli.ViewWithoutThreeJsLeavesNoPage
+  ARGS view ${scenarios}/hyq_stance.json -o ${out}/no_three.html --three-js ${out}/no_such_folder
+  EXIT 2
+  STDERR "three.js is not at .*libjs-three"
+  NO_FILE ${out}/no_three.html)
 
 # Bad inputs (data/bad/FILE): exit code 2, a message that names the file,
 # the JSON path and the value (the fragment after the file), and no result
@@ -118,28 +126,34 @@ foreach(entry IN LISTS bad_inputs)
   list(GET parts 0 command)
   list(GET parts 1 file)
   list(GET parts 2 fragment)
-  add_test(NAME Cli.Bad.${command}.${file}
-    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;${command};${CMAKE_CURRENT_SOURCE_DIR}/data/bad/${file};-o;${out}/bad_${file}"
-            -DEXPECT_EXIT=2 "-DEXPECT_STDERR=${file}: ${fragment}"
-            -DEXPECT_NO_FILE=${out}/bad_${file} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+  actpoly_cli_test(Cli.Bad.${command}.${file}
+    ARGS ${command} ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/${file} -o ${out}/bad_${file}
+    EXIT 2
+    STDERR "${file}: ${fragment}"
+    NO_FILE ${out}/bad_${file})
 endforeach()
 # Outputs: a result file that would overwrite the scenario, a figure in a
 # folder that does not exist, and a scenario that never ends are refused
 # with exit code 2, leaving no file behind.
-add_test(NAME Cli.ResultFileThatIsTheScenarioIsRefused
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;analyze;${scenarios}/jacobians.json;-o;${scenarios}/jacobians.json;--quiet"
-          -DEXPECT_EXIT=2 "-DEXPECT_STDERR=is the scenario file itself" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-add_test(NAME Cli.FigureInAMissingFolderLeavesNoResult
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;analyze;${scenarios}/hyq_stance.json;-o;${out}/no_folder_result.json;--plot;${out}/no/such/folder/regions.png;--quiet"
-          -DEXPECT_EXIT=2 "-DEXPECT_STDERR=--plot .*does not exist" -DEXPECT_NO_FILE=${out}/no_folder_result.json
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-add_test(NAME Cli.LegThatCannotNameAFileIsRefused
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;analyze;${CMAKE_CURRENT_SOURCE_DIR}/data/bad/leg_escape.json;-o;${out}/escape_result.json;--plot-forces;${out}/escape_;--quiet"
-          -DEXPECT_EXIT=2 "-DEXPECT_STDERR=leg '../escape' cannot name a file" -DEXPECT_NO_FILE=${out}/escape_result.json
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-add_test(NAME Cli.EndlessScenarioIsRefused
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;check;/dev/zero"
-          -DEXPECT_EXIT=2 "-DEXPECT_STDERR=is larger than 67108864 bytes" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
-add_test(NAME Cli.MissingScenarioFileIsExitCodeTwo
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:actpoly_cli>;check;${out}/no_such_scenario.json"
-          -DEXPECT_EXIT=2 "-DEXPECT_STDERR=cannot be read" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_command.cmake)
+actpoly_cli_test(Cli.ResultFileThatIsTheScenarioIsRefused
+  ARGS analyze ${scenarios}/jacobians.json -o ${scenarios}/jacobians.json --quiet
+  EXIT 2
+  STDERR "is the scenario file itself")
+actpoly_cli_test(Cli.FigureInAMissingFolderLeavesNoResult
+  ARGS analyze ${scenarios}/hyq_stance.json -o ${out}/no_folder_result.json --plot ${out}/no/such/folder/regions.png --quiet
+  EXIT 2
+  STDERR "--plot .*does not exist"
+  NO_FILE ${out}/no_folder_result.json)
+actpoly_cli_test(Cli.LegThatCannotNameAFileIsRefused
+  ARGS analyze ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/leg_escape.json -o ${out}/escape_result.json --plot-forces ${out}/escape_ --quiet
+  EXIT 2
+  STDERR "leg '../escape' cannot name a file"
+  NO_FILE ${out}/escape_result.json)
+actpoly_cli_test(Cli.EndlessScenarioIsRefused
+  ARGS check /dev/zero
+  EXIT 2
+  STDERR "is larger than 67108864 bytes")
+actpoly_cli_test(Cli.MissingScenarioFileIsExitCodeTwo
+  ARGS check ${out}/no_such_scenario.json
+  EXIT 2
+  STDERR "cannot be read")

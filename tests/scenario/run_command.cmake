@@ -7,8 +7,10 @@
 # starts with the PNG signature, and EXPECT_NO_FILE does not exist. Every
 # expectation is checked here, so a test that runs this script must not set
 # PASS_REGULAR_EXPRESSION (which would pass on the printed output alone,
-# whatever the exit code).
-if(DEFINED EXPECT_NO_FILE)
+# whatever the exit code). An empty expectation checks nothing; an empty
+# EXPECT_EXIT matches no exit code. Tests call it through actpoly_cli_test
+# (tests/CMakeLists.txt).
+if(NOT "${EXPECT_NO_FILE}" STREQUAL "")
   file(REMOVE "${EXPECT_NO_FILE}")
 endif()
 foreach(f IN LISTS EXPECT_FILES)
@@ -19,10 +21,10 @@ message("${out}${err}")
 if(NOT code EQUAL EXPECT_EXIT)
   message(FATAL_ERROR "exit code ${code}, expected ${EXPECT_EXIT}")
 endif()
-if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
+if(NOT "${EXPECT_STDOUT}" STREQUAL "" AND NOT out MATCHES "${EXPECT_STDOUT}")
   message(FATAL_ERROR "stdout does not match '${EXPECT_STDOUT}'")
 endif()
-if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
+if(NOT "${EXPECT_STDERR}" STREQUAL "" AND NOT err MATCHES "${EXPECT_STDERR}")
   message(FATAL_ERROR "stderr does not match '${EXPECT_STDERR}'")
 endif()
 foreach(f IN LISTS EXPECT_FILES)
@@ -40,6 +42,6 @@ foreach(f IN LISTS EXPECT_FILES)
     endif()
   endif()
 endforeach()
-if(DEFINED EXPECT_NO_FILE AND EXISTS "${EXPECT_NO_FILE}")
+if(NOT "${EXPECT_NO_FILE}" STREQUAL "" AND EXISTS "${EXPECT_NO_FILE}")
   message(FATAL_ERROR "${EXPECT_NO_FILE} was written although the command failed")
 endif()
